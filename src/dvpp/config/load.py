@@ -1,0 +1,196 @@
+"""Loading boat and scenario YAML files, collecting every error at once.
+
+Public functions:
+
+* :func:`load_boat` ``(path) -> BoatConfig`` and :func:`load_scenario`
+  ``(path) -> ScenarioConfig`` raise :class:`ConfigError` carrying *all*
+  error lines; warnings are kept on the object (``.warnings`` for boats).
+* :func:`check_files` ``(boat_path, scenario_path=None) -> list[str]``: all
+  error lines (empty when fine), including scenario-vs-boat checks.
+* :func:`collect_issues` ``(boat_path, scenario_path=None) ->
+  (errors, warnings)``: the same errors plus the physics-sanity warnings.
+* :func:`run_check` ``(boat_path, scenario_path=None) -> int``: prints errors
+  and ``warning: ...`` lines to stderr, ``OK: <file> is valid`` to stdout on
+  success; returns 0, or 2 on any error.  ``dvpp check`` calls it.
+
+Order of checks per file: YAML syntax (``file:line``), schema (pydantic, all
+errors), then consistency checks (:mod:`dvpp.config.checks`).  When the
+schema fails, the element checks still run on the sections that validate on
+their own (e.g. a bad offsets CSV is reported together with a bad unit
+elsewhere); cross-element checks need the whole file to validate.
+Relative CSV paths are resolved against the YAML file's folder.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any, Callable
+
+import yaml
+from pydantic import BaseModel, TypeAdapter, ValidationError
+
+from . import checks
+from .errors import ConfigError, format_line, format_validation_error
+from .schema import BoatConfig, ScenarioConfig
+
+PathLike = str | Path
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """SafeLoader that rejects duplicate mapping keys."""
+
+
+def _construct_mapping(loader: _UniqueKeyLoader, node: yaml.MappingNode, deep: bool = False) -> dict:
+    seen: dict[Any, int] = {}
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        if key in seen:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"duplicate key {key!r} (first given on line {seen[key] + 1})", key_node.start_mark)
+        seen[key] = key_node.start_mark.line
+    return loader.construct_mapping(node, deep=deep)
+
+
+_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+
+
+def read_yaml(path: Path, label: str) -> tuple[dict | None, list[str]]:
+    """Parse ``path``; errors as one-line messages (``file:line: ...``)."""
+    if not path.is_file():
+        return None, [format_line(label, "", "file not found" if not path.exists() else "is not a file")]
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as err:
+        return None, [format_line(label, "", f"cannot read the file: {err}")]
+    try:
+        data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 (SafeLoader subclass)
+    except yaml.MarkedYAMLError as err:
+        mark = err.problem_mark or err.context_mark
+        where = f"{label}:{mark.line + 1}" if mark else label
+        text = str(err.problem or err.context or "invalid YAML")
+        if mark:
+            text += f" (column {mark.column + 1})"
+        if err.context and err.context_mark and err.problem and err.context_mark is not mark:
+            text += f", {err.context} started on line {err.context_mark.line + 1}"
+        return None, [f"{where}: YAML syntax error: {' '.join(text.split())}"]
+    except yaml.YAMLError as err:
+        return None, [f"{label}: YAML syntax error: {' '.join(str(err).split())}"]
+    if data is None:
+        return None, [format_line(label, "", "the file is empty (expected a mapping of keys)")]
+    if not isinstance(data, dict):
+        return None, [format_line(label, "", f"expected a mapping of keys at the top level, "
+                                             f"got {type(data).__name__}")]
+    return data, []
+
+
+def _partial_checks(data: dict, sections: dict, context: dict, rep: checks.Report) -> None:
+    """Run element checks on the sections of ``data`` that validate by themselves."""
+    for key, (model, check, is_list) in sections.items():
+        raw = data.get(key)
+        items = list(enumerate(raw)) if is_list and isinstance(raw, list) else (
+            [(None, raw)] if not is_list and isinstance(raw, dict) else [])
+        adapter = TypeAdapter(model)
+        for i, item in items:
+            try:
+                element = adapter.validate_python(item, context=context)
+            except ValidationError:
+                continue
+            check(element, rep, key if i is None else f"{key}[{i}]")
+
+
+def _load(path: PathLike, model: type[BaseModel], check_all: Callable, sections: dict,
+          raw_check: Callable | None = None) -> tuple[Any, list[str], list[str]]:
+    label = str(path)
+    path = Path(path)
+    data, errors = read_yaml(path, label)
+    if data is None:
+        return None, errors, []
+    context = {"base_dir": path.parent}
+    rep = checks.Report()
+    try:
+        obj = model.model_validate(data, context=context)
+    except ValidationError as err:
+        errors = format_validation_error(err, model, label)
+        _partial_checks(data, sections, context, rep)
+        if raw_check is not None:
+            raw_check(data, rep)
+        return None, errors + rep.error_lines(label), rep.warning_lines(label)
+    obj._source = label
+    check_all(obj, rep)
+    return obj, rep.error_lines(label), rep.warning_lines(label)
+
+
+def _boat(path: PathLike) -> tuple[BoatConfig | None, list[str], list[str]]:
+    boat, errors, warnings = _load(path, BoatConfig, checks.check_boat, checks.BOAT_SECTIONS, checks.check_boat_raw)
+    if boat is not None:
+        boat._warnings = list(warnings)
+    return boat, errors, warnings
+
+
+def _scenario(path: PathLike) -> tuple[ScenarioConfig | None, list[str], list[str]]:
+    return _load(path, ScenarioConfig, checks.check_scenario, checks.SCENARIO_SECTIONS)
+
+
+def load_boat(path: PathLike) -> BoatConfig:
+    """Load and fully check a boat YAML file; raises :class:`ConfigError`.
+
+    The returned boat has its CSV tables attached (``hull.stations``,
+    ``sail.coefficient_table``) and its warnings in ``boat.warnings``.
+    """
+    boat, errors, _ = _boat(path)
+    if errors:
+        raise ConfigError(errors)
+    return boat
+
+
+def load_scenario(path: PathLike) -> ScenarioConfig:
+    """Load and check a scenario YAML file (checks that need no boat); raises :class:`ConfigError`."""
+    scenario, errors, _ = _scenario(path)
+    if errors:
+        raise ConfigError(errors)
+    return scenario
+
+
+def collect_issues(boat_path: PathLike, scenario_path: PathLike | None = None
+                   ) -> tuple[list[str], list[str]]:
+    """``(errors, warnings)`` for a boat file and optionally a scenario file."""
+    boat, errors, warnings = _boat(boat_path)
+    if scenario_path is not None:
+        scenario, s_errors, s_warnings = _scenario(scenario_path)
+        errors += s_errors
+        warnings += s_warnings
+        if boat is not None and scenario is not None:
+            errors += checks.check_scenario_against_boat(boat, scenario)
+    return errors, warnings
+
+
+def check_files(boat_path: PathLike, scenario_path: PathLike | None = None) -> list[str]:
+    """All error lines for the files (empty list if they are valid).
+
+    Warnings are not included; use :func:`collect_issues` to get them too.
+    """
+    return collect_issues(boat_path, scenario_path)[0]
+
+
+def run_check(boat_path: PathLike, scenario_path: PathLike | None = None) -> int:
+    """Check the files, print the result, return the exit code (0 ok, 2 errors).
+
+    Error lines and ``warning: <line>`` go to stderr; on success
+    ``OK: <file> is valid`` (one line per file) goes to stdout.
+    """
+    try:
+        errors, warnings = collect_issues(boat_path, scenario_path)
+    except Exception as err:  # a bug in dvpp must not print a traceback to the user
+        print(f"{boat_path}: internal error while checking: {type(err).__name__}: {err}", file=sys.stderr)
+        return 2
+    for line in errors:
+        print(line, file=sys.stderr)
+    for line in warnings:
+        print(f"warning: {line}", file=sys.stderr)
+    if errors:
+        return 2
+    for file in (boat_path, scenario_path):
+        if file is not None:
+            print(f"OK: {file} is valid")
+    return 0

@@ -1,0 +1,337 @@
+"""Pydantic models of the boat file (:class:`BoatConfig`); scenario models are
+re-exported from :mod:`dvpp.config.scenario_schema`.
+
+All values are SI after validation: lengths [m], masses [kg], times [s],
+angles [rad], areas [m^2], inertias [kg m^2], forces [N]; vectors are
+``tuple[float, float, float]`` in the design frame (x forward from the main
+hull's transom, y to port, z up from the design waterline).
+
+Tables read from CSV files are *not* YAML fields; they are attached when the
+boat is loaded with :func:`dvpp.config.load_boat` (which also runs the
+consistency checks of :mod:`dvpp.config.checks`):
+
+* ``HullConfig.stations`` -> ``tuple[Station, ...]`` sorted by x, each
+  ``Station(x: float, z: np.ndarray (n,), half_breadth: np.ndarray (n,))`` in
+  metres in the hull's own frame (origin at ``HullConfig.position``),
+* ``SailConfig.coefficient_table`` -> ``SailCoefficients(awa: np.ndarray (n,)
+  [rad], cl: np.ndarray (n,), cd: np.ndarray (n,))``.
+
+Arrays are read-only float64.  File paths (``offsets``, ``coefficients``) are
+``pathlib.Path`` resolved against the YAML file's folder.
+"""
+
+import math
+from pathlib import Path
+from typing import ClassVar, Literal, NamedTuple, Optional
+
+import numpy as np
+from pydantic import Field, PrivateAttr, field_validator, model_validator
+from pydantic import ValidationInfo
+
+from . import units as u
+from .base import DOFS, FileName, LengthVec, Name, StrictModel, dof_matrix_model, resolve_path, vec3
+from .scenario_schema import (  # noqa: F401  (re-exported)
+    ControlPerturbation, DiracPerturbation, ImpulsePerturbation, ScenarioConfig, default_scenario,
+)
+
+
+class Station(NamedTuple):
+    """One hull section: station ``x`` [m], ``z`` [m] (strictly increasing) and
+    ``half_breadth`` [m] (>= 0) arrays of equal length, in the hull frame."""
+
+    x: float
+    z: np.ndarray
+    half_breadth: np.ndarray
+
+
+class SailCoefficients(NamedTuple):
+    """Sail lift/drag coefficients vs apparent wind angle ``awa`` [rad]."""
+
+    awa: np.ndarray
+    cl: np.ndarray
+    cd: np.ndarray
+
+
+# --------------------------------------------------------------------------- environment, mass
+
+class EnvironmentConfig(StrictModel):
+    """Fluid properties and gravity (SI)."""
+
+    water_density: u.quantity(u.DENSITY, gt="0 kg/m^3") = 1025.0
+    air_density: u.quantity(u.DENSITY, gt="0 kg/m^3") = 1.225
+    water_kinematic_viscosity: u.quantity(u.KINEMATIC_VISCOSITY, gt="0 m^2/s") = 1.19e-6
+    gravity: u.quantity(u.ACCELERATION, gt="0 m/s^2") = 9.81
+
+
+_PositiveInertia = u.quantity(u.INERTIA, gt="0 kg m^2")
+
+
+class InertiaConfig(StrictModel):
+    """Principal-axis moments of inertia about the lightship CG [kg m^2]."""
+
+    ixx: _PositiveInertia
+    iyy: _PositiveInertia
+    izz: _PositiveInertia
+
+
+class ProductsOfInertia(StrictModel):
+    """Products of inertia [kg m^2], I = [[Ixx,-Ixy,-Ixz],[-Ixy,Iyy,-Iyz],[-Ixz,-Iyz,Izz]]."""
+
+    ixy: u.Inertia = 0.0
+    ixz: u.Inertia = 0.0
+    iyz: u.Inertia = 0.0
+
+
+AddedMassConfig = dof_matrix_model(
+    "AddedMassConfig", "Added mass terms: kg, kg m^2, kg m (translation/rotation/cross).",
+    u.MASS, u.INERTIA, u.MASS_LENGTH)
+LinearDampingConfig = dof_matrix_model(
+    "LinearDampingConfig", "Linear damping terms: N s/m, N m s, N s (translation/rotation/cross).",
+    u.DAMPING_TRANSLATION, u.DAMPING_ROTATION, u.DAMPING_COUPLING)
+
+
+class MassConfig(StrictModel):
+    """Lightship mass [kg], CG [m] and inertia (exactly one of gyradius / inertia)."""
+
+    lightship: u.PositiveMass
+    cg: LengthVec
+    gyradius: Optional[vec3(u.PositiveLength, "['6 m', '8 m', '9 m']")] = None
+    inertia: Optional[InertiaConfig] = None
+    products_of_inertia: ProductsOfInertia = Field(default_factory=ProductsOfInertia)
+    added_mass: AddedMassConfig = Field(default_factory=AddedMassConfig)
+    linear_damping: LinearDampingConfig = Field(default_factory=LinearDampingConfig)
+
+    def inertia_matrix(self) -> np.ndarray:
+        """Lightship inertia tensor about its CG, ``(3, 3)`` [kg m^2] (thesis eq. 7)."""
+        if self.inertia is not None:
+            ixx, iyy, izz = self.inertia.ixx, self.inertia.iyy, self.inertia.izz
+        elif self.gyradius is not None:
+            ixx, iyy, izz = (self.lightship * k * k for k in self.gyradius)
+        else:
+            raise ValueError("mass: neither gyradius nor inertia given")
+        p = self.products_of_inertia
+        ixy, ixz, iyz = 0.0 - p.ixy, 0.0 - p.ixz, 0.0 - p.iyz  # avoid -0.0
+        return np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+
+
+class PointMassConfig(StrictModel):
+    """A point mass [kg] at ``position`` [m] (design frame)."""
+
+    name: Name
+    mass: u.PositiveMass
+    position: LengthVec
+
+
+# --------------------------------------------------------------------------- hulls
+
+class ResiduaryConfig(StrictModel):
+    """Residuary resistance / displaced weight [-] vs Froude number [-]."""
+
+    froude: list[u.NonNegative] = Field(min_length=2)
+    rr_over_weight: list[u.NonNegative] = Field(min_length=2)
+
+
+class HullConfig(StrictModel):
+    """A hull: offsets CSV (x_m,z_m,half_breadth_m) placed at ``position`` [m]."""
+
+    name: Name
+    position: LengthVec
+    offsets: FileName
+    lwl: u.PositiveLength
+    form_factor: u.Fraction = 0.1
+    residuary: ResiduaryConfig
+
+    _stations: tuple[Station, ...] = PrivateAttr(default=())
+
+    @field_validator("offsets", mode="after")
+    @classmethod
+    def _resolve(cls, value: Path, info: ValidationInfo) -> Path:
+        return resolve_path(value, info)
+
+    @property
+    def stations(self) -> tuple[Station, ...]:
+        """Stations read from the offsets CSV (empty until loaded), sorted by x."""
+        return self._stations
+
+
+# --------------------------------------------------------------------------- appendages
+
+class SectionConfig(StrictModel):
+    """2D section data: lift slope [1/rad], stall angle [rad], cd0 [-], cd2 [1/rad^2]."""
+
+    lift_slope: u.bounded(gt=0.0) = 6.0
+    stall_angle: u.quantity(u.ANGLE, gt="0 deg", lt="45 deg") = math.radians(12.0)
+    cd0: u.NonNegative = 0.008
+    cd2: u.NonNegative = 0.4
+
+
+class PanelConfig(StrictModel):
+    """A trapezoidal lifting panel: span and chords [m], thickness ratio [-]."""
+
+    span: u.PositiveLength
+    chord_root: u.quantity(u.LENGTH, gt="0 m")
+    chord_tip: u.quantity(u.LENGTH, gt="0 m")
+    thickness_ratio: u.bounded(gt=0.0, le=0.5) = 0.12
+    n_strips: u.bounded(ge=1, le=60, integer=True) = 8
+
+
+class TipPanelConfig(PanelConfig):
+    """L-foil tip: ``angle`` = beta, tip-shaft angle [rad] in (0, pi)."""
+
+    angle: u.quantity(u.ANGLE, gt="0 deg", lt="180 deg")
+    direction: Literal["inboard", "outboard"] = "inboard"
+
+
+class ElevatorConfig(PanelConfig):
+    """T-rudder elevator (``span`` tip to tip), ``incidence`` [rad]."""
+
+    incidence: u.Angle = 0.0
+
+
+AppendageKind = Literal["l_foil", "t_rudder", "board"]
+
+#: Panels each appendage kind needs (all others are forbidden).
+PANELS_BY_KIND: dict[str, tuple[str, ...]] = {
+    "l_foil": ("shaft", "tip"), "t_rudder": ("blade", "elevator"), "board": ("blade",)}
+PANELS = ("shaft", "tip", "blade", "elevator")
+
+
+class AppendageConfig(StrictModel):
+    """A foil, rudder or board; ``root`` [m] design frame, angles [rad]."""
+
+    name: Name
+    kind: AppendageKind
+    side: Literal["port", "starboard", "centre"] = "centre"
+    root: LengthVec
+    yaw: u.Angle = 0.0
+    rake: u.Angle = 0.0
+    cant: u.Angle = 0.0
+    extension: u.Fraction = 1.0
+    retract_when_windward: Optional[bool] = None
+    rudder_angle: u.Angle = 0.0
+    spray_drag_coefficient: u.NonNegative = 0.24
+    section: SectionConfig = Field(default_factory=SectionConfig)
+    shaft: Optional[PanelConfig] = None
+    tip: Optional[TipPanelConfig] = None
+    blade: Optional[PanelConfig] = None
+    elevator: Optional[ElevatorConfig] = None
+
+    @model_validator(mode="after")
+    def _default_retract(self) -> "AppendageConfig":
+        if self.retract_when_windward is None:
+            self.retract_when_windward = self.kind == "l_foil"
+        return self
+
+    @property
+    def controls(self) -> tuple[str, ...]:
+        """Controls a perturbation or setting may change on this appendage."""
+        return ("rake", "extension", "rudder_angle") if self.kind == "t_rudder" else ("rake", "extension")
+
+
+# --------------------------------------------------------------------------- sails, windage
+
+class SailConfig(StrictModel):
+    """A sail: area [m^2], CE [m] at full hoist, coefficient CSV (awa_deg,cl,cd)."""
+
+    name: Name
+    kind: Literal["main", "headsail", "downwind"]
+    area: u.PositiveArea
+    ce: LengthVec
+    coefficients: FileName
+    effective_height: u.PositiveLength
+    fractionality: u.Fraction = 1.0
+    flat: u.Fraction = 1.0
+    reef: u.bounded(gt=0.0, le=1.0) = 1.0
+
+    _coefficient_table: Optional[SailCoefficients] = PrivateAttr(default=None)
+
+    @field_validator("coefficients", mode="after")
+    @classmethod
+    def _resolve(cls, value: Path, info: ValidationInfo) -> Path:
+        return resolve_path(value, info)
+
+    @property
+    def coefficient_table(self) -> Optional[SailCoefficients]:
+        """Coefficients read from the CSV (``None`` until loaded)."""
+        return self._coefficient_table
+
+    #: Controls a perturbation or setting may change on a sail.
+    controls: ClassVar[tuple[str, ...]] = ("flat", "reef")
+
+
+class WindageConfig(StrictModel):
+    """Parasitic aerodynamic drag: area [m^2], cd [-], position [m]."""
+
+    name: Name
+    area: u.PositiveArea
+    cd: u.NonNegative
+    position: LengthVec
+
+
+class LimitsConfig(StrictModel):
+    """Event limits [rad]."""
+
+    capsize_heel: u.quantity(u.ANGLE, gt="0 deg", lt="180 deg") = math.radians(70.0)
+    pitchpole_trim: u.quantity(u.ANGLE, gt="0 deg", lt="180 deg") = math.radians(30.0)
+
+
+# --------------------------------------------------------------------------- boat
+
+class BoatConfig(StrictModel):
+    """A complete boat description (see module docstring for units and tables)."""
+
+    name: str
+    description: str = ""
+    environment: EnvironmentConfig = Field(default_factory=EnvironmentConfig)
+    mass: MassConfig
+    point_masses: list[PointMassConfig] = Field(default_factory=list)
+    hulls: list[HullConfig] = Field(min_length=1)
+    appendages: list[AppendageConfig] = Field(default_factory=list)
+    sails: list[SailConfig] = Field(min_length=1)
+    windage: list[WindageConfig] = Field(default_factory=list)
+    sail_sets: dict[Name, list[str]]
+    limits: LimitsConfig = Field(default_factory=LimitsConfig)
+
+    _source: Optional[str] = PrivateAttr(default=None)
+    _warnings: list[str] = PrivateAttr(default_factory=list)
+
+    @property
+    def source(self) -> Optional[str]:
+        """The YAML file this boat was loaded from (as given to load_boat)."""
+        return self._source
+
+    @property
+    def warnings(self) -> list[str]:
+        """Physics sanity warnings found when loading (one line each)."""
+        return list(self._warnings)
+
+    def total_mass(self) -> float:
+        """Lightship plus point masses [kg]."""
+        return self.mass.lightship + sum(p.mass for p in self.point_masses)
+
+    def sail(self, name: str) -> SailConfig:
+        """The sail called ``name`` (KeyError if none)."""
+        for s in self.sails:
+            if s.name == name:
+                return s
+        raise KeyError(name)
+
+    def appendage(self, name: str) -> AppendageConfig:
+        """The appendage called ``name`` (KeyError if none)."""
+        for a in self.appendages:
+            if a.name == name:
+                return a
+        raise KeyError(name)
+
+    def sails_in_set(self, set_name: str) -> list[SailConfig]:
+        """Sails of sail set ``set_name``, in the order listed."""
+        return [self.sail(n) for n in self.sail_sets[set_name]]
+
+
+__all__ = [
+    "DOFS", "Station", "SailCoefficients", "EnvironmentConfig", "InertiaConfig", "ProductsOfInertia",
+    "AddedMassConfig", "LinearDampingConfig", "MassConfig", "PointMassConfig", "ResiduaryConfig",
+    "HullConfig", "SectionConfig", "PanelConfig", "TipPanelConfig", "ElevatorConfig", "AppendageConfig",
+    "SailConfig", "WindageConfig", "LimitsConfig", "BoatConfig", "ScenarioConfig", "DiracPerturbation",
+    "ImpulsePerturbation", "ControlPerturbation", "default_scenario", "PANELS", "PANELS_BY_KIND",
+]

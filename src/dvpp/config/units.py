@@ -1,0 +1,267 @@
+"""Quantity strings with units -> SI floats.
+
+Every dimensional value in a dvpp YAML file is written as a string holding a
+number and a unit, e.g. ``"32 m"``, ``"15 t"``, ``"20 kn"``, ``"120 deg"``,
+``"600 kg m^2"``, ``"1.19e-6 m^2/s"``, ``"2e4 N s/m"``.  The string is parsed
+with one shared :mod:`pint` registry (:data:`ureg`) and converted to SI:
+metres, kilograms, seconds, radians, newtons (and products of these).
+
+The module exposes
+
+* :class:`Kind` - a physical kind of quantity (dimension, SI unit, examples),
+* :func:`parse_quantity` - string -> SI float, raising :class:`UnitError`,
+* :func:`quantity` - builds a pydantic ``Annotated[float, ...]`` type that
+  accepts a quantity string of one kind, optionally range-checked (bounds are
+  given as quantity strings and quoted in the error message),
+* ready-made types ``Length`` [m], ``Mass`` [kg], ``Speed`` [m/s],
+  ``Angle`` [rad], ``Time`` [s], ``Area`` [m^2], ``Density`` [kg/m^3],
+  ``KinematicViscosity`` [m^2/s], ``Acceleration`` [m/s^2],
+  ``Inertia`` [kg m^2], ``MassLength`` [kg m], ``Force`` [N],
+  ``Moment`` [N m], ``DampingTranslation`` [N s/m],
+  ``DampingRotation`` [N m s], ``DampingCoupling`` [N s],
+* :func:`bounded` - a range-checked *plain* (dimensionless) float type.
+
+A bare number for a dimensional quantity is an error ("needs a unit"), a unit
+of the wrong dimension is an error naming the expected and the given unit.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from typing import Annotated, Any
+
+import pint
+from pydantic import AfterValidator, BeforeValidator
+from pydantic_core import PydanticCustomError
+
+#: The one unit registry shared by all of dvpp.
+ureg = pint.UnitRegistry()
+
+_NUMBER_RE = re.compile(r"^\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+
+
+class UnitError(ValueError):
+    """A quantity string could not be read; ``str(err)`` is a one-line message."""
+
+
+@dataclass(frozen=True)
+class Kind:
+    """A physical kind of quantity.
+
+    ``label`` is used in messages ("expected <label> (e.g. ...)"), ``si`` is the
+    SI unit the value is converted to, ``examples`` are quantity strings shown
+    to the user.  ``angle`` marks plane angles, which pint treats as
+    dimensionless: for them the unit itself must be an angle unit.
+    """
+
+    label: str
+    si: str
+    examples: tuple[str, ...]
+    angle: bool = False
+
+    @property
+    def hint(self) -> str:
+        """``"a speed (e.g. '20 kn', '10 m/s')"``."""
+        return f"{self.label} (e.g. {', '.join(repr(e) for e in self.examples)})"
+
+    def unit_suggestions(self, number: str) -> str:
+        """``"'20 kn' or '20 m/s'"`` for a bare number ``20``."""
+        units = [e.split(None, 1)[1] for e in self.examples]
+        return " or ".join(f"'{number} {u}'" for u in units)
+
+
+LENGTH = Kind("a length", "m", ("12 m",))
+MASS = Kind("a mass", "kg", ("15 t", "400 kg"))
+SPEED = Kind("a speed", "m/s", ("20 kn", "10 m/s"))
+ANGLE = Kind("an angle", "rad", ("120 deg", "0.5 rad"), angle=True)
+TIME = Kind("a time", "s", ("10 s",))
+AREA = Kind("an area", "m^2", ("410 m^2",))
+DENSITY = Kind("a density", "kg/m^3", ("1025 kg/m^3",))
+KINEMATIC_VISCOSITY = Kind("a kinematic viscosity", "m^2/s", ("1.19e-6 m^2/s",))
+ACCELERATION = Kind("an acceleration", "m/s^2", ("9.81 m/s^2",))
+INERTIA = Kind("a moment of inertia", "kg m^2", ("600 kg m^2",))
+MASS_LENGTH = Kind("a mass times length", "kg m", ("3.5 kg m",))
+FORCE = Kind("a force", "N", ("1e4 N",))
+MOMENT = Kind("a moment", "N m", ("1e4 N m",))
+DAMPING_TRANSLATION = Kind("a translational damping", "N s/m", ("2e4 N s/m",))
+DAMPING_ROTATION = Kind("a rotational damping", "N m s", ("1e5 N m s",))
+DAMPING_COUPLING = Kind("a coupling damping", "N s", ("1e4 N s",))
+
+
+def describe_input(value: Any) -> str:
+    """Short, user-facing rendering of a raw YAML value for messages."""
+    if value is None:
+        return "nothing (empty value)"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, str):
+        return repr(value)
+    if isinstance(value, (int, float)):
+        return f"{value:g}" if isinstance(value, float) else str(value)
+    if isinstance(value, (list, tuple)):
+        return "a list"
+    if isinstance(value, dict):
+        return "a mapping"
+    return repr(value)
+
+
+def _is_angle(q: pint.Quantity) -> bool:
+    _, root = ureg.get_root_units(q.units)
+    return root == ureg.radian
+
+
+def parse_quantity(value: Any, kind: Kind) -> float:
+    """Parse ``value`` (a string such as ``"20 kn"``) as ``kind``; return SI float.
+
+    Raises :class:`UnitError` with a one-line message for bare numbers, wrong
+    dimensions, unreadable strings and non-finite numbers.
+    """
+    if isinstance(value, bool) or value is None or not isinstance(value, (str, int, float)):
+        raise UnitError(f"expected {kind.hint}, got {describe_input(value)}")
+    if isinstance(value, (int, float)):
+        raise UnitError(
+            f"{kind.label} needs a unit, e.g. {kind.unit_suggestions(describe_input(value))}, "
+            f"got {describe_input(value)}"
+        )
+    text = value.strip()
+    match = _NUMBER_RE.match(text)
+    if not match:
+        raise UnitError(f"expected {kind.hint}: a number followed by a unit, got {value!r}")
+    if not text[match.end():].strip():
+        raise UnitError(
+            f"{kind.label} needs a unit, e.g. {kind.unit_suggestions(match.group(0).strip())}, "
+            f"got {value!r}"
+        )
+    try:
+        q = ureg.Quantity(text)
+    except pint.UndefinedUnitError as err:
+        names = err.unit_names if isinstance(err.unit_names, (list, tuple)) else [err.unit_names]
+        unknown = ", ".join(repr(str(n)) for n in names)
+        raise UnitError(f"expected {kind.hint}, got {value!r} (unknown unit {unknown})") from None
+    except Exception:  # pint raises many exception types for unreadable text
+        raise UnitError(f"expected {kind.hint}, got {value!r} (cannot read it as a quantity)") from None
+    if not isinstance(q, pint.Quantity):  # e.g. "3 * 4"
+        raise UnitError(f"{kind.label} needs a unit, e.g. {kind.unit_suggestions(text)}, got {value!r}")
+    if kind.angle:
+        if not _is_angle(q):
+            raise UnitError(f"expected {kind.hint}, got {value!r}")
+    elif q.dimensionless and q.unitless:
+        raise UnitError(f"{kind.label} needs a unit, e.g. {kind.unit_suggestions(text)}, got {value!r}")
+    try:
+        si = float(q.to(kind.si).magnitude)
+    except pint.DimensionalityError:
+        raise UnitError(f"expected {kind.hint}, got {value!r}") from None
+    if not math.isfinite(si):
+        raise UnitError(f"expected a finite value for {kind.label}, got {value!r}")
+    return si
+
+
+def _range_text(lo: str | None, lo_incl: bool, hi: str | None, hi_incl: bool) -> str:
+    if lo is not None and hi is not None and lo_incl and hi_incl:
+        return f"allowed {lo} to {hi}"
+    parts = []
+    if lo is not None:
+        parts.append(f"{'>=' if lo_incl else '>'} {lo}")
+    if hi is not None:
+        parts.append(f"{'<=' if hi_incl else '<'} {hi}")
+    return "allowed " + " and ".join(parts)
+
+
+def _fmt_bound(b: float | int) -> str:
+    return f"{b:g}"
+
+
+def _bounds(ge, gt, le, lt):
+    lo, lo_incl = (ge, True) if ge is not None else (gt, False)
+    hi, hi_incl = (le, True) if le is not None else (lt, False)
+    return lo, lo_incl, hi, hi_incl
+
+
+def _in_range(v: float, lo, lo_incl, hi, hi_incl) -> bool:
+    if lo is not None and (v < lo or (v == lo and not lo_incl)):
+        return False
+    if hi is not None and (v > hi or (v == hi and not hi_incl)):
+        return False
+    return True
+
+
+def quantity(kind: Kind, *, ge: str | None = None, gt: str | None = None,
+             le: str | None = None, lt: str | None = None) -> Any:
+    """Pydantic type: a quantity string of ``kind`` -> SI float, range-checked.
+
+    Bounds are quantity strings (``gt="0 deg", lt="45 deg"``); they are shown as
+    written in the out-of-range message, e.g.
+    ``'50 deg' is out of range (allowed > 0 deg and < 45 deg)``.
+    """
+    lo_s, lo_incl, hi_s, hi_incl = _bounds(ge, gt, le, lt)
+    lo = parse_quantity(lo_s, kind) if lo_s is not None else None
+    hi = parse_quantity(hi_s, kind) if hi_s is not None else None
+    ref_unit = (lo_s or hi_s or "").split(None, 1)[1] if (lo_s or hi_s) else None
+
+    def validate(value: Any) -> float:
+        try:
+            si = parse_quantity(value, kind)
+        except UnitError as err:
+            raise PydanticCustomError("dvpp_quantity", "{message}", {"message": str(err)}) from None
+        if not _in_range(si, lo, lo_incl, hi, hi_incl):
+            given = repr(value)
+            shown = ureg.Quantity(si, kind.si).to(ref_unit)
+            if ref_unit not in value and any(b for b in (lo, hi) if b is not None):
+                given += f" (= {shown.magnitude:.4g} {ref_unit})"
+            rng = _range_text(lo_s, lo_incl, hi_s, hi_incl)
+            raise PydanticCustomError("dvpp_range", "{message}", {"message": f"{given} is out of range ({rng})"})
+        return si
+
+    return Annotated[float, BeforeValidator(validate)]
+
+
+def bounded(*, ge: float | None = None, gt: float | None = None,
+            le: float | None = None, lt: float | None = None, integer: bool = False) -> Any:
+    """Pydantic type: a plain (dimensionless) float or int with a range check.
+
+    The message reads ``1.4 is out of range (allowed 0 to 1)``.
+    """
+    lo, lo_incl, hi, hi_incl = _bounds(ge, gt, le, lt)
+    rng = _range_text(None if lo is None else _fmt_bound(lo), lo_incl,
+                      None if hi is None else _fmt_bound(hi), hi_incl)
+
+    def validate(value: float) -> float:
+        if not math.isfinite(value):
+            raise PydanticCustomError("dvpp_range", "{message}", {"message": f"expected a finite number, got {value}"})
+        if not _in_range(value, lo, lo_incl, hi, hi_incl):
+            raise PydanticCustomError("dvpp_range", "{message}", {"message": f"{value:g} is out of range ({rng})"})
+        return value
+
+    return Annotated[int if integer else float, AfterValidator(validate)]
+
+
+Length = quantity(LENGTH)
+Mass = quantity(MASS)
+Speed = quantity(SPEED)
+Angle = quantity(ANGLE)
+Time = quantity(TIME)
+Area = quantity(AREA)
+Density = quantity(DENSITY)
+KinematicViscosity = quantity(KINEMATIC_VISCOSITY)
+Acceleration = quantity(ACCELERATION)
+Inertia = quantity(INERTIA)
+MassLength = quantity(MASS_LENGTH)
+Force = quantity(FORCE)
+Moment = quantity(MOMENT)
+DampingTranslation = quantity(DAMPING_TRANSLATION)
+DampingRotation = quantity(DAMPING_ROTATION)
+DampingCoupling = quantity(DAMPING_COUPLING)
+
+PositiveLength = quantity(LENGTH, gt="0 m")
+PositiveMass = quantity(MASS, gt="0 kg")
+PositiveTime = quantity(TIME, gt="0 s")
+NonNegativeSpeed = quantity(SPEED, ge="0 kn")
+PositiveArea = quantity(AREA, gt="0 m^2")
+Fraction = bounded(ge=0.0, le=1.0)
+NonNegative = bounded(ge=0.0)
+
+#: Kind of a value given with the dof it acts on (Dirac perturbation amounts).
+DOF_KIND = {"surge": LENGTH, "sway": LENGTH, "heave": LENGTH,
+            "roll": ANGLE, "pitch": ANGLE, "yaw": ANGLE}
