@@ -1,0 +1,160 @@
+# ultime32 — a 32 m foiling offshore trimaran on the published particulars of Banque Populaire IX
+# (VPLP / CDK Technologies 2017; thesis Table 1, data from ultimboat.com):
+#   length 32 m, beam 23 m, displacement 15 t, draught 5 m, air draught 38 m,
+#   sail area 610 m2 upwind and 890 m2 downwind.
+# Everything else is a plausible choice for this kind of boat, explained where it is set: no
+# drawing of the real boat is public. Design frame: x forward from the central hull's transom,
+# y to port, z up from the design waterline (DWL) of the central hull.
+name: ultime32
+description: >
+  32 m foiling offshore trimaran (Banque Populaire IX particulars): central hull, two floats,
+  two L-foils, three T-rudders and a centreboard.
+
+mass:
+  # 15 t displacement (Table 1) = 13.4 t lightship + crew + stores below.
+  lightship: "13.4 t"
+  # CG 42 % of the length from the transom, as on multihulls whose foils sit just forward of the
+  # CG; 1.5 m above the DWL (light platform, heavy 36 m carbon mast and wingmast rigging).
+  cg: ["13.4 m", "0 m", "1.5 m"]
+  # Radii of gyration: roll 0.3 x beam (mass spread into the floats and beams), pitch
+  # 0.27 x length, yaw from both (usual ratios for racing trimarans).
+  gyradius: ["6.8 m", "8.6 m", "10.0 m"]
+  products_of_inertia: {ixy: "0 kg m^2", ixz: "0 kg m^2", iyz: "0 kg m^2"}
+  added_mass:
+    # Heave: the leeward foil tip and the elevators, pi/4 rho s c^2 per surface (thesis eq. 58):
+    # 0.785 * 1025 * 3.6 m * (0.65 m)^2 + elevators = 1.3 t.
+    heave: "1.3 t"
+    # Pitch: the same masses at their lever arms (foil 3 m, rudders 13 m from the CG).
+    pitch: "2.8e4 kg m^2"
+    # Roll: sail plan added inertia, pi/4 rho_air c A z_CE (thesis eq. 73) with c = 10 m,
+    # A = 610 m2, z_CE = 15 m.
+    roll: "8.8e4 kg m^2"
+
+point_masses:
+  - {name: crew, mass: "475 kg", position: ["10 m", "0 m", "1.8 m"]}   # 5 sailors x 95 kg in the cockpit
+  - {name: stores, mass: "1125 kg", position: ["14 m", "0 m", "0.8 m"]}   # food, water, safety gear, spares
+
+hulls:
+  # Parametric slender hulls (boats/tools/make_data.py): central hull 32 m, 2.3 m waterline
+  # beam, 0.65 m canoe depth; floats 30 m, 1.7 m beam, deep V 0.7 m, their DWL 0.55 m above the
+  # central hull's so that they just kiss the water upright (usual for Ultimes).
+  - name: central
+    position: ["0 m", "0 m", "0 m"]
+    offsets: data/ultime32_central_offsets.csv
+    lwl: "31 m"
+    form_factor: 0.08     # slender high-speed hull (Molland et al. 1996: 1+k = 1.06-1.10)
+    residuary: &slender_rr
+      # Residuary resistance per unit weight of a slender demihull, L/vol^(1/3) ~ 8.5: shape of
+      # the Southampton catamaran series (Molland, Wellicome & Couser 1996) C_R, converted with
+      # the hull's wetted area and volume; hump at Fn 0.5, decreasing in the planing range.
+      froude: [0.0, 0.2, 0.3, 0.4, 0.5, 0.6, 0.8, 1.0, 1.5, 2.5]
+      rr_over_weight: [0.0, 0.001, 0.006, 0.020, 0.030, 0.027, 0.018, 0.012, 0.007, 0.004]
+  - name: float_port
+    position: ["1.0 m", "10.3 m", "0.2 m"]    # float centreline at 10.3 m: 23 m overall beam
+    offsets: data/ultime32_float_offsets.csv
+    lwl: "29 m"
+    form_factor: 0.08
+    residuary: *slender_rr
+  - name: float_starboard
+    position: ["1.0 m", "-10.3 m", "0.2 m"]
+    offsets: data/ultime32_float_offsets.csv
+    lwl: "29 m"
+    form_factor: 0.08
+    residuary: *slender_rr
+
+appendages:
+  # L-foils leave the floats' inboard side 3.1 m forward of the CG: they carry most of the
+  # weight in flight and the T-rudders 13 m aft trim the boat (pitch stability, Part III §1.4).
+  # Cant 15 deg (shaft tip inboard) and tip-shaft angle 110 deg: the tip is 5 deg below the
+  # horizontal upright and about level at the sailing heel. Shaft 4.0 m + tip 3.6 m keep the
+  # draught within the 5 m of Table 1. Sections: 12-14 % thick foil profiles, stall at 12 deg.
+  - name: foil_port
+    kind: l_foil
+    side: port
+    root: ["16.5 m", "9.7 m", "0.0 m"]
+    cant: "15 deg"
+    rake: "3.5 deg"
+    retract_when_windward: true
+    section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.0065, cd2: 0.3}
+    shaft: {span: "4.0 m", chord_root: "0.95 m", chord_tip: "0.85 m", thickness_ratio: 0.14, n_strips: 8}
+    tip: {span: "3.6 m", chord_root: "0.85 m", chord_tip: "0.45 m", thickness_ratio: 0.12, n_strips: 8, angle: "100 deg", direction: inboard}
+  - name: foil_starboard
+    kind: l_foil
+    side: starboard
+    root: ["16.5 m", "-9.7 m", "0.0 m"]
+    cant: "15 deg"
+    rake: "3.5 deg"
+    retract_when_windward: true
+    section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.0065, cd2: 0.3}
+    shaft: {span: "4.0 m", chord_root: "0.95 m", chord_tip: "0.85 m", thickness_ratio: 0.14, n_strips: 8}
+    tip: {span: "3.6 m", chord_root: "0.85 m", chord_tip: "0.45 m", thickness_ratio: 0.12, n_strips: 8, angle: "100 deg", direction: inboard}
+  # T-rudders: central one on the transom, one per float; elevators with 1 deg incidence.
+  - name: rudder_central
+    kind: t_rudder
+    root: ["0.4 m", "0 m", "-0.3 m"]
+    section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
+    blade: {span: "3.4 m", chord_root: "0.55 m", chord_tip: "0.45 m", thickness_ratio: 0.13, n_strips: 6}
+    elevator: {span: "2.0 m", chord_root: "0.42 m", chord_tip: "0.28 m", thickness_ratio: 0.12, n_strips: 6, incidence: "1 deg"}
+  - name: rudder_port
+    kind: t_rudder
+    side: port
+    retract_when_windward: true   # float rudders are lifted on the windward side
+    root: ["1.6 m", "10.3 m", "-0.1 m"]
+    section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
+    blade: {span: "3.0 m", chord_root: "0.5 m", chord_tip: "0.4 m", thickness_ratio: 0.13, n_strips: 6}
+    elevator: {span: "1.6 m", chord_root: "0.38 m", chord_tip: "0.25 m", thickness_ratio: 0.12, n_strips: 6, incidence: "1 deg"}
+  - name: rudder_starboard
+    kind: t_rudder
+    side: starboard
+    retract_when_windward: true
+    root: ["1.6 m", "-10.3 m", "-0.1 m"]
+    section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
+    blade: {span: "3.0 m", chord_root: "0.5 m", chord_tip: "0.4 m", thickness_ratio: 0.13, n_strips: 6}
+    elevator: {span: "1.6 m", chord_root: "0.38 m", chord_tip: "0.25 m", thickness_ratio: 0.12, n_strips: 6, incidence: "1 deg"}
+  # Centreboard in the central hull, 4.4 m below the hull: 4.9 m draught fully down (Table 1: 5 m).
+  - name: board
+    kind: board
+    root: ["15.0 m", "0 m", "-0.5 m"]
+    extension: 1.0
+    section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
+    blade: {span: "4.4 m", chord_root: "1.1 m", chord_tip: "0.9 m", thickness_ratio: 0.13, n_strips: 8}
+
+sails:
+  # 610 m2 upwind = 400 m2 mainsail + 210 m2 J2; 890 m2 downwind = main + 490 m2 gennaker
+  # (Table 1). Centres of effort: main 40 % up a 33 m luff above a 2.5 m boom, headsails on the
+  # forestay. ORC VPP 2013 coefficient tables (shared/reference/06).
+  - name: main
+    kind: main
+    area: "400 m^2"
+    ce: ["13.8 m", "0 m", "15.5 m"]
+    coefficients: data/orc2013_main_high.csv
+    effective_height: "33 m"
+    fractionality: 1.0
+  - name: j2
+    kind: headsail
+    area: "210 m^2"
+    ce: ["21.5 m", "0 m", "11.0 m"]
+    coefficients: data/orc2013_jib_high.csv
+    effective_height: "24 m"
+    fractionality: 1.0
+  - name: gennaker
+    kind: downwind
+    area: "490 m^2"
+    ce: ["22.0 m", "0 m", "14.0 m"]
+    coefficients: data/orc2013_asym_spinnaker_centreline.csv
+    effective_height: "30 m"
+    fractionality: 1.0
+
+windage:
+  # Platform (three hulls above the water, beams, nets, crew): 30 m2 frontal, Cd 0.7.
+  - {name: platform, area: "30 m^2", cd: 0.7, position: ["14 m", "0 m", "2.5 m"]}
+  # Mast and rigging: 36 m x 0.45 m, Cd 0.9 (bluff section), centred at mid height.
+  - {name: rig, area: "16 m^2", cd: 0.9, position: ["16.5 m", "0 m", "19 m"]}
+
+sail_sets:
+  upwind: [main, j2]
+  downwind: [main, gennaker]
+
+limits:
+  capsize_heel: "45 deg"      # past this the windward float is far beyond recovery for a trimaran
+  pitchpole_trim: "20 deg"

@@ -1,0 +1,195 @@
+"""Load kernel of an appendage cut into spanwise strips (thesis §II.4.1-4.2).
+
+Every strip carries a 2-D section of chord c and span ds at a point r (quarter chord) with
+chord direction x_e (aft), section normal z_e and span direction s, all in Rb. Controls move the
+strips rigidly: the rudder angle rotates them about the rudder axis through the root, the rake
+about yb through the root, and the extension slides them along the first panel; strips whose
+centre is still inside the hull (along-span position < retracted length) carry nothing.
+
+Per strip and evaluation:
+
+1. The immersed fraction f of the strip is found from the earth heights of its two ends (calm
+   surface z0 = 0) and the load point moves to the centre of the immersed part. Strips above the
+   surface carry nothing (the partly emerged appendage of §II.4.1).
+2. The relative water velocity at that point includes the rotation of the boat:
+   V = -(v + omega ^ r). Its components along x_e and z_e give the section speed q and the
+   angle of attack alpha = atan2(V.z_e, V.x_e) (cross-flow principle: the spanwise component
+   is ignored).
+3. Coefficients: C_L = a alpha (1 - sigma) + sigma sin(2 alpha) and
+   C_D = cd0 + cd2 alpha^2 (1 - sigma) + sigma 2 sin^2(alpha) + k_i C_L^2, with a the
+   finite-span lift slope, k_i = 1/(pi e AR) the induced-drag factor and sigma a logistic stall
+   blend centred on the stall angle (flat-plate coefficients after stall).
+4. dF = 1/2 rho q^2 f c ds (C_L l + C_D d) with d along the in-plane flow and l normal to it
+   towards z_e; a strip cut by the surface adds the spray drag 1/2 rho q^2 C_spray t^2
+   (Hoerner, Fluid-Dynamic Drag, ch. 10) with t its thickness.
+"""
+
+import math
+
+from numba import njit
+
+from .frames import effective_angles
+from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_DSY, A_DSZ, A_L1,
+                     A_NSTRIP, A_PX, A_PY, A_PZ, A_RAX, A_RAY, A_RAZ, A_REF, A_SPRAY, A_STALL,
+                     A_STALL_W, A_STRIP0, P, Q, R, S_ALONG, S_AREA, S_CHORD, S_CX, S_CY, S_CZ,
+                     S_DS, S_KI, S_NX, S_NY, S_NZ, S_SLOPE, S_SX, S_SY, S_SZ, S_THICK, S_X, S_Y,
+                     S_Z, U, V, W, Z0)
+
+
+@njit(cache=True)
+def control_rotation(par, ctrl, rot):
+    """Rotation (3x3, Rb) of the appendage by its rudder angle then its rake [rad] controls.
+
+    The rudder axis is the first panel's span direction (root -> tip, downward for a rudder), so
+    a positive rudder angle moves the trailing edge to port and yaws the boat to port.
+    """
+    i_rud = int(par[A_CRUD])
+    i_rake = int(par[A_CRAKE])
+    delta = ctrl[i_rud] if i_rud >= 0 else 0.0
+    rake = ctrl[i_rake] if i_rake >= 0 else 0.0
+    # rudder: Rodrigues about the unit axis a
+    ax, ay, az = par[A_RAX], par[A_RAY], par[A_RAZ]
+    c, s = math.cos(delta), math.sin(delta)
+    t = 1.0 - c
+    r00, r01, r02 = ax * ax * t + c, ax * ay * t - az * s, ax * az * t + ay * s
+    r10, r11, r12 = ax * ay * t + az * s, ay * ay * t + c, ay * az * t - ax * s
+    r20, r21, r22 = ax * az * t - ay * s, ay * az * t + ax * s, az * az * t + c
+    # rake: rotation Ry(-rake) about yb; positive rake brings the tip forward and the leading
+    # edge of a horizontal surface up (more angle of attack)
+    cr, sr = math.cos(rake), math.sin(rake)
+    rot[0, 0] = cr * r00 - sr * r20
+    rot[0, 1] = cr * r01 - sr * r21
+    rot[0, 2] = cr * r02 - sr * r22
+    rot[1, 0] = r10
+    rot[1, 1] = r11
+    rot[1, 2] = r12
+    rot[2, 0] = sr * r00 + cr * r20
+    rot[2, 1] = sr * r01 + cr * r21
+    rot[2, 2] = sr * r02 + cr * r22
+
+
+@njit(cache=True)
+def appendage_loads(a, x, r_0b, model, ctrl, rho, rot, work, want_diag, tau, elem, diag):
+    """Add the loads of appendage ``a`` (Rb, about CG) to ``tau`` and write them to ``elem``.
+
+    ``rot`` (3x3) and ``work`` (3x3) are scratch arrays. ``diag`` receives the wetted area [m^2],
+    the area-weighted angle of attack [rad] and, at the reference strip, the eq. 53-57 sideslip
+    psi and angle of attack -theta [rad].
+    """
+    par = model.app_par[a]
+    for k in range(6):
+        elem[k] = 0.0
+    if want_diag:
+        for k in range(4):
+            diag[k] = 0.0
+    if par[A_ACTIVE] == 0.0:
+        return
+    i_ext = int(par[A_CEXT])
+    extension = ctrl[i_ext] if i_ext >= 0 else 1.0
+    retracted = (1.0 - extension) * par[A_L1]
+    control_rotation(par, ctrl, rot)
+    px, py, pz = par[A_PX], par[A_PY], par[A_PZ]
+    # retraction slides the appendage up along its first panel
+    tx = -retracted * (rot[0, 0] * par[A_DSX] + rot[0, 1] * par[A_DSY] + rot[0, 2] * par[A_DSZ])
+    ty = -retracted * (rot[1, 0] * par[A_DSX] + rot[1, 1] * par[A_DSY] + rot[1, 2] * par[A_DSZ])
+    tz = -retracted * (rot[2, 0] * par[A_DSX] + rot[2, 1] * par[A_DSY] + rot[2, 2] * par[A_DSZ])
+    e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]  # earth-z row
+    u, v, w = x[U], x[V], x[W]
+    p, q, r = x[P], x[Q], x[R]
+    alpha_s = par[A_STALL]
+    inv_w = 1.0 / par[A_STALL_W]
+    cd0, cd2, c_spray = par[A_CD0], par[A_CD2], par[A_SPRAY]
+    wet_area = 0.0
+    aoa_area = 0.0
+    fx_t = fy_t = fz_t = mx_t = my_t = mz_t = 0.0
+    i_ref = int(par[A_REF])
+    s0 = int(par[A_STRIP0])
+    for i in range(s0, s0 + int(par[A_NSTRIP])):
+        st = model.strip[i]
+        if st[S_ALONG] < retracted:
+            continue
+        dx, dy, dz = st[S_X] - px, st[S_Y] - py, st[S_Z] - pz
+        rx = px + rot[0, 0] * dx + rot[0, 1] * dy + rot[0, 2] * dz + tx
+        ry = py + rot[1, 0] * dx + rot[1, 1] * dy + rot[1, 2] * dz + ty
+        rz = pz + rot[2, 0] * dx + rot[2, 1] * dy + rot[2, 2] * dz + tz
+        sx = rot[0, 0] * st[S_SX] + rot[0, 1] * st[S_SY] + rot[0, 2] * st[S_SZ]
+        sy = rot[1, 0] * st[S_SX] + rot[1, 1] * st[S_SY] + rot[1, 2] * st[S_SZ]
+        sz = rot[2, 0] * st[S_SX] + rot[2, 1] * st[S_SY] + rot[2, 2] * st[S_SZ]
+        ds = st[S_DS]
+        z_mid = x[Z0] + e0 * rx + e1 * ry + e2 * rz
+        dz_half = 0.5 * ds * (e0 * sx + e1 * sy + e2 * sz)  # earth-z change from centre to tip end
+        half = abs(dz_half)
+        if z_mid - half >= 0.0:
+            continue  # dry
+        if z_mid + half <= 0.0:
+            frac = 1.0
+            shift = 0.0
+        else:
+            frac = (half - z_mid) / (2.0 * half)
+            # centre of the wet part, as a signed distance along s from the strip centre
+            shift = 0.5 * ds * (1.0 - frac) * (-1.0 if dz_half > 0.0 else 1.0)
+        rx += shift * sx
+        ry += shift * sy
+        rz += shift * sz
+        cx = rot[0, 0] * st[S_CX] + rot[0, 1] * st[S_CY] + rot[0, 2] * st[S_CZ]
+        cy = rot[1, 0] * st[S_CX] + rot[1, 1] * st[S_CY] + rot[1, 2] * st[S_CZ]
+        cz = rot[2, 0] * st[S_CX] + rot[2, 1] * st[S_CY] + rot[2, 2] * st[S_CZ]
+        nx = rot[0, 0] * st[S_NX] + rot[0, 1] * st[S_NY] + rot[0, 2] * st[S_NZ]
+        ny = rot[1, 0] * st[S_NX] + rot[1, 1] * st[S_NY] + rot[1, 2] * st[S_NZ]
+        nz = rot[2, 0] * st[S_NX] + rot[2, 1] * st[S_NY] + rot[2, 2] * st[S_NZ]
+        # relative water velocity at the load point
+        vx = -(u + q * rz - r * ry)
+        vy = -(v + r * rx - p * rz)
+        vz = -(w + p * ry - q * rx)
+        vc = vx * cx + vy * cy + vz * cz
+        vn = vx * nx + vy * ny + vz * nz
+        q2 = vc * vc + vn * vn
+        if q2 < 1e-12:
+            continue
+        alpha = math.atan2(vn, vc)
+        abs_alpha = abs(alpha)
+        sigma = 1.0 / (1.0 + math.exp((alpha_s - abs_alpha) * inv_w))
+        sin_a = math.sin(alpha)
+        cl = st[S_SLOPE] * alpha * (1.0 - sigma) + sigma * 2.0 * sin_a * math.cos(alpha)
+        cd = (cd0 + cd2 * alpha * alpha * (1.0 - sigma) + sigma * 2.0 * sin_a * sin_a
+              + st[S_KI] * cl * cl)
+        area = st[S_AREA] * frac
+        qa = 0.5 * rho * q2 * area
+        lift = qa * cl
+        drag = qa * cd
+        if frac < 1.0:
+            thick = st[S_THICK]
+            drag += 0.5 * rho * q2 * c_spray * thick * thick
+        speed = math.sqrt(q2)
+        # drag along the in-plane flow, lift normal to it towards z_e
+        dcx, dcn = vc / speed, vn / speed
+        lcx, lcn = -dcn, dcx
+        fc = drag * dcx + lift * lcx
+        fn = drag * dcn + lift * lcn
+        fx = fc * cx + fn * nx
+        fy = fc * cy + fn * ny
+        fz = fc * cz + fn * nz
+        fx_t += fx
+        fy_t += fy
+        fz_t += fz
+        mx_t += ry * fz - rz * fy
+        my_t += rz * fx - rx * fz
+        mz_t += rx * fy - ry * fx
+        if want_diag:
+            wet_area += area
+            aoa_area += alpha * area
+            if i == i_ref:
+                sxe = vx * cx + vy * cy + vz * cz
+                # element axes: x_e chord, y_e = z_e ^ x_e, z_e normal
+                yx, yy, yz = ny * cz - nz * cy, nz * cx - nx * cz, nx * cy - ny * cx
+                sye = vx * yx + vy * yy + vz * yz
+                _, psi_e, theta_e, _ = effective_angles(sxe, sye, vn, work)
+                diag[2] = psi_e
+                diag[3] = -theta_e
+    elem[0], elem[1], elem[2] = fx_t, fy_t, fz_t
+    elem[3], elem[4], elem[5] = mx_t, my_t, mz_t
+    for k in range(6):
+        tau[k] += elem[k]
+    if want_diag:
+        diag[0] = wet_area
+        diag[1] = aoa_area / wet_area if wet_area > 0.0 else 0.0

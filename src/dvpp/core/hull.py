@@ -1,0 +1,100 @@
+"""Load kernel of a hull: hydrostatics from its geometry table, resistance, leeway side force.
+
+Per hull, at the current pose (calm water):
+
+* Immersed volume V, first moments, wetted area S and immersion depth T come from the
+  hydrostatic table built offline from the station offsets (dvpp.preprocess.hull_geometry),
+  interpolated at (z_h, theta, phi), z_h the earth height of the hull's offsets origin. A hull
+  leaving the water sees V, S, T -> 0 continuously, and so do all its loads.
+* Buoyancy rho g V, vertical in R0, at the centre of buoyancy.
+* Resistance along the local relative flow at the centre of buoyancy:
+  R = 1/2 rho U^2 S (1 + k) C_f(Re) + rho g V (R_r / W)(Fn), with the ITTC-1957 line
+  C_f = 0.075 / (log10 Re - 2)^2, Re = U L / nu, Fn = U / sqrt(g L), L the reference length.
+* Side force of a low-aspect-ratio lifting body (Jones slender-body theory with the free
+  surface as a symmetry plane, span 2T): Y = (pi/2) rho T^2 |U_x| U_y, along yb, at the centre of
+  buoyancy; plus the destabilising Munk yaw moment N = -rho V U_x U_y (k2 - k1 ~ 1 for a slender
+  body).
+
+Dynamic lift (planing), wave making by sinkage/trim changes other than through the Froude
+number, and hull-hull interaction are not modelled (docs/models.md).
+"""
+
+import math
+
+from numba import njit
+
+from .interp import interp1, trilinear
+from .layout import (H_FORM, H_LWL, H_NRR, H_OX, H_OY, H_OZ, H_PLO, H_PSTEP, H_TLO, H_TSTEP,
+                     H_ZLO, H_ZSTEP, HT_DEPTH, HT_MX, HT_MY, HT_MZ, HT_VOL, HT_WET, PHI, THETA,
+                     U, V, W, P, Q, R, Z0)
+
+VOLUME_EPS = 1e-9  # [m^3] below this a hull is considered clear of the water
+
+
+@njit(cache=True)
+def hull_loads(h, x, r_0b, model, rho, g, nu, hyd, lo, step, want_diag, tau, elem, diag):
+    """Add the loads of hull ``h`` (Rb, about CG) to ``tau`` and write them to ``elem`` [N, N m].
+
+    ``hyd`` float64[n_out], ``lo``/``step`` float64[3] are scratch arrays. ``diag`` receives
+    volume [m^3], wetted area [m^2], immersion depth [m] and Froude number [-].
+    """
+    par = model.hull_par[h]
+    ox, oy, oz = par[H_OX], par[H_OY], par[H_OZ]
+    for k in range(6):
+        elem[k] = 0.0
+    z_h = x[Z0] + r_0b[2, 0] * ox + r_0b[2, 1] * oy + r_0b[2, 2] * oz
+    lo[0], lo[1], lo[2] = par[H_ZLO], par[H_TLO], par[H_PLO]
+    step[0], step[1], step[2] = par[H_ZSTEP], par[H_TSTEP], par[H_PSTEP]
+    trilinear(model.hull_tab[h], lo, step, z_h, x[THETA], x[PHI], hyd)
+    vol = hyd[HT_VOL]
+    if want_diag:
+        diag[0] = vol if vol > 0.0 else 0.0
+        diag[1] = hyd[HT_WET] if hyd[HT_WET] > 0.0 else 0.0
+        diag[2] = hyd[HT_DEPTH] if hyd[HT_DEPTH] > 0.0 else 0.0
+        diag[3] = 0.0
+    if vol < VOLUME_EPS:
+        return
+    # centre of buoyancy in Rb
+    bx = ox + hyd[HT_MX] / vol
+    by = oy + hyd[HT_MY] / vol
+    bz = oz + hyd[HT_MZ] / vol
+    # buoyancy: +z0 in R0 -> Rb components are the third row of r_0b
+    fb = rho * g * vol
+    fx = fb * r_0b[2, 0]
+    fy = fb * r_0b[2, 1]
+    fz = fb * r_0b[2, 2]
+    # relative water velocity at B, in Rb: -(v + omega ^ r_B)
+    p, q, r = x[P], x[Q], x[R]
+    ux = -(x[U] + q * bz - r * by)
+    uy = -(x[V] + r * bx - p * bz)
+    uz = -(x[W] + p * by - q * bx)
+    speed2 = ux * ux + uy * uy + uz * uz
+    mz_munk = 0.0
+    if speed2 > 1e-12:
+        speed = math.sqrt(speed2)
+        lwl = par[H_LWL]
+        reynolds = speed * lwl / nu
+        if reynolds < 1e4:
+            reynolds = 1e4
+        lg = math.log10(reynolds) - 2.0
+        cf = 0.075 / (lg * lg)
+        wet = hyd[HT_WET] if hyd[HT_WET] > 0.0 else 0.0
+        froude = speed / math.sqrt(g * lwl)
+        nrr = int(par[H_NRR])
+        rr = interp1(model.hull_rr_fn[h, :nrr], model.hull_rr[h, :nrr], froude)
+        drag = 0.5 * rho * speed2 * wet * (1.0 + par[H_FORM]) * cf + rho * g * vol * rr
+        fx += drag * ux / speed
+        fy += drag * uy / speed
+        fz += drag * uz / speed
+        depth = hyd[HT_DEPTH] if hyd[HT_DEPTH] > 0.0 else 0.0
+        fy += 0.5 * math.pi * rho * depth * depth * abs(ux) * uy
+        mz_munk = -rho * vol * ux * uy
+        if want_diag:
+            diag[3] = froude
+    mx = by * fz - bz * fy
+    my = bz * fx - bx * fz
+    mz = bx * fy - by * fx + mz_munk
+    elem[0], elem[1], elem[2] = fx, fy, fz
+    elem[3], elem[4], elem[5] = mx, my, mz
+    for k in range(6):
+        tau[k] += elem[k]

@@ -1,0 +1,160 @@
+"""Table interpolation on 1-D and regular 3-D grids (numba hot path).
+
+All functions are ``@numba.njit(cache=True)``, allocate nothing and use scalar
+loops; they are meant to be called ~10^5 times per simulation from other jitted
+code (they can also be called from Python).
+
+Conventions
+-----------
+* Outside the grid, values are *clamped* to the end values (no extrapolation).
+  The ``*_flag`` variants and :func:`trilinear` report whether clamping occurred
+  (1) or not (0), so the caller can log/penalise out-of-domain evaluations.
+* A NaN query propagates: the result is NaN and the out-of-domain flag is 1.
+"""
+
+import math
+
+import numba
+
+# A coordinate within _FLAG_TOL grid steps outside the grid is clamped but not
+# flagged (so that e.g. q = lo + step*(n-1), subject to rounding, is in-domain).
+_FLAG_TOL = 1e-9
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _interp1_impl(x_grid, y_grid, x):
+    """Piecewise-linear interpolation + out-of-domain flag (shared kernel)."""
+    n = x_grid.shape[0]
+    if x != x:  # NaN
+        return math.nan, 1
+    if n == 1:
+        return y_grid[0], 0 if x == x_grid[0] else 1
+    if x <= x_grid[0]:
+        return y_grid[0], 0 if x == x_grid[0] else 1
+    if x >= x_grid[n - 1]:
+        return y_grid[n - 1], 0 if x == x_grid[n - 1] else 1
+    # binary search: find lo with x_grid[lo] <= x < x_grid[lo + 1]
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        if x_grid[mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    x0 = x_grid[lo]
+    t = (x - x0) / (x_grid[lo + 1] - x0)
+    return y_grid[lo] + t * (y_grid[lo + 1] - y_grid[lo]), 0
+
+
+@numba.njit(cache=True, error_model="numpy")
+def interp1(x_grid, y_grid, x):
+    """Piecewise-linear interpolation on a strictly increasing 1-D grid.
+
+    Parameters
+    ----------
+    x_grid : float64[n]   strictly increasing abscissae (non-uniform allowed), n >= 1
+    y_grid : float64[n]   ordinates
+    x      : float        query point
+
+    Returns
+    -------
+    float : interpolated value; clamped to ``y_grid[0]`` / ``y_grid[-1]`` outside
+    ``[x_grid[0], x_grid[-1]]``.  Cost O(log n) (binary search).
+    """
+    v, _ = _interp1_impl(x_grid, y_grid, x)
+    return v
+
+
+@numba.njit(cache=True, error_model="numpy")
+def interp1_flag(x_grid, y_grid, x):
+    """Same as :func:`interp1`, returning ``(value, out_of_domain)``.
+
+    ``out_of_domain`` is an int: 1 if ``x`` lies strictly outside
+    ``[x_grid[0], x_grid[-1]]`` (or is NaN) and the value was clamped, else 0.
+    """
+    return _interp1_impl(x_grid, y_grid, x)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _axis(q, lo, step, n):
+    """Cell index ``i``, upper index ``i1`` and fraction ``f`` along one axis.
+
+    Returns (i, i1, f, clamped).  Grid nodes are ``lo + k*step``, k = 0..n-1.
+    """
+    t = (q - lo) / step
+    clamped = 0
+    if t < 0.0:
+        if t < -_FLAG_TOL:
+            clamped = 1
+        t = 0.0
+    elif t > n - 1:
+        if t > n - 1 + _FLAG_TOL:
+            clamped = 1
+        t = float(n - 1)
+    if n == 1:
+        return 0, 0, 0.0, clamped
+    i = int(t)  # t >= 0 so int() == floor()
+    if i > n - 2:
+        i = n - 2
+    return i, i + 1, t - i, clamped
+
+
+@numba.njit(cache=True, error_model="numpy")
+def trilinear(table, lo, step, q0, q1, q2, out):
+    """Trilinear interpolation of a vector-valued table on a regular 3-D grid.
+
+    Signature: ``trilinear(table, lo, step, q0, q1, q2, out) -> int``
+    (the grid shape is taken from ``table.shape``).
+
+    Parameters
+    ----------
+    table : float64[n0, n1, n2, n_out]  (C-contiguous preferred) node values;
+            node (i, j, k) is at ``(lo[0] + i*step[0], lo[1] + j*step[1],
+            lo[2] + k*step[2])``.  Any n_d >= 1 (n_d == 1: constant along d).
+    lo    : float64[3]  grid origin
+    step  : float64[3]  grid spacing (> 0)
+    q0, q1, q2 : float  query coordinates
+    out   : float64[n_out]  preallocated, overwritten with the interpolated values
+
+    Returns
+    -------
+    int : 1 if any coordinate was clamped to the grid by more than 1e-9 grid
+          steps (or is NaN), else 0.
+
+    The interpolant is exact for any function that is (multi)linear in each
+    coordinate separately (a + b q0 + c q1 + d q0 q1 q2 + ...).
+    """
+    n_out = table.shape[3]
+    if q0 != q0 or q1 != q1 or q2 != q2:
+        for m in range(n_out):
+            out[m] = math.nan
+        return 1
+    i0, j0, f0, c0 = _axis(q0, lo[0], step[0], table.shape[0])
+    i1, j1, f1, c1 = _axis(q1, lo[1], step[1], table.shape[1])
+    i2, j2, f2, c2 = _axis(q2, lo[2], step[2], table.shape[2])
+    g0 = 1.0 - f0
+    g1 = 1.0 - f1
+    g2 = 1.0 - f2
+    w000 = g0 * g1 * g2
+    w001 = g0 * g1 * f2
+    w010 = g0 * f1 * g2
+    w011 = g0 * f1 * f2
+    w100 = f0 * g1 * g2
+    w101 = f0 * g1 * f2
+    w110 = f0 * f1 * g2
+    w111 = f0 * f1 * f2
+    for m in range(n_out):
+        out[m] = (
+            w000 * table[i0, i1, i2, m]
+            + w001 * table[i0, i1, j2, m]
+            + w010 * table[i0, j1, i2, m]
+            + w011 * table[i0, j1, j2, m]
+            + w100 * table[j0, i1, i2, m]
+            + w101 * table[j0, i1, j2, m]
+            + w110 * table[j0, j1, i2, m]
+            + w111 * table[j0, j1, j2, m]
+        )
+    if c0 != 0 or c1 != 0 or c2 != 0:
+        return 1
+    return 0

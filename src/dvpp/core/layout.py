@@ -1,0 +1,101 @@
+"""Column layout of the packed Model arrays shared by the numba kernels and the packers.
+
+The model is data: every element kind has one parameter block (a 2-D float64 array, one row per
+element) whose columns are named here. Integer-valued entries (indices, counts, flags) are
+stored as floats and cast in the kernels. Module-level integers are compile-time constants for
+numba.
+"""
+
+# --- state vector x: eta = (x0, y0, z0, phi, theta, psi) in R0, nu = (u, v, w, p, q, r) in Rb
+X0, Y0, Z0, PHI, THETA, PSI = 0, 1, 2, 3, 4, 5
+U, V, W, P, Q, R = 6, 7, 8, 9, 10, 11
+N_STATE = 12
+DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+
+# --- body: scalar parameters of the rigid body and environment
+B_MASS = 0  # total mass [kg]
+B_G = 1  # gravity [m/s^2]
+B_RHO_W = 2  # water density [kg/m^3]
+B_RHO_A = 3  # air density [kg/m^3]
+B_NU_W = 4  # water kinematic viscosity [m^2/s]
+B_CAPSIZE = 5  # |heel| limit [rad]
+B_PITCHPOLE = 6  # |trim| limit [rad]
+B_BAUMGARTE = 7  # velocity-constraint drift correction rate of locked DOFs [1/s]
+N_BODY = 8
+
+# --- hulls (one row per hull); hydrostatic tables in model.hull_tab[h, iz, itheta, iphi, k]
+H_OX, H_OY, H_OZ = 0, 1, 2  # offsets origin in Rb [m]
+H_LWL = 3  # reference length for Froude / Reynolds [m]
+H_FORM = 4  # form factor k in (1 + k) C_f [-]
+H_NRR = 5  # number of points of the residuary table
+H_ZLO, H_ZSTEP = 6, 7  # table grid in z_h [m]
+H_TLO, H_TSTEP = 8, 9  # table grid in theta [rad]
+H_PLO, H_PSTEP = 10, 11  # table grid in phi [rad]
+N_HULL_PAR = 12
+# hydrostatic table outputs (see dvpp.core.hydrostatics)
+HT_VOL, HT_MX, HT_MY, HT_MZ, HT_WET, HT_AWP, HT_IT, HT_LWL, HT_DEPTH = 0, 1, 2, 3, 4, 5, 6, 7, 8
+
+# --- appendages (one row per appendage); their strips in model.strip
+A_PX, A_PY, A_PZ = 0, 1, 2  # pivot (root, where the surface leaves the hull) in Rb [m]
+A_RAX, A_RAY, A_RAZ = 3, 4, 5  # rudder-angle axis (unit, Rb)
+A_DSX, A_DSY, A_DSZ = 6, 7, 8  # retraction direction: first panel root -> tip (unit, Rb)
+A_L1 = 9  # length of the first panel (shaft / blade) [m]
+A_CRAKE, A_CEXT, A_CRUD = 10, 11, 12  # control channel indices (-1: none)
+A_ACTIVE = 13  # 1 if deployed, 0 if raised clear of the water
+A_SPRAY = 14  # spray / ventilation drag coefficient on t^2 [-]
+A_STRIP0, A_NSTRIP = 15, 16  # strip range
+A_STALL = 17  # stall angle [rad]
+A_STALL_W = 18  # width of the stall transition [rad]
+A_CD0, A_CD2 = 19, 20  # profile drag: cd0 + cd2 alpha^2
+A_REF = 21  # reference strip (for the eq. 53-57 diagnostics)
+N_APP_PAR = 22
+
+# --- strips
+S_X, S_Y, S_Z = 0, 1, 2  # strip centre (quarter chord) at zero controls, Rb [m]
+S_CX, S_CY, S_CZ = 3, 4, 5  # chord direction x_e (leading -> trailing edge, unit)
+S_NX, S_NY, S_NZ = 6, 7, 8  # section normal z_e (lift-positive side, unit)
+S_SX, S_SY, S_SZ = 9, 10, 11  # span direction (root -> tip, unit)
+S_DS = 12  # strip span [m]
+S_CHORD = 13  # chord [m]
+S_AREA = 14  # chord * span [m^2]
+S_ALONG = 15  # distance of the strip centre from the root along the appendage [m]
+S_SLOPE = 16  # finite-span lift slope [1/rad]
+S_KI = 17  # induced drag factor 1 / (pi e AR) [-]
+S_THICK = 18  # section thickness [m]
+S_APP = 19  # appendage index
+N_STRIP_PAR = 20
+
+# --- sails and windage (one row each)
+SL_X, SL_Y, SL_Z = 0, 1, 2  # centre of effort at full hoist, Rb [m]
+SL_AREA = 3  # [m^2]
+SL_HEFF = 4  # effective height for induced drag [m]
+SL_FRAC = 5  # rig fractionality [-]
+SL_CFLAT, SL_CREEF = 6, 7  # control channel indices (-1: none)
+SL_NTAB = 8  # number of AWA points in the coefficient table
+SL_KIND = 9  # 0 sail, 1 windage
+SL_CDA = 10  # windage drag area Cd*A [m^2]
+SL_ZFOOT = 11  # z in Rb of the design waterline, reference for CE height scaling [m]
+N_SAIL_PAR = 12
+KIND_SAIL, KIND_WINDAGE = 0, 1
+
+# --- wind
+W_TWS = 0  # true wind speed at the reference height [m/s]
+W_CHI = 1  # direction the air moves toward, R0 angle from x0 toward y0 [rad]
+W_LAW = 2  # 0 uniform, 1 power law, 2 log law
+W_EXP = 3  # power-law exponent [-]
+W_Z0 = 4  # log-law roughness length [m]
+W_ZREF = 5  # reference height [m]
+W_NTAB = 6  # number of points in the time table
+N_WIND_PAR = 7
+LAW_NONE, LAW_POWER, LAW_LOG = 0, 1, 2
+
+# --- per-element diagnostics (model.n_diag columns)
+N_DIAG = 4
+# hull: volume [m^3], wetted area [m^2], immersion depth [m], Froude number [-]
+# appendage: wetted area [m^2], area-weighted angle of attack [rad],
+#            effective sideslip psi and angle of attack -theta at the reference strip [rad] (eq. 53-57)
+# sail: effective AWA [rad], AWS [m/s], cl [-], cd [-]
+
+# --- simulation status codes
+ST_OK, ST_NAN, ST_CAPSIZE, ST_PITCHPOLE = 0, 1, 2, 3
+STATUS_NAMES = ("completed", "nan", "capsize", "pitchpole")

@@ -1,0 +1,118 @@
+"""The one loads function, shared by simulation, equilibrium and stability (numba).
+
+``total_loads`` sums, in Rb about the CG, gravity, every hull, appendage, sail and windage
+element, the linear damping matrix and the scheduled external impulses. ``state_derivative``
+adds the rigid-body dynamics with locked DOFs and the kinematics of eta.
+"""
+
+import math
+
+from numba import njit
+
+from .appendage import appendage_loads
+from .frames import euler_rates, rotation_zyx
+from .hull import hull_loads
+from .interp import interp1
+from .layout import (B_BAUMGARTE, B_G, B_MASS, B_NU_W, B_RHO_A, B_RHO_W, H_PLO, H_PSTEP, H_TLO,
+                     H_TSTEP, PHI, PSI, THETA, U)
+from .rigid_body import body_accelerations
+from .sail import sail_loads
+from .wind import time_factors
+
+
+@njit(cache=True)
+def evaluate_controls(t, model, ctrl):
+    """Write the value of every control channel at time ``t`` [s] into ``ctrl``."""
+    for c in range(model.ctrl_t.shape[0]):
+        n = int(model.ctrl_n[c])
+        ctrl[c] = interp1(model.ctrl_t[c, :n], model.ctrl_v[c, :n], t)
+
+
+@njit(cache=True)
+def outside_table(theta, phi, par, shape):
+    """True if the attitude [rad] is outside the angular range of a hull's hydrostatic table."""
+    t_hi = par[H_TLO] + (shape[2] - 1) * par[H_TSTEP]
+    p_hi = par[H_PLO] + (shape[3] - 1) * par[H_PSTEP]
+    return theta < par[H_TLO] or theta > t_hi or phi < par[H_PLO] or phi > p_hi
+
+
+@njit(cache=True)
+def total_loads(t, x, model, scr, want_diag, tau):
+    """Total generalised force ``tau`` (6) [N, N m] in Rb about the CG at time ``t`` and state ``x``.
+
+    Per-element loads go to ``scr.elem`` and, when ``want_diag``, diagnostics to ``scr.diag``.
+    """
+    body = model.body
+    evaluate_controls(t, model, scr.ctrl)
+    r_0b = scr.r_0b
+    rotation_zyx(x[PHI], x[THETA], x[PSI], r_0b)
+    wind_f, wind_d = time_factors(t, model.wind_par, model.wind_t, model.wind_f, model.wind_d)
+    mg = body[B_MASS] * body[B_G]
+    tau[0] = -mg * r_0b[2, 0]
+    tau[1] = -mg * r_0b[2, 1]
+    tau[2] = -mg * r_0b[2, 2]
+    tau[3] = 0.0
+    tau[4] = 0.0
+    tau[5] = 0.0
+    rho_w, g, nu = body[B_RHO_W], body[B_G], body[B_NU_W]
+    n_hull = model.hull_par.shape[0]
+    n_app = model.app_par.shape[0]
+    for h in range(n_hull):
+        hull_loads(h, x, r_0b, model, rho_w, g, nu, scr.hyd, scr.lo, scr.step, want_diag, tau,
+                   scr.elem[h], scr.diag[h])
+        if outside_table(x[THETA], x[PHI], model.hull_par[h], model.hull_tab.shape):
+            scr.oob[h] += 1.0
+    for a in range(n_app):
+        e = n_hull + a
+        appendage_loads(a, x, r_0b, model, scr.ctrl, rho_w, scr.rot, scr.work, want_diag, tau,
+                        scr.elem[e], scr.diag[e])
+    rho_a = body[B_RHO_A]
+    for s in range(model.sail_par.shape[0]):
+        e = n_hull + n_app + s
+        sail_loads(s, x, r_0b, model, scr.ctrl, rho_a, wind_f, wind_d, want_diag, tau,
+                   scr.elem[e], scr.diag[e])
+    damp = model.damping
+    for i in range(6):
+        s = 0.0
+        for j in range(6):
+            s += damp[i, j] * x[U + j]
+        tau[i] -= s
+    imp = model.impulse
+    for k in range(imp.shape[0]):
+        if imp[k, 0] <= t < imp[k, 1]:
+            for i in range(6):
+                tau[i] += imp[k, 2 + i]
+
+
+@njit(cache=True)
+def accelerations(t, x, model, scr, want_diag):
+    """Loads into ``scr.tau`` and the constrained body accelerations nu_dot into ``scr.acc``."""
+    total_loads(t, x, model, scr, want_diag, scr.tau)
+    body = model.body
+    body_accelerations(x, scr.tau, body[B_MASS], model.inertia, model.minv, model.locked,
+                       model.lock_value, body[B_BAUMGARTE], scr.ka, scr.ks, scr.acc)
+
+
+@njit(cache=True)
+def state_derivative(t, x, model, scr, dx):
+    """Time derivative ``dx`` (12) of the state ``x``: eta_dot (R0) then nu_dot (Rb)."""
+    accelerations(t, x, model, scr, False)
+    r_0b = scr.r_0b
+    u, v, w = x[U], x[U + 1], x[U + 2]
+    for i in range(3):
+        dx[i] = r_0b[i, 0] * u + r_0b[i, 1] * v + r_0b[i, 2] * w
+    dphi, dtheta, dpsi = euler_rates(x[PHI], x[THETA], x[U + 3], x[U + 4], x[U + 5])
+    dx[3] = dphi
+    dx[4] = dtheta
+    dx[5] = dpsi
+    for i in range(6):
+        dx[6 + i] = scr.acc[i]
+
+
+@njit(cache=True)
+def is_finite(x):
+    """True if every entry of ``x`` is finite."""
+    for i in range(x.shape[0]):
+        if not math.isfinite(x[i]):
+            return False
+    return True

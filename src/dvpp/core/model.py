@@ -1,0 +1,85 @@
+"""The packed Model and the Scratch buffers passed to every kernel.
+
+``Model`` is a namedtuple of float64 arrays built once by dvpp.simulation.model.build_model
+from the validated boat and scenario; column layouts are in dvpp.core.layout. ``Scratch`` holds
+the preallocated work arrays, so that no kernel allocates in the time loop.
+"""
+
+from collections import namedtuple
+
+import numpy as np
+
+Model = namedtuple(
+    "Model",
+    [
+        "body",  # (N_BODY,) scalars, see layout.B_*
+        "inertia",  # (3, 3) rigid-body inertia about CG in Rb [kg m^2]
+        "minv",  # (6, 6) inverse of the generalised mass M_rb + A
+        "damping",  # (6, 6) linear damping matrix B [SI], tau -= B nu
+        "locked",  # (6,) 1.0 for a locked DOF (surge, sway, heave, roll, pitch, yaw)
+        "lock_value",  # (6,) constrained rate of each locked DOF [m/s or rad/s]
+        "hull_par",  # (n_hull, N_HULL_PAR)
+        "hull_tab",  # (n_hull, nz, ntheta, nphi, n_out) hydrostatic tables
+        "hull_rr_fn",  # (n_hull, n_rr) Froude numbers of the residuary table
+        "hull_rr",  # (n_hull, n_rr) residuary resistance / weight
+        "app_par",  # (n_app, N_APP_PAR)
+        "strip",  # (n_strip, N_STRIP_PAR)
+        "sail_par",  # (n_sail, N_SAIL_PAR), sails then windage elements
+        "sail_awa",  # (n_sail, n_tab) AWA grid [rad]
+        "sail_cl",  # (n_sail, n_tab)
+        "sail_cd",  # (n_sail, n_tab)
+        "wind_par",  # (N_WIND_PAR,)
+        "wind_t",  # (n_wind,) time table [s]
+        "wind_f",  # (n_wind,) speed factor [-]
+        "wind_d",  # (n_wind,) direction change [rad]
+        "ctrl_t",  # (n_ctrl, n_pts) control schedule times [s]
+        "ctrl_v",  # (n_ctrl, n_pts) control schedule values [rad or -]
+        "ctrl_n",  # (n_ctrl,) number of schedule points
+        "impulse",  # (n_imp, 8) t_start, t_end [s], force (3) [N], moment (3) [N m] in Rb
+        "dirac",  # (n_dirac, 3) time [s], DOF index, displacement [m or rad]
+    ],
+)
+
+Scratch = namedtuple(
+    "Scratch",
+    [
+        "r_0b",  # (3, 3) body -> earth rotation
+        "rot",  # (3, 3) appendage control rotation
+        "work",  # (3, 3) eq. 53-57 work matrix
+        "ctrl",  # (n_ctrl,) current control values
+        "hyd",  # (n_out,) hydrostatic interpolation output
+        "lo",  # (3,)
+        "step",  # (3,)
+        "tau",  # (6,) total load
+        "acc",  # (6,) body accelerations
+        "ka",  # (6, 6) constraint rows
+        "ks",  # (6, 8) constraint system
+        "elem",  # (n_elem, 6) per-element loads in Rb about CG
+        "diag",  # (n_elem, N_DIAG) per-element diagnostics
+        "oob",  # (n_elem,) count of evaluations outside a table's domain
+    ],
+)
+
+
+def make_scratch(model):
+    """Allocate the Scratch buffers matching ``model``."""
+    from .layout import N_DIAG
+
+    n_elem = model.hull_par.shape[0] + model.app_par.shape[0] + model.sail_par.shape[0]
+    n_out = model.hull_tab.shape[-1] if model.hull_tab.ndim == 5 else 9
+    return Scratch(
+        r_0b=np.zeros((3, 3)),
+        rot=np.zeros((3, 3)),
+        work=np.zeros((3, 3)),
+        ctrl=np.zeros(max(model.ctrl_t.shape[0], 1)),
+        hyd=np.zeros(n_out),
+        lo=np.zeros(3),
+        step=np.zeros(3),
+        tau=np.zeros(6),
+        acc=np.zeros(6),
+        ka=np.zeros((6, 6)),
+        ks=np.zeros((6, 8)),
+        elem=np.zeros((max(n_elem, 1), 6)),
+        diag=np.zeros((max(n_elem, 1), N_DIAG)),
+        oob=np.zeros(max(n_elem, 1)),
+    )

@@ -1,0 +1,49 @@
+"""Convergence time after a perturbation (thesis Part III §2.2-2.4).
+
+The monitored states are heave (CG height z0), heel, trim, boat speed and leeway. The reference
+is the final equilibrium: the starting equilibrium when the perturbations leave the settings
+unchanged (Dirac displacements, impulses), otherwise the state at the end of the run (a control
+step or ramp, or a wind change, moves the equilibrium). The convergence time is the time, from
+the last perturbation, after which every monitored state stays within its band
+(``convergence.band`` of the scenario; defaults 1 cm, 0.2 deg, 0.1 deg, 0.1 kn, 0.2 deg) around
+the reference until the end of the run; None when the run ends outside the band.
+"""
+
+import numpy as np
+
+MONITORED = {"heave": "z0", "heel": "heel", "trim": "trim", "boat_speed": "boat_speed",
+             "leeway": "leeway"}
+
+
+def _settings_change(scenario):
+    w = scenario.wind
+    return (any(p.type == "control" for p in scenario.perturbations) or bool(w.changes)
+            or w.table is not None)
+
+
+def convergence_time(ds, scenario, equilibrium):
+    """Convergence time [s] of a result Dataset, or None (see module docstring)."""
+    if not scenario.perturbations:
+        t_pert = 0.0
+    else:
+        t_pert = max(p.at + getattr(p, "duration", 0.0) if p.type != "dirac" else p.at
+                     for p in scenario.perturbations)
+    t = ds["time"].values
+    after = t >= t_pert
+    if not np.any(after):
+        return None
+    use_final = _settings_change(scenario) or equilibrium is None
+    inside = np.ones(after.sum(), dtype=bool)
+    band = scenario.convergence.band
+    for key, var in MONITORED.items():
+        series = ds[var].values[after]
+        if use_final:
+            ref = series[-1]
+        else:
+            ref = equilibrium.state[2] if var == "z0" else equilibrium.quantities[var]
+        inside &= np.abs(series - ref) <= getattr(band, key)
+    if not inside[-1]:
+        return None
+    outside = np.nonzero(~inside)[0]
+    first_in = 0 if outside.size == 0 else outside[-1] + 1
+    return float(t[after][first_in] - t_pert)

@@ -1,0 +1,284 @@
+"""Build the packed Model from a validated boat and scenario; control schedules; wind.
+
+``build_model`` returns a :class:`BuiltModel`: the numba ``Model`` (float64 arrays) and the
+metadata the user layer needs to read results back (element and control names, mass
+properties, the tack, the main hull's offsets for the ride height).
+"""
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from dvpp.core import layout as L
+from dvpp.core.model import Model, make_scratch
+from dvpp.elements.appendage import appendage_controls, pack_appendage
+from dvpp.elements.hull import ANGLE_MARGIN, pack_hull, table_grid
+from dvpp.elements.mass import mass_properties
+from dvpp.elements.sail import pack_sail, pack_windage, sail_controls
+
+#: Velocity-constraint drift correction of locked DOFs [1/s].
+BAUMGARTE_RATE = 5.0
+
+
+@dataclass
+class BuiltModel:
+    """The packed model and everything needed to interpret its arrays."""
+
+    model: Model
+    boat: object
+    scenario: object
+    mass: object
+    element_names: list
+    element_kinds: list
+    control_names: list  # "element.control"
+    control_base: np.ndarray  # baseline value of each control channel [rad or -]
+    tack_sign: float  # +1 wind over port (leeward = starboard), -1 starboard tack
+    main_hull_points_b: np.ndarray  # (n, 3) offsets points of the first hull in Rb [m]
+    sail_names: list = field(default_factory=list)
+
+    def scratch(self):
+        """Fresh scratch buffers for this model."""
+        return make_scratch(self.model)
+
+    def control_index(self, target):
+        """Channel index of a control 'element.control'."""
+        return self.control_names.index(target)
+
+    @property
+    def n_hull(self):
+        return self.model.hull_par.shape[0]
+
+    @property
+    def n_app(self):
+        return self.model.app_par.shape[0]
+
+
+def _pad(rows, width):
+    out = np.zeros((len(rows), width))
+    for i, r in enumerate(rows):
+        out[i, :len(r)] = r
+    return out
+
+
+def _hull_points(hull, cg_design):
+    """All offsets points (both sides) of a hull in Rb [m], for the ride height."""
+    pts = []
+    for s in hull.stations:
+        for z, hb in zip(s.z, s.half_breadth):
+            for y in (hb, -hb):
+                pts.append((s.x, y, z))
+    return np.asarray(pts) + np.asarray(hull.position, dtype=float) - cg_design
+
+
+def wind_direction_to(scenario):
+    """R0 angle chi0 [rad] toward which the true wind blows, from TWA/tack or TWD."""
+    wind = scenario.wind
+    if wind.twa is not None:
+        s = 1.0 if wind.tack == "port" else -1.0
+        from_angle = scenario.heading + s * wind.twa
+    else:
+        from_angle = -wind.twd  # meteorological (clockwise from North) -> R0 (towards West)
+    return from_angle + math.pi
+
+
+def wind_time_table(wind):
+    """Piecewise-linear (time [s], speed factor [-], direction change [rad, R0 sense]).
+
+    Steps and ramps in ``changes`` give a base series; the gust ``table`` multiplies its speed
+    factor and adds its direction change (sampled at the union of the break points). Positive
+    direction changes in the file are veers (clockwise seen from above): negative in R0.
+    """
+    tws0 = wind.tws
+    times = [0.0]
+    factor = [1.0]
+    dirs = [0.0]
+    for ch in sorted(wind.changes, key=lambda c: c.at):
+        f_new = (ch.tws / tws0 if tws0 > 0 else 1.0) if ch.tws is not None else factor[-1]
+        d_new = -ch.direction_change if ch.direction_change is not None else dirs[-1]
+        t_end = ch.at + (ch.duration if ch.kind == "ramp" and ch.duration else 1e-6)
+        times += [ch.at, t_end]
+        factor += [factor[-1], f_new]
+        dirs += [dirs[-1], d_new]
+    times, factor, dirs = np.array(times), np.array(factor), np.array(dirs)
+    if wind.table is not None:
+        tt = np.asarray(wind.table.time, float)
+        tf = np.asarray(wind.table.tws_factor, float)
+        td = -np.asarray(wind.table.direction_changes(), float)
+        grid = np.unique(np.concatenate([times, tt]))
+        factor = np.interp(grid, times, factor) * np.interp(grid, tt, tf)
+        dirs = np.interp(grid, times, dirs) + np.interp(grid, tt, td)
+        times = grid
+    if len(times) == 1:
+        return np.zeros(0), np.zeros(0), np.zeros(0)
+    return times, factor, dirs
+
+
+def _wind_par(scenario, n_tab):
+    wind = scenario.wind
+    par = np.zeros(L.N_WIND_PAR)
+    par[L.W_TWS] = wind.tws
+    par[L.W_CHI] = wind_direction_to(scenario)
+    law = wind.gradient.law
+    par[L.W_LAW] = {"none": L.LAW_NONE, "power": L.LAW_POWER, "log": L.LAW_LOG}[law]
+    par[L.W_EXP] = wind.gradient.exponent or 0.0
+    par[L.W_Z0] = wind.gradient.roughness or 0.0
+    par[L.W_ZREF] = wind.gradient.reference_height
+    par[L.W_NTAB] = n_tab
+    return par
+
+
+def control_schedule(base, names, perturbations, t_end):
+    """Schedule arrays (ctrl_t, ctrl_v, ctrl_n) from baseline values and control perturbations.
+
+    A step is a 1 microsecond ramp (well below any time step); values hold outside the table.
+    """
+    pts = [[(0.0, float(b))] for b in base]
+    for p in sorted((p for p in perturbations if p.type == "control"), key=lambda p: p.at):
+        c = names.index(p.target)
+        last = pts[c][-1][1]
+        dur = p.duration if p.kind == "ramp" and p.duration else 1e-6
+        pts[c] += [(p.at, last), (p.at + dur, float(p.value))]
+    n_max = max((len(p) for p in pts), default=1)
+    ctrl_t = np.zeros((len(base), n_max))
+    ctrl_v = np.zeros((len(base), n_max))
+    ctrl_n = np.zeros(len(base))
+    for c, p in enumerate(pts):
+        p = sorted(p, key=lambda tv: tv[0])
+        for k, (t, v) in enumerate(p):
+            ctrl_t[c, k], ctrl_v[c, k] = t, v
+        ctrl_n[c] = len(p)
+    return ctrl_t, ctrl_v, ctrl_n
+
+
+def set_constant_controls(model, values):
+    """Overwrite the schedule of every channel by a constant ``values[c]`` (in place)."""
+    model.ctrl_v[:, :] = np.asarray(values)[:, None]
+
+
+def build_model(boat, scenario):
+    """Pack a validated boat and scenario (dvpp.config objects) into a :class:`BuiltModel`."""
+    mp = mass_properties(boat)
+    cg = mp.cg_design
+    tack = 1.0 if (scenario.wind.twa is None or scenario.wind.tack == "port") else -1.0
+    windward_side = "port" if tack > 0 else "starboard"
+    names, kinds = [], []
+    # hulls
+    capsize = scenario.events.capsize_heel or boat.limits.capsize_heel
+    pitchpole = scenario.events.pitchpole_trim or boat.limits.pitchpole_trim
+    theta_max = min(pitchpole + ANGLE_MARGIN, math.radians(80.0))
+    phi_max = min(capsize + ANGLE_MARGIN, math.radians(85.0))
+    z_ranges, grid = table_grid(boat.hulls, theta_max, phi_max)
+    hull_rows, hull_tabs, rr_fn, rr = [], [], [], []
+    for h, z_range in zip(boat.hulls, z_ranges):
+        row, tab, (fn, r) = pack_hull(h, cg, z_range, grid, theta_max, phi_max)
+        hull_rows.append(row)
+        hull_tabs.append(tab)
+        rr_fn.append(fn)
+        rr.append(r)
+        names.append(h.name)
+        kinds.append("hull")
+    # controls: appendages then sails
+    control_names, control_base = [], []
+    sails = boat.sails_in_set(scenario.sail_set)
+    app_ctrl_idx = []
+    for a in boat.appendages:
+        idx = {}
+        setting = scenario.settings.appendages.get(a.name)
+        for cname, default in appendage_controls(a).items():
+            value = getattr(setting, cname, None) if setting is not None else None
+            idx[cname] = len(control_names)
+            control_names.append(f"{a.name}.{cname}")
+            control_base.append(default if value is None else value)
+        app_ctrl_idx.append(idx)
+    sail_ctrl_idx = []
+    for s in sails:
+        idx = {}
+        setting = scenario.settings.sails.get(s.name)
+        for cname, default in sail_controls(s).items():
+            value = getattr(setting, cname, None) if setting is not None else None
+            idx[cname] = len(control_names)
+            control_names.append(f"{s.name}.{cname}")
+            control_base.append(default if value is None else value)
+        sail_ctrl_idx.append(idx)
+    # appendages
+    app_rows, strips = [], []
+    n_strip = 0
+    for i, a in enumerate(boat.appendages):
+        active = not (a.retract_when_windward and a.side == windward_side)
+        packed = pack_appendage(a, i, n_strip, cg, app_ctrl_idx[i], active)
+        app_rows.append(packed.row)
+        strips.append(packed.strips)
+        n_strip += packed.strips.shape[0]
+        names.append(a.name)
+        kinds.append("appendage")
+    # sails, then windage
+    sail_rows, tabs = [], []
+    for s, idx in zip(sails, sail_ctrl_idx):
+        row, tab = pack_sail(s, cg, idx)
+        sail_rows.append(row)
+        tabs.append(tab)
+        names.append(s.name)
+        kinds.append("sail")
+    for wnd in boat.windage:
+        sail_rows.append(pack_windage(wnd, cg))
+        tabs.append((np.zeros(1), np.zeros(1), np.zeros(1)))
+        names.append(wnd.name)
+        kinds.append("windage")
+    n_tab = max(len(t[0]) for t in tabs) if tabs else 1
+    sail_awa = _pad([t[0] for t in tabs], n_tab)
+    sail_cl = _pad([t[1] for t in tabs], n_tab)
+    sail_cd = _pad([t[2] for t in tabs], n_tab)
+    # wind
+    wt, wf, wd = wind_time_table(scenario.wind)
+    # body
+    env = boat.environment
+    body = np.zeros(L.N_BODY)
+    body[L.B_MASS] = mp.mass
+    body[L.B_G] = env.gravity
+    body[L.B_RHO_W] = env.water_density
+    body[L.B_RHO_A] = env.air_density
+    body[L.B_NU_W] = env.water_kinematic_viscosity
+    body[L.B_CAPSIZE] = capsize
+    body[L.B_PITCHPOLE] = pitchpole
+    body[L.B_BAUMGARTE] = BAUMGARTE_RATE
+    locked = np.array([1.0 if d in scenario.dofs.locked else 0.0 for d in L.DOF_NAMES])
+    base = np.asarray(control_base, dtype=float)
+    ctrl_t, ctrl_v, ctrl_n = control_schedule(base, control_names, scenario.perturbations,
+                                              scenario.simulation.duration)
+    impulses = [[p.at, p.at + p.duration, *p.force, *p.moment]
+                for p in scenario.perturbations if p.type == "impulse"]
+    diracs = sorted([[p.at, L.DOF_NAMES.index(p.dof), p.amount]
+                     for p in scenario.perturbations if p.type == "dirac"])
+    model = Model(
+        body=body,
+        inertia=mp.inertia.copy(),
+        minv=np.linalg.inv(mp.generalised_mass),
+        damping=mp.damping.copy(),
+        locked=locked,
+        lock_value=np.zeros(6),
+        hull_par=_pad(hull_rows, L.N_HULL_PAR),
+        hull_tab=np.ascontiguousarray(np.stack(hull_tabs)),
+        hull_rr_fn=_pad(rr_fn, max(len(f) for f in rr_fn)),
+        hull_rr=_pad(rr, max(len(f) for f in rr)),
+        app_par=_pad(app_rows, L.N_APP_PAR),
+        strip=np.vstack(strips) if strips else np.zeros((0, L.N_STRIP_PAR)),
+        sail_par=_pad(sail_rows, L.N_SAIL_PAR),
+        sail_awa=sail_awa,
+        sail_cl=sail_cl,
+        sail_cd=sail_cd,
+        wind_par=_wind_par(scenario, len(wt)),
+        wind_t=np.asarray(wt, float) if len(wt) else np.zeros(1),
+        wind_f=np.asarray(wf, float) if len(wt) else np.ones(1),
+        wind_d=np.asarray(wd, float) if len(wt) else np.zeros(1),
+        ctrl_t=ctrl_t,
+        ctrl_v=ctrl_v,
+        ctrl_n=ctrl_n,
+        impulse=np.asarray(impulses, float).reshape(-1, 8),
+        dirac=np.asarray(diracs, float).reshape(-1, 3),
+    )
+    return BuiltModel(
+        model=model, boat=boat, scenario=scenario, mass=mp, element_names=names,
+        element_kinds=kinds, control_names=control_names, control_base=base, tack_sign=tack,
+        main_hull_points_b=_hull_points(boat.hulls[0], cg), sail_names=[s.name for s in sails],
+    )

@@ -1,0 +1,149 @@
+"""Simulation results as an xarray Dataset; netCDF and CSV writers.
+
+Variables are SI with their unit in ``attrs['units']`` and their frame in ``attrs['frame']``.
+The CSV export converts to the designer's units at the edge (degrees, knots) and says so in
+the column names.
+"""
+
+import hashlib
+import json
+
+import numpy as np
+import xarray as xr
+
+import dvpp
+from dvpp.core import layout as L
+from dvpp.simulation.state import readable_states
+
+STATES = [
+    ("x0", L.X0, "m", "R0", "CG position North"),
+    ("y0", L.Y0, "m", "R0", "CG position West"),
+    ("z0", L.Z0, "m", "R0", "CG height above the calm surface (heave)"),
+    ("phi", L.PHI, "rad", "R0->Rb", "roll angle (Tait-Bryan), > 0 starboard down"),
+    ("theta", L.THETA, "rad", "R0->Rb", "pitch angle (Tait-Bryan), > 0 bow down"),
+    ("psi", L.PSI, "rad", "R0->Rb", "heading (Tait-Bryan), from North towards West"),
+    ("u", L.U, "m/s", "Rb", "surge velocity"),
+    ("v", L.V, "m/s", "Rb", "sway velocity"),
+    ("w", L.W, "m/s", "Rb", "heave velocity"),
+    ("p", L.P, "rad/s", "Rb", "roll rate"),
+    ("q", L.Q, "rad/s", "Rb", "pitch rate"),
+    ("r", L.R, "rad/s", "Rb", "yaw rate"),
+]
+DERIVED = {
+    "boat_speed": ("m/s", "R0", "horizontal speed of the CG"),
+    "leeway": ("rad", "R0", "leeway, > 0 to leeward"),
+    "heel": ("rad", "R0", "heel, > 0 to leeward"),
+    "trim": ("rad", "R0", "trim, > 0 bow down"),
+    "ride_height": ("m", "R0", "clearance of the main hull's lowest point above the calm surface"),
+}
+DIAG_NAMES = {
+    "hull": [("volume", "m^3"), ("wetted_area", "m^2"), ("immersion", "m"), ("froude", "1")],
+    "appendage": [("wetted_area", "m^2"), ("aoa", "rad"), ("sideslip_eff", "rad"),
+                  ("aoa_eff", "rad")],
+    "sail": [("awa", "rad"), ("aws", "m/s"), ("cl", "1"), ("cd", "1")],
+}
+
+
+def config_hash(boat, scenario):
+    """SHA-256 of the validated boat and scenario (their SI values)."""
+    blob = json.dumps([boat.model_dump(mode="json"), scenario.model_dump(mode="json")],
+                      sort_keys=True, default=str)
+    return hashlib.sha256(blob.encode()).hexdigest()
+
+
+def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
+    """Assemble the Dataset of a run from the raw record arrays."""
+    names = built.element_names
+    kinds = built.element_kinds
+    data = {}
+    for name, col, unit, frame, long in STATES:
+        data[name] = ("time", x[:, col], {"units": unit, "frame": frame, "long_name": long})
+    readable = readable_states(x, built.tack_sign, built.main_hull_points_b)
+    for name, (unit, frame, long) in DERIVED.items():
+        data[name] = ("time", readable[name], {"units": unit, "frame": frame, "long_name": long})
+    i_sail = [i for i, k in enumerate(kinds) if k == "sail"]
+    if i_sail:
+        data["awa"] = ("time", np.abs(diag[:, i_sail[0], 0]),
+                       {"units": "rad", "frame": "Rb", "long_name": f"apparent wind angle at "
+                        f"the {names[i_sail[0]]} CE (mast-normal plane)"})
+        data["aws"] = ("time", diag[:, i_sail[0], 1],
+                       {"units": "m/s", "frame": "Rb", "long_name": "apparent wind speed"})
+    data["total_force"] = (("time", "axis"), tau[:, :3],
+                           {"units": "N", "frame": "Rb", "long_name": "total external force"})
+    data["total_moment"] = (("time", "axis"), tau[:, 3:],
+                            {"units": "N m", "frame": "Rb about CG",
+                             "long_name": "total external moment"})
+    data["element_force"] = (("time", "element", "axis"), elem[:, :, :3],
+                             {"units": "N", "frame": "Rb", "long_name": "force of each element"})
+    data["element_moment"] = (("time", "element", "axis"), elem[:, :, 3:],
+                              {"units": "N m", "frame": "Rb about CG",
+                               "long_name": "moment of each element about the CG"})
+    for kind, dim in (("hull", "hull"), ("appendage", "appendage"), ("sail", "sail")):
+        idx = [i for i, k in enumerate(kinds) if k == kind]
+        if not idx:
+            continue
+        for k, (dname, unit) in enumerate(DIAG_NAMES[kind]):
+            data[f"{kind}_{dname}"] = (("time", dim), diag[:, idx, k], {"units": unit})
+    data["control_value"] = (("time", "control"), ctrl,
+                       {"long_name": "control values (rad for angles, fraction otherwise)"})
+    coords = {
+        "time": ("time", t, {"units": "s"}),
+        "axis": ["x", "y", "z"],
+        "element": names,
+        "element_kind": ("element", kinds),
+        "control": built.control_names,
+        "hull": [n for n, k in zip(names, kinds) if k == "hull"],
+        "appendage": [n for n, k in zip(names, kinds) if k == "appendage"],
+        "sail": [n for n, k in zip(names, kinds) if k == "sail"],
+    }
+    ds = xr.Dataset(data, coords=coords)
+    ds.attrs.update({
+        "title": f"dvpp simulation of {built.boat.name}, scenario {built.scenario.name}",
+        "dvpp_version": dvpp.__version__,
+        "config_hash": config_hash(built.boat, built.scenario),
+        "frames": "R0 earth: x North, y West, z up, z=0 calm surface; Rb body: origin CG, "
+                  "x forward, y port, z up; attitude z-y-x Tait-Bryan (psi, theta, phi)",
+        "tack": "port" if built.tack_sign > 0 else "starboard",
+        "hull_table_out_of_domain_evaluations": int(np.sum(oob)),
+    })
+    return ds
+
+
+def write_netcdf(ds, path):
+    """Write the Dataset to netCDF-4."""
+    ds.to_netcdf(path)
+
+
+def to_table(ds):
+    """Time series in the designer's units (deg, kn) as a pandas DataFrame."""
+    import pandas as pd
+
+    kn = 1852.0 / 3600.0
+    deg = np.pi / 180.0
+    cols = {"time_s": ds["time"].values}
+    for name in ("boat_speed", "aws"):
+        if name in ds:
+            cols[f"{name}_kn"] = ds[name].values / kn
+    for name in ("heel", "trim", "leeway", "awa", "phi", "theta", "psi"):
+        if name in ds:
+            cols[f"{name}_deg"] = ds[name].values / deg
+    for name in ("x0", "y0", "z0", "ride_height"):
+        cols[f"{name}_m"] = ds[name].values
+    for name in ("u", "v", "w"):
+        cols[f"{name}_m_s"] = ds[name].values
+    for name in ("p", "q", "r"):
+        cols[f"{name}_deg_s"] = ds[name].values / deg
+    for i, ax in enumerate("xyz"):
+        cols[f"total_force_{ax}_N"] = ds["total_force"].values[:, i]
+        cols[f"total_moment_{ax}_N_m"] = ds["total_moment"].values[:, i]
+    for e, name in enumerate(ds["element"].values):
+        for i, ax in enumerate("xyz"):
+            cols[f"{name}_force_{ax}_N"] = ds["element_force"].values[:, e, i]
+        for i, ax in enumerate("xyz"):
+            cols[f"{name}_moment_{ax}_N_m"] = ds["element_moment"].values[:, e, i]
+    return pd.DataFrame(cols)
+
+
+def write_csv(ds, path):
+    """Write the time series to CSV in the designer's units."""
+    to_table(ds).to_csv(path, index=False, float_format="%.6g")
