@@ -37,7 +37,8 @@ point_masses:
 hulls:
   # Parametric slender hulls (boats/tools/make_data.py): central hull 32 m, 2.3 m waterline
   # beam, 0.65 m canoe depth; floats 30 m, 1.7 m beam, deep V 0.7 m, their DWL 0.55 m above the
-  # central hull's so that they just kiss the water upright (usual for Ultimes).
+  # central hull's: they clear the water upright at rest (usual for Ultimes) and the leeward
+  # one touches down at a few degrees of heel.
   - name: central
     position: ["0 m", "0 m", "0 m"]
     offsets: data/ultime32_central_offsets.csv
@@ -50,13 +51,13 @@ hulls:
       froude: [0.0, 0.2, 0.3, 0.4, 0.5, 0.6, 0.8, 1.0, 1.5, 2.5]
       rr_over_weight: [0.0, 0.001, 0.006, 0.020, 0.030, 0.027, 0.018, 0.012, 0.007, 0.004]
   - name: float_port
-    position: ["1.0 m", "10.3 m", "0.2 m"]    # float centreline at 10.3 m: 23 m overall beam
+    position: ["1.0 m", "10.3 m", "0.55 m"]    # float centreline at 10.3 m: 23 m overall beam
     offsets: data/ultime32_float_offsets.csv
     lwl: "29 m"
     form_factor: 0.08
     residuary: *slender_rr
   - name: float_starboard
-    position: ["1.0 m", "-10.3 m", "0.2 m"]
+    position: ["1.0 m", "-10.3 m", "0.55 m"]
     offsets: data/ultime32_float_offsets.csv
     lwl: "29 m"
     form_factor: 0.08
@@ -65,29 +66,31 @@ hulls:
 appendages:
   # L-foils leave the floats' inboard side 3.1 m forward of the CG: they carry most of the
   # weight in flight and the T-rudders 13 m aft trim the boat (pitch stability, Part III §1.4).
-  # Cant 15 deg (shaft tip inboard) and tip-shaft angle 110 deg: the tip is 5 deg below the
-  # horizontal upright and about level at the sailing heel. Shaft 4.0 m + tip 3.6 m keep the
-  # draught within the 5 m of Table 1. Sections: 12-14 % thick foil profiles, stall at 12 deg.
+  # Cant 20 deg: the shaft leans outboard going down, so that leeway pushes it down (the Fy/Fz
+  # coupling that makes cant heave-stabilising, Part III §1.5); tip-shaft angle 75 deg: the tip
+  # points inboard 5 deg below the horizontal upright and is about level at the sailing heel.
+  # Shaft 4.0 m + tip 3.6 m keep the draught within the 5 m of Table 1. Sections: 12-14 % thick
+  # foil profiles, stall at 12 deg. Rake 3.5 deg (tip forward) sets the tip's angle of attack.
   - name: foil_port
     kind: l_foil
     side: port
     root: ["16.5 m", "9.7 m", "0.0 m"]
-    cant: "15 deg"
+    cant: "20 deg"
     rake: "3.5 deg"
     retract_when_windward: true
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.0065, cd2: 0.3}
     shaft: {span: "4.0 m", chord_root: "0.95 m", chord_tip: "0.85 m", thickness_ratio: 0.14, n_strips: 8}
-    tip: {span: "3.6 m", chord_root: "0.85 m", chord_tip: "0.45 m", thickness_ratio: 0.12, n_strips: 8, angle: "100 deg", direction: inboard}
+    tip: {span: "3.6 m", chord_root: "0.85 m", chord_tip: "0.45 m", thickness_ratio: 0.12, n_strips: 8, angle: "75 deg", direction: inboard}
   - name: foil_starboard
     kind: l_foil
     side: starboard
     root: ["16.5 m", "-9.7 m", "0.0 m"]
-    cant: "15 deg"
+    cant: "20 deg"
     rake: "3.5 deg"
     retract_when_windward: true
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.0065, cd2: 0.3}
     shaft: {span: "4.0 m", chord_root: "0.95 m", chord_tip: "0.85 m", thickness_ratio: 0.14, n_strips: 8}
-    tip: {span: "3.6 m", chord_root: "0.85 m", chord_tip: "0.45 m", thickness_ratio: 0.12, n_strips: 8, angle: "100 deg", direction: inboard}
+    tip: {span: "3.6 m", chord_root: "0.85 m", chord_tip: "0.45 m", thickness_ratio: 0.12, n_strips: 8, angle: "75 deg", direction: inboard}
   # T-rudders: central one on the transom, one per float; elevators with 1 deg incidence.
   - name: rudder_central
     kind: t_rudder

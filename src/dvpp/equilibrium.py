@@ -20,7 +20,8 @@ from scipy.optimize import least_squares
 from dvpp.core import layout as L
 from dvpp.core.loads import accelerations
 from dvpp.simulation.model import set_constant_controls
-from dvpp.simulation.state import readable_states, state_from_attitude, z0_for_ride_height
+from dvpp.simulation.state import (lock_values, readable_states, state_from_attitude,
+                                   z0_for_ride_height)
 
 KN = 1852.0 / 3600.0
 DEG = math.pi / 180.0
@@ -124,6 +125,8 @@ class _Problem:
     def residual(self, u):
         x, ctrl, _ = self.unpack(u)
         set_constant_controls(self.model, ctrl)
+        # a locked surge / sway holds the candidate's own velocity (no drift correction)
+        self.model.lock_value[:] = lock_values(x, self.model.locked)
         accelerations(T_STEADY, x, self.model, self.scr, False)
         acc = self.scr.acc
         r = np.concatenate([acc[:3] / self.g, acc[3:] * self.l_ref / self.g])
@@ -163,9 +166,13 @@ def _guesses(built, problem):
         user.update(boat_speed=s.boat_speed, leeway=s.leeway, heel=s.heel, trim=s.trim,
                     ride_height=s.ride_height)
     out = [user]
+    locked = set(sc.dofs.locked)
+    keep = {"boat_speed": "surge" in locked or problem.target_speed is not None,
+            "ride_height": "heave" in locked, "heel": "roll" in locked}
     for speed, ride, heel in ((5.0, -0.6 * draft, 2 * DEG), (10.0, -0.3 * draft, 5 * DEG),
                               (16.0, 1.0, 8 * DEG), (20.0, 1.5, 10 * DEG), (12.0, 0.5, 6 * DEG)):
-        out.append(dict(user, boat_speed=v_target or speed, ride_height=ride, heel=heel))
+        alt = {"boat_speed": speed, "ride_height": ride, "heel": heel}
+        out.append(dict(user, **{k: v for k, v in alt.items() if not keep[k]}))
     return out
 
 
@@ -174,6 +181,7 @@ def solve_equilibrium(built, max_starts=None):
     problem = _Problem(built)
     model = built.model
     saved = model.ctrl_v.copy()
+    saved_locks = model.lock_value.copy()
     best = None
     n_eval = 0
     try:
@@ -199,6 +207,7 @@ def solve_equilibrium(built, max_starts=None):
                 break
     finally:
         model.ctrl_v[:, :] = saved
+        model.lock_value[:] = saved_locks
     err, u, fixed = best
     problem.fixed = fixed
     x, ctrl, vals = problem.unpack(u)
@@ -216,9 +225,12 @@ def _finish(built, problem, x, ctrl, vals, n_eval):
     model = built.model
     saved = model.ctrl_v.copy()
     scr = problem.scr
+    saved_locks = model.lock_value.copy()
     set_constant_controls(model, ctrl)
+    model.lock_value[:] = lock_values(x, model.locked)
     accelerations(T_STEADY, x, model, scr, True)
     model.ctrl_v[:, :] = saved
+    model.lock_value[:] = saved_locks
     m = built.mass.generalised_mass
     gen = m @ scr.acc
     q = readable_states(x, built.tack_sign, built.main_hull_points_b)

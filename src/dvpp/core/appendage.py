@@ -29,6 +29,9 @@ import math
 from numba import njit
 
 from .frames import effective_angles
+
+#: Below (stall angle - STALL_SKIP blend widths) the stall blend is < 1e-5 and is skipped.
+STALL_SKIP = 11.5
 from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_DSY, A_DSZ, A_L1,
                      A_NSTRIP, A_PX, A_PY, A_PZ, A_RAX, A_RAY, A_RAZ, A_REF, A_SPRAY, A_STALL,
                      A_STALL_W, A_STRIP0, P, Q, R, S_ALONG, S_AREA, S_CHORD, S_CX, S_CY, S_CZ,
@@ -36,7 +39,7 @@ from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_D
                      S_Z, U, V, W, Z0)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def control_rotation(par, ctrl, rot):
     """Rotation (3x3, Rb) of the appendage by its rudder angle then its rake [rad] controls.
 
@@ -68,11 +71,50 @@ def control_rotation(par, ctrl, rot):
     rot[2, 2] = sr * r02 + cr * r22
 
 
-@njit(cache=True)
-def appendage_loads(a, x, r_0b, model, ctrl, rho, rot, work, want_diag, tau, elem, diag):
+@njit(cache=True, error_model="numpy")
+def place_strips(a, model, ctrl, rot, geo, geo_ctrl):
+    """Controlled geometry of the strips of appendage ``a`` in Rb, cached in ``geo``.
+
+    ``geo[i]`` = (r (3) [m], x_e (3), z_e (3), span (3)) of strip i after the rudder angle, rake
+    and retraction; recomputed only when those controls differ from ``geo_ctrl[a]``.
+    """
+    par = model.app_par[a]
+    i_rud, i_rake, i_ext = int(par[A_CRUD]), int(par[A_CRAKE]), int(par[A_CEXT])
+    delta = ctrl[i_rud] if i_rud >= 0 else 0.0
+    rake = ctrl[i_rake] if i_rake >= 0 else 0.0
+    extension = ctrl[i_ext] if i_ext >= 0 else 1.0
+    if geo_ctrl[a, 0] == delta and geo_ctrl[a, 1] == rake and geo_ctrl[a, 2] == extension:
+        return
+    geo_ctrl[a, 0], geo_ctrl[a, 1], geo_ctrl[a, 2] = delta, rake, extension
+    control_rotation(par, ctrl, rot)
+    retracted = (1.0 - extension) * par[A_L1]
+    px, py, pz = par[A_PX], par[A_PY], par[A_PZ]
+    # retraction slides the appendage up along its first panel
+    tx = -retracted * (rot[0, 0] * par[A_DSX] + rot[0, 1] * par[A_DSY] + rot[0, 2] * par[A_DSZ])
+    ty = -retracted * (rot[1, 0] * par[A_DSX] + rot[1, 1] * par[A_DSY] + rot[1, 2] * par[A_DSZ])
+    tz = -retracted * (rot[2, 0] * par[A_DSX] + rot[2, 1] * par[A_DSY] + rot[2, 2] * par[A_DSZ])
+    strips = model.strip
+    s0 = int(par[A_STRIP0])
+    for i in range(s0, s0 + int(par[A_NSTRIP])):
+        dx, dy, dz = strips[i, S_X] - px, strips[i, S_Y] - py, strips[i, S_Z] - pz
+        for k in range(3):
+            geo[i, k] = ((px, py, pz)[k] + rot[k, 0] * dx + rot[k, 1] * dy + rot[k, 2] * dz
+                         + (tx, ty, tz)[k])
+            geo[i, 3 + k] = (rot[k, 0] * strips[i, S_CX] + rot[k, 1] * strips[i, S_CY]
+                             + rot[k, 2] * strips[i, S_CZ])
+            geo[i, 6 + k] = (rot[k, 0] * strips[i, S_NX] + rot[k, 1] * strips[i, S_NY]
+                             + rot[k, 2] * strips[i, S_NZ])
+            geo[i, 9 + k] = (rot[k, 0] * strips[i, S_SX] + rot[k, 1] * strips[i, S_SY]
+                             + rot[k, 2] * strips[i, S_SZ])
+
+
+@njit(cache=True, error_model="numpy")
+def appendage_loads(a, x, r_0b, model, ctrl, rho, rot, work, geo, geo_ctrl, want_diag, tau, elem,
+                    diag):
     """Add the loads of appendage ``a`` (Rb, about CG) to ``tau`` and write them to ``elem``.
 
-    ``rot`` (3x3) and ``work`` (3x3) are scratch arrays. ``diag`` receives the wetted area [m^2],
+    ``rot``, ``work`` (3x3), ``geo`` and ``geo_ctrl`` (see :func:`place_strips`) are scratch
+    arrays. ``diag`` receives the wetted area [m^2],
     the area-weighted angle of attack [rad] and, at the reference strip, the eq. 53-57 sideslip
     psi and angle of attack -theta [rad].
     """
@@ -87,12 +129,7 @@ def appendage_loads(a, x, r_0b, model, ctrl, rho, rot, work, want_diag, tau, ele
     i_ext = int(par[A_CEXT])
     extension = ctrl[i_ext] if i_ext >= 0 else 1.0
     retracted = (1.0 - extension) * par[A_L1]
-    control_rotation(par, ctrl, rot)
-    px, py, pz = par[A_PX], par[A_PY], par[A_PZ]
-    # retraction slides the appendage up along its first panel
-    tx = -retracted * (rot[0, 0] * par[A_DSX] + rot[0, 1] * par[A_DSY] + rot[0, 2] * par[A_DSZ])
-    ty = -retracted * (rot[1, 0] * par[A_DSX] + rot[1, 1] * par[A_DSY] + rot[1, 2] * par[A_DSZ])
-    tz = -retracted * (rot[2, 0] * par[A_DSX] + rot[2, 1] * par[A_DSY] + rot[2, 2] * par[A_DSZ])
+    place_strips(a, model, ctrl, rot, geo, geo_ctrl)
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]  # earth-z row
     u, v, w = x[U], x[V], x[W]
     p, q, r = x[P], x[Q], x[R]
@@ -104,18 +141,13 @@ def appendage_loads(a, x, r_0b, model, ctrl, rho, rot, work, want_diag, tau, ele
     fx_t = fy_t = fz_t = mx_t = my_t = mz_t = 0.0
     i_ref = int(par[A_REF])
     s0 = int(par[A_STRIP0])
+    strips = model.strip
     for i in range(s0, s0 + int(par[A_NSTRIP])):
-        st = model.strip[i]
-        if st[S_ALONG] < retracted:
+        if strips[i, S_ALONG] < retracted:
             continue
-        dx, dy, dz = st[S_X] - px, st[S_Y] - py, st[S_Z] - pz
-        rx = px + rot[0, 0] * dx + rot[0, 1] * dy + rot[0, 2] * dz + tx
-        ry = py + rot[1, 0] * dx + rot[1, 1] * dy + rot[1, 2] * dz + ty
-        rz = pz + rot[2, 0] * dx + rot[2, 1] * dy + rot[2, 2] * dz + tz
-        sx = rot[0, 0] * st[S_SX] + rot[0, 1] * st[S_SY] + rot[0, 2] * st[S_SZ]
-        sy = rot[1, 0] * st[S_SX] + rot[1, 1] * st[S_SY] + rot[1, 2] * st[S_SZ]
-        sz = rot[2, 0] * st[S_SX] + rot[2, 1] * st[S_SY] + rot[2, 2] * st[S_SZ]
-        ds = st[S_DS]
+        rx, ry, rz = geo[i, 0], geo[i, 1], geo[i, 2]
+        sx, sy, sz = geo[i, 9], geo[i, 10], geo[i, 11]
+        ds = strips[i, S_DS]
         z_mid = x[Z0] + e0 * rx + e1 * ry + e2 * rz
         dz_half = 0.5 * ds * (e0 * sx + e1 * sy + e2 * sz)  # earth-z change from centre to tip end
         half = abs(dz_half)
@@ -131,12 +163,8 @@ def appendage_loads(a, x, r_0b, model, ctrl, rho, rot, work, want_diag, tau, ele
         rx += shift * sx
         ry += shift * sy
         rz += shift * sz
-        cx = rot[0, 0] * st[S_CX] + rot[0, 1] * st[S_CY] + rot[0, 2] * st[S_CZ]
-        cy = rot[1, 0] * st[S_CX] + rot[1, 1] * st[S_CY] + rot[1, 2] * st[S_CZ]
-        cz = rot[2, 0] * st[S_CX] + rot[2, 1] * st[S_CY] + rot[2, 2] * st[S_CZ]
-        nx = rot[0, 0] * st[S_NX] + rot[0, 1] * st[S_NY] + rot[0, 2] * st[S_NZ]
-        ny = rot[1, 0] * st[S_NX] + rot[1, 1] * st[S_NY] + rot[1, 2] * st[S_NZ]
-        nz = rot[2, 0] * st[S_NX] + rot[2, 1] * st[S_NY] + rot[2, 2] * st[S_NZ]
+        cx, cy, cz = geo[i, 3], geo[i, 4], geo[i, 5]
+        nx, ny, nz = geo[i, 6], geo[i, 7], geo[i, 8]
         # relative water velocity at the load point
         vx = -(u + q * rz - r * ry)
         vy = -(v + r * rx - p * rz)
@@ -148,17 +176,21 @@ def appendage_loads(a, x, r_0b, model, ctrl, rho, rot, work, want_diag, tau, ele
             continue
         alpha = math.atan2(vn, vc)
         abs_alpha = abs(alpha)
-        sigma = 1.0 / (1.0 + math.exp((alpha_s - abs_alpha) * inv_w))
-        sin_a = math.sin(alpha)
-        cl = st[S_SLOPE] * alpha * (1.0 - sigma) + sigma * 2.0 * sin_a * math.cos(alpha)
-        cd = (cd0 + cd2 * alpha * alpha * (1.0 - sigma) + sigma * 2.0 * sin_a * sin_a
-              + st[S_KI] * cl * cl)
-        area = st[S_AREA] * frac
+        cl = strips[i, S_SLOPE] * alpha
+        cd = cd0 + cd2 * alpha * alpha
+        if abs_alpha > alpha_s - STALL_SKIP * par[A_STALL_W]:
+            # logistic blend towards flat-plate coefficients past the stall angle
+            sigma = 1.0 / (1.0 + math.exp((alpha_s - abs_alpha) * inv_w))
+            sin_a = math.sin(alpha)
+            cl = cl * (1.0 - sigma) + sigma * 2.0 * sin_a * math.cos(alpha)
+            cd = cd0 + cd2 * alpha * alpha * (1.0 - sigma) + sigma * 2.0 * sin_a * sin_a
+        cd += strips[i, S_KI] * cl * cl
+        area = strips[i, S_AREA] * frac
         qa = 0.5 * rho * q2 * area
         lift = qa * cl
         drag = qa * cd
         if frac < 1.0:
-            thick = st[S_THICK]
+            thick = strips[i, S_THICK]
             drag += 0.5 * rho * q2 * c_spray * thick * thick
         speed = math.sqrt(q2)
         # drag along the in-plane flow, lift normal to it towards z_e

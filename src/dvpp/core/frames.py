@@ -20,7 +20,7 @@ import numpy as np
 from numba import njit
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def rotation_zyx(phi, theta, psi, r_0b):
     """Fill ``r_0b`` (3x3) with Rz(psi) Ry(theta) Rx(phi), the body-to-earth rotation (eq. 57)."""
     cf, sf = math.cos(phi), math.sin(phi)
@@ -37,7 +37,7 @@ def rotation_zyx(phi, theta, psi, r_0b):
     r_0b[2, 2] = cf * ct
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def angles_from_rotation(r):
     """Tait-Bryan (phi, theta, psi) [rad] of a rotation matrix built as Rz(psi) Ry(theta) Rx(phi).
 
@@ -59,7 +59,7 @@ def angles_from_rotation(r):
     return phi, theta, psi
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def euler_rates(phi, theta, p, q, r):
     """Tait-Bryan angle rates (dphi, dtheta, dpsi) [rad/s] from body rates (p, q, r) [rad/s].
 
@@ -74,7 +74,7 @@ def euler_rates(phi, theta, p, q, r):
     return dphi, dtheta, dpsi
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def body_rates(phi, theta, dphi, dtheta, dpsi):
     """Body rates (p, q, r) [rad/s] from Tait-Bryan angle rates; inverse of :func:`euler_rates`."""
     cf, sf = math.cos(phi), math.sin(phi)
@@ -85,7 +85,7 @@ def body_rates(phi, theta, dphi, dtheta, dpsi):
     return p, q, r
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def axis_angle_rotation(ux, uy, uz, alpha, r):
     """Fill ``r`` with the rotation of angle ``alpha`` [rad] about the unit axis u (eq. 56)."""
     c = math.cos(alpha)
@@ -102,7 +102,7 @@ def axis_angle_rotation(ux, uy, uz, alpha, r):
     r[2, 2] = uz * uz * t + c
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def effective_angles(vx, vy, vz, work):
     """Effective angles of attack of the flow on an element (thesis §II.4.2, eq. 53-57).
 
@@ -139,7 +139,7 @@ def effective_angles(vx, vy, vz, work):
     return kappa, psi, theta, phi
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def cross(ax, ay, az, bx, by, bz):
     """Cross product a ^ b of two vectors given by components."""
     return ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx

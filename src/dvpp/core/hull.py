@@ -4,7 +4,8 @@ Per hull, at the current pose (calm water):
 
 * Immersed volume V, first moments, wetted area S and immersion depth T come from the
   hydrostatic table built offline from the station offsets (dvpp.preprocess.hull_geometry),
-  interpolated at (z_h, theta, phi), z_h the earth height of the hull's offsets origin. A hull
+  interpolated at (z_h, theta, phi), z_h the earth height of the table origin (the hull's
+  mid-length on its offsets' z = 0, see dvpp.elements.hull). A hull
   leaving the water sees V, S, T -> 0 continuously, and so do all its loads.
 * Buoyancy rho g V, vertical in R0, at the centre of buoyancy.
 * Resistance along the local relative flow at the centre of buoyancy:
@@ -31,7 +32,7 @@ from .layout import (H_FORM, H_LWL, H_NRR, H_OX, H_OY, H_OZ, H_PLO, H_PSTEP, H_T
 VOLUME_EPS = 1e-9  # [m^3] below this a hull is considered clear of the water
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def hull_loads(h, x, r_0b, model, rho, g, nu, hyd, lo, step, want_diag, tau, elem, diag):
     """Add the loads of hull ``h`` (Rb, about CG) to ``tau`` and write them to ``elem`` [N, N m].
 
@@ -39,7 +40,7 @@ def hull_loads(h, x, r_0b, model, rho, g, nu, hyd, lo, step, want_diag, tau, ele
     volume [m^3], wetted area [m^2], immersion depth [m] and Froude number [-].
     """
     par = model.hull_par[h]
-    ox, oy, oz = par[H_OX], par[H_OY], par[H_OZ]
+    ox, oy, oz = par[H_OX], par[H_OY], par[H_OZ]  # table origin in Rb
     for k in range(6):
         elem[k] = 0.0
     z_h = x[Z0] + r_0b[2, 0] * ox + r_0b[2, 1] * oy + r_0b[2, 2] * oz

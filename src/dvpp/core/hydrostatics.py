@@ -42,15 +42,37 @@ pose: each contribution vanishes continuously as an edge leaves the water.
 
 Integration along x uses the trapezoidal rule on the section quantities
 (exact for a prismatic hull and for section properties varying linearly
-between stations, right volume for a hull whose end stations have zero
-area).  Integrands of the form q(x)*x and q(x)*x^2 (V x_B, waterplane first
-and second longitudinal moments) are integrated exactly for q piecewise linear
-between stations, which makes a trimmed wall-sided box exact.
+between stations; a hull whose end stations have zero area gets the right
+volume).  Integrands of the form q(x)*x and q(x)*x^2 (V x_B, A_wp x_F and the
+longitudinal second moment) are instead integrated exactly for q piecewise
+linear between stations (the x-centroid of the area curve that gives V), which
+makes a trimmed wall-sided box exact for any number of stations, where the
+trapezoidal rule on q_i x_i^2 would overestimate I_L of a 2-station box 3x.
+Consequences for the discrete model: the identities dV/dz_h = -A_wp,
+d(V r_B)/dz_h = -A_wp r_F, dV/dphi = -cos(theta) A_wp s_F and BM_T = I_T/V
+(heel) hold exactly; those involving trim (dV/dtheta = A_wp X_F,
+BM_L = I_L/V) hold to O(h^2) (h the station spacing; ~0.5 % on BM_L for a
+25-station Wigley hull).
 
 The waterplane (the section of the hull by z0 = 0, a horizontal plane) is
 inclined by theta to the hull x-axis: moving dx along the hull moves dx/cos(theta)
 in the waterplane.  All waterplane quantities below are *true* in-plane values
 (hence dV/dz_h = -A_wp exactly, the heave stiffness is rho g A_wp).
+
+Continuity: every output is a continuous function of (z_h, theta, phi) except
+where the physical quantity itself jumps: the waterplane quantities and the
+wetted area when a horizontal flat element (flat bottom, deck) reaches the
+water level all at once (level pose), and L_wl when a horizontal keel line
+does.  V, V r_B and T are always continuous (V is C^1: dV/dz_h = -A_wp).
+
+Tables
+------
+:func:`hull_properties_table` tabulates the outputs on a regular grid of
+(q0, theta, phi), q0 = earth height of a reference point (x_ref, 0, z_ref) of
+Rh (:func:`reference_height`; x_ref = z_ref = 0 gives z_h itself).  A
+reference point at mid-length makes V nearly linear in trim at fixed q0 and
+halves the heave range the grid must span.  :func:`hydrostatics_lookup` maps a
+pose to q0 and interpolates (hot path, no allocation).
 
 Outputs (``out`` indices, see the IDX_* constants and OUTPUT_NAMES)
 -------------------------------------------------------------------
@@ -64,9 +86,14 @@ Outputs (``out`` indices, see the IDX_* constants and OUTPUT_NAMES)
  6 I_T      second moment of the waterplane about the line through its
             centroid parallel to the waterplane's longitudinal direction
             (projection of the hull x-axis); BM_T = I_T / V [m^4]
- 7 L_wl     waterline length: x-extent (in Rh) of the wetted stations, the ends
-            interpolated linearly between the last wet and first dry station
-            on the station's maximum immersion depth [m]
+ 7 L_wl     waterline length [m], measured along x in Rh: the wetted length
+            of the station range, i.e. the sum over station intervals of
+            the whole interval if both stations are wet (some point below
+            the water), else the part on the wet side of the zero of the
+            linearly interpolated station immersion depth.  Equals the x-extent
+            of the wetted stations (ends interpolated) when they are contiguous;
+            continuous in the pose (except when a horizontal keel line touches
+            the water all at once, where the physical quantity jumps).
  8 T        maximum immersion depth max(-z0) over the station points, 0 if dry [m]
  9 A*x_F    first moments of the waterplane area (its centroid F in Rh) [m^3]
 10 A*y_F
@@ -141,8 +168,10 @@ def _edge(sp, wp, sq, wq, area2, ms, mw, girth, chord, c1, c2):
         ds = bs - sp
         dw = bw - wp
         girth += math.sqrt(ds * ds + dw * dw)
-    elif wq < 0.0:  # entry at I = (si, 0)
-        si = sp + wp / (wp - wq) * (sq - sp)
+    elif wq < 0.0:  # entry at I = (si, 0), computed from the wet end as for
+        # an exit, so that an edge traversed both ways (zero-width stem) cancels
+        # exactly
+        si = sq + wq / (wq - wp) * (sp - sq)
         s2 = si * si
         chord -= si
         c1 -= s2
@@ -224,10 +253,11 @@ def _section(st_z, st_hb, i, n, sphi, cphi, w_c):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _prepare_pose(st_n, st_z, st_hb, sph, cph, ps, pw, pfull):
+def _prepare_pose(st_n, st_z, st_hb, sph, cph, ps, pw, pl, pfull):
     """Rotate every station polygon into (s, w) for one heel (table builder).
 
     ps[i, k], pw[i, k]: vertex k of the closed polygon of station i (k < 2n);
+    pl[i, k]: length of the edge from vertex k-1 (mod 2n) to vertex k;
     pfull[i] = (area, int s dA, int w dA, perimeter, min w, max w) of the
     whole section.
     """
@@ -269,7 +299,9 @@ def _prepare_pose(st_n, st_z, st_hb, sph, cph, ps, pw, pfull):
                 mw += (wp + wq) * cross
                 ds = sq - sp
                 dw = wq - wp
-                per += math.sqrt(ds * ds + dw * dw)
+                ln = math.sqrt(ds * ds + dw * dw)
+                pl[i, k] = ln
+                per += ln
                 sp = sq
                 wp = wq
         pfull[i, 0] = 0.5 * area2
@@ -281,7 +313,7 @@ def _prepare_pose(st_n, st_z, st_hb, sph, cph, ps, pw, pfull):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _section_pre(ps, pw, pfull, i, n, w_c):
+def _section_pre(ps, pw, pl, pfull, i, n, w_c):
     """Same as :func:`_section` from the pre-rotated polygon of station i."""
     if n <= 0:
         return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, math.inf
@@ -304,9 +336,16 @@ def _section_pre(ps, pw, pfull, i, n, w_c):
     for k in range(m):
         sq = ps[i, k]
         wq = pw[i, k] - w_c
-        area2, ms, mw, girth, chord, c1, c2 = _edge(
-            sp, wp, sq, wq, area2, ms, mw, girth, chord, c1, c2
-        )
+        if wp < 0.0 and wq < 0.0:  # wholly immersed edge: stored length
+            cross = sp * wq - sq * wp
+            area2 += cross
+            ms += (sp + sq) * cross
+            mw += (wp + wq) * cross
+            girth += pl[i, k]
+        else:
+            area2, ms, mw, girth, chord, c1, c2 = _edge(
+                sp, wp, sq, wq, area2, ms, mw, girth, chord, c1, c2
+            )
         sp = sq
         wp = wq
     return 0.5 * area2, ms / 6.0, mw / 6.0, girth, chord, 0.5 * c1, c2 / 3.0, wmin
@@ -329,18 +368,18 @@ def hull_properties(st_x, st_n, st_z, st_hb, z_h, theta, phi, out):
     _hull_properties_impl(
         st_x, st_n, st_z, st_hb, z_h,
         math.sin(theta), math.cos(theta), math.sin(phi), math.cos(phi),
-        out, st_z, st_z, st_z, False,
+        out, st_z, st_z, st_z, st_z, False,
     )
 
 
 @numba.njit(cache=True, error_model="numpy")
 def _hull_properties_impl(
-    st_x, st_n, st_z, st_hb, z_h, sth, cth, sph, cph, out, ps, pw, pfull, use_pre
+    st_x, st_n, st_z, st_hb, z_h, sth, cth, sph, cph, out, ps, pw, pl, pfull, use_pre
 ):
     """Kernel of :func:`hull_properties` (angles given by sine and cosine).
 
     With ``use_pre`` the sections are evaluated from the pre-rotated polygons
-    ``ps, pw, pfull`` of :func:`_prepare_pose` (same heel), else directly
+    ``ps, pw, pl, pfull`` of :func:`_prepare_pose` (same heel), else directly
     from the offsets (the three arrays are then unused placeholders).
     """
     ns = st_x.shape[0]
@@ -358,9 +397,7 @@ def _hull_properties_impl(
     as1 = 0.0
     as2 = 0.0
     depth_max = 0.0
-    x_aft = 0.0
-    x_fwd = 0.0
-    found_aft = False
+    lwl = 0.0
 
     # previous-station values
     xp = 0.0
@@ -379,7 +416,7 @@ def _hull_properties_impl(
         x = st_x[i]
         w_c = (sth * x - z_h) / cth
         if use_pre:
-            a, ms, mw, g, ch, c1, c2, wmin = _section_pre(ps, pw, pfull, i, st_n[i], w_c)
+            a, ms, mw, g, ch, c1, c2, wmin = _section_pre(ps, pw, pl, pfull, i, st_n[i], w_c)
         else:
             a, ms, mw, g, ch, c1, c2, wmin = _section(st_z, st_hb, i, st_n[i], sph, cph, w_c)
         mw_abs = mw + w_c * a  # int w dA
@@ -390,22 +427,21 @@ def _hull_properties_impl(
         cz = -sph * c1 + cph * w_c * ch
         d = -cth * wmin  # maximum immersion depth of the station (-inf if empty)
 
-        if d > 0.0:
-            if d > depth_max:
-                depth_max = d
-            if not found_aft:
-                found_aft = True
-                if i == 0:
-                    x_aft = x
-                else:
-                    x_aft = x - (x - xp) * d / (d - d_p)
-            if i == ns - 1:
-                x_fwd = x
-        elif i > 0 and d_p > 0.0:
-            x_fwd = xp + (x - xp) * d_p / (d_p - d)
+        if d > depth_max:
+            depth_max = d
 
         if i > 0:
             h = x - xp
+            # wetted length of [xp, x]: whole if both stations are wet, else
+            # the part on the wet side of the zero of the linearly
+            # interpolated station depth (continuous in the pose)
+            if d > 0.0:
+                if d_p > 0.0:
+                    lwl += h
+                else:
+                    lwl += h * d / (d - d_p)
+            elif d_p > 0.0:
+                lwl += h * d_p / (d_p - d)
             h2 = 0.5 * h
             h6 = h / 6.0
             h12 = h / 12.0
@@ -461,7 +497,7 @@ def _hull_properties_impl(
     out[4] = wet
     out[5] = awp * inv_c
     out[6] = i_t
-    out[7] = x_fwd - x_aft if found_aft else 0.0
+    out[7] = lwl
     out[8] = depth_max
     out[9] = ax * inv_c
     out[10] = ay * inv_c
@@ -525,12 +561,13 @@ def hull_properties_table(
     mmax = 2 * st_z.shape[1]
     ps = np.empty((ns, mmax))
     pw = np.empty((ns, mmax))
+    pl = np.empty((ns, mmax))
     pfull = np.empty((ns, 6))
     for k in range(nph):
         ph = ph_lo + k * ph_step
         sph = math.sin(ph)
         cph = math.cos(ph)
-        _prepare_pose(st_n, st_z, st_hb, sph, cph, ps, pw, pfull)
+        _prepare_pose(st_n, st_z, st_hb, sph, cph, ps, pw, pl, pfull)
         for j in range(nth):
             th = th_lo + j * th_step
             sth = math.sin(th)
@@ -565,7 +602,7 @@ def hull_properties_table(
                     continue
                 _hull_properties_impl(
                     st_x, st_n, st_z, st_hb, z_h, sth, cth, sph, cph,
-                    buf, ps, pw, pfull, True,
+                    buf, ps, pw, pl, pfull, True,
                 )
                 for m in range(N_OUT):
                     table[i, j, k, m] = buf[m]

@@ -21,7 +21,7 @@ from .layout import (B_CAPSIZE, B_PITCHPOLE, PHI, PSI, ST_CAPSIZE, ST_NAN, ST_OK
 from .loads import evaluate_controls, is_finite, state_derivative, total_loads
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def apply_dirac(x, dof, amount):
     """Displace the state ``x`` in place by ``amount`` [m or rad] along DOF ``dof`` (0..5)."""
     if dof == 0:
@@ -36,7 +36,7 @@ def apply_dirac(x, dof, amount):
         x[dof] += amount
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def rk4_step(t, dt, x, model, scr, k1, k2, k3, k4, xt):
     """Advance ``x`` in place by one classical Runge-Kutta step of ``dt`` [s]."""
     n = x.shape[0]
@@ -54,7 +54,7 @@ def rk4_step(t, dt, x, model, scr, k1, k2, k3, k4, xt):
         x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def record(j, t, x, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag, rec_ctrl):
     """Store the state at time ``t`` and its loads and diagnostics in row ``j``."""
     total_loads(t, x, model, scr, True, scr.tau)
@@ -72,7 +72,7 @@ def record(j, t, x, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag, rec_c
         rec_ctrl[j, c] = scr.ctrl[c]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def integrate(x_init, t0, n_steps, dt, record_every, model, scr,
               rec_t, rec_x, rec_tau, rec_elem, rec_diag, rec_ctrl):
     """Integrate ``n_steps`` RK4 steps of ``dt`` [s] from (t0, x_init).

@@ -24,7 +24,7 @@ B_BAUMGARTE = 7  # velocity-constraint drift correction rate of locked DOFs [1/s
 N_BODY = 8
 
 # --- hulls (one row per hull); hydrostatic tables in model.hull_tab[h, iz, itheta, iphi, k]
-H_OX, H_OY, H_OZ = 0, 1, 2  # offsets origin in Rb [m]
+H_OX, H_OY, H_OZ = 0, 1, 2  # hydrostatic-table origin (mid-length, offsets z = 0) in Rb [m]
 H_LWL = 3  # reference length for Froude / Reynolds [m]
 H_FORM = 4  # form factor k in (1 + k) C_f [-]
 H_NRR = 5  # number of points of the residuary table

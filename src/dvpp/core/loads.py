@@ -14,13 +14,13 @@ from .frames import euler_rates, rotation_zyx
 from .hull import hull_loads
 from .interp import interp1
 from .layout import (B_BAUMGARTE, B_G, B_MASS, B_NU_W, B_RHO_A, B_RHO_W, H_PLO, H_PSTEP, H_TLO,
-                     H_TSTEP, PHI, PSI, THETA, U)
+                     H_TSTEP, PHI, PSI, THETA, U, W_ZREF)
 from .rigid_body import body_accelerations
 from .sail import sail_loads
-from .wind import time_factors
+from .wind import time_factors, true_wind_velocity
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def evaluate_controls(t, model, ctrl):
     """Write the value of every control channel at time ``t`` [s] into ``ctrl``."""
     for c in range(model.ctrl_t.shape[0]):
@@ -28,7 +28,7 @@ def evaluate_controls(t, model, ctrl):
         ctrl[c] = interp1(model.ctrl_t[c, :n], model.ctrl_v[c, :n], t)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def outside_table(theta, phi, par, shape):
     """True if the attitude [rad] is outside the angular range of a hull's hydrostatic table."""
     t_hi = par[H_TLO] + (shape[2] - 1) * par[H_TSTEP]
@@ -36,7 +36,7 @@ def outside_table(theta, phi, par, shape):
     return theta < par[H_TLO] or theta > t_hi or phi < par[H_PLO] or phi > p_hi
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def total_loads(t, x, model, scr, want_diag, tau):
     """Total generalised force ``tau`` (6) [N, N m] in Rb about the CG at time ``t`` and state ``x``.
 
@@ -47,6 +47,8 @@ def total_loads(t, x, model, scr, want_diag, tau):
     r_0b = scr.r_0b
     rotation_zyx(x[PHI], x[THETA], x[PSI], r_0b)
     wind_f, wind_d = time_factors(t, model.wind_par, model.wind_t, model.wind_f, model.wind_d)
+    wind_ref_x, wind_ref_y = true_wind_velocity(model.wind_par[W_ZREF], wind_f, wind_d,
+                                                model.wind_par)
     mg = body[B_MASS] * body[B_G]
     tau[0] = -mg * r_0b[2, 0]
     tau[1] = -mg * r_0b[2, 1]
@@ -64,12 +66,13 @@ def total_loads(t, x, model, scr, want_diag, tau):
             scr.oob[h] += 1.0
     for a in range(n_app):
         e = n_hull + a
-        appendage_loads(a, x, r_0b, model, scr.ctrl, rho_w, scr.rot, scr.work, want_diag, tau,
+        appendage_loads(a, x, r_0b, model, scr.ctrl, rho_w, scr.rot, scr.work, scr.strip_geo,
+                        scr.strip_ctrl, want_diag, tau,
                         scr.elem[e], scr.diag[e])
     rho_a = body[B_RHO_A]
     for s in range(model.sail_par.shape[0]):
         e = n_hull + n_app + s
-        sail_loads(s, x, r_0b, model, scr.ctrl, rho_a, wind_f, wind_d, want_diag, tau,
+        sail_loads(s, x, r_0b, model, scr.ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag, tau,
                    scr.elem[e], scr.diag[e])
     damp = model.damping
     for i in range(6):
@@ -84,7 +87,7 @@ def total_loads(t, x, model, scr, want_diag, tau):
                 tau[i] += imp[k, 2 + i]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def accelerations(t, x, model, scr, want_diag):
     """Loads into ``scr.tau`` and the constrained body accelerations nu_dot into ``scr.acc``."""
     total_loads(t, x, model, scr, want_diag, scr.tau)
@@ -93,7 +96,7 @@ def accelerations(t, x, model, scr, want_diag):
                        model.lock_value, body[B_BAUMGARTE], scr.ka, scr.ks, scr.acc)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def state_derivative(t, x, model, scr, dx):
     """Time derivative ``dx`` (12) of the state ``x``: eta_dot (R0) then nu_dot (Rb)."""
     accelerations(t, x, model, scr, False)
@@ -109,7 +112,7 @@ def state_derivative(t, x, model, scr, dx):
         dx[6 + i] = scr.acc[i]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def is_finite(x):
     """True if every entry of ``x`` is finite."""
     for i in range(x.shape[0]):

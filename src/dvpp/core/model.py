@@ -57,6 +57,8 @@ Scratch = namedtuple(
         "elem",  # (n_elem, 6) per-element loads in Rb about CG
         "diag",  # (n_elem, N_DIAG) per-element diagnostics
         "oob",  # (n_elem,) count of evaluations outside a table's domain
+        "strip_geo",  # (n_strip, 12) controlled strip geometry (dvpp.core.appendage)
+        "strip_ctrl",  # (n_app, 3) controls the cached geometry was computed for
     ],
 )
 
@@ -82,4 +84,6 @@ def make_scratch(model):
         elem=np.zeros((max(n_elem, 1), 6)),
         diag=np.zeros((max(n_elem, 1), N_DIAG)),
         oob=np.zeros(max(n_elem, 1)),
+        strip_geo=np.zeros((max(model.strip.shape[0], 1), 12)),
+        strip_ctrl=np.full((max(model.app_par.shape[0], 1), 3), np.nan),
     )

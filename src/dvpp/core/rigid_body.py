@@ -26,7 +26,7 @@ from .frames import euler_rates
 from .layout import PHI, THETA, U, V, W, P, Q, R
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def constraint_row(k, phi, theta, dphi, dtheta, row, drow):
     """Row a_k (on nu) of the locked-DOF constraint k and its time derivative a_dot_k.
 
@@ -68,7 +68,7 @@ def constraint_row(k, phi, theta, dphi, dtheta, row, drow):
         drow[5] = (-sf * dphi * ct + cf * st * dtheta) / (ct * ct)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def body_accelerations(x, tau, mass, inertia, minv, locked, lock_value, beta, work_a, work_s, acc):
     """Accelerations nu_dot [m/s^2, rad/s^2] in Rb for the generalised force ``tau`` (Rb, about CG).
 

@@ -22,14 +22,16 @@ from numba import njit
 from .interp import interp1
 from .layout import (KIND_WINDAGE, P, Q, R, SL_AREA, SL_CDA, SL_CFLAT, SL_CREEF, SL_FRAC,
                      SL_HEFF, SL_KIND, SL_NTAB, SL_X, SL_Y, SL_Z, SL_ZFOOT, U, V, W, Z0)
-from .wind import true_wind_velocity
+from .wind import gradient_factor
 
 
-@njit(cache=True)
-def sail_loads(s, x, r_0b, model, ctrl, rho_a, wind_f, wind_d, want_diag, tau, elem, diag):
+@njit(cache=True, error_model="numpy")
+def sail_loads(s, x, r_0b, model, ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag, tau, elem,
+               diag):
     """Add the loads of sail or windage ``s`` (Rb, about CG) to ``tau``; write them to ``elem``.
 
-    ``wind_f`` [-] and ``wind_d`` [rad] are the wind time factors at the current time. ``diag``
+    ``(wind_ref_x, wind_ref_y)`` [m/s] is the true wind in R0 at the reference height at the
+    current time; the gradient scales it to the CE height. ``diag``
     receives the effective AWA [rad] (signed: > 0 wind from port), AWS [m/s], cl and cd [-].
     """
     par = model.sail_par[s]
@@ -48,7 +50,8 @@ def sail_loads(s, x, r_0b, model, ctrl, rho_a, wind_f, wind_d, want_diag, tau, e
         twist = 1.0 - 0.203 * (1.0 - flat) - 0.451 * (1.0 - flat) * (1.0 - par[SL_FRAC])
         cez = z_foot + (cez - z_foot) * twist * math.sqrt(reef)
     z_ce = x[Z0] + r_0b[2, 0] * cex + r_0b[2, 1] * cey + r_0b[2, 2] * cez
-    w0x, w0y = true_wind_velocity(z_ce, wind_f, wind_d, model.wind_par)
+    grad = gradient_factor(z_ce, model.wind_par)
+    w0x, w0y = wind_ref_x * grad, wind_ref_y * grad
     p, q, r = x[P], x[Q], x[R]
     wx = r_0b[0, 0] * w0x + r_0b[1, 0] * w0y - (x[U] + q * cez - r * cey)
     wy = r_0b[0, 1] * w0x + r_0b[1, 1] * w0y - (x[V] + r * cex - p * cez)

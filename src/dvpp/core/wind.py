@@ -18,7 +18,7 @@ from .interp import interp1
 from .layout import LAW_LOG, LAW_POWER, W_CHI, W_EXP, W_LAW, W_NTAB, W_TWS, W_Z0, W_ZREF
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def gradient_factor(z0, wind_par):
     """Ratio of the wind speed at height ``z0`` [m] to the speed at the reference height."""
     law = int(wind_par[W_LAW])
@@ -32,7 +32,7 @@ def gradient_factor(z0, wind_par):
     return 1.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def time_factors(t, wind_par, wind_t, wind_f, wind_d):
     """Speed factor [-] and direction change [rad] of the true wind at time ``t`` [s]."""
     n = int(wind_par[W_NTAB])
@@ -41,7 +41,7 @@ def time_factors(t, wind_par, wind_t, wind_f, wind_d):
     return interp1(wind_t[:n], wind_f[:n], t), interp1(wind_t[:n], wind_d[:n], t)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def true_wind_velocity(z0, speed_factor, direction_change, wind_par):
     """True wind velocity (w_x0, w_y0) [m/s] in R0 at height ``z0`` [m]."""
     speed = wind_par[W_TWS] * speed_factor * gradient_factor(z0, wind_par)

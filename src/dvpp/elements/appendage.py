@@ -96,7 +96,7 @@ def panels(app):
         y_t = y_in if tip.direction == "inboard" else -y_in
         beta = tip.angle
         span_dir = np.array([0.0, y_t * math.sin(beta), math.cos(beta)])
-        normal = y_t * np.array([0.0, -math.cos(beta), math.sin(beta)])
+        normal = np.array([0.0, -y_t * math.cos(beta), math.sin(beta)])
         area = 0.5 * (tip.chord_root + tip.chord_tip) * tip.span
         out.append(Panel(elbow, span_dir, aft, normal, tip.span, tip.chord_root, tip.chord_tip,
                          tip.thickness_ratio, tip.n_strips, 2.0 * tip.span ** 2 / area,
@@ -142,7 +142,7 @@ def pack_appendage(app, index, strip0, cg_design, controls, active):
     this appendage ('rake', 'extension', 'rudder_angle') to channel indices.
     """
     y_in = inboard_sign(app.side)
-    impl = _rot_z(app.yaw) @ _rot_x(y_in * app.cant)
+    impl = _rot_z(app.yaw) @ _rot_x(-y_in * app.cant)
     root_b = np.asarray(app.root, dtype=float) - cg_design
     sec = app.section
     rows = []

@@ -239,7 +239,7 @@ def build_hydrostatic_table(
     phi_range=(math.radians(-40.0), math.radians(40.0)),
     n=(None, 31, 81),
     dz=None,
-    x_ref=None,
+    x_ref=0.0,
     z_ref=0.0,
 ):
     """Tabulate the hydrostatic properties on a regular (q0, theta, phi) grid.
@@ -256,9 +256,14 @@ def build_hydrostatic_table(
         picks the number of heights from ``dz``.
     dz : target height step [m] when nq is None; default
         clip(hull length / 600, 0.02, 0.05) (2 cm up to a 12 m hull, 5 cm from 30 m).
-    x_ref, z_ref : reference point (x_ref, 0, z_ref) in Rh whose earth height is
-        the first table axis; default x_ref = mid-length of the stations,
-        z_ref = 0.  Pass x_ref=0, z_ref=0 to tabulate on z_h itself.
+    x_ref, z_ref : reference point (x_ref, 0, z_ref) in Rh whose earth height q0
+        is the first table axis (q0 = z_h - sin(theta) x_ref
+        + cos(theta) cos(phi) z_ref).  Default (0, 0): the axis is z_h itself.
+        ``x_ref="mid"`` uses the mid-length of the stations.  Put the offsets
+        origin (or x_ref) near mid-length: trim then rotates the hull about a
+        point of the waterline band, which keeps V nearly linear in trim at
+        fixed q0 (accurate trilinear interpolation) and roughly halves the
+        height range the grid must span compared with an origin at one end.
 
     Returns
     -------
@@ -268,7 +273,9 @@ def build_hydrostatic_table(
         st_x, st_n, st_z, st_hb = stations
     else:
         st_x, st_n, st_z, st_hb = pack_stations(stations)
-    if x_ref is None:
+    if isinstance(x_ref, str):
+        if x_ref != "mid":
+            raise ValueError("x_ref must be a float or 'mid'")
         x_ref = 0.5 * float(st_x[0] + st_x[-1])
     x_ref = float(x_ref)
     z_ref = float(z_ref)

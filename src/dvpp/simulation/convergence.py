@@ -21,13 +21,21 @@ def _settings_change(scenario):
             or w.table is not None)
 
 
+def last_perturbation_time(scenario):
+    """End time [s] of the last perturbation or wind change (0 if there is none)."""
+    ends = [0.0]
+    for p in scenario.perturbations:
+        ends.append(p.at + (getattr(p, "duration", None) or 0.0))
+    for ch in scenario.wind.changes:
+        ends.append(ch.at + (ch.duration or 0.0))
+    if scenario.wind.table is not None:
+        ends.append(max(scenario.wind.table.time))
+    return max(ends)
+
+
 def convergence_time(ds, scenario, equilibrium):
     """Convergence time [s] of a result Dataset, or None (see module docstring)."""
-    if not scenario.perturbations:
-        t_pert = 0.0
-    else:
-        t_pert = max(p.at + getattr(p, "duration", 0.0) if p.type != "dirac" else p.at
-                     for p in scenario.perturbations)
+    t_pert = last_perturbation_time(scenario)
     t = ds["time"].values
     after = t >= t_pert
     if not np.any(after):

@@ -82,6 +82,37 @@ def wind_direction_to(scenario):
     return from_angle + math.pi
 
 
+def tack_sign(scenario):
+    """+1 when the true wind comes over port at the initial heading (port tack), else -1."""
+    wind = scenario.wind
+    if wind.twa is not None:
+        return 1.0 if wind.tack == "port" else -1.0
+    from_angle = -wind.twd  # R0 angle the wind comes from
+    relative = math.atan2(math.sin(from_angle - scenario.heading),
+                          math.cos(from_angle - scenario.heading))
+    return 1.0 if relative >= 0.0 else -1.0
+
+
+def dirac_table(perturbations, locked, tack):
+    """(n, 3) rows (time [s], DOF index, displacement) of the Dirac perturbations.
+
+    Roll and sway amounts are given to leeward (more heel, drift to leeward) like heel and
+    leeway, so they take the tack's sign; a Dirac on a locked DOF has no effect and is dropped.
+    """
+    rows = []
+    for p in perturbations:
+        if p.type != "dirac" or p.dof in locked:
+            continue
+        k = L.DOF_NAMES.index(p.dof)
+        amount = p.amount
+        if p.dof == "roll":
+            amount *= tack
+        elif p.dof == "sway":
+            amount *= -tack
+        rows.append([p.at, k, amount])
+    return np.asarray(sorted(rows), float).reshape(-1, 3)
+
+
 def wind_time_table(wind):
     """Piecewise-linear (time [s], speed factor [-], direction change [rad, R0 sense]).
 
@@ -160,7 +191,7 @@ def build_model(boat, scenario):
     """Pack a validated boat and scenario (dvpp.config objects) into a :class:`BuiltModel`."""
     mp = mass_properties(boat)
     cg = mp.cg_design
-    tack = 1.0 if (scenario.wind.twa is None or scenario.wind.tack == "port") else -1.0
+    tack = tack_sign(scenario)
     windward_side = "port" if tack > 0 else "starboard"
     names, kinds = [], []
     # hulls
@@ -248,8 +279,6 @@ def build_model(boat, scenario):
                                               scenario.simulation.duration)
     impulses = [[p.at, p.at + p.duration, *p.force, *p.moment]
                 for p in scenario.perturbations if p.type == "impulse"]
-    diracs = sorted([[p.at, L.DOF_NAMES.index(p.dof), p.amount]
-                     for p in scenario.perturbations if p.type == "dirac"])
     model = Model(
         body=body,
         inertia=mp.inertia.copy(),
@@ -275,7 +304,7 @@ def build_model(boat, scenario):
         ctrl_v=ctrl_v,
         ctrl_n=ctrl_n,
         impulse=np.asarray(impulses, float).reshape(-1, 8),
-        dirac=np.asarray(diracs, float).reshape(-1, 3),
+        dirac=dirac_table(scenario.perturbations, scenario.dofs.locked, tack),
     )
     return BuiltModel(
         model=model, boat=boat, scenario=scenario, mass=mp, element_names=names,

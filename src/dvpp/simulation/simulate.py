@@ -14,12 +14,11 @@ import numpy as np
 
 from dvpp.core import layout as L
 from dvpp.core.integrate import integrate
-from dvpp.core.rigid_body import constraint_row
 from dvpp.equilibrium import solve_equilibrium
 from dvpp.simulation.convergence import convergence_time
 from dvpp.simulation.model import control_schedule
 from dvpp.simulation.results import make_dataset
-from dvpp.simulation.state import state_from_attitude, z0_for_ride_height
+from dvpp.simulation.state import lock_values, state_from_attitude, z0_for_ride_height
 
 N_CHUNKS = 50
 
@@ -54,17 +53,6 @@ def initial_state(built, equilibrium):
     return x, built.control_base.copy()
 
 
-def _lock_values(x, locked):
-    """Constrained rate of each locked DOF, taken from the initial state."""
-    row, drow = np.zeros(6), np.zeros(6)
-    values = np.zeros(6)
-    for k in range(6):
-        if locked[k]:
-            constraint_row(k, x[L.PHI], x[L.THETA], 0.0, 0.0, row, drow)
-            values[k] = row @ x[L.U:]
-    return values
-
-
 def simulate(built, equilibrium=None, progress=None):
     """Run the scenario of ``built`` (a BuiltModel); ``progress(fraction)`` is called per chunk.
 
@@ -80,7 +68,7 @@ def simulate(built, equilibrium=None, progress=None):
     ctrl_t, ctrl_v, ctrl_n = control_schedule(base, built.control_names, sc.perturbations,
                                               sim.duration)
     model.ctrl_t[:, :], model.ctrl_v[:, :], model.ctrl_n[:] = ctrl_t, ctrl_v, ctrl_n
-    model.lock_value[:] = _lock_values(x0, model.locked)
+    model.lock_value[:] = lock_values(x0, model.locked)
     dt = sim.dt
     n_steps = int(round(sim.duration / dt))
     every = max(int(round(sim.record_every / dt)), 1)

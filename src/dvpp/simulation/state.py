@@ -14,6 +14,7 @@ import numpy as np
 
 from dvpp.core import layout as L
 from dvpp.core.frames import rotation_matrix
+from dvpp.core.rigid_body import constraint_row
 
 
 def state_from_attitude(boat_speed, leeway, heel, trim, z0, heading, tack_sign):
@@ -71,3 +72,14 @@ def readable_states(x, tack_sign, points_b):
         "heading": psi,
         "ride_height": lowest_point_height(x, points_b),
     }
+
+
+def lock_values(x, locked):
+    """Constrained rate of each locked DOF (heading-frame velocities, Tait-Bryan rates) at ``x``."""
+    row, drow = np.zeros(6), np.zeros(6)
+    values = np.zeros(6)
+    for k in range(6):
+        if locked[k]:
+            constraint_row(k, x[L.PHI], x[L.THETA], 0.0, 0.0, row, drow)
+            values[k] = row @ x[L.U:]
+    return values

@@ -1,0 +1,30 @@
+# dvpp — set-up, demo, tests and benchmarks on a machine with only python3.
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+
+.PHONY: demo test bench install clean
+
+# (Re)create the virtual environment when it is missing or pyproject.toml changed.
+$(STAMP): pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e ".[test]"
+	touch $(STAMP)
+
+install: $(STAMP)
+
+demo: $(STAMP)
+	$(PY) -m dvpp simulate boats/ultime32.yaml --scenario scenarios/heave_dirac.yaml --out demo-output
+
+test: $(STAMP)
+	$(VENV)/bin/lint-imports
+	$(PY) -m pytest -q -n 2
+
+bench: $(STAMP)
+	$(PY) bench/run_bench.py --out bench/results.json
+
+clean:
+	rm -rf demo-output out bench/results.json .pytest_cache
+	find . -name __pycache__ -prune -exec rm -rf {} +

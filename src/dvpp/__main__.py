@@ -1,0 +1,5 @@
+"""``python -m dvpp``: the dvpp command line."""
+
+from dvpp.cli import main
+
+main()

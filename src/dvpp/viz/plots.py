@@ -1,0 +1,63 @@
+"""Time-series plots of a simulation result (PNG), in the designer's units."""
+
+import math
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+KN = 1852.0 / 3600.0
+DEG = 180.0 / math.pi
+
+PANELS = [
+    ("motions", [("boat_speed", KN, "boat speed [kn]", False), ("heel", 1 / DEG, "heel [deg]", False),
+                 ("trim", 1 / DEG, "trim [deg]", False), ("leeway", 1 / DEG, "leeway [deg]", False),
+                 ("ride_height", 1.0, "ride height [m]", False), ("z0", 1.0, "heave z0 [m]", False)]),
+    ("wind", [("awa", 1 / DEG, "AWA [deg]", False), ("aws", KN, "AWS [kn]", False)]),
+]
+
+
+def plot_motions(ds, path, title=None):
+    """Boat speed, heel, trim, leeway, ride height, heave and apparent wind vs time."""
+    names = [v for _, group in PANELS for v in group if v[0] in ds]
+    fig, axes = plt.subplots(len(names), 1, figsize=(9, 1.7 * len(names)), sharex=True)
+    t = ds["time"].values
+    for ax, (var, scale, label, _) in zip(axes, names):
+        ax.plot(t, ds[var].values / scale, lw=1.0)
+        ax.set_ylabel(label, fontsize=8)
+        ax.grid(alpha=0.3)
+    axes[-1].set_xlabel("time [s]")
+    fig.suptitle(title or ds.attrs.get("title", ""), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def plot_element_loads(ds, path):
+    """Vertical and side force of every element vs time [kN]."""
+    fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    t = ds["time"].values
+    for e, name in enumerate(ds["element"].values):
+        fz = ds["element_force"].values[:, e, 2] / 1e3
+        fy = ds["element_force"].values[:, e, 1] / 1e3
+        if abs(fz).max() > 1e-3 or abs(fy).max() > 1e-3:
+            axes[0].plot(t, fz, lw=1.0, label=str(name))
+            axes[1].plot(t, fy, lw=1.0, label=str(name))
+    axes[0].set_ylabel("Fz (Rb) [kN]")
+    axes[1].set_ylabel("Fy (Rb) [kN]")
+    axes[1].set_xlabel("time [s]")
+    axes[0].legend(fontsize=7, ncol=3)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def write_plots(ds, out_dir):
+    """Write motions.png and element_loads.png into ``out_dir``; return the paths."""
+    paths = [out_dir / "motions.png", out_dir / "element_loads.png"]
+    plot_motions(ds, paths[0])
+    plot_element_loads(ds, paths[1])
+    return paths
