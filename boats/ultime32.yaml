@@ -69,7 +69,8 @@ appendages:
   # Cant 20 deg: the shaft leans outboard going down, so that leeway pushes it down (the Fy/Fz
   # coupling that makes cant heave-stabilising, Part III §1.5); tip-shaft angle 75 deg: the tip
   # points inboard 5 deg below the horizontal upright and is about level at the sailing heel.
-  # Shaft 4.0 m + tip 3.6 m keep the draught within the 5 m of Table 1. Sections: 12-14 % thick
+  # Shaft 4.0 m + tip 3.6 m keep the draught within the 5 m of Table 1. Strips: 6 per foil
+  # panel, 4 per rudder panel, 6 on the board (midpoint rule; the lift slope changes < 1 %). Sections: 12-14 % thick
   # foil profiles, stall at 12 deg. Rake 3.5 deg (tip forward) sets the tip's angle of attack.
   - name: foil_port
     kind: l_foil
@@ -79,8 +80,8 @@ appendages:
     rake: "3.5 deg"
     retract_when_windward: true
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.0065, cd2: 0.3}
-    shaft: {span: "4.0 m", chord_root: "0.95 m", chord_tip: "0.85 m", thickness_ratio: 0.14, n_strips: 8}
-    tip: {span: "3.6 m", chord_root: "0.85 m", chord_tip: "0.45 m", thickness_ratio: 0.12, n_strips: 8, angle: "75 deg", direction: inboard}
+    shaft: {span: "4.0 m", chord_root: "0.95 m", chord_tip: "0.85 m", thickness_ratio: 0.14, n_strips: 6}
+    tip: {span: "3.6 m", chord_root: "0.85 m", chord_tip: "0.45 m", thickness_ratio: 0.12, n_strips: 6, angle: "75 deg", direction: inboard}
   - name: foil_starboard
     kind: l_foil
     side: starboard
@@ -89,38 +90,38 @@ appendages:
     rake: "3.5 deg"
     retract_when_windward: true
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.0065, cd2: 0.3}
-    shaft: {span: "4.0 m", chord_root: "0.95 m", chord_tip: "0.85 m", thickness_ratio: 0.14, n_strips: 8}
-    tip: {span: "3.6 m", chord_root: "0.85 m", chord_tip: "0.45 m", thickness_ratio: 0.12, n_strips: 8, angle: "75 deg", direction: inboard}
+    shaft: {span: "4.0 m", chord_root: "0.95 m", chord_tip: "0.85 m", thickness_ratio: 0.14, n_strips: 6}
+    tip: {span: "3.6 m", chord_root: "0.85 m", chord_tip: "0.45 m", thickness_ratio: 0.12, n_strips: 6, angle: "75 deg", direction: inboard}
   # T-rudders: central one on the transom, one per float; elevators with 1 deg incidence.
   - name: rudder_central
     kind: t_rudder
     root: ["0.4 m", "0 m", "-0.3 m"]
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
-    blade: {span: "3.4 m", chord_root: "0.55 m", chord_tip: "0.45 m", thickness_ratio: 0.13, n_strips: 6}
-    elevator: {span: "2.0 m", chord_root: "0.42 m", chord_tip: "0.28 m", thickness_ratio: 0.12, n_strips: 6, incidence: "1 deg"}
+    blade: {span: "3.4 m", chord_root: "0.55 m", chord_tip: "0.45 m", thickness_ratio: 0.13, n_strips: 4}
+    elevator: {span: "2.0 m", chord_root: "0.42 m", chord_tip: "0.28 m", thickness_ratio: 0.12, n_strips: 4, incidence: "1 deg"}
   - name: rudder_port
     kind: t_rudder
     side: port
     retract_when_windward: true   # float rudders are lifted on the windward side
     root: ["1.6 m", "10.3 m", "-0.1 m"]
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
-    blade: {span: "3.0 m", chord_root: "0.5 m", chord_tip: "0.4 m", thickness_ratio: 0.13, n_strips: 6}
-    elevator: {span: "1.6 m", chord_root: "0.38 m", chord_tip: "0.25 m", thickness_ratio: 0.12, n_strips: 6, incidence: "1 deg"}
+    blade: {span: "3.0 m", chord_root: "0.5 m", chord_tip: "0.4 m", thickness_ratio: 0.13, n_strips: 4}
+    elevator: {span: "1.6 m", chord_root: "0.38 m", chord_tip: "0.25 m", thickness_ratio: 0.12, n_strips: 4, incidence: "1 deg"}
   - name: rudder_starboard
     kind: t_rudder
     side: starboard
     retract_when_windward: true
     root: ["1.6 m", "-10.3 m", "-0.1 m"]
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
-    blade: {span: "3.0 m", chord_root: "0.5 m", chord_tip: "0.4 m", thickness_ratio: 0.13, n_strips: 6}
-    elevator: {span: "1.6 m", chord_root: "0.38 m", chord_tip: "0.25 m", thickness_ratio: 0.12, n_strips: 6, incidence: "1 deg"}
+    blade: {span: "3.0 m", chord_root: "0.5 m", chord_tip: "0.4 m", thickness_ratio: 0.13, n_strips: 4}
+    elevator: {span: "1.6 m", chord_root: "0.38 m", chord_tip: "0.25 m", thickness_ratio: 0.12, n_strips: 4, incidence: "1 deg"}
   # Centreboard in the central hull, 4.4 m below the hull: 4.9 m draught fully down (Table 1: 5 m).
   - name: board
     kind: board
     root: ["15.0 m", "0 m", "-0.5 m"]
     extension: 1.0
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
-    blade: {span: "4.4 m", chord_root: "1.1 m", chord_tip: "0.9 m", thickness_ratio: 0.13, n_strips: 8}
+    blade: {span: "4.4 m", chord_root: "1.1 m", chord_tip: "0.9 m", thickness_ratio: 0.13, n_strips: 6}
 
 sails:
   # 610 m2 upwind = 400 m2 mainsail + 210 m2 J2; 890 m2 downwind = main + 490 m2 gennaker

@@ -25,6 +25,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.optimize import brentq
 
 from dvpp.core import hydrostatics as hs
@@ -498,78 +500,109 @@ def test_derivative_identities(bulb, pose):
 
 
 # ----------------------------------------------------------------------- smoothness
+def vertex_heights(hull, th, ph):
+    """g(p) = z0(p) - z_h over every polygon vertex."""
+    st_x, st_n, st_z, st_hb = hull
+    g = []
+    for i in range(st_x.size):
+        n = st_n[i]
+        for sg in (1.0, -1.0):
+            y = sg * st_hb[i, :n]
+            g.append(-math.sin(th) * st_x[i]
+                     + math.cos(th) * (math.sin(ph) * y + math.cos(ph) * st_z[i, :n]))
+    return np.concatenate(g)
+
+
+def zoom_jump(f, a, b, n=40):
+    """Bisect [a, b] n times, keeping the half with the larger |f(b) - f(a)|;
+    returns the final |jump|.  -> 0 for a continuous f, stays >= J at a jump J."""
+    fa, fb = f(a), f(b)
+    for _ in range(n):
+        m = 0.5 * (a + b)
+        fm = f(m)
+        if abs(fm - fa) >= abs(fb - fm):
+            b, fb = m, fm
+        else:
+            a, fa = m, fm
+    return abs(fb - fa)
+
+
 @pytest.mark.parametrize("hull_name", ["wigley", "bulb", "cylinder"])
 @pytest.mark.parametrize("angles", [(0.0, 0.0), (0.05, 0.3), (-0.2, -0.6), (0.1, 1.2)])
 def test_emergence_sweep_continuous(hull_name, angles, request):
-    """Sweep z_h from deep immersion to clear of the water: V is continuous,
-    non-increasing, bounded-slope (|dV/dz_h| = A_wp <= max A_wp), exactly zero
-    (all outputs) once the hull is clear.  Continuity of every output: the
-    largest jump between consecutive sweep points must shrink when the sweep
-    step is divided by 4 (ratio <= 0.6; a Lipschitz output gives 0.25, a
-    square-root one 0.5, a discontinuity ~1).
+    """Sweep z_h from deep immersion to clear of the water: V is non-increasing
+    with secant slopes bounded by A_wp (dV/dz_h = -A_wp, mean value theorem),
+    all outputs are exactly 0 once every vertex is above the water, and every
+    output is continuous: at the 6 largest jumps of a 401-point sweep, 40
+    bisections (interval / 1e12) must bring the jump below 1e-6 of the output's
+    scale (a continuous, here piecewise-Lipschitz, output gives ~1e-12; a
+    discontinuity keeps its jump).
     Physical exceptions: a horizontal flat element (flat bottom or deck at
     zero heel and trim) makes the waterplane quantities and the wetted area
     genuinely jump when it reaches the water, and a horizontal keel line
-    (theta = 0 for the Wigley at zero heel and for the cylinder at any heel)
-    makes the waterline length jump from 0 to the full length.  In those poses
-    only V, V r_B and the depth (always continuous) are checked; the sweep
-    stops just short of deck immersion in the level pose."""
+    (theta = 0 for the Wigley/bulb at zero heel and for the cylinder at any
+    heel) makes the waterline length jump from 0 to the full length.  In those
+    poses only V, V r_B and the depth (always continuous) are checked."""
     hull = request.getfixturevalue(hull_name)
     th, ph = angles
-    st_x, st_n, st_z, st_hb = hull
-    # z range: from just below deck immersion (or deep) to beyond clearance
-    pts = []
-    for i in range(st_x.size):
-        n = st_n[i]
-        for sg in (1, -1):
-            for j in range(n):
-                p = (st_x[i], sg * st_hb[i, j], st_z[i, j])
-                pts.append(-math.sin(th) * p[0] + math.cos(th) * (math.sin(ph) * p[1] + math.cos(ph) * p[2]))
-    gmin, gmax = min(pts), max(pts)
-    z_clear = -gmin
-    z_deep = -gmax + (0.0 if (abs(ph) > 0.01 or hull_name == "cylinder") else 0.05)
-    zs_coarse = np.linspace(z_deep + 1e-3, z_clear + 0.2, 401)
-    zs_fine = np.linspace(z_deep + 1e-3, z_clear + 0.2, 1601)
-    outc = np.array([props(hull, z, th, ph) for z in zs_coarse])
-    outf = np.array([props(hull, z, th, ph) for z in zs_fine])
-    V = outf[:, hs.IDX_VOLUME]
+    g = vertex_heights(hull, th, ph)
+    z_clear, z_deep = -g.min(), -g.max()
+    zs = np.linspace(z_deep - 0.1, z_clear + 0.2, 401)
+    outs = np.array([props(hull, z, th, ph) for z in zs])
+    V = outs[:, hs.IDX_VOLUME]
+    assert V[0] > 0 and np.all(V >= 0.0)
     assert np.all(np.diff(V) <= 1e-12 * V.max())
-    # secant slope = A_wp somewhere in the step (mean value theorem)
-    dv = np.abs(np.diff(V)) / np.diff(zs_fine)
-    awp = outf[:, hs.IDX_WATERPLANE_AREA]
+    dv = np.abs(np.diff(V)) / np.diff(zs)
+    awp = outs[:, hs.IDX_WATERPLANE_AREA]
     assert dv.max() <= awp.max() + np.abs(np.diff(awp)).max() + 1e-9 * awp.max()
-    clear = zs_fine > z_clear
-    assert np.all(outf[clear] == 0.0)
-    assert np.all(V[zs_fine < z_clear - 1e-3] > 0.0)
+    assert np.all(outs[zs > z_clear] == 0.0)
     level = th == 0.0 and (ph == 0.0 or hull_name == "cylinder")
     always = (hs.IDX_VOLUME, hs.IDX_VX, hs.IDX_VY, hs.IDX_VZ, hs.IDX_DEPTH)
     for k in (always if level else range(N_OUT)):
-        jc = np.abs(np.diff(outc[:, k])).max()
-        jf = np.abs(np.diff(outf[:, k])).max()
-        if jc <= 1e-12 * max(1.0, np.abs(outc[:, k]).max()):
+        scale = np.abs(outs[:, k]).max()
+        if scale < 1e-9:  # identically zero up to rounding (e.g. V y_B upright)
             continue
-        assert jf <= 0.6 * jc, (hs.OUTPUT_NAMES[k], jc, jf)
+        jumps = np.abs(np.diff(outs[:, k]))
+        for i in np.argsort(jumps)[-6:]:
+            j = zoom_jump(lambda z: props(hull, z, th, ph)[k], zs[i], zs[i + 1])
+            assert j <= 1e-6 * scale, (hs.OUTPUT_NAMES[k], zs[i], jumps[i], j)
 
 
-def test_volume_approaches_zero_at_emergence(wigley):
-    """V -> 0 continuously as the last point leaves the water (V ~ depth^2 or
-    faster for a V-shaped keel line), and every output is exactly 0 beyond."""
+def test_volume_vanishes_continuously(wigley):
+    """At the last instant of immersion: with z_v the height beyond which V = 0,
+    V(z_v - e) <= e A_wp(z_v - e) (V is the integral of the non-increasing A_wp
+    over [z_v - e, z_v]) and A_wp(z_v - e) -> 0, so V vanishes continuously
+    (here faster than e).  Beyond the highest vertex every output is exactly 0.
+    (Between z_v and that vertex only zero-area end stations - the stem - can
+    be wet: V = 0 but the girth, depth and L_wl of the wet stem are > 0.)"""
     th, ph = 0.03, 0.2
-    st_x, st_n, st_z, st_hb = wigley
-    o = props(wigley, 0.0, th, ph)
-    assert o[hs.IDX_VOLUME] > 0
-    z_clear = brentq(lambda z: props(wigley, z, th, ph)[hs.IDX_DEPTH] - 1e-300, -5, 5, xtol=1e-14)
-    for eps in (1e-2, 1e-3, 1e-4, 1e-5):
-        v = props(wigley, z_clear - eps, th, ph)[hs.IDX_VOLUME]
-        assert 0 < v < 100 * eps**2 * L_W * B_W
-    assert np.all(props(wigley, z_clear + 1e-9, th, ph) == 0.0)
+    lo, hi = -1.0, 2.0
+    assert props(wigley, lo, th, ph)[0] > 0 and props(wigley, hi, th, ph)[0] == 0
+    for _ in range(200):
+        m = 0.5 * (lo + hi)
+        if props(wigley, m, th, ph)[0] > 0:
+            lo = m
+        else:
+            hi = m
+    z_v = hi
+    prev_a = math.inf
+    for e in (1e-1, 1e-2, 1e-3, 1e-4, 1e-5):
+        o = props(wigley, z_v - e, th, ph)
+        a = o[hs.IDX_WATERPLANE_AREA]
+        assert 0 < o[hs.IDX_VOLUME] <= e * a * (1 + 1e-9)
+        assert a < prev_a
+        prev_a = a
+    assert prev_a < 1e-3 * L_W * B_W
+    z_top = -vertex_heights(wigley, th, ph).min()
+    assert np.all(props(wigley, z_top + 1e-9, th, ph) == 0.0)
     assert np.all(props(wigley, 100.0, 0.0, 0.0) == 0.0)
 
 
 # ----------------------------------------------------------------------------- table
 @pytest.fixture(scope="module")
 def wigley_table():
-    return build_hydrostatic_table(wigley_stations(L_W, B_W, T_W, D_W, n_stations=25, n_points=15))
+    return build_hydrostatic_table(wigley_stations(L_W, B_W, T_W, D_W, n_stations=25, n_points=15),
+                                   x_ref="mid")
 
 
 def test_table_nodes_match_direct(wigley, wigley_table):
@@ -584,7 +617,7 @@ def test_table_nodes_match_direct(wigley, wigley_table):
     for _ in range(400):
         i, j, k = rng.integers(nz), rng.integers(nth), rng.integers(nph)
         q = tb.lo + tb.step * np.array([i, j, k])
-        direct = props(wigley, *q)
+        direct = props(wigley, tb.z_h(*q), q[1], q[2])
         np.testing.assert_allclose(tb.table[i, j, k], direct, rtol=0, atol=1e-10 * scale.max())
         np.testing.assert_array_less(np.abs(tb.table[i, j, k] - direct), 1e-10 * scale + 1e-300)
         assert trilinear(tb.table, tb.lo, tb.step, *q, out) == 0
@@ -602,38 +635,118 @@ def test_table_range_covers_immersed_to_clear(wigley, wigley_table):
     assert tb.step[1] == pytest.approx(math.radians(1.0))
     assert tb.step[2] == pytest.approx(math.radians(1.0))
     assert tb.names[hs.IDX_VOLUME] == "volume"
+    assert tb.x_ref == pytest.approx(L_W / 2) and tb.z_ref == 0.0
+
+
+def test_table_default_axis_is_z_h(box):
+    """Default reference point (0, 0): the first axis is z_h itself."""
+    tb = build_hydrostatic_table(box, n=(30, 3, 5))
+    assert tb.x_ref == 0.0 and tb.z_ref == 0.0
+    for i, j, k in ((3, 0, 0), (12, 1, 2), (20, 2, 4)):
+        q = tb.lo + tb.step * np.array([i, j, k])
+        assert tb.z_h(*q) == q[0]
+        np.testing.assert_allclose(tb.table[i, j, k], props(box, *q), rtol=1e-10, atol=1e-10)
+        vals, flag = tb(*q)
+        assert flag == 0
+        np.testing.assert_allclose(vals, tb.table[i, j, k], rtol=1e-12, atol=1e-12)
+
+
+def _second_differences(t):
+    """|second difference| of the table along each axis, at every node (the
+    boundary nodes take their neighbour's value)."""
+    d2 = []
+    for ax in range(3):
+        a = np.abs(np.diff(t, n=2, axis=ax))
+        pad = [(0, 0)] * 4
+        pad[ax] = (1, 1)
+        d2.append(np.pad(a, pad, mode="edge"))
+    return d2
 
 
 def test_table_interpolation_error_bound(wigley, wigley_table):
-    """Trilinear interpolation vs direct evaluation at random poses.
-    Tensor-product interpolation error is at most the sum of the 1-D errors
-    along each axis (each 1-D interpolant is a convex combination).  A 1-D
-    linear interpolant errs by <= h^2 max|f''|/8 for smooth f, <= J h/4 across a
-    slope kink J, <= J across a jump J; the table's own second differences
-    D2_k (~h^2 f'' for smooth f, ~J h for a kink, ~J for a jump) bound all
-    three when used as  err <= sum_k max|D2_k|.  Checked per output, with a
-    1e-9 scale allowance for rounding; and the volume, a smooth function away
-    from point events, also against the tighter 3/8 sum_k max|D2_k|."""
+    """Trilinear interpolation vs direct evaluation at random poses over the
+    whole table domain.  Tensor-product interpolation errs by at most the sum
+    of the 1-D errors along each axis (each 1-D interpolant is a convex
+    combination).  A 1-D linear interpolant errs by <= h^2 max|f''|/8 for
+    smooth f, <= J h/4 across a slope kink J, <= J across a jump J; the table's
+    own second differences D2 (~h^2 f'' smooth, >= J h/2 at a kink, ~J at a
+    jump) bound all three as  err <= sum_k max|D2_k|  (global max per output,
+    plus 1e-9 of the output's scale for rounding)."""
     tb = wigley_table
     t = tb.table
     bound = np.zeros(N_OUT)
     for ax in range(3):
-        d2 = np.diff(t, n=2, axis=ax)
-        bound += np.abs(d2).reshape(-1, N_OUT).max(axis=0)
+        bound += np.abs(np.diff(t, n=2, axis=ax)).reshape(-1, N_OUT).max(axis=0)
     scale = np.abs(t).reshape(-1, N_OUT).max(axis=0)
     rng = np.random.default_rng(4)
-    hi = tb.hi
     out = np.empty(N_OUT)
     worst = np.zeros(N_OUT)
-    for _ in range(3000):
-        q = tb.lo + rng.random(3) * (hi - tb.lo)
-        assert trilinear(t, tb.lo, tb.step, *q, out) == 0
-        err = np.abs(out - props(wigley, *q))
-        worst = np.maximum(worst, err)
+    for _ in range(2000):
+        q = tb.lo + rng.random(3) * (tb.hi - tb.lo)
+        zh = tb.z_h(*q)
+        assert hs.hydrostatics_lookup(t, tb.lo, tb.step, tb.x_ref, tb.z_ref, zh, q[1], q[2], out) == 0
+        worst = np.maximum(worst, np.abs(out - props(wigley, zh, q[1], q[2])))
     assert np.all(worst <= bound + 1e-9 * scale), (worst, bound)
-    assert worst[hs.IDX_VOLUME] <= 3 / 8 * bound[hs.IDX_VOLUME]
-    # the volume error is small in absolute terms with the default grid
-    assert worst[hs.IDX_VOLUME] < 1e-3 * scale[hs.IDX_VOLUME]
+
+
+def test_table_accuracy_operating_range(wigley, wigley_table):
+    """Local error bounds in the operating range (5-95 % of the full volume,
+    deck dry), from the second differences D2_k at the 8 nodes of the cell
+    holding the query point:
+      V, V r_B (C^1 in the pose, f'' piecewise continuous):
+          err <= 1.25 * (1/8) sum_k max_cell |D2_k|
+        (1/8 h^2 max|f''|, with 25 % margin since D2 averages f'' over two cells);
+      waterplane quantities, S, depth (continuous with slope kinks where the
+      waterline crosses offset points): err <= (1/2) sum_k max_cell |D2_k|
+        (kink bound J h/4 with D2 >= J h/2),
+    each plus 1e-9 of the output's scale.  L_wl is left to the global bound:
+    its ends depend rationally on the station depths (h d_i/(d_i - d_j)),
+    which is steep when both are small.
+    Usefulness of the default grid (about 5 cm, 1 deg, 1 deg) on this 30 m hull:
+    volume error < 0.5 % of V where V > 20 % of the full volume and < 0.2 % of
+    the full volume everywhere in the range (measured 0.24 % and 0.09 %).  It
+    is dominated by the trim axis (V_thth ~ int c'(x) (x - x_ref)^2 dx, flare
+    along the length), so halving the trim step divides it by about 4."""
+    tb = wigley_table
+    t = tb.table
+    st_x, st_n, st_z, st_hb = wigley
+    d2 = _second_differences(t)
+    scale = np.abs(t).reshape(-1, N_OUT).max(axis=0)
+    v_full = t[0, 0, 0, hs.IDX_VOLUME]
+    smooth = [hs.IDX_VOLUME, hs.IDX_VX, hs.IDX_VY, hs.IDX_VZ]
+    kinked = [k for k in range(N_OUT) if k not in smooth and k != hs.IDX_LWL]
+    rng = np.random.default_rng(6)
+    out = np.empty(N_OUT)
+    n_checked = 0
+    worst_rel_v = 0.0
+    worst_abs_v = 0.0
+    for _ in range(20000):
+        q = tb.lo + rng.random(3) * (tb.hi - tb.lo)
+        zh, th, ph = tb.z_h(*q), q[1], q[2]
+        o = props(wigley, zh, th, ph)
+        if not (0.05 * v_full < o[hs.IDX_VOLUME] < 0.95 * v_full):
+            continue
+        g_deck = [zh - math.sin(th) * st_x[i]
+                  + math.cos(th) * (math.sin(ph) * sg * st_hb[i, st_n[i] - 1]
+                                    + math.cos(ph) * st_z[i, st_n[i] - 1])
+                  for i in range(st_x.size) for sg in (1.0, -1.0)]
+        if min(g_deck) <= 0.0:
+            continue
+        n_checked += 1
+        hs.hydrostatics_lookup(t, tb.lo, tb.step, tb.x_ref, tb.z_ref, zh, th, ph, out)
+        err = np.abs(out - o)
+        idx = np.minimum(((q - tb.lo) / tb.step).astype(int), np.array(tb.shape) - 2)
+        cell = tuple(slice(idx[k], idx[k] + 2) for k in range(3))
+        local = sum(d2[ax][cell].reshape(-1, N_OUT).max(axis=0) for ax in range(3))
+        floor = 1e-9 * scale
+        assert np.all(err[smooth] <= 1.25 * local[smooth] / 8 + floor[smooth]), (q, err, local)
+        assert np.all(err[kinked] <= 0.5 * local[kinked] + floor[kinked]), (q, err, local)
+        if o[hs.IDX_VOLUME] > 0.2 * v_full:
+            worst_rel_v = max(worst_rel_v, err[hs.IDX_VOLUME] / o[hs.IDX_VOLUME])
+        worst_abs_v = max(worst_abs_v, err[hs.IDX_VOLUME] / v_full)
+    assert n_checked > 1000
+    assert worst_rel_v < 5e-3  # measured 0.24 %
+    assert worst_abs_v < 2e-3  # measured 0.09 % of the full-hull volume
 
 
 def test_hull_properties_table_shape_and_axes(box):
@@ -643,3 +756,84 @@ def test_hull_properties_table_shape_and_axes(box):
     for i, j, k in ((0, 0, 0), (2, 1, 3), (1, 0, 2)):
         np.testing.assert_allclose(t[i, j, k], props(box, -1.0 + 0.25 * i, -0.1 + 0.1 * j, 0.2 * k),
                                    rtol=1e-12, atol=1e-12)
+    # with a reference point the first axis is its earth height q0
+    xr, zr = 5.0, 0.7
+    t = hull_properties_table(*box, -1.0, 0.25, 3, -0.1, 0.1, 2, 0.0, 0.2, 4, xr, zr)
+    for i, j, k in ((0, 0, 0), (2, 1, 3), (1, 0, 2)):
+        q0, th, ph = -1.0 + 0.25 * i, -0.1 + 0.1 * j, 0.2 * k
+        zh = q0 + math.sin(th) * xr - math.cos(th) * math.cos(ph) * zr
+        assert hs.reference_height(zh, th, ph, xr, zr) == pytest.approx(q0, abs=1e-14)
+        np.testing.assert_allclose(t[i, j, k], props(box, zh, th, ph), rtol=1e-12, atol=1e-12)
+
+
+# ------------------------------------------------------------- properties, packing
+@settings(max_examples=300, deadline=None)
+@given(
+    st.floats(-4.0, 4.0),
+    st.floats(-0.4, 0.4),
+    st.floats(-math.pi, math.pi),
+)
+def test_invariants_random_pose(zh, th, ph):
+    """Invariants at any pose (bulb hull): 0 <= V <= V_full (V_full = V at a
+    deeply submerged pose, the same for any attitude), B inside the hull's
+    bounding box, S, A_wp, I_T, I_L, L_wl, T >= 0, L_wl <= station range, and
+    port/starboard mirror symmetry (phi -> -phi flips V y_B and A y_F only).
+    Rounding-level tolerances (1e-9 of the scales)."""
+    hull = pack_stations(bulb_stations())
+    st_x, st_n, st_z, st_hb = hull
+    v_full = props(hull, -100.0)[hs.IDX_VOLUME]
+    o = props(hull, zh, th, ph)
+    assert np.all(np.isfinite(o))
+    v = o[hs.IDX_VOLUME]
+    assert -1e-12 <= v <= v_full * (1 + 1e-9)
+    for k in (hs.IDX_WETTED_AREA, hs.IDX_WATERPLANE_AREA, hs.IDX_I_T, hs.IDX_I_L, hs.IDX_LWL,
+              hs.IDX_DEPTH):
+        assert o[k] >= 0.0
+    assert o[hs.IDX_LWL] <= (st_x[-1] - st_x[0]) * (1 + 1e-12)
+    if v > 1e-9 * v_full:
+        b = centre_of_buoyancy(o)
+        ymax = st_hb.max()
+        assert st_x[0] - 1e-9 <= b[0] <= st_x[-1] + 1e-9
+        assert -ymax - 1e-9 <= b[1] <= ymax + 1e-9
+        assert st_z.min() - 1e-9 <= b[2] <= st_z.max() + 1e-9
+    m = props(hull, zh, th, -ph)
+    sign = np.ones(N_OUT)
+    sign[[hs.IDX_VY, hs.IDX_AY]] = -1.0
+    scale = np.abs(o).max() + 1.0
+    np.testing.assert_allclose(m, sign * o, rtol=0, atol=1e-9 * scale)
+
+
+def test_pack_stations_padding_sorting_and_errors():
+    """pack_stations sorts by x, pads with the last point (so the padded tail
+    is never read: st_n gives the counts) and rejects bad offsets."""
+    sts = [(2.0, [0.0, 1.0, 2.0], [0.0, 0.5, 0.6]), (0.0, [0.0, 1.0], [0.2, 0.4])]
+    st_x, st_n, st_z, st_hb = pack_stations(sts)
+    np.testing.assert_array_equal(st_x, [0.0, 2.0])
+    np.testing.assert_array_equal(st_n, [2, 3])
+    assert st_n.dtype == np.int64 and st_z.shape == (2, 3) and st_hb.shape == (2, 3)
+    np.testing.assert_array_equal(st_z[0], [0.0, 1.0, 1.0])
+    np.testing.assert_array_equal(st_hb[0], [0.2, 0.4, 0.4])
+    for bad in (
+        [(0.0, [0.0, 0.0], [1.0, 1.0])],  # z not strictly increasing
+        [(0.0, [0.0, 1.0], [1.0, -1.0])],  # negative half-breadth
+        [(0.0, [0.0, 1.0], [1.0])],  # length mismatch
+        [(0.0, [0.0, 1.0], [1.0, 1.0]), (0.0, [0.0, 1.0], [1.0, 1.0])],  # duplicate x
+        [],
+    ):
+        with pytest.raises(ValueError):
+            pack_stations(bad)
+
+
+def test_helpers_geometry():
+    """box_stations / circular_stations / wigley_stations conventions: x from
+    0 to L, keel at z = 0; the circle's axis at z = R with vertices on it."""
+    b = box_stations(4.0, 2.0, 1.0, n_stations=3, n_points=4)
+    assert [s[0] for s in b] == [0.0, 2.0, 4.0]
+    assert b[0][1][0] == 0.0 and b[0][1][-1] == 1.0 and np.all(b[0][2] == 1.0)
+    c = circular_stations(4.0, 0.5, n_stations=2, n_points=9)
+    z, hb = c[0][1], c[0][2]
+    assert z[0] == 0.0 and z[-1] == pytest.approx(1.0)
+    np.testing.assert_allclose(hb**2 + (z - 0.5) ** 2, 0.25, rtol=1e-12)
+    w = wigley_stations(10.0, 1.0, 0.6, 1.0, n_stations=5, n_points=7)
+    assert np.all(w[0][2] == 0.0) and np.all(w[-1][2] == 0.0)
+    assert w[2][2][-2] == pytest.approx(0.5) and w[2][1][-1] == 1.0

@@ -17,8 +17,8 @@ Per strip and evaluation:
    is ignored).
 3. Coefficients: C_L = a alpha (1 - sigma) + sigma sin(2 alpha) and
    C_D = cd0 + cd2 alpha^2 (1 - sigma) + sigma 2 sin^2(alpha) + k_i C_L^2, with a the
-   finite-span lift slope, k_i = 1/(pi e AR) the induced-drag factor and sigma a logistic stall
-   blend centred on the stall angle (flat-plate coefficients after stall).
+   finite-span lift slope, k_i = 1/(pi e AR) the induced-drag factor and sigma a smoothstep
+   blend (0 below stall - w, 1 above stall + w, C1 in between) towards flat-plate coefficients.
 4. dF = 1/2 rho q^2 f c ds (C_L l + C_D d) with d along the in-plane flow and l normal to it
    towards z_e; a strip cut by the surface adds the spray drag 1/2 rho q^2 C_spray t^2
    (Hoerner, Fluid-Dynamic Drag, ch. 10) with t its thickness.
@@ -30,8 +30,6 @@ from numba import njit
 
 from .frames import effective_angles
 
-#: Below (stall angle - STALL_SKIP blend widths) the stall blend is < 1e-5 and is skipped.
-STALL_SKIP = 11.5
 from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_DSY, A_DSZ, A_L1,
                      A_NSTRIP, A_PX, A_PY, A_PZ, A_RAX, A_RAY, A_RAZ, A_REF, A_SPRAY, A_STALL,
                      A_STALL_W, A_STRIP0, P, Q, R, S_ALONG, S_AREA, S_CHORD, S_CX, S_CY, S_CZ,
@@ -39,19 +37,19 @@ from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_D
                      S_Z, U, V, W, Z0)
 
 
-@njit(cache=True, error_model="numpy")
-def control_rotation(par, ctrl, rot):
+@njit(cache=True, error_model="numpy", inline="always")
+def control_rotation(app_par, a, ctrl, rot):
     """Rotation (3x3, Rb) of the appendage by its rudder angle then its rake [rad] controls.
 
     The rudder axis is the first panel's span direction (root -> tip, downward for a rudder), so
     a positive rudder angle moves the trailing edge to port and yaws the boat to port.
     """
-    i_rud = int(par[A_CRUD])
-    i_rake = int(par[A_CRAKE])
+    i_rud = int(app_par[a, A_CRUD])
+    i_rake = int(app_par[a, A_CRAKE])
     delta = ctrl[i_rud] if i_rud >= 0 else 0.0
     rake = ctrl[i_rake] if i_rake >= 0 else 0.0
     # rudder: Rodrigues about the unit axis a
-    ax, ay, az = par[A_RAX], par[A_RAY], par[A_RAZ]
+    ax, ay, az = app_par[a, A_RAX], app_par[a, A_RAY], app_par[a, A_RAZ]
     c, s = math.cos(delta), math.sin(delta)
     t = 1.0 - c
     r00, r01, r02 = ax * ax * t + c, ax * ay * t - az * s, ax * az * t + ay * s
@@ -71,31 +69,29 @@ def control_rotation(par, ctrl, rot):
     rot[2, 2] = sr * r02 + cr * r22
 
 
-@njit(cache=True, error_model="numpy")
-def place_strips(a, model, ctrl, rot, geo, geo_ctrl):
+@njit(cache=True, error_model="numpy", inline="always")
+def place_strips(a, app_par, strips, ctrl, rot, geo, geo_ctrl):
     """Controlled geometry of the strips of appendage ``a`` in Rb, cached in ``geo``.
 
     ``geo[i]`` = (r (3) [m], x_e (3), z_e (3), span (3)) of strip i after the rudder angle, rake
     and retraction; recomputed only when those controls differ from ``geo_ctrl[a]``.
     """
-    par = model.app_par[a]
-    i_rud, i_rake, i_ext = int(par[A_CRUD]), int(par[A_CRAKE]), int(par[A_CEXT])
+    i_rud, i_rake, i_ext = int(app_par[a, A_CRUD]), int(app_par[a, A_CRAKE]), int(app_par[a, A_CEXT])
     delta = ctrl[i_rud] if i_rud >= 0 else 0.0
     rake = ctrl[i_rake] if i_rake >= 0 else 0.0
     extension = ctrl[i_ext] if i_ext >= 0 else 1.0
     if geo_ctrl[a, 0] == delta and geo_ctrl[a, 1] == rake and geo_ctrl[a, 2] == extension:
         return
     geo_ctrl[a, 0], geo_ctrl[a, 1], geo_ctrl[a, 2] = delta, rake, extension
-    control_rotation(par, ctrl, rot)
-    retracted = (1.0 - extension) * par[A_L1]
-    px, py, pz = par[A_PX], par[A_PY], par[A_PZ]
+    control_rotation(app_par, a, ctrl, rot)
+    retracted = (1.0 - extension) * app_par[a, A_L1]
+    px, py, pz = app_par[a, A_PX], app_par[a, A_PY], app_par[a, A_PZ]
     # retraction slides the appendage up along its first panel
-    tx = -retracted * (rot[0, 0] * par[A_DSX] + rot[0, 1] * par[A_DSY] + rot[0, 2] * par[A_DSZ])
-    ty = -retracted * (rot[1, 0] * par[A_DSX] + rot[1, 1] * par[A_DSY] + rot[1, 2] * par[A_DSZ])
-    tz = -retracted * (rot[2, 0] * par[A_DSX] + rot[2, 1] * par[A_DSY] + rot[2, 2] * par[A_DSZ])
-    strips = model.strip
-    s0 = int(par[A_STRIP0])
-    for i in range(s0, s0 + int(par[A_NSTRIP])):
+    tx = -retracted * (rot[0, 0] * app_par[a, A_DSX] + rot[0, 1] * app_par[a, A_DSY] + rot[0, 2] * app_par[a, A_DSZ])
+    ty = -retracted * (rot[1, 0] * app_par[a, A_DSX] + rot[1, 1] * app_par[a, A_DSY] + rot[1, 2] * app_par[a, A_DSZ])
+    tz = -retracted * (rot[2, 0] * app_par[a, A_DSX] + rot[2, 1] * app_par[a, A_DSY] + rot[2, 2] * app_par[a, A_DSZ])
+    s0 = int(app_par[a, A_STRIP0])
+    for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
         dx, dy, dz = strips[i, S_X] - px, strips[i, S_Y] - py, strips[i, S_Z] - pz
         for k in range(3):
             geo[i, k] = ((px, py, pz)[k] + rot[k, 0] * dx + rot[k, 1] * dy + rot[k, 2] * dz
@@ -108,41 +104,39 @@ def place_strips(a, model, ctrl, rot, geo, geo_ctrl):
                              + rot[k, 2] * strips[i, S_SZ])
 
 
-@njit(cache=True, error_model="numpy")
-def appendage_loads(a, x, r_0b, model, ctrl, rho, rot, work, geo, geo_ctrl, want_diag, tau, elem,
-                    diag):
-    """Add the loads of appendage ``a`` (Rb, about CG) to ``tau`` and write them to ``elem``.
+@njit(cache=True, error_model="numpy", inline="always")
+def appendage_loads(a, x, r_0b, app_par, strips, ctrl, rho, rot, work, geo, geo_ctrl, want_diag,
+                    tau, elem, diag, e):
+    """Add the loads of appendage ``a`` (Rb, about CG) to ``tau`` and write them to ``elem[e]``.
 
     ``rot``, ``work`` (3x3), ``geo`` and ``geo_ctrl`` (see :func:`place_strips`) are scratch
-    arrays. ``diag`` receives the wetted area [m^2],
+    arrays. ``diag[e]`` receives the wetted area [m^2],
     the area-weighted angle of attack [rad] and, at the reference strip, the eq. 53-57 sideslip
     psi and angle of attack -theta [rad].
     """
-    par = model.app_par[a]
     for k in range(6):
-        elem[k] = 0.0
+        elem[e, k] = 0.0
     if want_diag:
         for k in range(4):
-            diag[k] = 0.0
-    if par[A_ACTIVE] == 0.0:
+            diag[e, k] = 0.0
+    if app_par[a, A_ACTIVE] == 0.0:
         return
-    i_ext = int(par[A_CEXT])
+    i_ext = int(app_par[a, A_CEXT])
     extension = ctrl[i_ext] if i_ext >= 0 else 1.0
-    retracted = (1.0 - extension) * par[A_L1]
-    place_strips(a, model, ctrl, rot, geo, geo_ctrl)
+    retracted = (1.0 - extension) * app_par[a, A_L1]
+    place_strips(a, app_par, strips, ctrl, rot, geo, geo_ctrl)
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]  # earth-z row
     u, v, w = x[U], x[V], x[W]
     p, q, r = x[P], x[Q], x[R]
-    alpha_s = par[A_STALL]
-    inv_w = 1.0 / par[A_STALL_W]
-    cd0, cd2, c_spray = par[A_CD0], par[A_CD2], par[A_SPRAY]
+    stall_lo = app_par[a, A_STALL] - app_par[a, A_STALL_W]  # the blend spans stall angle -/+ half-width
+    inv_width = 0.5 / app_par[a, A_STALL_W]
+    cd0, cd2, c_spray = app_par[a, A_CD0], app_par[a, A_CD2], app_par[a, A_SPRAY]
     wet_area = 0.0
     aoa_area = 0.0
     fx_t = fy_t = fz_t = mx_t = my_t = mz_t = 0.0
-    i_ref = int(par[A_REF])
-    s0 = int(par[A_STRIP0])
-    strips = model.strip
-    for i in range(s0, s0 + int(par[A_NSTRIP])):
+    i_ref = int(app_par[a, A_REF])
+    s0 = int(app_par[a, A_STRIP0])
+    for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
         if strips[i, S_ALONG] < retracted:
             continue
         rx, ry, rz = geo[i, 0], geo[i, 1], geo[i, 2]
@@ -153,6 +147,10 @@ def appendage_loads(a, x, r_0b, model, ctrl, rho, rot, work, geo, geo_ctrl, want
         half = abs(dz_half)
         if z_mid - half >= 0.0:
             continue  # dry
+        # the strip whose upper end reaches the surface carries the spray drag: with the upper
+        # end exactly at the surface it is fully wet and still pierces, so the spray passes
+        # continuously from one strip to the next as the waterline moves along the span
+        piercing = z_mid + half >= 0.0
         if z_mid + half <= 0.0:
             frac = 1.0
             shift = 0.0
@@ -178,26 +176,25 @@ def appendage_loads(a, x, r_0b, model, ctrl, rho, rot, work, geo, geo_ctrl, want
         abs_alpha = abs(alpha)
         cl = strips[i, S_SLOPE] * alpha
         cd = cd0 + cd2 * alpha * alpha
-        if abs_alpha > alpha_s - STALL_SKIP * par[A_STALL_W]:
-            # logistic blend towards flat-plate coefficients past the stall angle
-            sigma = 1.0 / (1.0 + math.exp((alpha_s - abs_alpha) * inv_w))
+        if abs_alpha > stall_lo:
+            # smoothstep blend towards flat-plate coefficients across the stall angle
+            ramp = (abs_alpha - stall_lo) * inv_width
+            sigma = 1.0 if ramp >= 1.0 else ramp * ramp * (3.0 - 2.0 * ramp)
             sin_a = math.sin(alpha)
             cl = cl * (1.0 - sigma) + sigma * 2.0 * sin_a * math.cos(alpha)
             cd = cd0 + cd2 * alpha * alpha * (1.0 - sigma) + sigma * 2.0 * sin_a * sin_a
         cd += strips[i, S_KI] * cl * cl
         area = strips[i, S_AREA] * frac
-        qa = 0.5 * rho * q2 * area
-        lift = qa * cl
-        drag = qa * cd
-        if frac < 1.0:
-            thick = strips[i, S_THICK]
-            drag += 0.5 * rho * q2 * c_spray * thick * thick
         speed = math.sqrt(q2)
-        # drag along the in-plane flow, lift normal to it towards z_e
-        dcx, dcn = vc / speed, vn / speed
-        lcx, lcn = -dcn, dcx
-        fc = drag * dcx + lift * lcx
-        fn = drag * dcn + lift * lcn
+        # 1/2 rho q^2 A (C_D d + C_L l) with d = (vc, vn)/speed and l = (-vn, vc)/speed
+        k = 0.5 * rho * area * speed
+        fc = k * (cd * vc - cl * vn)
+        fn = k * (cd * vn + cl * vc)
+        if piercing:
+            thick = strips[i, S_THICK]
+            k_spray = 0.5 * rho * speed * c_spray * thick * thick
+            fc += k_spray * vc
+            fn += k_spray * vn
         fx = fc * cx + fn * nx
         fy = fc * cy + fn * ny
         fz = fc * cz + fn * nz
@@ -216,12 +213,12 @@ def appendage_loads(a, x, r_0b, model, ctrl, rho, rot, work, geo, geo_ctrl, want
                 yx, yy, yz = ny * cz - nz * cy, nz * cx - nx * cz, nx * cy - ny * cx
                 sye = vx * yx + vy * yy + vz * yz
                 _, psi_e, theta_e, _ = effective_angles(sxe, sye, vn, work)
-                diag[2] = psi_e
-                diag[3] = -theta_e
-    elem[0], elem[1], elem[2] = fx_t, fy_t, fz_t
-    elem[3], elem[4], elem[5] = mx_t, my_t, mz_t
+                diag[e, 2] = psi_e
+                diag[e, 3] = -theta_e
+    elem[e, 0], elem[e, 1], elem[e, 2] = fx_t, fy_t, fz_t
+    elem[e, 3], elem[e, 4], elem[e, 5] = mx_t, my_t, mz_t
     for k in range(6):
-        tau[k] += elem[k]
+        tau[k] += elem[e, k]
     if want_diag:
-        diag[0] = wet_area
-        diag[1] = aoa_area / wet_area if wet_area > 0.0 else 0.0
+        diag[e, 0] = wet_area
+        diag[e, 1] = aoa_area / wet_area if wet_area > 0.0 else 0.0

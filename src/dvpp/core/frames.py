@@ -20,7 +20,7 @@ import numpy as np
 from numba import njit
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def rotation_zyx(phi, theta, psi, r_0b):
     """Fill ``r_0b`` (3x3) with Rz(psi) Ry(theta) Rx(phi), the body-to-earth rotation (eq. 57)."""
     cf, sf = math.cos(phi), math.sin(phi)
@@ -59,7 +59,7 @@ def angles_from_rotation(r):
     return phi, theta, psi
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def euler_rates(phi, theta, p, q, r):
     """Tait-Bryan angle rates (dphi, dtheta, dpsi) [rad/s] from body rates (p, q, r) [rad/s].
 
@@ -128,18 +128,15 @@ def effective_angles(vx, vy, vz, work):
             return kappa, 0.0, 0.0, 0.0
         # flow exactly opposite to x_e: any axis normal to x_e; take z_e (a yaw of pi)
         return kappa, math.pi, 0.0, 0.0
-    c = vx / kappa
-    if c > 1.0:
-        c = 1.0
-    elif c < -1.0:
-        c = -1.0
-    alpha = math.acos(c)
+    # eq. 55, alpha = arccos(x_e . V / kappa), written as atan2 to keep its relative accuracy
+    # at small angles (arccos loses it near 0 and pi)
+    alpha = math.atan2(math.sqrt(vy * vy + vz * vz), vx)
     axis_angle_rotation(ux / norm_u, uy / norm_u, uz / norm_u, alpha, work)
     phi, theta, psi = angles_from_rotation(work)
     return kappa, psi, theta, phi
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def cross(ax, ay, az, bx, by, bz):
     """Cross product a ^ b of two vectors given by components."""
     return ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx

@@ -24,7 +24,7 @@ import math
 
 from numba import njit
 
-from .interp import interp1, trilinear
+from .interp import interp_row, trilinear_row
 from .layout import (H_FORM, H_LWL, H_NRR, H_OX, H_OY, H_OZ, H_PLO, H_PSTEP, H_TLO, H_TSTEP,
                      H_ZLO, H_ZSTEP, HT_DEPTH, HT_MX, HT_MY, HT_MZ, HT_VOL, HT_WET, PHI, THETA,
                      U, V, W, P, Q, R, Z0)
@@ -32,27 +32,29 @@ from .layout import (H_FORM, H_LWL, H_NRR, H_OX, H_OY, H_OZ, H_PLO, H_PSTEP, H_T
 VOLUME_EPS = 1e-9  # [m^3] below this a hull is considered clear of the water
 
 
-@njit(cache=True, error_model="numpy")
-def hull_loads(h, x, r_0b, model, rho, g, nu, hyd, lo, step, want_diag, tau, elem, diag):
-    """Add the loads of hull ``h`` (Rb, about CG) to ``tau`` and write them to ``elem`` [N, N m].
+@njit(cache=True, error_model="numpy", inline="always")
+def hull_loads(h, x, r_0b, hull_par, hull_tab, hull_rr_fn, hull_rr, rho, g, nu, hyd, lo, step,
+               want_diag, tau, elem, diag, e):
+    """Add the loads of hull ``h`` (Rb, about CG) to ``tau`` and write them to ``elem[e]``.
 
-    ``hyd`` float64[n_out], ``lo``/``step`` float64[3] are scratch arrays. ``diag`` receives
-    volume [m^3], wetted area [m^2], immersion depth [m] and Froude number [-].
+    Loads in [N, N m]. ``hyd`` float64[n_out], ``lo``/``step`` float64[3] are scratch arrays.
+    ``diag[e]`` receives volume [m^3], wetted area [m^2], immersion depth [m] and Froude
+    number [-]. Arrays are passed one by one (no Model tuple, no row views): reference counting
+    of array objects costs more than the kernel in numba's inlined calls.
     """
-    par = model.hull_par[h]
-    ox, oy, oz = par[H_OX], par[H_OY], par[H_OZ]  # table origin in Rb
+    ox, oy, oz = hull_par[h, H_OX], hull_par[h, H_OY], hull_par[h, H_OZ]  # table origin, Rb
     for k in range(6):
-        elem[k] = 0.0
+        elem[e, k] = 0.0
     z_h = x[Z0] + r_0b[2, 0] * ox + r_0b[2, 1] * oy + r_0b[2, 2] * oz
-    lo[0], lo[1], lo[2] = par[H_ZLO], par[H_TLO], par[H_PLO]
-    step[0], step[1], step[2] = par[H_ZSTEP], par[H_TSTEP], par[H_PSTEP]
-    trilinear(model.hull_tab[h], lo, step, z_h, x[THETA], x[PHI], hyd)
+    lo[0], lo[1], lo[2] = hull_par[h, H_ZLO], hull_par[h, H_TLO], hull_par[h, H_PLO]
+    step[0], step[1], step[2] = hull_par[h, H_ZSTEP], hull_par[h, H_TSTEP], hull_par[h, H_PSTEP]
+    trilinear_row(hull_tab, h, lo, step, z_h, x[THETA], x[PHI], hyd)
     vol = hyd[HT_VOL]
     if want_diag:
-        diag[0] = vol if vol > 0.0 else 0.0
-        diag[1] = hyd[HT_WET] if hyd[HT_WET] > 0.0 else 0.0
-        diag[2] = hyd[HT_DEPTH] if hyd[HT_DEPTH] > 0.0 else 0.0
-        diag[3] = 0.0
+        diag[e, 0] = vol if vol > 0.0 else 0.0
+        diag[e, 1] = hyd[HT_WET] if hyd[HT_WET] > 0.0 else 0.0
+        diag[e, 2] = hyd[HT_DEPTH] if hyd[HT_DEPTH] > 0.0 else 0.0
+        diag[e, 3] = 0.0
     if vol < VOLUME_EPS:
         return
     # centre of buoyancy in Rb
@@ -73,7 +75,7 @@ def hull_loads(h, x, r_0b, model, rho, g, nu, hyd, lo, step, want_diag, tau, ele
     mz_munk = 0.0
     if speed2 > 1e-12:
         speed = math.sqrt(speed2)
-        lwl = par[H_LWL]
+        lwl = hull_par[h, H_LWL]
         reynolds = speed * lwl / nu
         if reynolds < 1e4:
             reynolds = 1e4
@@ -81,9 +83,8 @@ def hull_loads(h, x, r_0b, model, rho, g, nu, hyd, lo, step, want_diag, tau, ele
         cf = 0.075 / (lg * lg)
         wet = hyd[HT_WET] if hyd[HT_WET] > 0.0 else 0.0
         froude = speed / math.sqrt(g * lwl)
-        nrr = int(par[H_NRR])
-        rr = interp1(model.hull_rr_fn[h, :nrr], model.hull_rr[h, :nrr], froude)
-        drag = 0.5 * rho * speed2 * wet * (1.0 + par[H_FORM]) * cf + rho * g * vol * rr
+        rr = interp_row(hull_rr_fn, hull_rr, h, int(hull_par[h, H_NRR]), froude)
+        drag = 0.5 * rho * speed2 * wet * (1.0 + hull_par[h, H_FORM]) * cf + rho * g * vol * rr
         fx += drag * ux / speed
         fy += drag * uy / speed
         fz += drag * uz / speed
@@ -91,11 +92,11 @@ def hull_loads(h, x, r_0b, model, rho, g, nu, hyd, lo, step, want_diag, tau, ele
         fy += 0.5 * math.pi * rho * depth * depth * abs(ux) * uy
         mz_munk = -rho * vol * ux * uy
         if want_diag:
-            diag[3] = froude
+            diag[e, 3] = froude
     mx = by * fz - bz * fy
     my = bz * fx - bx * fz
     mz = bx * fy - by * fx + mz_munk
-    elem[0], elem[1], elem[2] = fx, fy, fz
-    elem[3], elem[4], elem[5] = mx, my, mz
+    elem[e, 0], elem[e, 1], elem[e, 2] = fx, fy, fz
+    elem[e, 3], elem[e, 4], elem[e, 5] = mx, my, mz
     for k in range(6):
-        tau[k] += elem[k]
+        tau[k] += elem[e, k]

@@ -117,7 +117,7 @@ def integrate(x_init, t0, n_steps, dt, record_every, model, scr,
                     rec_t[j] = t
                     for i in range(n):
                         rec_x[j, i] = x[i]
-                    evaluate_controls(t, model, scr.ctrl)
+                    evaluate_controls(t, model.ctrl_t, model.ctrl_v, model.ctrl_n, scr.ctrl)
                 else:
                     record(j, t, x, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag,
                            rec_ctrl)

@@ -21,7 +21,7 @@ import numba
 _FLAG_TOL = 1e-9
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _interp1_impl(x_grid, y_grid, x):
     """Piecewise-linear interpolation + out-of-domain flag (shared kernel)."""
     n = x_grid.shape[0]
@@ -47,7 +47,7 @@ def _interp1_impl(x_grid, y_grid, x):
     return y_grid[lo] + t * (y_grid[lo + 1] - y_grid[lo]), 0
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def interp1(x_grid, y_grid, x):
     """Piecewise-linear interpolation on a strictly increasing 1-D grid.
 
@@ -76,7 +76,7 @@ def interp1_flag(x_grid, y_grid, x):
     return _interp1_impl(x_grid, y_grid, x)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _axis(q, lo, step, n):
     """Cell index ``i``, upper index ``i1`` and fraction ``f`` along one axis.
 
@@ -100,7 +100,7 @@ def _axis(q, lo, step, n):
     return i, i + 1, t - i, clamped
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def trilinear(table, lo, step, q0, q1, q2, out):
     """Trilinear interpolation of a vector-valued table on a regular 3-D grid.
 
@@ -158,3 +158,78 @@ def trilinear(table, lo, step, q0, q1, q2, out):
     if c0 != 0 or c1 != 0 or c2 != 0:
         return 1
     return 0
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def interp_row(x_table, y_table, row, n, x):
+    """:func:`interp1` on the first ``n`` points of row ``row`` of 2-D tables, without a view.
+
+    Hot-path kernels index packed 2-D tables by row instead of slicing them: a slice is a new
+    array object whose reference counting costs more than the interpolation itself.
+    """
+    if x != x:
+        return math.nan
+    if n == 1 or x <= x_table[row, 0]:
+        return y_table[row, 0]
+    if x >= x_table[row, n - 1]:
+        return y_table[row, n - 1]
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        if x_table[row, mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    x0 = x_table[row, lo]
+    t = (x - x0) / (x_table[row, lo + 1] - x0)
+    return y_table[row, lo] + t * (y_table[row, lo + 1] - y_table[row, lo])
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def interp_n(x_grid, y_grid, n, x):
+    """:func:`interp1` on the first ``n`` points of 1-D arrays, without a view."""
+    if x != x:
+        return math.nan
+    if n == 1 or x <= x_grid[0]:
+        return y_grid[0]
+    if x >= x_grid[n - 1]:
+        return y_grid[n - 1]
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        if x_grid[mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    x0 = x_grid[lo]
+    t = (x - x0) / (x_grid[lo + 1] - x0)
+    return y_grid[lo] + t * (y_grid[lo + 1] - y_grid[lo])
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def trilinear_row(tables, row, lo, step, q0, q1, q2, out):
+    """:func:`trilinear` on ``tables[row]`` (shape (n_rows, n0, n1, n2, n_out)), without a view.
+
+    Returns 1 if a coordinate was clamped to the grid (or is NaN), else 0.
+    """
+    n_out = tables.shape[4]
+    if q0 != q0 or q1 != q1 or q2 != q2:
+        for m in range(n_out):
+            out[m] = math.nan
+        return 1
+    i0, j0, f0, c0 = _axis(q0, lo[0], step[0], tables.shape[1])
+    i1, j1, f1, c1 = _axis(q1, lo[1], step[1], tables.shape[2])
+    i2, j2, f2, c2 = _axis(q2, lo[2], step[2], tables.shape[3])
+    g0, g1, g2 = 1.0 - f0, 1.0 - f1, 1.0 - f2
+    w000, w001 = g0 * g1 * g2, g0 * g1 * f2
+    w010, w011 = g0 * f1 * g2, g0 * f1 * f2
+    w100, w101 = f0 * g1 * g2, f0 * g1 * f2
+    w110, w111 = f0 * f1 * g2, f0 * f1 * f2
+    for m in range(n_out):
+        out[m] = (w000 * tables[row, i0, i1, i2, m] + w001 * tables[row, i0, i1, j2, m]
+                  + w010 * tables[row, i0, j1, i2, m] + w011 * tables[row, i0, j1, j2, m]
+                  + w100 * tables[row, j0, i1, i2, m] + w101 * tables[row, j0, i1, j2, m]
+                  + w110 * tables[row, j0, j1, i2, m] + w111 * tables[row, j0, j1, j2, m])
+    return 1 if (c0 or c1 or c2) else 0

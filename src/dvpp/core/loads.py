@@ -12,7 +12,7 @@ from numba import njit
 from .appendage import appendage_loads
 from .frames import euler_rates, rotation_zyx
 from .hull import hull_loads
-from .interp import interp1
+from .interp import interp_row
 from .layout import (B_BAUMGARTE, B_G, B_MASS, B_NU_W, B_RHO_A, B_RHO_W, H_PLO, H_PSTEP, H_TLO,
                      H_TSTEP, PHI, PSI, THETA, U, W_ZREF)
 from .rigid_body import body_accelerations
@@ -20,20 +20,20 @@ from .sail import sail_loads
 from .wind import time_factors, true_wind_velocity
 
 
-@njit(cache=True, error_model="numpy")
-def evaluate_controls(t, model, ctrl):
+@njit(cache=True, error_model="numpy", inline="always")
+def evaluate_controls(t, ctrl_t, ctrl_v, ctrl_n, ctrl):
     """Write the value of every control channel at time ``t`` [s] into ``ctrl``."""
-    for c in range(model.ctrl_t.shape[0]):
-        n = int(model.ctrl_n[c])
-        ctrl[c] = interp1(model.ctrl_t[c, :n], model.ctrl_v[c, :n], t)
+    for c in range(ctrl_t.shape[0]):
+        ctrl[c] = interp_row(ctrl_t, ctrl_v, c, int(ctrl_n[c]), t)
 
 
-@njit(cache=True, error_model="numpy")
-def outside_table(theta, phi, par, shape):
-    """True if the attitude [rad] is outside the angular range of a hull's hydrostatic table."""
-    t_hi = par[H_TLO] + (shape[2] - 1) * par[H_TSTEP]
-    p_hi = par[H_PLO] + (shape[3] - 1) * par[H_PSTEP]
-    return theta < par[H_TLO] or theta > t_hi or phi < par[H_PLO] or phi > p_hi
+@njit(cache=True, error_model="numpy", inline="always")
+def outside_table(theta, phi, hull_par, h, shape):
+    """True if the attitude [rad] is outside the angular range of hull ``h``'s table."""
+    t_lo, p_lo = hull_par[h, H_TLO], hull_par[h, H_PLO]
+    t_hi = t_lo + (shape[2] - 1) * hull_par[h, H_TSTEP]
+    p_hi = p_lo + (shape[3] - 1) * hull_par[h, H_PSTEP]
+    return theta < t_lo or theta > t_hi or phi < p_lo or phi > p_hi
 
 
 @njit(cache=True, error_model="numpy")
@@ -43,12 +43,13 @@ def total_loads(t, x, model, scr, want_diag, tau):
     Per-element loads go to ``scr.elem`` and, when ``want_diag``, diagnostics to ``scr.diag``.
     """
     body = model.body
-    evaluate_controls(t, model, scr.ctrl)
+    ctrl = scr.ctrl
+    evaluate_controls(t, model.ctrl_t, model.ctrl_v, model.ctrl_n, ctrl)
     r_0b = scr.r_0b
     rotation_zyx(x[PHI], x[THETA], x[PSI], r_0b)
-    wind_f, wind_d = time_factors(t, model.wind_par, model.wind_t, model.wind_f, model.wind_d)
-    wind_ref_x, wind_ref_y = true_wind_velocity(model.wind_par[W_ZREF], wind_f, wind_d,
-                                                model.wind_par)
+    wind_par = model.wind_par
+    wind_f, wind_d = time_factors(t, wind_par, model.wind_t, model.wind_f, model.wind_d)
+    wind_ref_x, wind_ref_y = true_wind_velocity(wind_par[W_ZREF], wind_f, wind_d, wind_par)
     mg = body[B_MASS] * body[B_G]
     tau[0] = -mg * r_0b[2, 0]
     tau[1] = -mg * r_0b[2, 1]
@@ -57,23 +58,25 @@ def total_loads(t, x, model, scr, want_diag, tau):
     tau[4] = 0.0
     tau[5] = 0.0
     rho_w, g, nu = body[B_RHO_W], body[B_G], body[B_NU_W]
-    n_hull = model.hull_par.shape[0]
-    n_app = model.app_par.shape[0]
+    elem, diag = scr.elem, scr.diag
+    hull_par, hull_tab = model.hull_par, model.hull_tab
+    n_hull = hull_par.shape[0]
     for h in range(n_hull):
-        hull_loads(h, x, r_0b, model, rho_w, g, nu, scr.hyd, scr.lo, scr.step, want_diag, tau,
-                   scr.elem[h], scr.diag[h])
-        if outside_table(x[THETA], x[PHI], model.hull_par[h], model.hull_tab.shape):
+        hull_loads(h, x, r_0b, hull_par, hull_tab, model.hull_rr_fn, model.hull_rr, rho_w, g, nu,
+                   scr.hyd, scr.lo, scr.step, want_diag, tau, elem, diag, h)
+        if outside_table(x[THETA], x[PHI], hull_par, h, hull_tab.shape):
             scr.oob[h] += 1.0
+    app_par, strips = model.app_par, model.strip
+    n_app = app_par.shape[0]
     for a in range(n_app):
-        e = n_hull + a
-        appendage_loads(a, x, r_0b, model, scr.ctrl, rho_w, scr.rot, scr.work, scr.strip_geo,
-                        scr.strip_ctrl, want_diag, tau,
-                        scr.elem[e], scr.diag[e])
+        appendage_loads(a, x, r_0b, app_par, strips, ctrl, rho_w, scr.rot, scr.work,
+                        scr.strip_geo, scr.strip_ctrl, want_diag, tau, elem, diag, n_hull + a)
     rho_a = body[B_RHO_A]
-    for s in range(model.sail_par.shape[0]):
-        e = n_hull + n_app + s
-        sail_loads(s, x, r_0b, model, scr.ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag, tau,
-                   scr.elem[e], scr.diag[e])
+    sail_par = model.sail_par
+    for s in range(sail_par.shape[0]):
+        sail_loads(s, x, r_0b, sail_par, model.sail_awa, model.sail_cl, model.sail_cd, wind_par,
+                   ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag, tau, elem, diag,
+                   n_hull + n_app + s)
     damp = model.damping
     for i in range(6):
         s = 0.0
@@ -87,7 +90,7 @@ def total_loads(t, x, model, scr, want_diag, tau):
                 tau[i] += imp[k, 2 + i]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def accelerations(t, x, model, scr, want_diag):
     """Loads into ``scr.tau`` and the constrained body accelerations nu_dot into ``scr.acc``."""
     total_loads(t, x, model, scr, want_diag, scr.tau)
@@ -96,7 +99,7 @@ def accelerations(t, x, model, scr, want_diag):
                        model.lock_value, body[B_BAUMGARTE], scr.ka, scr.ks, scr.acc)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def state_derivative(t, x, model, scr, dx):
     """Time derivative ``dx`` (12) of the state ``x``: eta_dot (R0) then nu_dot (Rb)."""
     accelerations(t, x, model, scr, False)

@@ -26,49 +26,51 @@ from .frames import euler_rates
 from .layout import PHI, THETA, U, V, W, P, Q, R
 
 
-@njit(cache=True, error_model="numpy")
-def constraint_row(k, phi, theta, dphi, dtheta, row, drow):
+@njit(cache=True, error_model="numpy", inline="always")
+def constraint_row(k, phi, theta, dphi, dtheta, rows, drows, m):
     """Row a_k (on nu) of the locked-DOF constraint k and its time derivative a_dot_k.
 
     k: 0 surge, 1 sway, 2 heave (velocities in the heading-aligned frame Ry(theta) Rx(phi) v_b),
-    3 roll, 4 pitch, 5 yaw (Tait-Bryan rates). ``row`` and ``drow`` are float64[6].
+    3 roll, 4 pitch, 5 yaw (Tait-Bryan rates). They are written to row ``m`` of ``rows`` and
+    ``drows`` (2-D arrays with at least 6 columns; rows, not views, keep the hot path free of
+    array reference counting).
     """
     cf, sf = math.cos(phi), math.sin(phi)
     ct, st = math.cos(theta), math.sin(theta)
     for i in range(6):
-        row[i] = 0.0
-        drow[i] = 0.0
+        rows[m, i] = 0.0
+        drows[m, i] = 0.0
     if k == 0:
-        row[0], row[1], row[2] = ct, st * sf, st * cf
-        drow[0] = -st * dtheta
-        drow[1] = ct * sf * dtheta + st * cf * dphi
-        drow[2] = ct * cf * dtheta - st * sf * dphi
+        rows[m, 0], rows[m, 1], rows[m, 2] = ct, st * sf, st * cf
+        drows[m, 0] = -st * dtheta
+        drows[m, 1] = ct * sf * dtheta + st * cf * dphi
+        drows[m, 2] = ct * cf * dtheta - st * sf * dphi
     elif k == 1:
-        row[1], row[2] = cf, -sf
-        drow[1] = -sf * dphi
-        drow[2] = -cf * dphi
+        rows[m, 1], rows[m, 2] = cf, -sf
+        drows[m, 1] = -sf * dphi
+        drows[m, 2] = -cf * dphi
     elif k == 2:
-        row[0], row[1], row[2] = -st, ct * sf, ct * cf
-        drow[0] = -ct * dtheta
-        drow[1] = -st * sf * dtheta + ct * cf * dphi
-        drow[2] = -st * cf * dtheta - ct * sf * dphi
+        rows[m, 0], rows[m, 1], rows[m, 2] = -st, ct * sf, ct * cf
+        drows[m, 0] = -ct * dtheta
+        drows[m, 1] = -st * sf * dtheta + ct * cf * dphi
+        drows[m, 2] = -st * cf * dtheta - ct * sf * dphi
     elif k == 3:
         tt = st / ct
         sec2 = 1.0 / (ct * ct)
-        row[3], row[4], row[5] = 1.0, sf * tt, cf * tt
-        drow[4] = cf * tt * dphi + sf * sec2 * dtheta
-        drow[5] = -sf * tt * dphi + cf * sec2 * dtheta
+        rows[m, 3], rows[m, 4], rows[m, 5] = 1.0, sf * tt, cf * tt
+        drows[m, 4] = cf * tt * dphi + sf * sec2 * dtheta
+        drows[m, 5] = -sf * tt * dphi + cf * sec2 * dtheta
     elif k == 4:
-        row[4], row[5] = cf, -sf
-        drow[4] = -sf * dphi
-        drow[5] = -cf * dphi
+        rows[m, 4], rows[m, 5] = cf, -sf
+        drows[m, 4] = -sf * dphi
+        drows[m, 5] = -cf * dphi
     else:
-        row[4], row[5] = sf / ct, cf / ct
-        drow[4] = (cf * dphi * ct + sf * st * dtheta) / (ct * ct)
-        drow[5] = (-sf * dphi * ct + cf * st * dtheta) / (ct * ct)
+        rows[m, 4], rows[m, 5] = sf / ct, cf / ct
+        drows[m, 4] = (cf * dphi * ct + sf * st * dtheta) / (ct * ct)
+        drows[m, 5] = (-sf * dphi * ct + cf * st * dtheta) / (ct * ct)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def body_accelerations(x, tau, mass, inertia, minv, locked, lock_value, beta, work_a, work_s, acc):
     """Accelerations nu_dot [m/s^2, rad/s^2] in Rb for the generalised force ``tau`` (Rb, about CG).
 
@@ -104,7 +106,7 @@ def body_accelerations(x, tau, mass, inertia, minv, locked, lock_value, beta, wo
     for k in range(6):
         if locked[k] == 0.0:
             continue
-        constraint_row(k, phi, theta, dphi, dtheta, work_a[m, :], work_s[m, :6])
+        constraint_row(k, phi, theta, dphi, dtheta, work_a, work_s, m)
         m += 1
     # rows a_k are in work_a, their derivatives in work_s[:, :6]; right-hand sides to work_s[:, 6]
     m = 0

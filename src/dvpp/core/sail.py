@@ -19,38 +19,37 @@ import math
 
 from numba import njit
 
-from .interp import interp1
+from .interp import interp_row
 from .layout import (KIND_WINDAGE, P, Q, R, SL_AREA, SL_CDA, SL_CFLAT, SL_CREEF, SL_FRAC,
                      SL_HEFF, SL_KIND, SL_NTAB, SL_X, SL_Y, SL_Z, SL_ZFOOT, U, V, W, Z0)
 from .wind import gradient_factor
 
 
-@njit(cache=True, error_model="numpy")
-def sail_loads(s, x, r_0b, model, ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag, tau, elem,
-               diag):
-    """Add the loads of sail or windage ``s`` (Rb, about CG) to ``tau``; write them to ``elem``.
+@njit(cache=True, error_model="numpy", inline="always")
+def sail_loads(s, x, r_0b, sail_par, sail_awa, sail_cl, sail_cd, wind_par, ctrl, rho_a,
+               wind_ref_x, wind_ref_y, want_diag, tau, elem, diag, e):
+    """Add the loads of sail or windage ``s`` (Rb, about CG) to ``tau``; write them to ``elem[e]``.
 
     ``(wind_ref_x, wind_ref_y)`` [m/s] is the true wind in R0 at the reference height at the
-    current time; the gradient scales it to the CE height. ``diag``
+    current time; the gradient scales it to the CE height. ``diag[e]``
     receives the effective AWA [rad] (signed: > 0 wind from port), AWS [m/s], cl and cd [-].
     """
-    par = model.sail_par[s]
     for k in range(6):
-        elem[k] = 0.0
-    cex, cey, cez = par[SL_X], par[SL_Y], par[SL_Z]
-    kind = int(par[SL_KIND])
+        elem[e, k] = 0.0
+    cex, cey, cez = sail_par[s, SL_X], sail_par[s, SL_Y], sail_par[s, SL_Z]
+    kind = int(sail_par[s, SL_KIND])
     flat = 1.0
     reef = 1.0
     if kind != KIND_WINDAGE:
-        i_flat = int(par[SL_CFLAT])
-        i_reef = int(par[SL_CREEF])
+        i_flat = int(sail_par[s, SL_CFLAT])
+        i_reef = int(sail_par[s, SL_CREEF])
         flat = ctrl[i_flat] if i_flat >= 0 else 1.0
         reef = ctrl[i_reef] if i_reef >= 0 else 1.0
-        z_foot = par[SL_ZFOOT]
-        twist = 1.0 - 0.203 * (1.0 - flat) - 0.451 * (1.0 - flat) * (1.0 - par[SL_FRAC])
+        z_foot = sail_par[s, SL_ZFOOT]
+        twist = 1.0 - 0.203 * (1.0 - flat) - 0.451 * (1.0 - flat) * (1.0 - sail_par[s, SL_FRAC])
         cez = z_foot + (cez - z_foot) * twist * math.sqrt(reef)
     z_ce = x[Z0] + r_0b[2, 0] * cex + r_0b[2, 1] * cey + r_0b[2, 2] * cez
-    grad = gradient_factor(z_ce, model.wind_par)
+    grad = gradient_factor(z_ce, wind_par)
     w0x, w0y = wind_ref_x * grad, wind_ref_y * grad
     p, q, r = x[P], x[Q], x[R]
     wx = r_0b[0, 0] * w0x + r_0b[1, 0] * w0y - (x[U] + q * cez - r * cey)
@@ -58,25 +57,25 @@ def sail_loads(s, x, r_0b, model, ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag
     wz = r_0b[0, 2] * w0x + r_0b[1, 2] * w0y - (x[W] + p * cey - q * cex)
     if kind == KIND_WINDAGE:
         speed = math.sqrt(wx * wx + wy * wy + wz * wz)
-        k = 0.5 * rho_a * par[SL_CDA] * speed
+        k = 0.5 * rho_a * sail_par[s, SL_CDA] * speed
         fx, fy, fz = k * wx, k * wy, k * wz
         if want_diag:
-            diag[0] = math.atan2(-wy, -wx)
-            diag[1] = speed
-            diag[2] = 0.0
-            diag[3] = par[SL_CDA]
+            diag[e, 0] = math.atan2(-wy, -wx)
+            diag[e, 1] = speed
+            diag[e, 2] = 0.0
+            diag[e, 3] = sail_par[s, SL_CDA]
     else:
         aws2 = wx * wx + wy * wy
         if aws2 < 1e-12:
             return
         aws = math.sqrt(aws2)
         awa = math.atan2(-wy, -wx)  # direction the wind comes from, > 0 from port
-        n = int(par[SL_NTAB])
+        n = int(sail_par[s, SL_NTAB])
         awa_abs = abs(awa)
-        cl = flat * interp1(model.sail_awa[s, :n], model.sail_cl[s, :n], awa_abs)
-        area = reef * par[SL_AREA]
-        heff = par[SL_HEFF] * math.sqrt(reef)
-        cd = interp1(model.sail_awa[s, :n], model.sail_cd[s, :n], awa_abs) + cl * cl * area / (
+        cl = flat * interp_row(sail_awa, sail_cl, s, n, awa_abs)
+        area = reef * sail_par[s, SL_AREA]
+        heff = sail_par[s, SL_HEFF] * math.sqrt(reef)
+        cd = interp_row(sail_awa, sail_cd, s, n, awa_abs) + cl * cl * area / (
             math.pi * heff * heff)
         qa = 0.5 * rho_a * aws2 * area
         # drag along W, lift W rotated by 90 deg towards the forward direction
@@ -87,13 +86,13 @@ def sail_loads(s, x, r_0b, model, ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag
         fy = qa * (cd * dy + cl * ly)
         fz = 0.0
         if want_diag:
-            diag[0] = awa
-            diag[1] = aws
-            diag[2] = cl
-            diag[3] = cd
-    elem[0], elem[1], elem[2] = fx, fy, fz
-    elem[3] = cey * fz - cez * fy
-    elem[4] = cez * fx - cex * fz
-    elem[5] = cex * fy - cey * fx
+            diag[e, 0] = awa
+            diag[e, 1] = aws
+            diag[e, 2] = cl
+            diag[e, 3] = cd
+    elem[e, 0], elem[e, 1], elem[e, 2] = fx, fy, fz
+    elem[e, 3] = cey * fz - cez * fy
+    elem[e, 4] = cez * fx - cex * fz
+    elem[e, 5] = cex * fy - cey * fx
     for k in range(6):
-        tau[k] += elem[k]
+        tau[k] += elem[e, k]

@@ -14,11 +14,11 @@ import math
 
 from numba import njit
 
-from .interp import interp1
+from .interp import interp_n
 from .layout import LAW_LOG, LAW_POWER, W_CHI, W_EXP, W_LAW, W_NTAB, W_TWS, W_Z0, W_ZREF
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def gradient_factor(z0, wind_par):
     """Ratio of the wind speed at height ``z0`` [m] to the speed at the reference height."""
     law = int(wind_par[W_LAW])
@@ -32,16 +32,16 @@ def gradient_factor(z0, wind_par):
     return 1.0
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def time_factors(t, wind_par, wind_t, wind_f, wind_d):
     """Speed factor [-] and direction change [rad] of the true wind at time ``t`` [s]."""
     n = int(wind_par[W_NTAB])
     if n == 0:
         return 1.0, 0.0
-    return interp1(wind_t[:n], wind_f[:n], t), interp1(wind_t[:n], wind_d[:n], t)
+    return interp_n(wind_t, wind_f, n, t), interp_n(wind_t, wind_d, n, t)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def true_wind_velocity(z0, speed_factor, direction_change, wind_par):
     """True wind velocity (w_x0, w_y0) [m/s] in R0 at height ``z0`` [m]."""
     speed = wind_par[W_TWS] * speed_factor * gradient_factor(z0, wind_par)

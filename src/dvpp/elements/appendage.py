@@ -33,7 +33,7 @@ from dvpp.core.layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A
                               S_CX, S_DS, S_KI, S_NX, S_SLOPE, S_SX, S_THICK, S_X)
 
 OSWALD_EFFICIENCY = 0.9
-STALL_WIDTH = math.radians(1.5)  # width of the logistic stall blend [rad]
+STALL_WIDTH = math.radians(2.0)  # half-width of the stall blend around the stall angle [rad]
 
 
 def helmbold_slope(a0, aspect_ratio):

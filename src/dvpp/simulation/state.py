@@ -76,10 +76,10 @@ def readable_states(x, tack_sign, points_b):
 
 def lock_values(x, locked):
     """Constrained rate of each locked DOF (heading-frame velocities, Tait-Bryan rates) at ``x``."""
-    row, drow = np.zeros(6), np.zeros(6)
+    rows, drows = np.zeros((1, 6)), np.zeros((1, 6))
     values = np.zeros(6)
     for k in range(6):
         if locked[k]:
-            constraint_row(k, x[L.PHI], x[L.THETA], 0.0, 0.0, row, drow)
-            values[k] = row @ x[L.U:]
+            constraint_row(k, x[L.PHI], x[L.THETA], 0.0, 0.0, rows, drows, 0)
+            values[k] = rows[0] @ x[L.U:]
     return values

@@ -1,0 +1,130 @@
+"""dvpp benchmarks: writes bench/results.json (never asserted in tests).
+
+Figures (medians of repeated runs on one core, warm JIT cache unless named cold):
+  sim_300s_wall_s     300 s of the demo scenario (ultime32, heave Dirac, RK4 dt 0.01 s)
+  realtime_factor     simulated time / wall time of that run
+  loads_eval_us       one evaluation of the total loads (all elements) at the equilibrium
+  rhs_eval_us         one state-derivative evaluation (loads + constrained dynamics)
+  rk4_step_us         one RK4 step (4 derivative evaluations)
+  equilibrium_wall_s  trimming the demo scenario (flat for ride height)
+  build_model_s       validating and packing the boat (hydrostatic tables included)
+  compile_cold_s      first simulation in a fresh process with an empty numba cache
+Shared machines are noisy: compare ratios measured in one run.
+"""
+
+import argparse
+import json
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+BOAT = ROOT / "boats" / "ultime32.yaml"
+SCENARIO = ROOT / "scenarios" / "heave_dirac.yaml"
+
+
+def _median_time(fn, repeat):
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times)
+
+
+def kernel_figures(built, eq, repeat):
+    from numba import njit
+
+    from dvpp.core.integrate import rk4_step
+    from dvpp.core.loads import state_derivative, total_loads
+    from dvpp.simulation.model import set_constant_controls
+
+    @njit
+    def loop_loads(n, x, m, scr):
+        for _ in range(n):
+            total_loads(0.0, x, m, scr, False, scr.tau)
+
+    @njit
+    def loop_rhs(n, x, m, scr, dx):
+        for _ in range(n):
+            state_derivative(0.0, x, m, scr, dx)
+
+    @njit
+    def loop_rk4(n, x, m, scr, k1, k2, k3, k4, xt):
+        for _ in range(n):
+            xx = x.copy()
+            rk4_step(0.0, 0.01, xx, m, scr, k1, k2, k3, k4, xt)
+
+    model = built.model
+    set_constant_controls(model, eq.controls)
+    scr = built.scratch()
+    x = eq.state.copy()
+    bufs = [np.zeros(12) for _ in range(5)]
+    n = 20000
+    loop_loads(1, x, model, scr)
+    loop_rhs(1, x, model, scr, bufs[0])
+    loop_rk4(1, x, model, scr, *bufs)
+    return {
+        "loads_eval_us": 1e6 * _median_time(lambda: loop_loads(n, x, model, scr), repeat) / n,
+        "rhs_eval_us": 1e6 * _median_time(lambda: loop_rhs(n, x, model, scr, bufs[0]), repeat) / n,
+        "rk4_step_us": 1e6 * _median_time(lambda: loop_rk4(n, x, model, scr, *bufs), repeat) / n,
+    }
+
+
+def cold_compile_seconds():
+    """Wall time of a first simulation in a fresh process with an empty numba cache."""
+    code = ("import time; t = time.perf_counter(); from dvpp.run import run_simulation; "
+            f"run_simulation(r'{BOAT}', r'{SCENARIO}'); print(time.perf_counter() - t)")
+    with tempfile.TemporaryDirectory() as cache:
+        env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+        out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                             text=True, check=True)
+    return float(out.stdout.strip().splitlines()[-1])
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default=str(ROOT / "bench" / "results.json"))
+    parser.add_argument("--repeat", type=int, default=5)
+    args = parser.parse_args()
+
+    from dvpp.equilibrium import solve_equilibrium
+    from dvpp.run import load_case
+    from dvpp.simulation.model import build_model
+    from dvpp.simulation.simulate import simulate
+
+    boat, scenario = load_case(BOAT, SCENARIO)
+    build_s = _median_time(lambda: build_model(boat, scenario), 3)
+    built = build_model(boat, scenario)
+    simulate(built)  # warm the JIT cache
+    eq_s = _median_time(lambda: solve_equilibrium(built), args.repeat)
+    eq = solve_equilibrium(built)
+    walls = [simulate(built, equilibrium=eq).wall_time for _ in range(args.repeat)]
+    sim_wall = statistics.median(walls)
+    results = {
+        "sim_300s_wall_s": sim_wall,
+        "sim_300s_wall_runs_s": walls,
+        "realtime_factor": scenario.simulation.duration / sim_wall,
+        "dt_s": scenario.simulation.dt,
+        "n_strips": int(built.model.strip.shape[0]),
+        "equilibrium_wall_s": eq_s,
+        "build_model_s": build_s,
+        **kernel_figures(built, eq, args.repeat),
+        "compile_cold_s": cold_compile_seconds(),
+        "machine": {"python": platform.python_version(), "processor": platform.machine(),
+                    "cpus": os.cpu_count()},
+    }
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.out).write_text(json.dumps(results, indent=2))
+    print(json.dumps(results, indent=2))
+
+
+if __name__ == "__main__":
+    main()
