@@ -76,7 +76,9 @@ def place_strips(a, app_par, strips, ctrl, rot, geo, geo_ctrl):
     ``geo[i]`` = (r (3) [m], x_e (3), z_e (3), span (3)) of strip i after the rudder angle, rake
     and retraction; recomputed only when those controls differ from ``geo_ctrl[a]``.
     """
-    i_rud, i_rake, i_ext = int(app_par[a, A_CRUD]), int(app_par[a, A_CRAKE]), int(app_par[a, A_CEXT])
+    i_rud = int(app_par[a, A_CRUD])
+    i_rake = int(app_par[a, A_CRAKE])
+    i_ext = int(app_par[a, A_CEXT])
     delta = ctrl[i_rud] if i_rud >= 0 else 0.0
     rake = ctrl[i_rake] if i_rake >= 0 else 0.0
     extension = ctrl[i_ext] if i_ext >= 0 else 1.0
@@ -87,9 +89,10 @@ def place_strips(a, app_par, strips, ctrl, rot, geo, geo_ctrl):
     retracted = (1.0 - extension) * app_par[a, A_L1]
     px, py, pz = app_par[a, A_PX], app_par[a, A_PY], app_par[a, A_PZ]
     # retraction slides the appendage up along its first panel
-    tx = -retracted * (rot[0, 0] * app_par[a, A_DSX] + rot[0, 1] * app_par[a, A_DSY] + rot[0, 2] * app_par[a, A_DSZ])
-    ty = -retracted * (rot[1, 0] * app_par[a, A_DSX] + rot[1, 1] * app_par[a, A_DSY] + rot[1, 2] * app_par[a, A_DSZ])
-    tz = -retracted * (rot[2, 0] * app_par[a, A_DSX] + rot[2, 1] * app_par[a, A_DSY] + rot[2, 2] * app_par[a, A_DSZ])
+    dsx, dsy, dsz = app_par[a, A_DSX], app_par[a, A_DSY], app_par[a, A_DSZ]
+    tx = -retracted * (rot[0, 0] * dsx + rot[0, 1] * dsy + rot[0, 2] * dsz)
+    ty = -retracted * (rot[1, 0] * dsx + rot[1, 1] * dsy + rot[1, 2] * dsz)
+    tz = -retracted * (rot[2, 0] * dsx + rot[2, 1] * dsy + rot[2, 2] * dsz)
     s0 = int(app_par[a, A_STRIP0])
     for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
         dx, dy, dz = strips[i, S_X] - px, strips[i, S_Y] - py, strips[i, S_Z] - pz
@@ -128,7 +131,8 @@ def appendage_loads(a, x, r_0b, app_par, strips, ctrl, rho, rot, work, geo, geo_
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]  # earth-z row
     u, v, w = x[U], x[V], x[W]
     p, q, r = x[P], x[Q], x[R]
-    stall_lo = app_par[a, A_STALL] - app_par[a, A_STALL_W]  # the blend spans stall angle -/+ half-width
+    # the stall blend spans the stall angle -/+ its half-width
+    stall_lo = app_par[a, A_STALL] - app_par[a, A_STALL_W]
     inv_width = 0.5 / app_par[a, A_STALL_W]
     cd0, cd2, c_spray = app_par[a, A_CD0], app_par[a, A_CD2], app_par[a, A_SPRAY]
     wet_area = 0.0

@@ -93,7 +93,8 @@ LAW_NONE, LAW_POWER, LAW_LOG = 0, 1, 2
 N_DIAG = 4
 # hull: volume [m^3], wetted area [m^2], immersion depth [m], Froude number [-]
 # appendage: wetted area [m^2], area-weighted angle of attack [rad],
-#            effective sideslip psi and angle of attack -theta at the reference strip [rad] (eq. 53-57)
+#            effective sideslip psi and angle of attack -theta at the reference strip [rad]
+#            (eq. 53-57)
 # sail: effective AWA [rad], AWS [m/s], cl [-], cd [-]
 
 # --- simulation status codes

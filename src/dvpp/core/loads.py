@@ -38,7 +38,7 @@ def outside_table(theta, phi, hull_par, h, shape):
 
 @njit(cache=True, error_model="numpy")
 def total_loads(t, x, model, scr, want_diag, tau):
-    """Total generalised force ``tau`` (6) [N, N m] in Rb about the CG at time ``t`` and state ``x``.
+    """Total generalised force ``tau`` (6) [N, N m] in Rb about the CG at time ``t``, state ``x``.
 
     Per-element loads go to ``scr.elem`` and, when ``want_diag``, diagnostics to ``scr.diag``.
     """

@@ -59,5 +59,6 @@ def pack_hull(hull, cg_design, z_range, grid, theta_max, phi_max):
     row[H_NRR] = len(hull.residuary.froude)
     row[H_ZLO], row[H_TLO], row[H_PLO] = table.lo
     row[H_ZSTEP], row[H_TSTEP], row[H_PSTEP] = table.step
-    rr = (np.asarray(hull.residuary.froude, float), np.asarray(hull.residuary.rr_over_weight, float))
+    rr = (np.asarray(hull.residuary.froude, float),
+          np.asarray(hull.residuary.rr_over_weight, float))
     return row, np.ascontiguousarray(table.table[..., :N_RUNTIME_OUT]), rr

@@ -187,6 +187,22 @@ def set_constant_controls(model, values):
     model.ctrl_v[:, :] = np.asarray(values)[:, None]
 
 
+def _register_controls(element, defaults, settings, names, base):
+    """Append the control channels of an element; return {control name: channel index}.
+
+    ``defaults`` maps each control to the boat file's value; the scenario's ``settings`` entry
+    for the element (if any) overrides it.
+    """
+    setting = settings.get(element.name)
+    idx = {}
+    for cname, default in defaults.items():
+        value = getattr(setting, cname, None) if setting is not None else None
+        idx[cname] = len(names)
+        names.append(f"{element.name}.{cname}")
+        base.append(default if value is None else value)
+    return idx
+
+
 def build_model(boat, scenario):
     """Pack a validated boat and scenario (dvpp.config objects) into a :class:`BuiltModel`."""
     mp = mass_properties(boat)
@@ -212,26 +228,10 @@ def build_model(boat, scenario):
     # controls: appendages then sails
     control_names, control_base = [], []
     sails = boat.sails_in_set(scenario.sail_set)
-    app_ctrl_idx = []
-    for a in boat.appendages:
-        idx = {}
-        setting = scenario.settings.appendages.get(a.name)
-        for cname, default in appendage_controls(a).items():
-            value = getattr(setting, cname, None) if setting is not None else None
-            idx[cname] = len(control_names)
-            control_names.append(f"{a.name}.{cname}")
-            control_base.append(default if value is None else value)
-        app_ctrl_idx.append(idx)
-    sail_ctrl_idx = []
-    for s in sails:
-        idx = {}
-        setting = scenario.settings.sails.get(s.name)
-        for cname, default in sail_controls(s).items():
-            value = getattr(setting, cname, None) if setting is not None else None
-            idx[cname] = len(control_names)
-            control_names.append(f"{s.name}.{cname}")
-            control_base.append(default if value is None else value)
-        sail_ctrl_idx.append(idx)
+    app_ctrl_idx = [_register_controls(a, appendage_controls(a), scenario.settings.appendages,
+                                       control_names, control_base) for a in boat.appendages]
+    sail_ctrl_idx = [_register_controls(s, sail_controls(s), scenario.settings.sails,
+                                        control_names, control_base) for s in sails]
     # appendages
     app_rows, strips = [], []
     n_strip = 0
