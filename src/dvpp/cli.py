@@ -26,8 +26,13 @@ err_console = Console(stderr=True)
 
 def _config_fail(exc):
     for line in exc.lines:
-        err_console.print(line, markup=False, highlight=False)
+        print(line, file=sys.stderr)  # plain print: one line each, never wrapped
     raise typer.Exit(2)
+
+
+def _equilibrium_fail(exc):
+    print(f"error: {exc}", file=sys.stderr)
+    raise typer.Exit(1)
 
 
 def _equilibrium_table(summary, title):
@@ -63,8 +68,7 @@ def equilibrium(boat: Path,
     except ConfigError as exc:
         _config_fail(exc)
     except EquilibriumNotFound as exc:
-        err_console.print(f"error: {exc}", markup=False)
-        raise typer.Exit(1)
+        _equilibrium_fail(exc)
     out = dict(eq.summary(), flat=None if math.isnan(eq.flat) else eq.flat,
                residual_force_N=eq.residual_force, residual_moment_N_m=eq.residual_moment)
     if as_json:
@@ -89,8 +93,7 @@ def simulate(boat: Path,
     except ConfigError as exc:
         _config_fail(exc)
     except EquilibriumNotFound as exc:
-        err_console.print(f"error: {exc}", markup=False)
-        raise typer.Exit(1)
+        _equilibrium_fail(exc)
     paths = write_outputs(result, out)
     s = summary(result)
     if s["equilibrium"]:

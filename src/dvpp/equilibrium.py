@@ -190,6 +190,10 @@ def solve_equilibrium(built, max_starts=None):
                 break
             z0 = z0_for_ride_height(g["ride_height"], g["heel"], g["trim"], built.tack_sign,
                                     built.main_hull_points_b)
+            if k == 0:
+                z0_user = z0
+            elif "z0" not in problem.names:
+                z0 = z0_user  # a locked heave keeps the CG height of the scenario's guess
             start = dict(g, z0=z0)
             problem.fixed = {n: start[n] for n in ("boat_speed", "leeway", "z0", "heel", "trim")}
             u0 = np.array([start[n] for n in problem.names])

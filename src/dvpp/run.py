@@ -13,6 +13,7 @@ from pydantic import ValidationError
 
 from dvpp.config import ConfigError, check_scenario_against_boat, default_scenario, load_boat
 from dvpp.config import load_scenario
+from dvpp.config.checks import check_scenario
 from dvpp.config.errors import format_validation_error
 from dvpp.config.schema import ScenarioConfig
 from dvpp.equilibrium import solve_equilibrium
@@ -32,11 +33,18 @@ def load_case(boat_path, scenario_path=None):
 
 
 def scenario_from_dict(data, label="<command line>"):
-    """A ScenarioConfig from a mapping of unit strings; ConfigError with one line per error."""
+    """A ScenarioConfig from a mapping of unit strings; ConfigError with one line per error.
+
+    Runs the same cross-field checks as a scenario file (dvpp.config.checks.check_scenario).
+    """
     try:
-        return ScenarioConfig.model_validate(data)
+        scenario = ScenarioConfig.model_validate(data)
     except ValidationError as exc:
         raise ConfigError(format_validation_error(exc, ScenarioConfig, label)) from None
+    lines = check_scenario(scenario).error_lines(label)
+    if lines:
+        raise ConfigError(lines)
+    return scenario
 
 
 def equilibrium_case(boat_path, tws, twa, tack="port", adjust="none", target=None):
@@ -44,6 +52,9 @@ def equilibrium_case(boat_path, tws, twa, tack="port", adjust="none", target=Non
     boat = load_boat(boat_path)
     data = {"name": "equilibrium", "wind": {"tws": tws, "twa": twa, "tack": tack},
             "equilibrium": {"adjust": adjust}}
+    if adjust == "none" and target is not None:
+        raise ConfigError([f"<command line>: --target: only used with --adjust "
+                           f"flat_for_boat_speed or flat_for_ride_height, got {target!r}"])
     if adjust == "flat_for_boat_speed":
         data["equilibrium"]["target_boat_speed"] = target
     elif adjust == "flat_for_ride_height":

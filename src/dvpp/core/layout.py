@@ -32,8 +32,9 @@ H_ZLO, H_ZSTEP = 6, 7  # table grid in z_h [m]
 H_TLO, H_TSTEP = 8, 9  # table grid in theta [rad]
 H_PLO, H_PSTEP = 10, 11  # table grid in phi [rad]
 N_HULL_PAR = 12
-# hydrostatic table outputs (see dvpp.core.hydrostatics)
-HT_VOL, HT_MX, HT_MY, HT_MZ, HT_WET, HT_AWP, HT_IT, HT_LWL, HT_DEPTH = 0, 1, 2, 3, 4, 5, 6, 7, 8
+# columns of the run-time hydrostatic tables (a subset of dvpp.core.hydrostatics' outputs)
+HT_VOL, HT_MX, HT_MY, HT_MZ, HT_WET, HT_DEPTH = 0, 1, 2, 3, 4, 5
+N_HT = 6
 
 # --- appendages (one row per appendage); their strips in model.strip
 A_PX, A_PY, A_PZ = 0, 1, 2  # pivot (root, where the surface leaves the hull) in Rb [m]

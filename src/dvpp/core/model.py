@@ -68,7 +68,7 @@ def make_scratch(model):
     from .layout import N_DIAG
 
     n_elem = model.hull_par.shape[0] + model.app_par.shape[0] + model.sail_par.shape[0]
-    n_out = model.hull_tab.shape[-1] if model.hull_tab.ndim == 5 else 9
+    n_out = model.hull_tab.shape[-1]
     return Scratch(
         r_0b=np.zeros((3, 3)),
         rot=np.zeros((3, 3)),

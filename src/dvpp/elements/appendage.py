@@ -11,8 +11,10 @@ Geometry before implantation, at the root (where the surface leaves the hull), w
 * T-rudder elevator, centred on the blade tip: span along yb, normal up, chord tilted by the
   incidence (leading edge up for a positive incidence).
 
-Implantation: R = Rz(yaw) Rx(y_in cant) about the root (positive cant = tip inboard: the
-thesis's Gamma); the rake and rudder angle are controls applied at run time
+Implantation: R = Rz(yaw) Rx(-y_in cant) about the root: positive cant (the thesis's Gamma)
+leans the first panel outboard going down, so that leeway pushes a canted L-foil shaft down
+(the heave-stabilising Fy/Fz coupling of Part III §1.5); an inboard L-foil tip is level when
+beta + cant = 90 deg. The rake and rudder angle are controls applied at run time
 (dvpp.core.appendage.control_rotation).
 
 Lift slope per panel from the 2-D slope a0 and the effective aspect ratio A with Helmbold's

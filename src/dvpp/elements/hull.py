@@ -10,13 +10,16 @@ import math
 import numpy as np
 
 from dvpp.core.layout import (H_FORM, H_LWL, H_NRR, H_OX, H_PLO, H_PSTEP, H_TLO, H_TSTEP, H_ZLO,
-                              H_ZSTEP, HT_DEPTH, N_HULL_PAR)
+                              H_ZSTEP, N_HULL_PAR)
+from dvpp.core.hydrostatics import (IDX_DEPTH, IDX_VOLUME, IDX_VX, IDX_VY, IDX_VZ,
+                                    IDX_WETTED_AREA)
 from dvpp.preprocess.hull_geometry import build_hydrostatic_table, pack_stations
 
 Z_STEP = 0.1  # [m] height step of the hydrostatic tables
 ANGLE_STEP = math.radians(2.0)  # [rad] trim and heel steps
 ANGLE_MARGIN = math.radians(5.0)  # tables extend this far beyond the capsize / pitch-pole limits
-N_RUNTIME_OUT = HT_DEPTH + 1  # outputs kept for the load kernel (volume .. immersion depth)
+#: Outputs of the hydrostatic tables kept for the load kernel, in the order of layout.HT_*.
+RUNTIME_COLUMNS = (IDX_VOLUME, IDX_VX, IDX_VY, IDX_VZ, IDX_WETTED_AREA, IDX_DEPTH)
 
 
 def hull_offsets_arrays(hull, x_shift=0.0):
@@ -61,4 +64,4 @@ def pack_hull(hull, cg_design, z_range, grid, theta_max, phi_max):
     row[H_ZSTEP], row[H_TSTEP], row[H_PSTEP] = table.step
     rr = (np.asarray(hull.residuary.froude, float),
           np.asarray(hull.residuary.rr_over_weight, float))
-    return row, np.ascontiguousarray(table.table[..., :N_RUNTIME_OUT]), rr
+    return row, np.ascontiguousarray(table.table[..., list(RUNTIME_COLUMNS)]), rr

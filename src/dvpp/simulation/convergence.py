@@ -25,6 +25,8 @@ def last_perturbation_time(scenario):
     """End time [s] of the last perturbation or wind change (0 if there is none)."""
     ends = [0.0]
     for p in scenario.perturbations:
+        if p.type == "dirac" and p.dof in scenario.dofs.locked:
+            continue  # dropped: a Dirac on a locked DOF has no effect
         ends.append(p.at + (getattr(p, "duration", None) or 0.0))
     for ch in scenario.wind.changes:
         ends.append(ch.at + (ch.duration or 0.0))
