@@ -21,11 +21,12 @@ mass:
   gyradius: ["6.8 m", "8.6 m", "10.0 m"]
   products_of_inertia: {ixy: "0 kg m^2", ixz: "0 kg m^2", iyz: "0 kg m^2"}
   added_mass:
-    # Heave: the leeward foil tip and the elevators, pi/4 rho s c^2 per surface (thesis eq. 58):
-    # 0.785 * 1025 * 3.6 m * (0.65 m)^2 + elevators = 1.3 t.
-    heave: "1.3 t"
-    # Pitch: the same masses at their lever arms (foil 3 m, rudders 13 m from the CG).
-    pitch: "2.8e4 kg m^2"
+    # Heave: the leeward foil tip and the two immersed elevators, pi/4 rho s c^2 per surface
+    # (thesis eq. 58) with their mean chords: 1224 kg (tip 3.6 m x 0.65 m) + 197 kg (central
+    # elevator 2.0 m x 0.35 m) + 128 kg (float elevator 1.6 m x 0.315 m) = 1.55 t.
+    heave: "1.55 t"
+    # Pitch: the same masses at their lever arms from the CG (3.2 m, 12.9 m, 11.7 m).
+    pitch: "6.3e4 kg m^2"
     # Roll: sail plan added inertia, pi/4 rho_air c A z_CE (thesis eq. 73) with c = 10 m,
     # A = 610 m2, z_CE = 15 m.
     roll: "8.8e4 kg m^2"
@@ -37,8 +38,8 @@ point_masses:
 hulls:
   # Parametric slender hulls (boats/tools/make_data.py): central hull 32 m, 2.3 m waterline
   # beam, 0.65 m canoe depth; floats 30 m, 1.7 m beam, deep V 0.7 m, their DWL 0.55 m above the
-  # central hull's: they clear the water upright at rest (usual for Ultimes) and the leeward
-  # one touches down at a few degrees of heel.
+  # central hull's: upright at rest they only skim the water (0.11 m3 each, usual for Ultimes)
+  # and the leeward one takes weight from a few degrees of heel.
   - name: central
     position: ["0 m", "0 m", "0 m"]
     offsets: data/ultime32_central_offsets.csv

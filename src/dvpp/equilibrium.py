@@ -27,6 +27,8 @@ KN = 1852.0 / 3600.0
 DEG = math.pi / 180.0
 #: Converged when every scaled residual (acceleration / g) is below this.
 RESIDUAL_TOL = 1e-7
+#: Heel [rad] to windward beyond which a converged state is set aside for another start.
+WINDWARD_HEEL = 1.0 * math.pi / 180.0
 #: Time at which loads are evaluated: before any scheduled change or impulse.
 T_STEADY = -1.0
 
@@ -183,6 +185,7 @@ def solve_equilibrium(built, max_starts=None):
     saved = model.ctrl_v.copy()
     saved_locks = model.lock_value.copy()
     best = None
+    windward = None  # first converged state heeled to windward
     n_eval = 0
     try:
         for k, g in enumerate(_guesses(built, problem)):
@@ -205,13 +208,21 @@ def solve_equilibrium(built, max_starts=None):
                                 method="trf", xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=600)
             n_eval += sol.nfev
             err = float(np.max(np.abs(sol.fun))) if sol.fun.size else 0.0
+            candidate = (err, sol.x, problem.fixed)
             if best is None or err < best[0]:
-                best = (err, sol.x, problem.fixed)
+                best = candidate
             if err < RESIDUAL_TOL:
-                break
+                # a state heeled to windward (its foil raised, the windward float in the water)
+                # is kept only if no other start gives one heeled to leeward
+                if problem.unpack(sol.x)[2]["heel"] >= -WINDWARD_HEEL:
+                    best = candidate
+                    break
+                windward = windward or candidate
     finally:
         model.ctrl_v[:, :] = saved
         model.lock_value[:] = saved_locks
+    if best[0] >= RESIDUAL_TOL and windward:
+        best = windward
     err, u, fixed = best
     problem.fixed = fixed
     x, ctrl, vals = problem.unpack(u)
