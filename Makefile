@@ -19,6 +19,7 @@ demo: $(STAMP)
 	$(PY) -m dvpp simulate boats/ultime32.yaml --scenario scenarios/heave_dirac.yaml --out demo-output
 
 test: $(STAMP)
+	$(VENV)/bin/ruff check src tests bench boats docs
 	$(VENV)/bin/lint-imports
 	$(PY) -m pytest -q -n 2
 

@@ -6,7 +6,6 @@ Everything the command line does is callable from here::
 """
 
 import json
-import time
 from pathlib import Path
 
 from pydantic import ValidationError

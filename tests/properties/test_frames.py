@@ -14,7 +14,6 @@ Every function is checked against an independent construction written here with 
 import math
 
 import numpy as np
-import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 

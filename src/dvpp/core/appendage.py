@@ -32,7 +32,7 @@ from .frames import effective_angles
 
 from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_DSY, A_DSZ, A_L1,
                      A_NSTRIP, A_PX, A_PY, A_PZ, A_RAX, A_RAY, A_RAZ, A_REF, A_SPRAY, A_STALL,
-                     A_STALL_W, A_STRIP0, P, Q, R, S_ALONG, S_AREA, S_CHORD, S_CX, S_CY, S_CZ,
+                     A_STALL_W, A_STRIP0, P, Q, R, S_ALONG, S_AREA, S_CX, S_CY, S_CZ,
                      S_DS, S_KI, S_NX, S_NY, S_NZ, S_SLOPE, S_SX, S_SY, S_SZ, S_THICK, S_X, S_Y,
                      S_Z, U, V, W, Z0)
 
