@@ -40,7 +40,10 @@ def _equilibrium_table(summary, title):
     table.add_column("quantity")
     table.add_column("value", justify="right")
     for key, value in summary.items():
-        table.add_row(key, "-" if value is None else f"{value:.3f}")
+        if isinstance(value, bool) or value is None:
+            table.add_row(key, {True: "yes", False: "no", None: "-"}[value])
+        else:
+            table.add_row(key, f"{value:.3f}")
     return table
 
 
@@ -70,7 +73,8 @@ def equilibrium(boat: Path,
     except EquilibriumNotFound as exc:
         _equilibrium_fail(exc)
     out = dict(eq.summary(), flat=None if math.isnan(eq.flat) else eq.flat,
-               residual_force_N=eq.residual_force, residual_moment_N_m=eq.residual_moment)
+               depowered=eq.depowered, residual_force_N=eq.residual_force,
+               residual_moment_N_m=eq.residual_moment)
     if as_json:
         print(json.dumps(out, indent=2))
     else:

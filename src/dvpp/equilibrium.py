@@ -49,6 +49,7 @@ class Equilibrium:
     flat: float = float("nan")
     rudder_angle: float = float("nan")
     evaluations: int = 0
+    depowered: bool = False  # full sail had no equilibrium: flat reduced (solve_depowered)
     element_loads: np.ndarray = field(default=None)  # (n_elem, 6)
     element_diag: np.ndarray = field(default=None)  # (n_elem, N_DIAG)
 
@@ -262,3 +263,41 @@ def _finish(built, problem, x, ctrl, vals, n_eval):
         residual_moment=float(np.max(np.abs(gen[3:]))),
         flat=float(vals.get("flat", np.nan)), rudder_angle=float(vals.get("rudder", np.nan)),
         evaluations=n_eval, element_loads=scr.elem.copy(), element_diag=scr.diag.copy())
+
+
+#: Flat step and lower limit of the depowering search of :func:`solve_depowered`.
+DEPOWER_STEP = 0.05
+DEPOWER_MIN_FLAT = 0.2
+
+
+def solve_depowered(built):
+    """Equilibrium at the configured sail power, or else at the largest flat that has one.
+
+    A boat overpowered at full sail (no steady state within the bounds: it would heel past the
+    bounds or accelerate beyond them) is depowered the way a VPP trims: the common flat of the
+    sails is reduced in steps of DEPOWER_STEP down to DEPOWER_MIN_FLAT, and the first flat
+    with an equilibrium, the fastest, is kept (``Equilibrium.depowered`` is then True).
+    """
+    try:
+        return solve_equilibrium(built)
+    except EquilibriumNotFound as first:
+        failure = first
+    channels = [i for i, n in enumerate(built.control_names) if n.endswith(".flat")]
+    if not channels:
+        raise failure
+    base = built.control_base.copy()
+    start = float(np.max(base[channels]))
+    try:
+        for flat in np.arange(start - DEPOWER_STEP, DEPOWER_MIN_FLAT - 1e-9, -DEPOWER_STEP):
+            built.control_base[channels] = flat
+            try:
+                eq = solve_equilibrium(built)
+            except EquilibriumNotFound:
+                continue
+            eq.flat = round(float(flat), 6)
+            eq.depowered = True
+            return eq
+    finally:
+        built.control_base[:] = base
+    raise EquilibriumNotFound(f"{failure} (also with the sails depowered down to flat "
+                              f"{DEPOWER_MIN_FLAT})")

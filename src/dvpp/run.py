@@ -15,7 +15,7 @@ from dvpp.config import load_scenario
 from dvpp.config.checks import check_scenario
 from dvpp.config.errors import format_validation_error
 from dvpp.config.schema import ScenarioConfig
-from dvpp.equilibrium import solve_equilibrium
+from dvpp.equilibrium import solve_depowered, solve_equilibrium
 from dvpp.simulation.model import build_model
 from dvpp.simulation.results import write_csv, write_netcdf
 from dvpp.simulation.simulate import simulate
@@ -47,7 +47,11 @@ def scenario_from_dict(data, label="<command line>"):
 
 
 def equilibrium_case(boat_path, tws, twa, tack="port", adjust="none", target=None):
-    """Equilibrium of a boat file at a true wind given as unit strings ('20 kn', '120 deg')."""
+    """Equilibrium of a boat file at a true wind given as unit strings ('20 kn', '120 deg').
+
+    Without an ``adjust`` target, a boat overpowered at full sail is depowered to the largest
+    flat that has an equilibrium (dvpp.equilibrium.solve_depowered).
+    """
     boat = load_boat(boat_path)
     data = {"name": "equilibrium", "wind": {"tws": tws, "twa": twa, "tack": tack},
             "equilibrium": {"adjust": adjust}}
@@ -63,7 +67,7 @@ def equilibrium_case(boat_path, tws, twa, tack="port", adjust="none", target=Non
     if lines:
         raise ConfigError(lines)
     built = build_model(boat, scenario)
-    return built, solve_equilibrium(built)
+    return built, (solve_depowered(built) if adjust == "none" else solve_equilibrium(built))
 
 
 def run_simulation(boat_path, scenario_path=None, progress=None):

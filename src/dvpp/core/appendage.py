@@ -3,12 +3,13 @@
 Every strip carries a 2-D section of chord c and span ds at a point r (quarter chord) with
 chord direction x_e (aft), section normal z_e and span direction s, all in Rb. Controls move the
 strips rigidly: the rudder angle rotates them about the rudder axis through the root, the rake
-about yb through the root, and the extension slides them along the first panel; strips whose
-centre is still inside the hull (along-span position < retracted length) carry nothing.
+about yb through the root, and the extension slides them along the first panel; the part of the
+first panel still inside the hull (along-span position < retracted length) carries nothing.
 
 Per strip and evaluation:
 
-1. The immersed fraction f of the strip is found from the earth heights of its two ends (calm
+1. A strip of the first panel still partly inside the hull (retraction) keeps its outer part.
+   The immersed fraction f of the strip is found from the earth heights of its two ends (calm
    surface z0 = 0) and the load point moves to the centre of the immersed part. Strips above the
    surface carry nothing (the partly emerged appendage of §II.4.1).
 2. The relative water velocity at that point includes the rotation of the boat:
@@ -126,7 +127,8 @@ def appendage_loads(a, x, r_0b, app_par, strips, ctrl, rho, rot, work, geo, geo_
         return
     i_ext = int(app_par[a, A_CEXT])
     extension = ctrl[i_ext] if i_ext >= 0 else 1.0
-    retracted = (1.0 - extension) * app_par[a, A_L1]
+    l_first = app_par[a, A_L1]
+    retracted = (1.0 - extension) * l_first
     place_strips(a, app_par, strips, ctrl, rot, geo, geo_ctrl)
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]  # earth-z row
     u, v, w = x[U], x[V], x[W]
@@ -141,11 +143,22 @@ def appendage_loads(a, x, r_0b, app_par, strips, ctrl, rho, rot, work, geo, geo_
     i_ref = int(app_par[a, A_REF])
     s0 = int(app_par[a, A_STRIP0])
     for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
-        if strips[i, S_ALONG] < retracted:
-            continue
+        ds = strips[i, S_DS]
+        along = strips[i, S_ALONG]
+        if along + 0.5 * ds <= retracted:
+            continue  # inside the hull
         rx, ry, rz = geo[i, 0], geo[i, 1], geo[i, 2]
         sx, sy, sz = geo[i, 9], geo[i, 10], geo[i, 11]
-        ds = strips[i, S_DS]
+        outside = 1.0
+        if along < l_first and along - 0.5 * ds < retracted:
+            # a first-panel strip leaving the hull part-way keeps its outer part only
+            ds_out = along + 0.5 * ds - retracted
+            step_out = 0.5 * (ds - ds_out)
+            rx += step_out * sx
+            ry += step_out * sy
+            rz += step_out * sz
+            outside = ds_out / ds
+            ds = ds_out
         z_mid = x[Z0] + e0 * rx + e1 * ry + e2 * rz
         dz_half = 0.5 * ds * (e0 * sx + e1 * sy + e2 * sz)  # earth-z change from centre to tip end
         half = abs(dz_half)
@@ -188,7 +201,7 @@ def appendage_loads(a, x, r_0b, app_par, strips, ctrl, rho, rot, work, geo, geo_
             cl = cl * (1.0 - sigma) + sigma * 2.0 * sin_a * math.cos(alpha)
             cd = cd0 + cd2 * alpha * alpha * (1.0 - sigma) + sigma * 2.0 * sin_a * sin_a
         cd += strips[i, S_KI] * cl * cl
-        area = strips[i, S_AREA] * frac
+        area = strips[i, S_AREA] * outside * frac
         speed = math.sqrt(q2)
         # 1/2 rho q^2 A (C_D d + C_L l) with d = (vc, vn)/speed and l = (-vn, vc)/speed
         k = 0.5 * rho * area * speed

@@ -67,6 +67,9 @@ def sail_loads(s, x, r_0b, sail_par, sail_awa, sail_cl, sail_cd, wind_par, ctrl,
     else:
         aws2 = wx * wx + wy * wy
         if aws2 < 1e-12:
+            if want_diag:
+                for k in range(4):
+                    diag[e, k] = 0.0
             return
         aws = math.sqrt(aws2)
         awa = math.atan2(-wy, -wx)  # direction the wind comes from, > 0 from port

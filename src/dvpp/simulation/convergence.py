@@ -6,11 +6,15 @@ unchanged (Dirac displacements, impulses), otherwise the state at the end of the
 step or ramp, or a wind change, moves the equilibrium). The convergence time is the time, from
 the last perturbation, after which every monitored state stays within its band
 (``convergence.band`` of the scenario; defaults 1 cm, 0.2 deg, 0.1 deg, 0.1 kn, 0.2 deg) around
-the reference until the end of the run; None when the run ends outside the band.
+the reference until the end of the run; None when the run ends outside the band. With the end
+of the run as reference the last samples are inside the band by construction, so the states
+must also have stayed inside for at least ``MIN_SETTLED_FRACTION`` of the time after the last
+perturbation (else None): a run still oscillating at its end has not converged.
 """
 
 import numpy as np
 
+MIN_SETTLED_FRACTION = 0.1
 MONITORED = {"heave": "z0", "heel": "heel", "trim": "trim", "boat_speed": "boat_speed",
              "leeway": "leeway"}
 
@@ -56,4 +60,8 @@ def convergence_time(ds, scenario, equilibrium):
         return None
     outside = np.nonzero(~inside)[0]
     first_in = 0 if outside.size == 0 else outside[-1] + 1
-    return float(t[after][first_in] - t_pert)
+    t_after = t[after]
+    if use_final and t_after[-1] - t_after[first_in] < MIN_SETTLED_FRACTION * (
+            t_after[-1] - t_pert):
+        return None
+    return float(t_after[first_in] - t_pert)

@@ -36,6 +36,7 @@ DERIVED = {
     "trim": ("rad", "R0", "trim, > 0 bow down"),
     "ride_height": ("m", "R0", "clearance of the main hull's lowest point above the calm surface"),
 }
+CONTROL_UNITS = {"rake": "rad", "rudder_angle": "rad", "extension": "1", "flat": "1", "reef": "1"}
 DIAG_NAMES = {
     "hull": [("volume", "m^3"), ("wetted_area", "m^2"), ("immersion", "m"), ("froude", "1")],
     "appendage": [("wetted_area", "m^2"), ("aoa", "rad"), ("sideslip_eff", "rad"),
@@ -85,13 +86,15 @@ def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
         for k, (dname, unit) in enumerate(DIAG_NAMES[kind]):
             data[f"{kind}_{dname}"] = (("time", dim), diag[:, idx, k], {"units": unit})
     data["control_value"] = (("time", "control"), ctrl,
-                       {"long_name": "control values (rad for angles, fraction otherwise)"})
+                             {"units": "see control_units", "long_name": "control values"})
     coords = {
         "time": ("time", t, {"units": "s"}),
         "axis": ["x", "y", "z"],
         "element": names,
         "element_kind": ("element", kinds),
         "control": built.control_names,
+        "control_units": ("control", [CONTROL_UNITS[n.split(".")[-1]]
+                                      for n in built.control_names]),
         "hull": [n for n, k in zip(names, kinds) if k == "hull"],
         "appendage": [n for n, k in zip(names, kinds) if k == "appendage"],
         "sail": [n for n, k in zip(names, kinds) if k == "sail"],

@@ -14,7 +14,7 @@ import numpy as np
 
 from dvpp.core import layout as L
 from dvpp.core.integrate import integrate
-from dvpp.equilibrium import solve_equilibrium
+from dvpp.equilibrium import solve_depowered, solve_equilibrium
 from dvpp.simulation.convergence import convergence_time
 from dvpp.simulation.model import control_schedule
 from dvpp.simulation.results import make_dataset
@@ -57,13 +57,15 @@ def simulate(built, equilibrium=None, progress=None):
     """Run the scenario of ``built`` (a BuiltModel); ``progress(fraction)`` is called per chunk.
 
     Raises dvpp.equilibrium.EquilibriumNotFound if the run starts from an equilibrium that
-    does not exist.
+    does not exist; without an ``equilibrium.adjust`` target an overpowered boat is first
+    depowered (dvpp.equilibrium.solve_depowered).
     """
     sc = built.scenario
     sim = sc.simulation
     model = built.model
     if sim.start == "equilibrium" and equilibrium is None:
-        equilibrium = solve_equilibrium(built)
+        equilibrium = (solve_depowered(built) if sc.equilibrium.adjust == "none"
+                       else solve_equilibrium(built))
     x0, base = initial_state(built, equilibrium)
     ctrl_t, ctrl_v, ctrl_n = control_schedule(base, built.control_names, sc.perturbations,
                                               sim.duration)

@@ -3,6 +3,7 @@
 import math
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -41,7 +42,7 @@ def plot_element_loads(ds, path):
     for e, name in enumerate(ds["element"].values):
         fz = ds["element_force"].values[:, e, 2] / 1e3
         fy = ds["element_force"].values[:, e, 1] / 1e3
-        if abs(fz).max() > 1e-3 or abs(fy).max() > 1e-3:
+        if np.nanmax(abs(fz), initial=0.0) > 1e-3 or np.nanmax(abs(fy), initial=0.0) > 1e-3:
             axes[0].plot(t, fz, lw=1.0, label=str(name))
             axes[1].plot(t, fy, lw=1.0, label=str(name))
     axes[0].set_ylabel("Fz (Rb) [kN]")
