@@ -90,7 +90,7 @@ def total_loads(t, x, model, scr, want_diag, tau):
                 tau[i] += imp[k, 2 + i]
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def accelerations(t, x, model, scr, want_diag):
     """Loads into ``scr.tau`` and the constrained body accelerations nu_dot into ``scr.acc``."""
     total_loads(t, x, model, scr, want_diag, scr.tau)
@@ -99,7 +99,7 @@ def accelerations(t, x, model, scr, want_diag):
                        model.lock_value, body[B_BAUMGARTE], scr.ka, scr.ks, scr.acc)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def state_derivative(t, x, model, scr, dx):
     """Time derivative ``dx`` (12) of the state ``x``: eta_dot (R0) then nu_dot (Rb)."""
     accelerations(t, x, model, scr, False)
