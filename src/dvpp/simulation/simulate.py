@@ -32,7 +32,7 @@ class SimulationResult:
     status: str  # 'completed' or the event that stopped the run
     events: list = field(default_factory=list)
     simulated_time: float = 0.0  # [s]
-    wall_time: float = 0.0  # [s]
+    wall_time: float = 0.0  # [s] of the integration (JIT compilation excluded)
     convergence_time: float = None  # [s] after the last perturbation, None if never
 
     @property
@@ -83,6 +83,10 @@ def simulate(built, equilibrium=None, progress=None):
     rec_diag = np.full((n_rec, n_elem, L.N_DIAG), np.nan)
     rec_ctrl = np.full((n_rec, len(built.control_names)), np.nan)
     scr = built.scratch()
+    # zero steps: compiles (or loads) the kernel and records the initial row, so that the wall
+    # time below measures the integration alone
+    integrate(x0, 0.0, 0, dt, every, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag,
+              rec_ctrl)
     wall0 = time.perf_counter()
     chunk = max(every * int(math.ceil(n_steps / every / N_CHUNKS)), every)
     x = x0.copy()
