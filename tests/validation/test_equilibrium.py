@@ -19,12 +19,11 @@ import math
 
 import numpy as np
 import pytest
+from equilibrium_checks import check_balance
 
 from dvpp.config.schema import ScenarioConfig
-from dvpp.core.frames import rotation_zyx
-from dvpp.core.layout import B_G, B_MASS, N_STATE, PHI, PSI, THETA, U
-from dvpp.core.loads import state_derivative, total_loads
-from dvpp.core.rigid_body import constraint_row
+from dvpp.core.layout import B_G, B_MASS, N_STATE, PHI, THETA, U
+from dvpp.core.loads import state_derivative
 from dvpp.equilibrium import RESIDUAL_TOL, T_STEADY, solve_equilibrium
 from dvpp.simulation.model import build_model, set_constant_controls
 
@@ -37,73 +36,6 @@ def _scenario(tws, **equilibrium):
     if equilibrium:
         data["equilibrium"] = equilibrium
     return ScenarioConfig.model_validate(data)
-
-
-def _reevaluate(built, eq):
-    """tau (6) and per-element loads at the equilibrium state and controls."""
-    saved = built.model.ctrl_v.copy()
-    try:
-        set_constant_controls(built.model, eq.controls)
-        scr = built.scratch()
-        tau = np.zeros(6)
-        total_loads(T_STEADY, eq.state, built.model, scr, True, tau)
-    finally:
-        built.model.ctrl_v[:, :] = saved
-    return tau, scr.elem.copy(), scr.diag.copy()
-
-
-def _free_dof_residual(built, x, tau):
-    """Part of tau that does virtual work on the admissible velocities: tau minus its
-    least-squares projection on the span of the locked constraint rows a_k^T."""
-    rows = []
-    for k in range(6):
-        if built.model.locked[k]:
-            row, drow = np.zeros((1, 6)), np.zeros((1, 6))
-            constraint_row(k, x[PHI], x[THETA], 0.0, 0.0, row, drow, 0)
-            rows.append(row[0])
-    if not rows:
-        return tau.copy()
-    a = np.array(rows)
-    lam, *_ = np.linalg.lstsq(a.T, tau, rcond=None)
-    return tau - a.T @ lam
-
-
-def _contract_bounds(built):
-    """Largest generalised force [N] and moment [N m] compatible with the solver's stopping
-    rule |acc| / g < RESIDUAL_TOL (and |acc_rot| l_ref / g < RESIDUAL_TOL), mapped through the
-    generalised mass (row sums of |M|)."""
-    mp = built.mass
-    g = built.model.body[B_G]
-    l_ref = math.sqrt(np.trace(mp.inertia) / (3.0 * mp.mass))
-    m = np.abs(mp.generalised_mass)
-    acc = np.concatenate([np.full(3, RESIDUAL_TOL * g), np.full(3, RESIDUAL_TOL * g / l_ref)])
-    gen = m @ acc
-    return gen[:3].max(), gen[3:].max()
-
-
-def _check_balance(built, eq, label):
-    tau, elem, diag = _reevaluate(built, eq)
-    x = eq.state
-    # steady straight-line motion: no rotation rate
-    assert np.all(eq.state[U + 3:] == 0.0)
-    # the element breakdown adds up: gravity + elements - damping = total
-    body = built.model.body
-    r = np.empty((3, 3))
-    rotation_zyx(x[PHI], x[THETA], x[PSI], r)
-    grav = np.concatenate([-body[B_MASS] * body[B_G] * r[2, :], np.zeros(3)])
-    recon = grav + elem.sum(axis=0) - built.model.damping @ x[U:]
-    weight = body[B_MASS] * body[B_G]
-    assert np.allclose(recon, tau, rtol=0, atol=1e-9 * weight * 32.0)
-    resid = _free_dof_residual(built, x, tau)
-    f_max, m_max = _contract_bounds(built)
-    print(f"{label}: solver residual force {eq.residual_force:.3e} N, moment "
-          f"{eq.residual_moment:.3e} N m; re-evaluated free-DOF residual force "
-          f"{np.abs(resid[:3]).max():.3e} N, moment {np.abs(resid[3:]).max():.3e} N m "
-          f"(bounds {f_max:.2e} N, {m_max:.2e} N m; weight {weight:.4g} N); {eq.summary()}")
-    assert eq.residual_force < f_max and eq.residual_moment < m_max
-    assert np.abs(resid[:3]).max() < f_max
-    assert np.abs(resid[3:]).max() < m_max
-    return tau, elem, diag
 
 
 @pytest.fixture(scope="module")
@@ -127,7 +59,7 @@ def test_hull_borne_equilibrium_at_8_kn(hull_borne):
     Plausibility ([Larsson] ch. 14): moderate heel and leeway, and the speed of a light
     multihull reaching in light air (between 0.5 and 2 x TWS)."""
     built, eq = hull_borne
-    _, elem, diag = _check_balance(built, eq, "hull-borne 8 kn")
+    _, elem, diag = check_balance(built, eq, "hull-borne 8 kn", 32.0)
     i_central = built.element_names.index("central")
     assert diag[i_central, 0] > 1.0  # immersed volume [m^3]
     q = eq.quantities
@@ -144,7 +76,7 @@ def test_flying_equilibrium_at_20_kn(flying):
     least half the weight while the windward one is raised; its loads balance in the free DOFs
     to the solver's tolerance (see the hull-borne case)."""
     built, eq = flying
-    tau, elem, diag = _check_balance(built, eq, "flying 20 kn")
+    tau, elem, diag = check_balance(built, eq, "flying 20 kn", 32.0)
     names = built.element_names
     assert diag[names.index("central"), 0] == 0.0
     q = eq.quantities

@@ -25,17 +25,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from equilibrium_checks import check_balance
 
 from dvpp.config import load_boat
 from dvpp.config.schema import ScenarioConfig
-from dvpp.core.frames import rotation_zyx
-from dvpp.core.layout import B_G, B_MASS, PHI, PSI, THETA, U
-from dvpp.core.loads import total_loads
-from dvpp.core.rigid_body import constraint_row
+from dvpp.core.layout import B_G, B_MASS, PHI, THETA
 from dvpp.elements.appendage import inboard_sign, panels
 from dvpp.elements.mass import mass_properties
-from dvpp.equilibrium import RESIDUAL_TOL, T_STEADY, solve_equilibrium
-from dvpp.simulation.model import build_model, set_constant_controls
+from dvpp.equilibrium import solve_equilibrium
+from dvpp.simulation.model import build_model
 
 REPO = Path(__file__).resolve().parents[2]
 KN = 1852.0 / 3600.0
@@ -136,72 +134,6 @@ def _scenario(tws, **equilibrium):
     return ScenarioConfig.model_validate(data)
 
 
-def _reevaluate(built, eq):
-    """tau (6) and per-element loads at the equilibrium state and controls."""
-    saved = built.model.ctrl_v.copy()
-    try:
-        set_constant_controls(built.model, eq.controls)
-        scr = built.scratch()
-        tau = np.zeros(6)
-        total_loads(T_STEADY, eq.state, built.model, scr, True, tau)
-    finally:
-        built.model.ctrl_v[:, :] = saved
-    return tau, scr.elem.copy(), scr.diag.copy()
-
-
-def _free_dof_residual(built, x, tau):
-    """Part of tau that does virtual work on the admissible velocities ([Udwadia]): tau minus
-    its least-squares projection on the span of the locked constraint rows a_k^T."""
-    rows = []
-    for k in range(6):
-        if built.model.locked[k]:
-            row, drow = np.zeros((1, 6)), np.zeros((1, 6))
-            constraint_row(k, x[PHI], x[THETA], 0.0, 0.0, row, drow, 0)
-            rows.append(row[0])
-    if not rows:
-        return tau.copy()
-    a = np.array(rows)
-    lam, *_ = np.linalg.lstsq(a.T, tau, rcond=None)
-    return tau - a.T @ lam
-
-
-def _contract_bounds(built):
-    """Largest generalised force [N] and moment [N m] compatible with the solver's stopping
-    rule |acc| / g < RESIDUAL_TOL (and |acc_rot| l_ref / g < RESIDUAL_TOL), mapped through the
-    generalised mass (row sums of |M|)."""
-    mp = built.mass
-    g = built.model.body[B_G]
-    l_ref = math.sqrt(np.trace(mp.inertia) / (3.0 * mp.mass))
-    m = np.abs(mp.generalised_mass)
-    acc = np.concatenate([np.full(3, RESIDUAL_TOL * g), np.full(3, RESIDUAL_TOL * g / l_ref)])
-    gen = m @ acc
-    return gen[:3].max(), gen[3:].max()
-
-
-def _check_balance(built, eq, label):
-    tau, elem, diag = _reevaluate(built, eq)
-    x = eq.state
-    assert np.all(eq.state[U + 3:] == 0.0)  # steady straight-line motion: no rotation rate
-    body = built.model.body
-    r = np.empty((3, 3))
-    rotation_zyx(x[PHI], x[THETA], x[PSI], r)
-    grav = np.concatenate([-body[B_MASS] * body[B_G] * r[2, :], np.zeros(3)])
-    recon = grav + elem.sum(axis=0) - built.model.damping @ x[U:]
-    weight = body[B_MASS] * body[B_G]
-    assert np.allclose(recon, tau, rtol=0, atol=1e-9 * weight * 30.0)
-    resid = _free_dof_residual(built, x, tau)
-    f_max, m_max = _contract_bounds(built)
-    print(f"{label}: solver residual force {eq.residual_force:.3e} N, moment "
-          f"{eq.residual_moment:.3e} N m; re-evaluated free-DOF residual force "
-          f"{np.abs(resid[:3]).max():.3e} N, moment {np.abs(resid[3:]).max():.3e} N m "
-          f"(bounds {f_max:.2e} N, {m_max:.2e} N m; weight {weight:.4g} N); {eq.summary()}, "
-          f"flat {eq.flat:.3f}")
-    assert eq.residual_force < f_max and eq.residual_moment < m_max
-    assert np.abs(resid[:3]).max() < f_max
-    assert np.abs(resid[3:]).max() < m_max
-    return tau, elem, diag
-
-
 def _earth_vertical(x):
     """z-row of R_0b: the earth-vertical component of a body-frame force."""
     return np.array([-math.sin(x[THETA]), math.cos(x[THETA]) * math.sin(x[PHI]),
@@ -228,7 +160,7 @@ def test_hull_borne_equilibrium_at_8_kn(hull_borne):
     the weight, ride height negative. Plausibility ([Larsson] ch. 14): small heel and leeway, a
     light multihull reaching in light air at 0.5 to 2 x TWS."""
     built, eq = hull_borne
-    _, elem, diag = _check_balance(built, eq, "ultime30 hull-borne 8 kn")
+    _, elem, diag = check_balance(built, eq, "ultime30 hull-borne 8 kn", 30.0)
     names = built.element_names
     i_central = names.index("central")
     assert diag[i_central, 0] > 1.0  # immersed volume [m^3]
@@ -248,7 +180,7 @@ def test_flying_equilibrium_at_20_kn(flying):
     rudders, while the windward foil and float rudder are raised; its loads balance in the free
     DOFs to the solver's tolerance (see the hull-borne case)."""
     built, eq = flying
-    tau, elem, diag = _check_balance(built, eq, "ultime30 flying 20 kn")
+    tau, elem, diag = check_balance(built, eq, "ultime30 flying 20 kn", 30.0)
     names = built.element_names
     assert diag[names.index("central"), 0] == 0.0
     q = eq.quantities
