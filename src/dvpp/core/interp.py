@@ -23,28 +23,12 @@ _FLAG_TOL = 1e-9
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
 def _interp1_impl(x_grid, y_grid, x):
-    """Piecewise-linear interpolation + out-of-domain flag (shared kernel)."""
+    """Piecewise-linear interpolation + out-of-domain flag (shared kernel, see interp_n)."""
     n = x_grid.shape[0]
     if x != x:  # NaN
         return math.nan, 1
-    if n == 1:
-        return y_grid[0], 0 if x == x_grid[0] else 1
-    if x <= x_grid[0]:
-        return y_grid[0], 0 if x == x_grid[0] else 1
-    if x >= x_grid[n - 1]:
-        return y_grid[n - 1], 0 if x == x_grid[n - 1] else 1
-    # binary search: find lo with x_grid[lo] <= x < x_grid[lo + 1]
-    lo = 0
-    hi = n - 1
-    while hi - lo > 1:
-        mid = (lo + hi) >> 1
-        if x_grid[mid] <= x:
-            lo = mid
-        else:
-            hi = mid
-    x0 = x_grid[lo]
-    t = (x - x0) / (x_grid[lo + 1] - x0)
-    return y_grid[lo] + t * (y_grid[lo + 1] - y_grid[lo]), 0
+    inside = x_grid[0] <= x <= x_grid[n - 1]
+    return interp_n(x_grid, y_grid, n, x), 0 if inside else 1
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
