@@ -15,6 +15,7 @@ Conventions
 import math
 
 import numba
+import numpy as np
 
 # A coordinate within _FLAG_TOL grid steps outside the grid is clamped but not
 # flagged (so that e.g. q = lo + step*(n-1), subject to rounding, is in-domain).
@@ -109,39 +110,10 @@ def trilinear(table, lo, step, q0, q1, q2, out):
     The interpolant is exact for any function that is (multi)linear in each
     coordinate separately (a + b q0 + c q1 + d q0 q1 q2 + ...).
     """
-    n_out = table.shape[3]
-    if q0 != q0 or q1 != q1 or q2 != q2:
-        for m in range(n_out):
-            out[m] = math.nan
-        return 1
-    i0, j0, f0, c0 = _axis(q0, lo[0], step[0], table.shape[0])
-    i1, j1, f1, c1 = _axis(q1, lo[1], step[1], table.shape[1])
-    i2, j2, f2, c2 = _axis(q2, lo[2], step[2], table.shape[2])
-    g0 = 1.0 - f0
-    g1 = 1.0 - f1
-    g2 = 1.0 - f2
-    w000 = g0 * g1 * g2
-    w001 = g0 * g1 * f2
-    w010 = g0 * f1 * g2
-    w011 = g0 * f1 * f2
-    w100 = f0 * g1 * g2
-    w101 = f0 * g1 * f2
-    w110 = f0 * f1 * g2
-    w111 = f0 * f1 * f2
-    for m in range(n_out):
-        out[m] = (
-            w000 * table[i0, i1, i2, m]
-            + w001 * table[i0, i1, j2, m]
-            + w010 * table[i0, j1, i2, m]
-            + w011 * table[i0, j1, j2, m]
-            + w100 * table[j0, i1, i2, m]
-            + w101 * table[j0, i1, j2, m]
-            + w110 * table[j0, j1, i2, m]
-            + w111 * table[j0, j1, j2, m]
-        )
-    if c0 != 0 or c1 != 0 or c2 != 0:
-        return 1
-    return 0
+    # one shared implementation: a 5-D view of the single table (user layer and tests only;
+    # the load kernels call trilinear_row on the stacked tables directly)
+    stacked = np.ascontiguousarray(table).reshape((1,) + table.shape)
+    return trilinear_row(stacked, 0, lo, step, q0, q1, q2, out)
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
