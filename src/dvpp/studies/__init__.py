@@ -1,0 +1,1 @@
+"""Stability studies of foilers (thesis Part III): static indices, dynamic responses, sweeps."""
