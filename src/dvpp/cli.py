@@ -1,4 +1,5 @@
-"""dvpp command line: ``simulate``, ``equilibrium``, ``modes``, ``loads``, ``check``.
+"""dvpp command line: ``simulate``, ``equilibrium``, ``modes``, ``indices``, ``loads``,
+``check``.
 
 A thin shell over dvpp.run: configuration errors print one line each and exit with code 2,
 a missing equilibrium exits with code 1, never with a traceback.
@@ -293,6 +294,69 @@ def loads(boat: Path,
                        f"{math.degrees(result.alpha_eff[i]):.3f}",
                        f"{result.wet_fraction[i]:.3f}", f"{result.gamma[i]:.4f}")
     console.print(strips)
+
+
+# --- static stability indices (dvpp.studies.indices; docs/stability.md) --------------------
+
+INDEX_LABELS = {
+    "vstab": "Vstab = l_r S_r / (l_f S_f) (eq. 79)",
+    "dmy_deta5": "dM_y/d eta5 (eq. 74; < 0 stable)",
+    "istab_heave": "Istab heave = -dF_z/dz at iso-F_y (eq. 80)",
+    "istab_heel_pos": "Istab heel +, sigma dF_z/dP (eq. 82)",
+    "istab_heel_neg": "Istab heel -, sigma dF_z/dP (eq. 82)",
+    "leeway_index_heave": "leeway index heave, d(leeway)/dz",
+    "leeway_index_heel_pos": "leeway index heel +",
+    "leeway_index_heel_neg": "leeway index heel -",
+    "istab_heave_fixed_leeway": "-dF_z/dz at fixed leeway",
+}
+
+
+@app.command()
+def indices(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION, tack: str = TACK_OPTION,
+            adjust: str = ADJUST_OPTION, target: Optional[str] = TARGET_OPTION,
+            branch: str = BRANCH_OPTION, initial_guess: Optional[str] = GUESS_OPTION,
+            sail_set: Optional[str] = SAIL_SET_OPTION, allow_windward: bool = WINDWARD_OPTION,
+            heave_step: Optional[str] = typer.Option(None, help="CG height step of Istab, "
+                                                     "e.g. 1cm (default 1 cm)"),
+            heel_step: Optional[str] = typer.Option(None, help="heel perturbation of the heel "
+                                                    "indices, e.g. 1deg (default 1 deg)"),
+            as_json: bool = JSON_OPTION):
+    """Static stability indices of BOAT at its chosen equilibrium (thesis eq. 74-82)."""
+    from dvpp.config import units as u
+    from dvpp.run import indices_case
+    from dvpp.studies.indices import INDEX_UNITS
+
+    steps = dict(heave_step=None if heave_step is None else
+                 _option_value("--heave-step", heave_step, u.LENGTH),
+                 heel_step=None if heel_step is None else
+                 _option_value("--heel-step", heel_step, u.ANGLE))
+    for option, value in (("--heave-step", steps["heave_step"]),
+                          ("--heel-step", steps["heel_step"])):
+        if value is not None and not value > 0.0:
+            print(f"<command line>: {option}: must be > 0, got {value:g}", file=sys.stderr)
+            raise typer.Exit(2)
+    try:
+        _, eq, values = indices_case(boat, tws, twa, tack, adjust, target, branch=branch,
+                                     initial_guess=_parse_guess(initial_guess),
+                                     sail_set=sail_set, allow_windward=allow_windward, **steps)
+    except ConfigError as exc:
+        _config_fail(exc)
+    except EquilibriumNotFound as exc:
+        _equilibrium_fail(exc)
+    if as_json:
+        print(json.dumps(dict(values, units=dict(INDEX_UNITS), equilibrium=_equilibrium_json(eq)),
+                         indent=2))
+        return
+    table = Table(title=f"static stability indices of {boat.name} ({eq.branch}, "
+                        f"{eq.quantities['boat_speed'] / KN:.1f} kn)")
+    table.add_column("index")
+    table.add_column("value", justify="right")
+    table.add_column("unit")
+    for key, value in values.items():
+        shown = "-" if value is None else f"{value:.4g}"
+        table.add_row(escape(INDEX_LABELS.get(key, key)), shown, escape(INDEX_UNITS[key]))
+    console.print(table)
+    console.print("- : the index does not exist for this boat (docs/stability.md)")
 
 
 def main():
