@@ -317,9 +317,11 @@ def indices(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION, tack: str 
             branch: str = BRANCH_OPTION, initial_guess: Optional[str] = GUESS_OPTION,
             sail_set: Optional[str] = SAIL_SET_OPTION, allow_windward: bool = WINDWARD_OPTION,
             heave_step: Optional[str] = typer.Option(None, help="CG height step of Istab, "
-                                                     "e.g. 1cm (default 1 cm)"),
+                                                     "e.g. 2cm (default 5 cm)"),
             heel_step: Optional[str] = typer.Option(None, help="heel perturbation of the heel "
-                                                    "indices, e.g. 1deg (default 1 deg)"),
+                                                    "indices, e.g. 2deg (default 1 deg)"),
+            pitch_step: Optional[str] = typer.Option(None, help="trim step of dM_y/d eta5, "
+                                                     "e.g. 0.1deg (default 0.25 deg)"),
             as_json: bool = JSON_OPTION):
     """Static stability indices of BOAT at its chosen equilibrium (thesis eq. 74-82)."""
     from dvpp.config import units as u
@@ -329,9 +331,12 @@ def indices(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION, tack: str 
     steps = dict(heave_step=None if heave_step is None else
                  _option_value("--heave-step", heave_step, u.LENGTH),
                  heel_step=None if heel_step is None else
-                 _option_value("--heel-step", heel_step, u.ANGLE))
+                 _option_value("--heel-step", heel_step, u.ANGLE),
+                 pitch_step=None if pitch_step is None else
+                 _option_value("--pitch-step", pitch_step, u.ANGLE))
     for option, value in (("--heave-step", steps["heave_step"]),
-                          ("--heel-step", steps["heel_step"])):
+                          ("--heel-step", steps["heel_step"]),
+                          ("--pitch-step", steps["pitch_step"])):
         if value is not None and not value > 0.0:
             print(f"<command line>: {option}: must be > 0, got {value:g}", file=sys.stderr)
             raise typer.Exit(2)

@@ -134,19 +134,20 @@ def write_outputs(result, out_dir):
 
 def indices_case(boat_path, tws, twa, tack="port", adjust="none", target=None, branch="fastest",
                  initial_guess=None, sail_set=None, locked=None, allow_windward=False,
-                 heave_step=None, heel_step=None):
+                 heave_step=None, heel_step=None, pitch_step=None):
     """(BuiltModel, Equilibrium, indices) of a boat file trimmed as :func:`equilibrium_case`.
 
     ``indices`` is the dict of dvpp.studies.indices.static_indices (SI, units in its
-    ``INDEX_UNITS``; None where an index does not exist for the boat); ``heave_step`` [m] and
-    ``heel_step`` [rad] replace the documented default steps.
+    ``INDEX_UNITS``; None where an index does not exist for the boat); ``heave_step`` [m],
+    ``heel_step`` and ``pitch_step`` [rad] replace the documented default steps.
     """
-    from dvpp.studies.indices import HEAVE_STEP, HEEL_STEP, static_indices
+    from dvpp.studies.indices import HEAVE_STEP, HEEL_STEP, PITCH_STEP, static_indices
 
     built, eq = equilibrium_case(boat_path, tws, twa, tack, adjust, target, branch=branch,
                                  initial_guess=initial_guess, sail_set=sail_set, locked=locked,
                                  allow_windward=allow_windward)
     indices = static_indices(built, eq,
                              heave_step=HEAVE_STEP if heave_step is None else heave_step,
-                             heel_step=HEEL_STEP if heel_step is None else heel_step)
+                             heel_step=HEEL_STEP if heel_step is None else heel_step,
+                             pitch_step=PITCH_STEP if pitch_step is None else pitch_step)
     return built, eq, indices

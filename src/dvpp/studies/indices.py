@@ -14,15 +14,15 @@ only what it names):
   (thesis; dvpp's x_b points forward, so x_i = -x_b) and z_CE F_sx the sails' pitching moment
   of their drive; ``lever_front`` = -l_f > 0 and ``lever_rear`` = l_r > 0 are reported as
   distances. ``dmy_deta5`` = dM_y/d(theta) (eq. 74, M_y in Rb about the CG, theta > 0 bow down,
-  so stable when < 0) by central differences of the full loads at fixed z0, heel, leeway and
-  horizontal velocity.
+  so stable when < 0) by a central difference (+-``pitch_step``, 0.25 deg) of the full loads at
+  fixed z0, heel, leeway and horizontal velocity.
 * **heave** (§1.5): ``istab_heave`` = -dF_z/dz at constant F_y (eq. 80): z0 moved by
-  +-``heave_step``, the leeway re-solved (a 1-D root solve) so that the side force F_y equals
-  its trim value, central difference. F_z, F_y are the total force of the one loads function
+  +-``heave_step`` (5 cm), the leeway re-solved (a 1-D root solve) so that the side force F_y
+  equals its trim value, central difference. F_z, F_y are the total force of the one loads function
   (hydrodynamic + aerodynamic + gravity) in the heading frame (R0 turned by the heading: z up,
   y to port), where gravity is constant; > 0 is stabilising.
 * **heel** (eq. 82): ``istab_heel_pos`` = sigma dF_z/dP with sigma = +1 for a heel
-  perturbation P = +``heel_step`` (to leeward) and ``istab_heel_neg`` with sigma = -1 for
+  perturbation P = +``heel_step`` (1 deg, to leeward, about the CG) and ``istab_heel_neg`` with sigma = -1 for
   P = -``heel_step``: one-sided finite differences at iso-F_y over a finite step (the two
   differ by the non-linearity the thesis looks for: a foil leaving the water, a hull touching);
   > 0 is stabilising for both.
@@ -30,7 +30,8 @@ only what it names):
   d(leeway)/dz [rad/m] for heave (central) and (leeway(P) - leeway_0) / heel_step [rad/rad]
   for each heel perturbation; leeway is positive to leeward (docs/conventions.md).
 
-An index that does not exist for a boat (no front or no rear horizontal surface, no leeway
+The steps are finite on purpose (see ``HEAVE_STEP``); every index carries its step in the
+output. An index that does not exist for a boat (no front or no rear horizontal surface, no leeway
 restoring the side force within ``LEEWAY_SEARCH``) is None, never NaN.
 """
 
@@ -48,13 +49,20 @@ from dvpp.simulation.state import state_from_attitude
 #: exceeds this (45.6 deg from the vertical; the same threshold as the equilibrium search's
 #: "horizontal lifting strip").
 HORIZONTAL_NORMAL = 0.7
-#: Central-difference step of the CG height for Istab [m]: small against the tip's and shaft's
-#: wetting and free-surface scales (tens of cm), large against the leeway solve's tolerance.
-HEAVE_STEP = 0.01
-#: Heel perturbation of the positive and negative heel indices [rad] (a finite step, eq. 82).
+#: The indices are finite differences over a perturbation of a designer's size, not limits:
+#: the strip-wise wetting of the appendage models makes the loads piecewise smooth in the
+#: attitude, with slope changes wherever a strip's end crosses the surface, and a horizontal
+#: panel near the surface (an elevator at the trim's ride height) wets over the few cm that its
+#: span line spans vertically (docs/stability.md shows ultime32's F_z(z)). A step much smaller
+#: than those scales gives the index of one strip crossing the surface.
+#: Central-difference step of the CG height for Istab [m]: a quarter of the thesis's 20 cm heave
+#: Dirac (Part III §2.3).
+HEAVE_STEP = 0.05
+#: Heel perturbation of the positive and negative heel indices [rad] (one-sided, eq. 82).
 HEEL_STEP = math.radians(1.0)
-#: Central-difference step of the trim for dM_y/d eta5 [rad].
-PITCH_STEP = 1e-3
+#: Central-difference step of the trim for dM_y/d eta5 [rad]: moves a rudder 13 m aft of the CG
+#: by about the heave step.
+PITCH_STEP = math.radians(0.25)
 #: The iso-F_y leeway is searched within leeway_0 -+ this [rad], bracket widened from 1/8 of it.
 LEEWAY_SEARCH = math.radians(12.0)
 #: Absolute tolerance of the leeway solve [rad].
@@ -81,6 +89,7 @@ INDEX_UNITS = {
     "cg_shift": "m",
     "heave_step": "m",
     "heel_step": "rad",
+    "pitch_step": "rad",
 }
 
 
@@ -279,4 +288,5 @@ def static_indices(built, eq, heave_step=HEAVE_STEP, heel_step=HEEL_STEP,
     out.update(heave_heel_indices(probe, heave_step, heel_step))
     out["heave_step"] = heave_step
     out["heel_step"] = heel_step
+    out["pitch_step"] = pitch_step
     return {k: _finite(out[k]) for k in INDEX_UNITS}
