@@ -218,3 +218,112 @@ def test_heave_pitch_eigenvalues(toy):
     assert lam_code[2] == pytest.approx(lam_hand[2], rel=1e-4)
     assert -1e-3 < lam_hand[2] < -1e-4
     assert abs(lam_code[3]) < 1e-8 and abs(lam_hand[3]) < 1e-12
+
+
+# --- Istab at iso-F_y of a canted L-foil (toy_foiler_canted.yaml) ---------------------------
+CANTED = BOAT.parent / "toy_foiler_canted.yaml"
+GAMMA = math.radians(20.0)
+SHAFT_CHORD, SHAFT_SPAN = 0.3, 3.5
+ROOT_ABOVE_CG = 2.5  # the roots (hull bottom, z = -0.5 m) above the CG (z = -3 m) [m]
+LEEWAY0 = math.radians(4.0)
+
+
+def _section_normal_force(slope, aspect, q2, alpha, area):
+    """Strip-kernel normal force [N] (along z_e) of a wet panel, cd0 = cd2 = 0:
+    1/2 rho A q^2 (C_D sin(alpha) + C_L cos(alpha)), C_L = a alpha, C_D = C_L^2 / (pi 0.9 A)."""
+    cl = slope * alpha
+    cd = cl * cl / (math.pi * 0.9 * aspect)
+    return 0.5 * RHO * area * q2 * (cd * math.sin(alpha) + cl * math.cos(alpha))
+
+
+def canted_hand_forces(speed, z0, leeway):
+    """(F_y, F_z) [N] of the canted toy in closed form at CG height ``z0`` and ``leeway``
+    (port tack, upright, level; docstring of test_istab_canted_foil)."""
+    shaft_aspect = 2.0 * SHAFT_SPAN / SHAFT_CHORD
+    blade_aspect = 2.0 * BLADE_SPAN / BLADE_CHORD
+    rear_aspect = SPANS[1] / CHORD
+    elbow_depth = -(z0 + ROOT_ABOVE_CG - SHAFT_SPAN * math.cos(GAMMA))
+    shaft_wet = elbow_depth / math.cos(GAMMA)
+    blade_wet = -z0
+    u2 = speed * speed
+    q2_shaft = u2 * (math.cos(leeway) ** 2 + (math.sin(leeway) * math.cos(GAMMA)) ** 2)
+    alpha_shaft = math.atan(math.tan(leeway) * math.cos(GAMMA))
+    n_shaft = _section_normal_force(helmbold(6.0, shaft_aspect), shaft_aspect, q2_shaft,
+                                    alpha_shaft, SHAFT_CHORD * shaft_wet)
+    n_blade = _section_normal_force(helmbold(6.0, blade_aspect), blade_aspect, u2, leeway,
+                                    BLADE_CHORD * blade_wet)
+    lift_rear = 0.5 * RHO * SPANS[1] * CHORD * u2 * math.cos(leeway) ** 2 \
+        * helmbold(6.0, rear_aspect) * INCIDENCE[1]
+    return (n_shaft * math.cos(GAMMA) + n_blade,
+            n_shaft * math.sin(GAMMA) + lift_rear)
+
+
+@pytest.fixture(scope="module")
+def canted():
+    from scipy.optimize import brentq
+
+    speed = hand()["speed"]
+    boat = load_boat(CANTED)
+    scenario = scenario_from_dict({
+        "name": "toy", "wind": {"tws": "10 kn", "twa": "90 deg"},
+        "dofs": {"locked": ["surge", "sway", "roll", "pitch", "yaw"]}})
+    built = build_model(boat, scenario)
+    problem = SteadyProblem(built)
+    z0 = float(z0_for_ride_height(RIDE_HEIGHT, 0.0, 0.0, built.tack_sign,
+                                  built.main_hull_points_b))
+    err, u, fixed, n = problem.solve(dict(boat_speed=speed, leeway=LEEWAY0, heel=0.0,
+                                          trim=0.0, z0=z0))
+    assert err < 1e-12
+    eq = problem.finish(u, fixed, n)
+    z_hand = brentq(lambda z: canted_hand_forces(speed, z, LEEWAY0)[1] - MASS * G, -3.0, -0.5,
+                    xtol=1e-14)
+    return built, eq, speed, z_hand
+
+
+def test_canted_trim_by_hand(canted):
+    """The heave trim: the canted shaft's lift (F_z = N_shaft sin Gamma, Appendix A) and the rear
+    elevator carry the weight; the solver's CG height equals the hand root to 1e-9 m."""
+    _, eq, _, z_hand = canted
+    assert eq.state[L.Z0] == pytest.approx(z_hand, abs=1e-9)
+
+
+def test_istab_canted_foil(canted):
+    """Istab (eq. 80) of the canted toy in closed form. Upright and level at leeway lambda the
+    strip kernel gives (port tack: the water comes from starboard, V = (-U cos l, U sin l, 0)):
+
+    * shaft (normal (0, cos G, sin G)): alpha = atan(tan l cos G), q^2 = U^2 (cos^2 l +
+      sin^2 l cos^2 G), normal force N_s = 1/2 rho c l_w q^2 (C_D sin alpha + C_L cos alpha),
+      wet length l_w = (elbow depth) / cos G; F_y = N_s cos G, F_z = N_s sin G;
+    * blades (normal y): alpha = lambda, q = U, N_b likewise with the wet length -z0 (the
+      blade's lower end is at the CG's depth); F_y = N_b;
+    * rear elevator: alpha = i_r, q = U cos l: F_z = 1/2 rho S_r U^2 cos^2 l a_r i_r;
+    * the level tip (beta = 90 deg + G, no rake), the dry hull and the zero sail: nothing.
+
+    Iso-F_y: lambda(z0 +- h) solved on the closed form (h = 5 cm), Istab = -(F_z(+h) -
+    F_z(-h)) / 2h. With the shaft alone the leeway would keep N_s, hence F_z, constant
+    (Istab = 0, §1.5's leeway mechanism exactly cancelling the area loss of a canted shaft); the
+    blades lose a larger share of their area and make it slightly negative. Tolerance 1e-7
+    relative: both sides are the same finite difference, solved to 1e-13 rad."""
+    from scipy.optimize import brentq
+
+    built, eq, speed, _ = canted
+    ind = static_indices(built, eq)
+    h = ind["heave_step"]
+    z0 = eq.state[L.Z0]
+    fy0, fz0 = canted_hand_forces(speed, z0, LEEWAY0)
+    out = []
+    for dz in (h, -h):
+        lw = brentq(lambda lw_: canted_hand_forces(speed, z0 + dz, lw_)[0] - fy0,
+                    LEEWAY0 - 0.1, LEEWAY0 + 0.1, xtol=1e-15)
+        out.append((lw, canted_hand_forces(speed, z0 + dz, lw)[1]))
+    istab = -(out[0][1] - out[1][1]) / (2 * h)
+    leeway_index = (out[0][0] - out[1][0]) / (2 * h)
+    fixed = -(canted_hand_forces(speed, z0 + h, LEEWAY0)[1]
+              - canted_hand_forces(speed, z0 - h, LEEWAY0)[1]) / (2 * h)
+    assert ind["istab_heave"] == pytest.approx(istab, rel=1e-7)
+    assert ind["leeway_index_heave"] == pytest.approx(leeway_index, rel=1e-7)
+    assert ind["istab_heave_fixed_leeway"] == pytest.approx(fixed, rel=1e-9)
+    # at fixed leeway the shaft's lost area is lost lift (Appendix A: -dF_z/dz > 0, here
+    # N_s tan(G) / l_w); at iso-F_y the leeway takes nearly all of it back
+    assert fixed > 0.0
+    assert abs(ind["istab_heave"]) < 0.2 * fixed
