@@ -327,3 +327,42 @@ def test_istab_canted_foil(canted):
     # N_s tan(G) / l_w); at iso-F_y the leeway takes nearly all of it back
     assert fixed > 0.0
     assert abs(ind["istab_heave"]) < 0.2 * fixed
+
+
+def test_vstab_sail_term_eq76(tmp_path):
+    """Eq. 76 with a sail force: the toy with a 10 m^2 sail of constant drag coefficient
+    (cl = 0, cd = 0.8 at every AWA) in no true wind. The apparent wind is the boat's own,
+    -U along x_b (AWA 0), so F_sx = -1/2 rho_air U^2 A cd (a drag), at the CE 5 m above the CG
+    (flat = reef = 1: the CE height is not scaled). Then cg_shift = z_CE F_sx / (M g) < 0 and
+    Vstab = (|x_r| + d) S_r / ((x_f - d) S_f), d = cg_shift, exact up to round-off. (The state
+    is the sail-free toy's trim: the sail's pitching moment unbalances it, which the indices do
+    not need.)"""
+    import yaml
+
+    h = hand()
+    data = yaml.safe_load(BOAT.read_text())
+    data["sails"][0]["coefficients"] = "data/drag_sail.csv"
+    data["sails"][0]["area"] = "10 m^2"
+    (tmp_path / "data").mkdir()
+    for f in (BOAT.parent / "data").iterdir():
+        (tmp_path / "data" / f.name).write_bytes(f.read_bytes())
+    (tmp_path / "data" / "drag_sail.csv").write_text("awa_deg,cl,cd\n0,0.0,0.8\n180,0.0,0.8\n")
+    path = tmp_path / "toy_sail.yaml"
+    path.write_text(yaml.safe_dump(data))
+    scenario = scenario_from_dict({"name": "toy", "wind": {"tws": "0 kn", "twa": "90 deg"},
+                                   "dofs": {"locked": ["surge", "sway", "roll", "yaw"]}})
+    built = build_model(load_boat(path), scenario)
+    problem = SteadyProblem(built)
+    z0 = -CG_DEPTH
+    eq = problem.finish(np.array([z0, 0.0]), dict(boat_speed=h["speed"], leeway=0.0, heel=0.0,
+                                                 trim=0.0, z0=z0), 0)
+    ind = static_indices(built, eq)
+    drive = -0.5 * 1.225 * h["speed"] ** 2 * 10.0 * 0.8
+    shift = 5.0 * drive / (MASS * G)
+    assert ind["sail_drive"] == pytest.approx(drive, rel=1e-12)
+    assert ind["z_ce"] == pytest.approx(5.0, rel=1e-12)
+    assert ind["cg_shift"] == pytest.approx(shift, rel=1e-12)
+    assert ind["lever_front"] == pytest.approx(X[0] - shift, rel=1e-12)
+    assert ind["lever_rear"] == pytest.approx(-X[1] + shift, rel=1e-12)
+    assert ind["vstab"] == pytest.approx((-X[1] + shift) * h["s"][1]
+                                         / ((X[0] - shift) * h["s"][0]), rel=1e-12)

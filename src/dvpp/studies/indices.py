@@ -162,13 +162,13 @@ class TrimProbe:
         while width <= LEEWAY_SEARCH * (1.0 + 1e-12):
             lo, hi = lw0 - width, lw0 + width
             r_lo, r_hi = resid(lo), resid(hi)
-            # the nearest sign change to the trim's leeway
-            for a, ra, b, rb in ((lo, r_lo, lw0, r0), (lw0, r0, hi, r_hi)):
-                if math.isfinite(ra) and math.isfinite(rb) and ra * rb <= 0.0:
-                    lw = brentq(resid, a, b, xtol=LEEWAY_XTOL, rtol=4 * np.finfo(float).eps,
-                                maxiter=200)
-                    return lw, self.heading_force(self.state(dz=dz, dheel=dheel,
-                                                             leeway=lw))[1]
+            roots = [brentq(resid, a, b, xtol=LEEWAY_XTOL, rtol=4 * np.finfo(float).eps,
+                            maxiter=200)
+                     for a, ra, b, rb in ((lo, r_lo, lw0, r0), (lw0, r0, hi, r_hi))
+                     if math.isfinite(ra) and math.isfinite(rb) and ra * rb <= 0.0]
+            if roots:
+                lw = min(roots, key=lambda v: abs(v - lw0))  # the nearest to the trim's
+                return lw, self.heading_force(self.state(dz=dz, dheel=dheel, leeway=lw))[1]
             width *= 2.0
         return None, None
 
