@@ -65,6 +65,16 @@ def test_keys_units_and_values(ultime):
         assert ind[key] is not None, key
 
 
+def test_probe_reproduces_the_trim(ultime):
+    """The unperturbed probe state is the equilibrium's state, and its heading-frame force is
+    balanced (F_y, F_z within the solver's residual of a 15 t boat)."""
+    built, eq, _ = ultime
+    probe = TrimProbe(built, eq)
+    np.testing.assert_allclose(probe.state(), eq.state, rtol=0, atol=1e-12)
+    fy, fz = probe.heading_force(probe.state())
+    assert abs(fy) < 1e-6 and abs(fz) < 1e-6
+
+
 def test_ultime32_signs(ultime):
     """The example boat is statically stable in pitch and heave (docs/models.md: stable flying
     state at this trim), and heeling to leeward buries the leeward foil: less leeway."""
