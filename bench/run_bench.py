@@ -12,6 +12,7 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
   equilibrium_wall_s  trimming the demo scenario (flat for ride height)
   build_model_s       validating and packing the boat (hydrostatic tables included)
   compile_cold_s      first simulation in a fresh process with an empty numba cache
+  static_indices_ms   every static stability index at the demo trim (dvpp.studies.indices)
 Shared machines are noisy: compare ratios measured in one run.
 """
 
@@ -122,6 +123,16 @@ def cold_compile_seconds():
     return float(out.stdout.strip().splitlines()[-1])
 
 
+# --- static stability indices (dvpp.studies.indices) ---------------------------------------
+
+def indices_figures(built, eq, repeat):
+    """Wall time [ms] of one static_indices call at the demo trim (warm)."""
+    from dvpp.studies.indices import static_indices
+
+    static_indices(built, eq)
+    return {"static_indices_ms": 1e3 * _median_time(lambda: static_indices(built, eq), repeat)}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(ROOT / "bench" / "results.json"))
@@ -155,6 +166,7 @@ def main():
         "build_model_s": build_s,
         **kernel_figures(built, eq, args.repeat),
         **appendage_model_figures(boat, scenario, args.repeat),
+        **indices_figures(built, eq, args.repeat),
         "compile_cold_s": cold_compile_seconds(),
         "machine": {"python": platform.python_version(), "processor": platform.machine(),
                     "cpus": os.cpu_count()},
