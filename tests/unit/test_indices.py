@@ -254,6 +254,14 @@ def test_no_rear_surface_gives_none(tmp_path):
         assert isinstance(ind[key], float), key
 
 
+@pytest.mark.parametrize("kw", [dict(heave_step=0.0), dict(heel_step=-0.01),
+                                dict(pitch_step=float("nan")), dict(heave_step="5 cm")])
+def test_bad_steps_raise_value_error(ultime, kw):
+    built, eq, _ = ultime
+    with pytest.raises(ValueError, match=next(iter(kw))):
+        static_indices(built, eq, **kw)
+
+
 def test_cli_json():
     """``dvpp indices ... --json``: strict JSON with the required keys, a units map and the
     equilibrium it was computed at."""

@@ -282,7 +282,13 @@ def static_indices(built, eq, heave_step=HEAVE_STEP, heel_step=HEEL_STEP,
     Returns a dict of floats (SI, units in ``INDEX_UNITS``) or None where an index does not
     exist for the boat; the keys include vstab, dmy_deta5, istab_heave, istab_heel_pos,
     istab_heel_neg, leeway_index_heave, leeway_index_heel_pos, leeway_index_heel_neg.
+    A step that is not a finite number > 0 raises ValueError naming it.
     """
+    for name, value in (("heave_step", heave_step), ("heel_step", heel_step),
+                        ("pitch_step", pitch_step)):
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0.0):
+            raise ValueError(f"static_indices: {name} must be a finite number > 0 (SI), "
+                             f"got {value!r}")
     probe = TrimProbe(built, eq)
     out = pitch_indices(probe, pitch_step)
     out.update(heave_heel_indices(probe, heave_step, heel_step))
