@@ -1,4 +1,4 @@
-"""Added mass of the appendages from their geometry (thesis §II.4.3, eq. 58).
+"""Added mass of the appendages (thesis §II.4.3, eq. 58) and of the sails (§II.7, eq. 73).
 
 Each wetted strip of span ds and chord c is a 2-D flat plate accelerating along its section
 normal n: its added mass is m_a = pi/4 rho c^2 ds (eq. 58, A_app = pi rho s c^2 / 4, summed
@@ -23,6 +23,14 @@ water and add nothing: A is that of the sailing boat on that tack, and the port-
 starboard-tack models are mirror images. In flight the shafts' upper parts are out of the water;
 their normals are nearly horizontal, so that the sway, roll and yaw terms are overestimated
 while heave and pitch (from the tips and elevators, deep below the surface) are not.
+
+Sails (eq. 73, :func:`sail_added_mass`): each sail is a flat plate in the centre plane, of mean
+chord c = A / h (h its effective height), lumped at its centre of effort, accelerating air of
+density rho_air sideways: m_a = pi/4 rho_air c A, and A = m_a g g^T with g = [yb; r_CE x yb].
+Strip theory (2-D plate per horizontal strip) overestimates a finite plate's added mass (a
+rectangular plate of side ratio 3 has about 0.8 of its strip value, DNV-RP-C205, Table A-2), while lumping the plate at its CE underestimates the roll inertia of a
+plate spread over its height (by the ratio h^2/12 / z_CE^2, ~ 5 % for a main); the rig's
+flexibility and the sails' camber are left out. docs/models.md gives the ultime32 figures.
 """
 
 import math
@@ -90,4 +98,47 @@ def appendage_added_mass(app_par, strips, ctrl_base, rho, z_surface_b):
                 continue
             total += strip_generalised_added_mass(rho, r + shift * s, row[S_NX:S_NX + 3],
                                                   row[S_CHORD], frac * ds)
+    return total
+
+
+# --------------------------------------------------------------------------- sails (eq. 73)
+
+def sail_mean_chord(area, height):
+    """Mean chord c = A / h [m] of a sail of ``area`` [m^2] and ``height`` [m]."""
+    return area / height
+
+
+def sail_generalised_added_mass(rho_air, area, height, ce_b):
+    """6x6 added mass [SI] at the CG of one sail, thesis eq. 73 generalised to 6 DOF.
+
+    The sail is a flat plate in the boat's centre plane (normal yb) of mean chord c = A / h
+    (``area`` [m^2], ``height`` [m], its effective height), lumped at its centre of effort ``ce_b``
+    [m, Rb]: the air it accelerates sideways is m_a = pi/4 rho_air c^2 h = pi/4 rho_air c A [kg]
+    (eq. 58's plate added mass with the air's density). With g = [yb; r_CE x yb] =
+    (0, 1, 0, -z_CE, 0, x_CE), A = m_a g g^T, so that
+
+        A_sway,roll = -pi/4 rho_air c A z_CE           (eq. 73 as printed, [kg m])
+        A_roll      =  pi/4 rho_air c A z_CE^2          ([kg m^2], the roll added inertia)
+
+    and the sway and yaw terms m_a, m_a x_CE^2 with their couplings.
+    """
+    m_a = 0.25 * math.pi * rho_air * sail_mean_chord(area, height) * area
+    r = np.asarray(ce_b, dtype=float)
+    n = np.array([0.0, 1.0, 0.0])
+    g = np.concatenate([n, np.cross(r, n)])
+    return m_a * np.outer(g, g)
+
+
+def sail_added_mass(sails, cg_design, rho_air):
+    """Generalised added mass (6x6, Rb about the CG) of the sails set (eq. 73, each lumped at its CE).
+
+    ``sails``: the validated sail configs of the scenario's sail set (BoatConfig.sails_in_set);
+    ``cg_design``: the CG [m] in the design frame; ``rho_air`` [kg/m^3]. The sails' added masses
+    are summed (no interference between main and headsail), at full hoist and upright.
+    """
+    total = np.zeros((6, 6))
+    cg = np.asarray(cg_design, dtype=float)
+    for sail in sails:
+        total += sail_generalised_added_mass(rho_air, sail.area, sail.effective_height,
+                                             np.asarray(sail.ce, dtype=float) - cg)
     return total

@@ -1,0 +1,58 @@
+"""Which lifting surfaces carry a circulation lag (dvpp.core.unsteady_lift), and their chords.
+
+Every panel of every appendage (an L-foil's shaft and tip, a rudder's blade and elevator, a
+board's blade) is one lifting surface with its own two lag states: the panels of one appendage
+have different chords and meet the flow at different angles, but their strips share one lag
+(the lag's time scale 2U/c uses the panel's mean aerodynamic chord, int c^2 ds / int c ds, the
+chord-weighted chord). A per-strip lag would multiply the states by the strip
+count (8-16 per panel) for a time-scale difference of the order of the taper.
+
+The table returned here is what the loads loop needs to plug the lag in (docs/models.md,
+"Unsteady foil lift"): for surface j, states x[n_body + 2j] and x[n_body + 2j + 1], driven by the
+quasi-steady angle of its strips (each strip lags its own alpha_qs with the panel's states
+scaled by alpha_qs(strip) / alpha_qs(panel) -- the system is linear, so one panel-mean input
+alpha_qs = the lift-weighted mean of its strips' angles is the exact equivalent for the panel's
+total circulatory lift).
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from dvpp.core.unsteady_lift import N_LAG_STATES
+from dvpp.elements.appendage import panels
+
+
+@dataclass(frozen=True)
+class LagSurface:
+    """One lifting surface with a circulation lag."""
+
+    appendage: str  # appendage name
+    panel: int  # panel index within the appendage (0: shaft/blade, 1: tip/elevator)
+    chord: float  # mean aerodynamic chord [m] (time scale 2U/c)
+    strip0: int  # first strip of the panel in the appendage's strip table
+    n_strips: int
+    state0: int  # first lag state, counted from the start of the lag block
+
+
+def mean_aerodynamic_chord(panel):
+    """int c^2 ds / int c ds [m] of a linearly tapered panel: 2/3 (cr^2 + cr ct + ct^2) / (cr + ct)."""
+    cr, ct = panel.chord_root, panel.chord_tip
+    return 2.0 / 3.0 * (cr * cr + cr * ct + ct * ct) / (cr + ct)
+
+
+def lag_surfaces(appendages):
+    """The lagged surfaces of a list of validated appendage configs, in packing order."""
+    out = []
+    for app in appendages:
+        strip0 = 0
+        for j, panel in enumerate(panels(app)):
+            out.append(LagSurface(app.name, j, mean_aerodynamic_chord(panel), strip0,
+                                  panel.n_strips, N_LAG_STATES * len(out)))
+            strip0 += panel.n_strips
+    return out
+
+
+def lag_chords(appendages):
+    """The chords [m] of :func:`lag_surfaces` as a float64 array (the kernel's parameter block)."""
+    return np.array([s.chord for s in lag_surfaces(appendages)], dtype=float)
