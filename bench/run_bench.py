@@ -12,6 +12,9 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
   equilibrium_wall_s  trimming the demo scenario (flat for ride height)
   build_model_s       validating and packing the boat (hydrostatic tables included)
   compile_cold_s      first simulation in a fresh process with an empty numba cache
+  bem_hull_precompute_wall_s, bem_hull_cached_wall_s, bem_hull_n_faces, bem_hull_n_omegas
+                      capytaine radiation solve of the ultime32 central hull at its DWL (6 DOF,
+                      default frequency grid, lid), once into an empty cache, then read back
 Shared machines are noisy: compare ratios measured in one run.
 """
 
@@ -122,6 +125,25 @@ def cold_compile_seconds():
     return float(out.stdout.strip().splitlines()[-1])
 
 
+def bem_figures():
+    """Wall time of one hull's BEM pre-computation (empty cache), then of the cached read."""
+    from dvpp.config import load_boat
+    from dvpp.elements.mass import mass_properties
+    from dvpp.preprocess.bem import hull_radiation_of
+
+    boat = load_boat(BOAT)
+    cg = mass_properties(boat).cg_design
+    with tempfile.TemporaryDirectory() as cache:
+        t = time.perf_counter()
+        ds = hull_radiation_of(boat.hulls[0], cg, cache_dir=cache)
+        cold = time.perf_counter() - t
+        t = time.perf_counter()
+        hull_radiation_of(boat.hulls[0], cg, cache_dir=cache)
+        warm = time.perf_counter() - t
+    return {"bem_hull_precompute_wall_s": cold, "bem_hull_cached_wall_s": warm,
+            "bem_hull_n_faces": int(ds.attrs["n_faces"]), "bem_hull_n_omegas": int(ds.omega.size)}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(ROOT / "bench" / "results.json"))
@@ -156,6 +178,7 @@ def main():
         **kernel_figures(built, eq, args.repeat),
         **appendage_model_figures(boat, scenario, args.repeat),
         "compile_cold_s": cold_compile_seconds(),
+        **bem_figures(),
         "machine": {"python": platform.python_version(), "processor": platform.machine(),
                     "cpus": os.cpu_count()},
     }

@@ -288,3 +288,32 @@ def hull_radiation(stations, rotation_center, omegas, *, z_waterline=0.0, trim=0
         os.replace(tmp, path)
     ds.attrs["cached"] = 0
     return ds
+
+
+def default_omegas(length, g=9.81, n=30):
+    """Frequency grid [rad/s]: n points, omega sqrt(L/g) from 0.2 to 7 (the heave-pitch
+    resonance of a hull is near 4-5, thesis §II.6.3), for a hull of waterline ``length`` [m]."""
+    return np.linspace(0.2, 7.0, n) * math.sqrt(g / length)
+
+
+def hull_radiation_of(hull, cg_design, *, z_surface_design=0.0, trim=0.0, omegas=None,
+                      rho=1025.0, g=9.81, depth=math.inf, n_girth=8, dx_max=None, lid=True,
+                      cache_dir=None, use_cache=True):
+    """:func:`hull_radiation` of a validated hull config (``.stations``, ``.position``, ``.lwl``).
+
+    ``cg_design`` [m]: the boat's CG in the design frame (the rotation centre);
+    ``z_surface_design`` [m]: the calm surface's height in the design frame (0: the DWL);
+    ``trim`` [rad] about the CG, bow down positive. ``dx_max`` defaults to L/64 and ``omegas``
+    to :func:`default_omegas` (resolved by that mesh: L/64 panels hold 8 per wavelength up to
+    omega sqrt(L/g) ~ 7).
+    """
+    pos = np.asarray(hull.position, dtype=float)
+    cg_h = np.asarray(cg_design, dtype=float) - pos
+    length = float(hull.lwl)
+    if omegas is None:
+        omegas = default_omegas(length, g)
+    return hull_radiation(list(hull.stations), cg_h, omegas,
+                          z_waterline=z_surface_design - pos[2], trim=trim, x_ref=cg_h[0],
+                          rho=rho, g=g, depth=depth, n_girth=n_girth,
+                          dx_max=dx_max if dx_max is not None else length / 64.0, lid=lid,
+                          cache_dir=cache_dir, use_cache=use_cache)
