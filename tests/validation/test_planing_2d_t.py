@@ -1,0 +1,112 @@
+"""2D+t planing kernel (dvpp.core.planing) against the closed forms of momentum theory.
+
+References
+----------
+[Wagner]    H. Wagner, *Uber Stoss- und Gleitvorgange an der Oberflache von Flussigkeiten*,
+            ZAMM 12 (1932): a wedge of deadrise beta entering at constant V has the wetted
+            half-beam c = (pi/2) V t / tan(beta) and the force per unit length
+            F = d(m_a V)/dt = rho pi^3 V^3 t / (4 tan^2 beta), m_a = rho pi c^2 / 2
+            (as in Faltinsen, *Hydrodynamics of High-Speed Marine Vehicles*, 2005, §8.2).
+[2D+t]      Faltinsen (2005) §9.2: in steady planing at speed U and trim tau the section
+            xi behind the keel's entry point is a 2-D wedge entered at V = U tan(tau) for a
+            time t = xi / U; the total lift is the momentum flux at the transom U V m_a(L).
+The kernel's node values are compared pointwise (the forms are linear or quadratic in xi, so
+the discretisation is exact up to round-off on nodes placed at the entry point: tolerance
+1e-9 relative); the added mass integral by the trapezoidal rule, O(dx^2), within 1e-3.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from dvpp.core.planing import (N_PLANING_OUT, PL_A33, PL_FZ, PL_MA_TRANSOM, PL_MY,
+                               PL_WET_LENGTH, WAGNER_PILE_UP, planing_loads,
+                               section_added_mass)
+
+RHO = 1025.0
+U = 15.4333  # 30 kn [m/s]
+TAU = math.radians(4.0)
+BETA = math.radians(20.0)
+
+
+def prismatic(n=241, length=12.0, x_entry=4.0, chine=4.0, n_z=400, w=0.0):
+    """A prismatic wedge from x = +6 (bow) to -6 m (transom), keel entering at x_entry (a node)."""
+    x = np.linspace(0.5 * length, -0.5 * length, n)
+    zeta = (x_entry - x) * math.tan(TAU)
+    z_top = chine * math.tan(BETA)
+    dz = np.full(n, z_top / (n_z - 1))
+    hb = np.tile(np.minimum(np.arange(n_z) * dz[0] / math.tan(BETA), chine), (n, 1))
+    zeta_dot = np.full(n, -w)
+    work = np.zeros((4, n))
+    out = np.zeros(N_PLANING_OUT)
+    planing_loads(x, zeta, zeta_dot, hb, dz, WAGNER_PILE_UP, RHO, U, work, out)
+    return x, zeta, work, out
+
+
+def test_issue_figure_skimming_hull():
+    # a 2 m wide wetted beam: rho pi b^2 / 8 ~ 1.6 t per metre (issue 8)
+    hb = np.array([0.0, 1.0])
+    m, dm = section_added_mass(5.0, hb, 0.2, 1.0, RHO)
+    assert m == pytest.approx(RHO * math.pi * 2.0 ** 2 / 8.0, rel=1e-14)
+    assert m == pytest.approx(1610.0, rel=1e-3) and dm == 0.0  # chine wetted: no more growth
+
+
+def test_sections_are_wagner_wedges():
+    x, zeta, work, _ = prismatic()
+    v = U * math.tan(TAU)
+    wet = zeta > 0.0
+    t = (4.0 - x[wet]) / U
+    c = WAGNER_PILE_UP * zeta[wet] / math.tan(BETA)
+    assert np.all(c < 4.0)  # chine dry everywhere
+    wagner = RHO * math.pi ** 3 * v ** 3 * t / (4.0 * math.tan(BETA) ** 2)
+    assert np.allclose(work[2][wet], wagner, rtol=1e-9)
+    assert np.allclose(work[1][wet], v, rtol=1e-12)
+    assert np.allclose(work[0][wet], 0.5 * RHO * math.pi * c ** 2, rtol=1e-9)
+
+
+def test_steady_lift_is_the_transom_momentum_flux():
+    x, zeta, work, out = prismatic()
+    v = U * math.tan(TAU)
+    assert out[PL_FZ] == pytest.approx(U * v * out[PL_MA_TRANSOM], rel=1e-9)
+    assert out[PL_WET_LENGTH] == pytest.approx(10.0, rel=1e-12)
+    # the centre of pressure 1/3 of the wetted length from the transom (f linear in xi)
+    # (midpoint lever on each element: O(dx^2) = (0.05 / 10)^2 relative)
+    assert -out[PL_MY] / out[PL_FZ] == pytest.approx(-6.0 + 10.0 / 3.0, rel=1e-4)
+    lw = 10.0
+    a33 = 0.5 * RHO * math.pi * (WAGNER_PILE_UP * math.tan(TAU) / math.tan(BETA)) ** 2 * lw ** 3 / 3
+    assert out[PL_A33] == pytest.approx(a33, rel=1e-3)
+
+
+def test_chine_wetted_lift_stops_growing():
+    """Chines wet 2.65 m behind the entry: the lift is the chine-wetted section's momentum flux
+    (dm/dzeta = 0 aft of it). dm/dzeta jumps to 0 inside one element, so the trapezoidal rule
+    errs by at most half an element of the linear force: relative <= dx / xi_chine, first order."""
+    m_chine = 0.5 * RHO * math.pi * 0.8 ** 2
+    exact = U * U * math.tan(TAU) * m_chine
+    xi_chine = 0.8 * math.tan(BETA) / (WAGNER_PILE_UP * math.tan(TAU))
+    errors = []
+    for n in (241, 481):
+        _, _, _, out = prismatic(n=n, chine=0.8)
+        assert out[PL_MA_TRANSOM] == pytest.approx(m_chine, rel=1e-12)
+        errors.append(abs(out[PL_FZ] / exact - 1.0))
+        assert errors[-1] <= (12.0 / (n - 1)) / xi_chine
+    assert errors[1] < 0.6 * errors[0]  # converging
+
+
+def test_heave_damping_of_the_steady_state():
+    """dFz/dw = -2 U m_a(transom): the momentum flux -U m_a and the entry term -U m_a."""
+    dw = 1e-4
+    _, _, _, up = prismatic(w=dw)
+    _, _, _, down = prismatic(w=-dw)
+    _, _, _, mid = prismatic()
+    b33 = -(up[PL_FZ] - down[PL_FZ]) / (2 * dw)
+    assert b33 == pytest.approx(2.0 * U * mid[PL_MA_TRANSOM], rel=1e-6)
+
+
+def test_exit_rule():
+    # rising faster than the entry velocity: every section leaves the water, no entry force
+    _, _, work, out = prismatic(w=2.0 * U * math.tan(TAU))
+    assert np.all(work[1][work[0] > 0.0] < 0.0)
+    assert out[PL_FZ] == pytest.approx(0.0, abs=1e-6)  # round-off of a 2e5 N lift
+    assert out[PL_A33] > 0.0  # the added mass stays
