@@ -16,9 +16,9 @@ fit and the integration together (Cummins, *The impulse response function and sh
 Schiffstechnik 9, 1962; Ogilvie, *Recent progress toward the understanding and prediction of
 ship motions*, 5th Symp. Naval Hydrodynamics, 1964).
 
-Tolerances: the fit reproduces K within 0.45 % of its peak and the Ogilvie A(w) from K is within
-3 % of capytaine's (the BEM grid's truncation at 5 rad/s and its panel resolution); the two
-decays agree within 0.25 % of x0 over 30 s. Asserted: the fit within 1 %, Ogilvie within 5 %, the
+Tolerances: the fit (with the default 1/w^2 tail above the grid) reproduces K within 0.5 % of
+its peak and the Ogilvie A(w) from K is within 2.8 % of capytaine's (the panel resolution above
+2.4 rad/s); the two decays agree within 0.26 % of x0 over 30 s. Asserted: the fit within 1 %, Ogilvie within 5 %, the
 decays within 1 % of x0 -- while leaving the memory out (A_inf and no K) misses by more than
 30 % of x0, so the comparison can fail.
 """

@@ -24,8 +24,9 @@ inside the unit circle.
 
 Numerical choices (docs/models.md, "Radiation"): K is integrated exactly for a piecewise linear
 B(omega) through the BEM points and B(0) = 0, truncated at the grid's last frequency (its
-relative tail B(omega_max) / max B is reported); dt = pi / (2 omega_max) (twice the Nyquist
-rate of the grid); t_max where K has decayed.
+relative tail B(omega_max) / max B is reported) or continued by an algebraic tail
+B(omega_max) (omega_max / omega)^p; dt = pi / (2 omega_max) (twice the Nyquist rate of the
+grid); t_max where K has decayed.
 
 The constant-coefficient option (:func:`constant_coefficients`) returns A(omega_e), B(omega_e)
 interpolated at one encounter frequency, for a harmonic response in regular waves.
@@ -38,14 +39,27 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.integrate import quad
 from scipy.linalg import logm
 
 from dvpp.preprocess.bem import DOFS
 
 
-def retardation_function(omega, b, t):
+def _tail_integral(w_max, power, t):
+    """int_{w_max}^inf (w_max / w)^power cos(w t) dw [rad/s] (QUADPACK's Fourier integral)."""
+    if t == 0.0:
+        return w_max / (power - 1.0)
+    return quad(lambda w: (w_max / w) ** power, w_max, np.inf, weight="cos", wvar=t)[0]
+
+
+def retardation_function(omega, b, t, tail_power=None):
     """K(t) [N/m, N, N m per unit velocity per s] = 2/pi int B cos(omega t) domega, exact for a
-    piecewise linear B through (0, 0) and the points (``omega`` [rad/s], ``b``), zero beyond."""
+    piecewise linear B through (0, 0) and the points (``omega`` [rad/s], ``b``).
+
+    Beyond the grid, B is zero (``tail_power`` None: truncation) or
+    B(omega_max) (omega_max / omega)^tail_power (an algebraic tail, ``tail_power`` > 1; e.g. 2
+    for a kernel of relative degree 1 whose B decays as 1/omega^2).
+    """
     w = np.concatenate([[0.0], np.asarray(omega, float)])
     bb = np.concatenate([[0.0], np.asarray(b, float)])
     t = np.atleast_1d(np.asarray(t, float))
@@ -54,11 +68,13 @@ def retardation_function(omega, b, t):
     for n, tn in enumerate(t):
         if tn == 0.0:
             out[n] = np.sum(0.5 * (bb[1:] + bb[:-1]) * np.diff(w))
-            continue
-        # antiderivative of (b0 + s (w - w0)) cos(w t): b sin(wt)/t + s cos(wt)/t^2
-        prim_hi = bb[1:] * np.sin(w[1:] * tn) / tn + slope * np.cos(w[1:] * tn) / tn ** 2
-        prim_lo = bb[:-1] * np.sin(w[:-1] * tn) / tn + slope * np.cos(w[:-1] * tn) / tn ** 2
-        out[n] = np.sum(prim_hi - prim_lo)
+        else:
+            # antiderivative of (b0 + s (w - w0)) cos(w t): b sin(wt)/t + s cos(wt)/t^2
+            prim_hi = bb[1:] * np.sin(w[1:] * tn) / tn + slope * np.cos(w[1:] * tn) / tn ** 2
+            prim_lo = bb[:-1] * np.sin(w[:-1] * tn) / tn + slope * np.cos(w[:-1] * tn) / tn ** 2
+            out[n] = np.sum(prim_hi - prim_lo)
+        if tail_power is not None:
+            out[n] += bb[-1] * _tail_integral(w[-1], float(tail_power), tn)
     return 2.0 / math.pi * out
 
 
@@ -146,22 +162,28 @@ class RetardationFit:
 
 
 def fit_retardation(ds, pairs=(("heave", "heave"), ("heave", "pitch"), ("pitch", "heave"),
-                               ("pitch", "pitch")), order=6, t_max=None):
+                               ("pitch", "pitch")), order=6, t_max=None, dt=None, tail_power=2.0):
     """:class:`RetardationFit` of the pairs (DOF names) of a radiation Dataset (dvpp.preprocess.bem).
 
-    ``t_max`` [s] defaults to 400 samples (400 dt = 200 pi / omega_max: 100 periods of the
-    grid's top frequency), long enough for the kernel of a ship-like body to have decayed.
+    ``dt`` [s] defaults to pi / (2 omega_max) (pi / (4 omega_max) with a tail, whose content
+    above the grid would otherwise alias); ``t_max`` [s] to 400 samples, long enough for the
+    kernel of a ship-like body to have decayed; ``tail_power``: see :func:`retardation_function`
+    (default 2: B ~ 1/omega^2, the decay of a kernel of relative degree 1, which a state-space
+    fit has; None truncates at the grid's top). On the ultime32 central hull, whose B is still
+    65 % of its peak at the grid's top (3.9 rad/s), the tail brings Ogilvie's A(omega) from
+    19-28 % to 1.4-2.1 % of capytaine's.
     """
     omega = ds.omega.values
     w_max = float(omega[-1])
-    dt = math.pi / (2.0 * w_max)
+    if dt is None:
+        dt = math.pi / ((2.0 if tail_power is None else 4.0) * w_max)
     if t_max is None:
         t_max = 400 * dt
     t = np.arange(0.0, t_max + 0.5 * dt, dt)
     fit = RetardationFit([], [], [], [], ds.added_mass_inf.values.copy(), t)
     for name_i, name_j in pairs:
         b = ds.radiation_damping.sel(dof_i=name_i, dof_j=name_j).values
-        k = retardation_function(omega, b, t)
+        k = retardation_function(omega, b, t, tail_power)
         a_r, b_r, c_r = era_fit(k, dt, order)
         fit.pairs.append((DOFS.index(name_i), DOFS.index(name_j)))
         fit.a.append(a_r)
