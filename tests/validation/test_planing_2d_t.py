@@ -110,3 +110,34 @@ def test_exit_rule():
     assert np.all(work[1][work[0] > 0.0] < 0.0)
     assert out[PL_FZ] == pytest.approx(0.0, abs=1e-6)  # round-off of a 2e5 N lift
     assert out[PL_A33] > 0.0  # the added mass stays
+
+
+@pytest.mark.parametrize("lam", [2.0, 3.0])
+def test_chine_wetted_lift_against_savitsky(lam):
+    """Published comparison: Savitsky, *Hydrodynamic design of planing hulls*, Marine Technology
+    1 (1964): C_L0 = tau^1.1 (0.0120 lam^0.5 + 0.0055 lam^2.5 / Cv^2), C_Lbeta = C_L0 - 0.0065
+    beta C_L0^0.6 (tau, beta in degrees; C_L = L / (rho/2 U^2 b^2), lam the mean wetted
+    length / beam). Its first (dynamic) term, with the deadrise reduction, is compared with the
+    2D+t lift of a chine-wetted prismatic hull, whose dynamic lift is U V rho pi b^2 / 8, i.e.
+    C_L = (pi/4) tan(tau). 2D+t drops the chine-wet lift gain and has no transom loss, so the
+    two agree to +-15 % for lam = 2-3 at these trim and deadrise (Faltinsen 2005 §9.3 on the
+    simplified theory's accuracy); asserted within 20 %."""
+    b, tau_deg, beta_deg = 2.0, 4.0, 20.0
+    tau, beta = math.radians(tau_deg), math.radians(beta_deg)
+    # wetted keel length for the mean wetted length lam b: L_k - L_c = b tan(beta) / (pi tan(tau))
+    lk = lam * b + 0.5 * b * math.tan(beta) / (math.pi * math.tan(tau))
+    n = 401
+    x = np.linspace(lk, 0.0, n)
+    zeta = (lk - x) * math.tan(tau)
+    n_z = 200
+    z_top = 0.5 * b * math.tan(beta)
+    dz = np.full(n, z_top / (n_z - 1))
+    hb = np.tile(np.arange(n_z) * dz[0] / math.tan(beta), (n, 1))
+    work = np.zeros((4, n))
+    out = np.zeros(N_PLANING_OUT)
+    planing_loads(x, zeta, np.zeros(n), hb, dz, WAGNER_PILE_UP, RHO, U, work, out)
+    cl_2dt = out[PL_FZ] / (0.5 * RHO * U * U * b * b)
+    cl0 = tau_deg ** 1.1 * 0.0120 * lam ** 0.5
+    cl_sav = cl0 - 0.0065 * beta_deg * cl0 ** 0.6
+    assert cl_2dt == pytest.approx(math.pi / 4.0 * math.tan(tau), rel=0.01)
+    assert cl_2dt == pytest.approx(cl_sav, rel=0.20)
