@@ -38,7 +38,7 @@ flow separation, cross-flow drag, spray, the buoyancy (dvpp's hydrostatic tables
 longitudinal force (-f tan(tau)), and forces along y (no sway or roll terms).
 """
 
-from numba import njit
+from .jit import hot_kernel
 
 #: Wagner's pile-up factor on the wetted half-beam of a wedge [-]
 WAGNER_PILE_UP = 1.5707963267948966
@@ -47,7 +47,7 @@ PL_FZ, PL_MY, PL_A33, PL_A35, PL_A55, PL_WET_LENGTH, PL_MA_TRANSOM = 0, 1, 2, 3,
 N_PLANING_OUT = 7
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel(inline=True)
 def section_added_mass(zeta, hb_row, dz, k_w, rho):
     """(m_a [kg/m], dm_a/dzeta [kg/m^2]) of a section at keel immersion ``zeta`` [m].
 
@@ -72,7 +72,7 @@ def section_added_mass(zeta, hb_row, dz, k_w, rho):
     return 0.5 * pi_rho * c * c, pi_rho * c * k_w * slope
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel(inline=True)
 def _ddx(a, x, k, n):
     """d a / dx at node k (central inside, one-sided at the ends)."""
     if k == 0:
@@ -82,7 +82,7 @@ def _ddx(a, x, k, n):
     return (a[k + 1] - a[k - 1]) / (x[k + 1] - x[k - 1])
 
 
-@njit(cache=True, error_model="numpy")
+@hot_kernel
 def planing_loads(x, zeta, zeta_dot, hb_tab, dz, k_w, rho, u, work, out):
     """2D+t normal force and added mass of one hull, summed over its sections.
 

@@ -12,10 +12,10 @@ the BEM rotation centre (the CG). ``pair_idx[n] = (i, j, start, order)``; ``a[st
 row r of A_n; ``b``, ``c`` the stacked B_n, C_n. Scalar loops, no allocation.
 """
 
-from numba import njit
+from .jit import hot_kernel
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel(inline=True)
 def radiation_derivative(z, nu, pair_idx, a, b, dz):
     """dz/dt of every radiation state into ``dz`` (same length as ``z``)."""
     for n in range(pair_idx.shape[0]):
@@ -29,7 +29,7 @@ def radiation_derivative(z, nu, pair_idx, a, b, dz):
             dz[start + r] = s
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel(inline=True)
 def radiation_memory_force(z, pair_idx, c, force):
     """Add the memory part of the radiation force, -sum C_n z_n, into ``force`` (6,) [N, N m]."""
     for n in range(pair_idx.shape[0]):

@@ -42,6 +42,8 @@ import math
 
 from numba import njit
 
+from .jit import hot_kernel
+
 #: R. T. Jones (1938) coefficients of Wagner's function (amplitudes [-], rates [1/semichord]).
 JONES_A1 = 0.165
 JONES_B1 = 0.0455
@@ -51,20 +53,20 @@ JONES_B2 = 0.300
 N_LAG_STATES = 2
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel(inline=True)
 def lag_rate(speed, chord):
     """The lag's time scale 2 U / c [1/s] of a surface of ``chord`` [m] at ``speed`` [m/s]."""
     return 2.0 * abs(speed) / chord
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel(inline=True)
 def lag_derivative(x1, x2, alpha_qs, speed, chord):
     """(dx1/dt, dx2/dt) [rad/s] of the two lag states [rad] driven by ``alpha_qs`` [rad]."""
     w = lag_rate(speed, chord)
     return w * JONES_B1 * (alpha_qs - x1), w * JONES_B2 * (alpha_qs - x2)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel(inline=True)
 def lag_output(x1, x2, alpha_qs):
     """Effective (lagged) angle alpha_eff [rad] from the lag states and ``alpha_qs`` [rad]."""
     return (1.0 - JONES_A1 - JONES_A2) * alpha_qs + JONES_A1 * x1 + JONES_A2 * x2
