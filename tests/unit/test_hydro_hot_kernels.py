@@ -9,7 +9,7 @@ from dvpp.core import planing, radiation, unsteady_lift
 
 KERNELS = [unsteady_lift.lag_rate, unsteady_lift.lag_derivative, unsteady_lift.lag_output,
            radiation.radiation_derivative, radiation.radiation_memory_force,
-           planing.section_added_mass, planing.planing_loads]
+           planing.section_added_mass, planing.section_immersion, planing.planing_loads]
 
 
 @pytest.mark.parametrize("kernel", KERNELS, ids=lambda k: k.py_func.__name__)

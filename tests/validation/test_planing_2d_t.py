@@ -141,3 +141,23 @@ def test_chine_wetted_lift_against_savitsky(lam):
     cl_sav = cl0 - 0.0065 * beta_deg * cl0 ** 0.6
     assert cl_2dt == pytest.approx(math.pi / 4.0 * math.tan(tau), rel=0.01)
     assert cl_2dt == pytest.approx(cl_sav, rel=0.20)
+
+
+def test_immersion_from_the_rigid_body_state():
+    """A keel line at z = -0.5 m (Rb) trimmed bow up by tau, with body velocities u, w, q:
+    zeta is the prismatic case's linear distribution and zeta_dot = -e . (v + omega x r), i.e.
+    -(w - q x) - u sin(tau) to first order (in steady planing the body's w cancels u sin(tau)
+    and zeta_dot = 0: the entry velocity is then all -u dzeta/dx = u sin(tau))."""
+    from dvpp.core.planing import section_immersion
+
+    theta = -TAU  # dvpp's pitch is positive bow down
+    e0, e1, e2 = -math.sin(theta), 0.0, math.cos(theta)  # earth-z row of R_0b at zero heel
+    z0 = 0.5 * math.cos(theta) - 0.1  # keel 0.1 m deep under the CG
+    nu = np.array([U, 0.0, -0.2, 0.0, 0.05, 0.0])
+    for x in (-3.0, 0.0, 4.0):
+        zeta, zeta_dot = section_immersion(x, 0.0, -0.5, e0, e1, e2, z0, nu, 0.0, 0.0)
+        assert zeta == pytest.approx(0.1 - x * math.sin(TAU), abs=1e-12)
+        vz = -0.2 - 0.05 * x  # w - q x in Rb
+        vx = U + 0.05 * -0.5  # u + q z
+        assert zeta_dot == pytest.approx(-(e0 * vx + e2 * vz), abs=1e-12)
+        assert zeta_dot == pytest.approx(0.2 + 0.05 * x - U * math.sin(TAU), abs=0.01)

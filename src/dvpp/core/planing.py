@@ -82,14 +82,31 @@ def _ddx(a, x, k, n):
     return (a[k + 1] - a[k - 1]) / (x[k + 1] - x[k - 1])
 
 
+@hot_kernel(inline=True)
+def section_immersion(rx, ry, rz, e0, e1, e2, z0, nu, eta, eta_dot):
+    """(zeta [m], zeta_dot [m/s]) of a keel point at (rx, ry, rz) [m, Rb from the CG].
+
+    (e0, e1, e2): the earth-z row of R_0b; ``z0`` [m]: the CG's earth height; ``nu``: the body
+    velocity (u, v, w, p, q, r) [m/s, rad/s, Rb]; ``eta``, ``eta_dot`` [m, m/s]: the free
+    surface's elevation and vertical velocity there (0, 0 in calm water). zeta is the depth of
+    the point below the surface (vertical, which is the keel normal to first order in trim and
+    heel); zeta_dot its rate at the fixed body point: eta_dot - e . (v + omega x r).
+    """
+    z_point = z0 + e0 * rx + e1 * ry + e2 * rz
+    vx = nu[0] + nu[4] * rz - nu[5] * ry
+    vy = nu[1] + nu[5] * rx - nu[3] * rz
+    vz = nu[2] + nu[3] * ry - nu[4] * rx
+    return eta - z_point, eta_dot - (e0 * vx + e1 * vy + e2 * vz)
+
+
 @hot_kernel
 def planing_loads(x, zeta, zeta_dot, hb_tab, dz, k_w, rho, u, work, out):
     """2D+t normal force and added mass of one hull, summed over its sections.
 
     ``x[n]`` [m, Rb]: section abscissae from the bow to the transom (decreasing), the last one
     the transom; ``zeta[n]`` [m]: keel immersion below the local surface (<= 0 dry);
-    ``zeta_dot[n]`` [m/s]: its rate at fixed body x (rigid body: -(w - q x) plus the surface's
-    vertical velocity); ``hb_tab[n, m]``, ``dz[n]``: each section's half-breadth table (see
+    ``zeta_dot[n]`` [m/s]: its rate at fixed body x (:func:`section_immersion`: the surface's
+    vertical velocity minus the keel point's earth-vertical velocity; 0 in steady planing); ``hb_tab[n, m]``, ``dz[n]``: each section's half-breadth table (see
     :func:`section_added_mass`); ``k_w``: pile-up factor; ``rho`` [kg/m^3]; ``u`` [m/s] forward
     speed; ``work`` (4, n) scratch, holding m_a [kg/m], V [m/s], f [N/m] and dm_a/dzeta
     [kg/m^2] per section after the call. ``out[N_PLANING_OUT]``: Fz [N] (along zb, up), My [N m]
