@@ -12,6 +12,10 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
   equilibrium_wall_s  trimming the demo scenario (flat for ride height)
   build_model_s       validating and packing the boat (hydrostatic tables included)
   compile_cold_s      first simulation in a fresh process with an empty numba cache
+  lag_eval_us, radiation_memory_eval_us, planing_eval_us
+                      one evaluation of the seaway kernels at the demo boat's sizes: the
+                      circulation lag of its 11 lifting surfaces, the Cummins memory of one hull
+                      (heave/pitch, 4 pairs x 6 states), the 2D+t loads of one 25-section hull
   bem_hull_precompute_wall_s, bem_hull_cached_wall_s, bem_hull_n_faces, bem_hull_n_omegas
                       capytaine radiation solve of the ultime32 central hull at its DWL (6 DOF,
                       default frequency grid, lid), once into an empty cache, then read back
@@ -125,6 +129,63 @@ def cold_compile_seconds():
     return float(out.stdout.strip().splitlines()[-1])
 
 
+def seaway_kernel_figures(repeat, n=100000):
+    """Cost of one call of the seaway kernels (numba loops compiled like the integrator)."""
+    from numba import njit
+
+    from dvpp.core.jit import HOT_KERNEL_OPTIONS
+    from dvpp.core.planing import N_PLANING_OUT, planing_loads
+    from dvpp.core.radiation import radiation_derivative, radiation_memory_force
+    from dvpp.core.unsteady_lift import lag_derivative, lag_output
+
+    opts = dict(HOT_KERNEL_OPTIONS, cache=False)
+
+    @njit(**opts)
+    def loop_lag(n, x, alpha, chords, dx):
+        acc = 0.0
+        for _ in range(n):
+            for s in range(chords.shape[0]):
+                d1, d2 = lag_derivative(x[2 * s], x[2 * s + 1], alpha[s], 15.4, chords[s])
+                dx[2 * s] = d1
+                dx[2 * s + 1] = d2
+                acc += lag_output(x[2 * s], x[2 * s + 1], alpha[s])
+        return acc
+
+    @njit(**opts)
+    def loop_rad(n, z, nu, idx, a, b, c, dz, force):
+        for _ in range(n):
+            radiation_memory_force(z, idx, c, force)
+            radiation_derivative(z, nu, idx, a, b, dz)
+
+    @njit(**opts)
+    def loop_planing(n, x, zeta, zeta_dot, tab, dz, work, out):
+        for _ in range(n):
+            planing_loads(x, zeta, zeta_dot, tab, dz, 1.5707963267948966, 1025.0, 15.4, work, out)
+
+    rng = np.random.default_rng(0)
+    chords = rng.uniform(0.3, 1.0, 11)
+    x_lag, alpha, dx_lag = rng.normal(0, 0.05, 22), rng.normal(0, 0.05, 11), np.zeros(22)
+    idx = np.array([[2, 2, 0, 6], [2, 4, 6, 6], [4, 2, 12, 6], [4, 4, 18, 6]], dtype=np.int64)
+    a = -np.eye(24)[:, :6] - 0.1
+    b, c, z = rng.normal(size=24), rng.normal(size=24), rng.normal(size=24)
+    nu, dz, force = rng.normal(size=6), np.zeros(24), np.zeros(6)
+    xs = np.linspace(16.0, -16.0, 25)
+    zeta = 0.1 + (xs[0] - xs) * 0.01 - 0.2
+    tab = np.tile(np.linspace(0.0, 1.2, 24), (25, 1))
+    dzs = np.full(25, 0.1)
+    work, out = np.zeros((4, 25)), np.zeros(N_PLANING_OUT)
+    runs = {
+        "lag_eval_us": lambda k: loop_lag(k, x_lag, alpha, chords, dx_lag),
+        "radiation_memory_eval_us": lambda k: loop_rad(k, z, nu, idx, a, b, c, dz, force),
+        "planing_eval_us": lambda k: loop_planing(k, xs, zeta, np.zeros(25), tab, dzs, work, out),
+    }
+    figures = {}
+    for key, fn in runs.items():
+        fn(10)  # compile
+        figures[key] = _median_time(lambda: fn(n), repeat) / n * 1e6
+    return figures
+
+
 def bem_figures():
     """Wall time of one hull's BEM pre-computation (empty cache), then of the cached read."""
     from dvpp.config import load_boat
@@ -178,6 +239,7 @@ def main():
         **kernel_figures(built, eq, args.repeat),
         **appendage_model_figures(boat, scenario, args.repeat),
         "compile_cold_s": cold_compile_seconds(),
+        **seaway_kernel_figures(args.repeat),
         **bem_figures(),
         "machine": {"python": platform.python_version(), "processor": platform.machine(),
                     "cpus": os.cpu_count()},
