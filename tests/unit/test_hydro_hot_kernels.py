@@ -8,6 +8,7 @@ from numba.core.compiler import Flags
 from dvpp.core import planing, radiation, unsteady_lift
 
 KERNELS = [unsteady_lift.lag_rate, unsteady_lift.lag_derivative, unsteady_lift.lag_output,
+           unsteady_lift.lag_deficit,
            radiation.radiation_derivative, radiation.radiation_memory_force,
            planing.section_added_mass, planing.section_immersion, planing.planing_loads]
 

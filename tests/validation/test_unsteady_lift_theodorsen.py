@@ -22,8 +22,8 @@ import pytest
 from scipy.integrate import quad
 from scipy.special import hankel2
 
-from dvpp.core.unsteady_lift import (lag_derivative, lag_output, theodorsen_jones,
-                                     wagner_jones)
+from dvpp.core.unsteady_lift import (lag_deficit, lag_derivative, lag_output,
+                                     theodorsen_jones, wagner_jones)
 
 K_GRID = np.linspace(0.05, 2.0, 40)
 SPEED, CHORD = 15.4, 0.6  # [m/s] (30 kn), [m] an L-foil tip chord
@@ -102,3 +102,9 @@ def test_steady_state_is_quasi_steady():
     # states equal to alpha_qs: no derivative and no lag (how an equilibrium is initialised)
     assert lag_derivative(0.07, 0.07, 0.07, SPEED, CHORD) == (0.0, 0.0)
     assert lag_output(0.07, 0.07, 0.07) == pytest.approx(0.07, abs=1e-15)
+
+
+def test_deficit_is_output_minus_input():
+    rng = np.random.default_rng(1)
+    for x1, x2, a in rng.normal(0.0, 0.1, (20, 3)):
+        assert lag_deficit(x1, x2, a) == pytest.approx(lag_output(x1, x2, a) - a, abs=1e-15)

@@ -67,6 +67,13 @@ def lag_derivative(x1, x2, alpha_qs, speed, chord):
 
 
 @hot_kernel(inline=True)
+def lag_deficit(x1, x2, alpha_qs):
+    """alpha_eff - alpha_qs [rad]: the lag's correction, added to every strip's angle of the
+    surface (well defined when alpha_qs ~ 0, unlike a ratio alpha_eff / alpha_qs)."""
+    return JONES_A1 * (x1 - alpha_qs) + JONES_A2 * (x2 - alpha_qs)
+
+
+@hot_kernel(inline=True)
 def lag_output(x1, x2, alpha_qs):
     """Effective (lagged) angle alpha_eff [rad] from the lag states and ``alpha_qs`` [rad]."""
     return (1.0 - JONES_A1 - JONES_A2) * alpha_qs + JONES_A1 * x1 + JONES_A2 * x2

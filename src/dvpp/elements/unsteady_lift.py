@@ -7,12 +7,13 @@ have different chords and meet the flow at different angles, but their strips sh
 chord-weighted chord). A per-strip lag would multiply the states by the strip
 count (8-16 per panel) for a time-scale difference of the order of the taper.
 
-The table returned here is what the loads loop needs to plug the lag in (docs/models.md,
-"Unsteady foil lift"): for surface j, states x[n_body + 2j] and x[n_body + 2j + 1], driven by the
-quasi-steady angle of its strips (each strip lags its own alpha_qs with the panel's states
-scaled by alpha_qs(strip) / alpha_qs(panel) -- the system is linear, so one panel-mean input
-alpha_qs = the lift-weighted mean of its strips' angles is the exact equivalent for the panel's
-total circulatory lift).
+The table returned here is what the loads loop needs to plug the lag in (docs/models.md §11.1):
+for surface j, states x[n_body + 2j] and x[n_body + 2j + 1], driven by the panel's quasi-steady
+angle alpha_qs (the lift-weighted mean of its strips' angles: the system is linear, so this is
+the exact input for the panel's total circulatory lift). Every strip of the panel then gets the
+same correction dalpha = lag_deficit(x1, x2, alpha_qs) = alpha_eff - alpha_qs added to its own
+angle in the circulatory lift (a correction rather than a ratio alpha_eff / alpha_qs, which
+would be singular for a panel at zero mean angle).
 """
 
 from dataclasses import dataclass
