@@ -1,5 +1,27 @@
-"""``python -m dvpp``: the dvpp command line."""
+"""``python -m dvpp`` and the ``dvpp`` script: the dvpp command line.
 
-from dvpp.cli import main
+The SIGINT / SIGTERM handler (dvpp.interrupt) is installed before the command line and its
+heavy dependencies are imported, so that a signal during start-up gives one line and exit code
+130 / 143, never a KeyboardInterrupt traceback.
+"""
 
-main()
+import sys
+
+from dvpp import interrupt
+
+
+def main():
+    interrupt.install()
+    try:
+        from dvpp.cli import main as cli_main
+
+        cli_main()
+    except interrupt.Interrupted as exc:
+        print(f"{exc}: interrupted before any result was computed; nothing was written",
+              file=sys.stderr)
+        return exc.exit_code
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

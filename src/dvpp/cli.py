@@ -181,35 +181,21 @@ def modes(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION, tack: str = 
     console.print(f"stable with fixed controls: {'yes' if eq.stable else 'no'}")
 
 
-@app.command()
-def simulate(boat: Path,
-             scenario: Optional[Path] = typer.Option(None, help="scenario YAML file"),
-             out: Path = typer.Option(Path("out"), help="output directory")):
-    """Trim BOAT, run the scenario in the time domain and write its outputs to OUT."""
-    from dvpp.run import run_simulation, summary, write_outputs
-
-    try:
-        with Progress(TextColumn("[progress.description]{task.description}"), BarColumn(),
-                      TimeElapsedColumn(), console=err_console, transient=True) as bar:
-            task = bar.add_task("simulating", total=1.0)
-            built, result = run_simulation(boat, scenario,
-                                           progress=lambda f: bar.update(task, completed=f))
-    except ConfigError as exc:
-        _config_fail(exc)
-    except EquilibriumNotFound as exc:
-        _equilibrium_fail(exc)
-    paths = write_outputs(result, out)
-    s = summary(result)
+def _simulate_report(result, s, paths):
+    """What ``dvpp simulate`` prints on stdout after a run (complete, stopped or interrupted)."""
     if s["equilibrium"]:
         console.print(_equilibrium_table(s["equilibrium"], "starting equilibrium"))
-    conv = s["convergence_time_s"]
-    console.print(f"status: {result.status}; simulated {s['simulated_time_s']:.1f} s in "
-                  f"{s['wall_time_s']:.2f} s wall")
+    console.print(f"status: {s['status']}; simulated {s['simulated_time_s']:.1f} s of "
+                  f"{s['duration_s']:.1f} s in {s['wall_time_s']:.2f} s wall")
     for ev in result.events:
         console.print(f"event: {ev['type']} at t = {ev['time_s']:.2f} s")
-    if result.events:
+    if result.interrupted:
+        console.print(f"convergence time: none (the run was interrupted at t = "
+                      f"{s['simulated_time_s']:.1f} s)")
+    elif result.events:
         console.print("convergence time: none (the run was stopped by an event)")
     else:
+        conv = s["convergence_time_s"]
         console.print("convergence time: " + (f"{conv:.1f} s" if conv is not None else
                                               "none (the monitored states did not settle "
                                               "within their band before the end of the run)"))
@@ -217,6 +203,74 @@ def simulate(boat: Path,
         console.print("  by state: " + ", ".join(
             f"{k} {'-' if v is None else f'{v:.1f} s'}" for k, v in by_state.items()))
     console.print("outputs: " + ", ".join(str(p) for p in paths))
+
+
+def _finishing_message(signum):
+    from dvpp.interrupt import signal_name
+
+    print(f"{signal_name(signum)}: stopping; writing the outputs of the states computed so "
+          f"far (send it again to stop at once and keep the previous outputs)", file=sys.stderr)
+
+
+@app.command()
+def simulate(boat: Path,
+             scenario: Optional[Path] = typer.Option(None, help="scenario YAML file"),
+             out: Path = typer.Option(Path("out"), help="output directory")):
+    """Trim BOAT, run the scenario in the time domain and write its outputs to OUT.
+
+    OUT is checked before anything is computed; the outputs are written into a temporary
+    directory beside it and moved into place complete (dvpp.simulation.output_set). SIGINT or
+    SIGTERM stops the run within a chunk (< 1 s) and writes what was computed, status
+    'interrupted', exit code 130 or 143; a second signal exits at once.
+    """
+    from dvpp import interrupt
+    from dvpp.run import load_case, prepare_outputs, simulate_case, summary, write_outputs
+    from dvpp.simulation.output_set import OutputPathError
+
+    handling = interrupt.installed()  # only under main(): library and test calls leave it
+    try:
+        boat_cfg, scenario_cfg = load_case(boat, scenario)
+        oset = prepare_outputs(out)
+    except (ConfigError, OutputPathError) as exc:
+        _config_fail(exc)
+    with oset:  # an exception or an interruption before the commit deletes the temp dir
+        try:
+            with Progress(TextColumn("[progress.description]{task.description}"),
+                          BarColumn(), TimeElapsedColumn(), console=err_console,
+                          transient=True) as bar:
+                task = bar.add_task("simulating", total=1.0)
+                built, result = simulate_case(
+                    boat_cfg, scenario_cfg, progress=lambda f: bar.update(task, completed=f),
+                    should_stop=interrupt.stop_requested if handling else None,
+                    started=((lambda: interrupt.set_mode("flag", _finishing_message))
+                             if handling else None))
+        except ConfigError as exc:
+            _config_fail(exc)
+        except EquilibriumNotFound as exc:
+            _equilibrium_fail(exc)
+        extra = {}
+        if result.interrupted:
+            extra["interrupted_by"] = interrupt.signal_name(interrupt.received())
+        try:
+            paths = write_outputs(result, output_set=oset, warnings=boat_cfg.warnings,
+                                  extra=extra)
+        except OSError as exc:
+            print(f"{out}: the outputs could not be written ({exc.strerror or exc}); the "
+                  f"directory keeps its previous contents", file=sys.stderr)
+            raise typer.Exit(1) from None
+    s = summary(result)
+    _simulate_report(result, s, paths)
+    signum = interrupt.received() if handling else None
+    if signum is not None:
+        name = interrupt.signal_name(signum)
+        if result.interrupted:
+            print(f"{name}: interrupted at t = {s['simulated_time_s']:.2f} s of "
+                  f"{s['duration_s']:.2f} s; the states up to then are in {out} "
+                  f"(status 'interrupted')", file=sys.stderr)
+        else:
+            print(f"{name}: received after the run ended; its complete outputs are in {out}",
+                  file=sys.stderr)
+        raise typer.Exit(interrupt.exit_code(signum))
 
 
 def _option_value(option, text, kind):
@@ -296,8 +350,23 @@ def loads(boat: Path,
 
 
 def main():
-    """Entry point of ``python -m dvpp``."""
-    app(prog_name="dvpp")
+    """Entry point of the ``dvpp`` command: SIGINT / SIGTERM handled by dvpp.interrupt (one
+    line, exit code 130 / 143, never a traceback)."""
+    from dvpp import interrupt
+
+    if not interrupt.installed():
+        interrupt.install()
+    try:
+        app(prog_name="dvpp")
+    except interrupt.Interrupted as exc:
+        interrupted_at_start(exc)
+
+
+def interrupted_at_start(exc):
+    """One line and exit code 128 + signal for a signal before any result exists."""
+    print(f"{exc}: interrupted before any result was computed; nothing was written",
+          file=sys.stderr)
+    sys.exit(exc.exit_code)
 
 
 if __name__ == "__main__":

@@ -6,7 +6,7 @@ Everything the command line does is callable from here::
 """
 
 import json
-from pathlib import Path
+import math
 
 from pydantic import ValidationError
 
@@ -17,8 +17,9 @@ from dvpp.config.errors import format_validation_error
 from dvpp.config.schema import ScenarioConfig
 from dvpp.equilibrium import solve_depowered, solve_equilibrium
 from dvpp.simulation.model import build_model
+from dvpp.simulation.output_set import OutputSet
 from dvpp.simulation.results import write_csv, write_netcdf
-from dvpp.simulation.simulate import simulate
+from dvpp.simulation.simulate import RecordTooLarge, simulate
 
 
 def load_case(boat_path, scenario_path=None):
@@ -90,41 +91,101 @@ def solve_case_equilibrium(built):
     return solve(built, branch=eq_cfg.branch, allow_windward=eq_cfg.allow_windward)
 
 
-def run_simulation(boat_path, scenario_path=None, progress=None):
-    """Build, trim and simulate; returns (BuiltModel, SimulationResult)."""
+def run_simulation(boat_path, scenario_path=None, progress=None, should_stop=None):
+    """Build, trim and simulate; returns (BuiltModel, SimulationResult).
+
+    ``should_stop()`` is asked between integration chunks (dvpp.simulation.simulate); a run
+    whose record would not fit in memory is a ConfigError naming ``simulation.duration``,
+    raised before anything is computed.
+    """
     boat, scenario = load_case(boat_path, scenario_path)
+    return simulate_case(boat, scenario, progress=progress, should_stop=should_stop)
+
+
+def simulate_case(boat, scenario, progress=None, should_stop=None, started=None):
+    """(BuiltModel, SimulationResult) of validated configs (see :func:`run_simulation`)."""
     built = build_model(boat, scenario)
-    return built, simulate(built, progress=progress)
+    try:
+        return built, simulate(built, progress=progress, should_stop=should_stop,
+                               started=started)
+    except RecordTooLarge as exc:
+        raise ConfigError([f"{scenario.source or '<scenario>'}: simulation.duration: "
+                           f"{exc}"]) from None
 
 
-def summary(result):
-    """The summary.json content of a run."""
+def _rounded(value, digits=6):
+    """JSON-friendly numbers: ``digits`` significant digits, NaN and infinities as null."""
+    if isinstance(value, bool) or value is None or isinstance(value, (int, str)):
+        return value
+    if isinstance(value, float) or hasattr(value, "__float__"):
+        v = float(value)
+        return float(f"{v:.{digits}g}") if math.isfinite(v) else None
+    if isinstance(value, dict):
+        return {k: _rounded(v, digits) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_rounded(v, digits) for v in value]
+    return value
+
+
+def _seconds(value):
+    """A time [s] to the microsecond (None stays None)."""
+    return None if value is None else round(float(value), 6)
+
+
+def summary(result, warnings=()):
+    """The summary.json content of a run.
+
+    ``status`` is 'completed', 'stopped_by_event' (the event in ``events``) or 'interrupted';
+    ``simulated_time_s`` the time reached, ``duration_s`` the scenario's. ``warnings`` (e.g.
+    the boat's physics-sanity warnings) are listed so that a result carries its caveats.
+    """
     eq = result.equilibrium
     eq_out = None
     if eq is not None:
-        eq_out = dict(eq.summary(), branch=eq.branch, hulls_in_water=list(eq.hulls_in_water),
-                      stable=eq.stable)
+        eq_out = _rounded(dict(eq.summary(), branch=eq.branch,
+                               hulls_in_water=list(eq.hulls_in_water), stable=eq.stable))
     return {
+        "status": result.run_status,
         "equilibrium": eq_out,
-        "convergence_time_s": result.convergence_time,
-        "convergence_time_by_state_s": dict(result.convergence_by_state),
-        "events": result.events,
-        "status": result.status,
-        "simulated_time_s": result.simulated_time,
-        "wall_time_s": result.wall_time,
+        "convergence_time_s": _seconds(result.convergence_time),
+        "convergence_time_by_state_s": {k: _seconds(v)
+                                        for k, v in result.convergence_by_state.items()},
+        "events": [dict(e, time_s=_seconds(e["time_s"])) for e in result.events],
+        "simulated_time_s": _seconds(result.simulated_time),
+        "duration_s": _seconds(result.duration),
+        "wall_time_s": round(float(result.wall_time), 3),
+        "warnings": list(warnings),
     }
 
 
-def write_outputs(result, out_dir):
-    """Write timeseries.nc, timeseries.csv, summary.json and the PNG plots; return the paths."""
+def prepare_outputs(out_dir):
+    """Check ``out_dir`` and create the temporary directory of its new output set.
+
+    Raises dvpp.simulation.output_set.OutputPathError (one line) when it cannot receive
+    outputs: a file, below a file, not writable, or holding files dvpp did not write.
+    """
+    return OutputSet(out_dir)
+
+
+def write_outputs(result, out_dir=None, output_set=None, warnings=(), extra=None):
+    """Write timeseries.nc, timeseries.csv, the PNG plots and, last, summary.json into a
+    temporary directory beside ``out_dir`` and move the complete set into place; return the
+    final paths. A reader of ``out_dir`` sees either its previous complete set or this one.
+
+    ``output_set`` (from :func:`prepare_outputs`) is used instead of ``out_dir`` when given;
+    ``extra`` adds keys to summary.json (e.g. ``interrupted_by``).
+    """
     from dvpp.viz.plots import write_plots
 
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    ds = result.dataset
-    write_netcdf(ds, out / "timeseries.nc")
-    write_csv(ds, out / "timeseries.csv")
-    with open(out / "summary.json", "w") as f:
-        json.dump(summary(result), f, indent=2, default=float)
-    pngs = write_plots(ds, out)
-    return [out / "timeseries.nc", out / "timeseries.csv", out / "summary.json", *pngs]
+    oset = output_set if output_set is not None else OutputSet(out_dir)
+    with oset:
+        ds = result.dataset
+        write_netcdf(ds, oset.path("timeseries.nc"))
+        write_csv(ds, oset.path("timeseries.csv"))
+        pngs = write_plots(ds, oset.tmp)
+        content = dict(summary(result, warnings), **(extra or {}))
+        with open(oset.path("summary.json"), "w") as f:
+            json.dump(content, f, indent=2, allow_nan=False)
+        oset.commit()
+    names = ["timeseries.nc", "timeseries.csv", "summary.json", *(p.name for p in pngs)]
+    return [oset.final_path(n) for n in names]

@@ -9,6 +9,10 @@ validated element, so :mod:`dvpp.config.load` also runs them on the elements
 that validate when another part of the file does not.  ``check_hull`` and
 ``check_sail`` read the CSV tables and attach them to the element.
 
+Degenerate geometry (errors): a hull whose sections all have zero area (no displacement);
+a boat heavier than the water all its hulls displace fully immersed (it cannot float at
+rest); a scenario with all six dofs locked (nothing can move).
+
 Warning thresholds: total mass outside 0.1 t .. 100 t; sail CE below z = 0 m
 (design frame); a hull lwl more than 1.2 x the length spanned by its
 offsets; an appendage root on the wrong side for its ``side``; a perturbation
@@ -16,6 +20,8 @@ after the end of the simulation or acting on a locked dof.
 """
 
 from __future__ import annotations
+
+import numpy as np
 
 from .base import DOFS
 from .errors import format_line, format_path
@@ -87,10 +93,35 @@ def check_hull(hull: HullConfig, rep: Report, path: str) -> None:
         rep.error(f"{path}.offsets", problem)
     if stations is not None:
         hull._stations = stations
+        check_hull_geometry(stations, rep, path)
         extent = stations[-1].x - stations[0].x
         if hull.lwl > 1.2 * extent:
             rep.warn(f"{path}.lwl", f"lwl = {_m(hull.lwl)} is more than 1.2 x the length spanned by the "
                                     f"offsets ({_m(extent)})")
+
+
+def section_area(station) -> float:
+    """Area [m^2] of a hull section below its highest offset (both sides, trapezoidal rule)."""
+    return 2.0 * float(np.trapezoid(station.half_breadth, station.z))
+
+
+def hull_volume(stations) -> float:
+    """Volume [m^3] of a hull fully immersed up to its highest offsets (trapezoidal rule)."""
+    if len(stations) < 2:
+        return 0.0
+    areas = [section_area(st) for st in stations]
+    return float(np.trapezoid(areas, [st.x for st in stations]))
+
+
+def check_hull_geometry(stations, rep: Report, path: str) -> None:
+    """A hull must displace water: not every section of zero area."""
+    areas = [section_area(st) for st in stations]
+    if max(areas) <= 0.0:
+        rep.error(f"{path}.offsets", f"every section has zero area (all {len(areas)} stations have "
+                                     f"zero half-breadth or height); the hull would displace no "
+                                     f"water (allowed: at least one section of positive area)")
+    elif hull_volume(stations) <= 0.0:
+        rep.error(f"{path}.offsets", "the hull has no displacement (zero volume fully immersed)")
 
 
 def check_appendage(app: AppendageConfig, rep: Report, path: str) -> None:
@@ -203,6 +234,15 @@ def check_boat(boat: BoatConfig, rep: Report | None = None) -> Report:
                                  f"(|y| <= {_m(y_max)})")
 
     total = boat.total_mass()
+    if all(h.stations for h in boat.hulls):
+        rho = boat.environment.water_density
+        volume = sum(hull_volume(h.stations) for h in boat.hulls)
+        if 0.0 < volume and total > rho * volume:
+            rep.error("mass.lightship",
+                      f"total mass {total / 1000:.4g} t (lightship + point masses) is more than the "
+                      f"{rho * volume / 1000:.4g} t of water all hulls displace fully immersed "
+                      f"({volume:.4g} m^3); the boat cannot float at rest (allowed: at most the "
+                      f"displacement of the hulls)")
     if not MIN_TOTAL_MASS <= total <= MAX_TOTAL_MASS:
         rep.warn("mass.lightship", f"total mass {total / 1000:.4g} t (lightship + point masses) is outside "
                                    f"the plausible range 0.1 t to 100 t")
@@ -284,6 +324,9 @@ def check_scenario(scenario: ScenarioConfig, rep: Report | None = None) -> Repor
     check_wind(scenario.wind, rep)
     check_equilibrium(scenario.equilibrium, rep)
     check_simulation(scenario.simulation, rep)
+    if len(set(scenario.dofs.locked)) >= len(DOFS):
+        rep.error("dofs.locked", f"all {len(DOFS)} dofs are locked, nothing can move (allowed: "
+                                 f"at most {len(DOFS) - 1} of {', '.join(DOFS)})")
     for i, pert in enumerate(scenario.perturbations):
         path = f"perturbations[{i}]"
         check_perturbation(pert, rep, path)

@@ -55,6 +55,17 @@ def _construct_mapping(loader: _UniqueKeyLoader, node: yaml.MappingNode, deep: b
 _UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 
 
+def read_error_reason(err: Exception) -> str:
+    """``permission denied``, ``not UTF-8 text``, ... for a file that cannot be read."""
+    if isinstance(err, PermissionError):
+        return "permission denied"
+    if isinstance(err, UnicodeDecodeError):
+        return "not UTF-8 text"
+    if isinstance(err, OSError) and err.strerror:
+        return err.strerror[0].lower() + err.strerror[1:]
+    return type(err).__name__
+
+
 def read_yaml(path: Path, label: str) -> tuple[dict | None, list[str]]:
     """Parse ``path``; errors as one-line messages (``file:line: ...``)."""
     if not path.is_file():
@@ -62,7 +73,7 @@ def read_yaml(path: Path, label: str) -> tuple[dict | None, list[str]]:
     try:
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as err:
-        return None, [format_line(label, "", f"cannot read the file: {err}")]
+        return None, [format_line(label, "", f"cannot be read ({read_error_reason(err)})")]
     try:
         data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 (SafeLoader subclass)
     except yaml.MarkedYAMLError as err:

@@ -42,8 +42,12 @@ def _read_rows(path: Path, columns: tuple[str, ...]) -> tuple[list[tuple[int, di
         return [], [f"file not found: {name}"]
     try:
         text = path.read_text(encoding="utf-8-sig")
-    except (OSError, UnicodeDecodeError) as err:
-        return [], [f"cannot read {name}: {err}"]
+    except PermissionError:
+        return [], [f"{name}: cannot be read (permission denied)"]
+    except UnicodeDecodeError:
+        return [], [f"{name}: cannot be read (not UTF-8 text)"]
+    except OSError as err:
+        return [], [f"{name}: cannot be read ({(err.strerror or type(err).__name__).lower()})"]
     lines = [(i + 1, line) for i, line in enumerate(text.splitlines())
              if line.strip() and not line.lstrip().startswith("#")]
     expected = ",".join(columns)

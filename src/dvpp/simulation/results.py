@@ -37,11 +37,21 @@ DERIVED = {
     "ride_height": ("m", "R0", "clearance of the main hull's lowest point above the calm surface"),
 }
 CONTROL_UNITS = {"rake": "rad", "rudder_angle": "rad", "extension": "1", "flat": "1", "reef": "1"}
+#: per-element diagnostics: (name, units, frame, long name); frame 'none' for a scalar that
+#: belongs to no frame (a volume, an area, a coefficient)
 DIAG_NAMES = {
-    "hull": [("volume", "m^3"), ("wetted_area", "m^2"), ("immersion", "m"), ("froude", "1")],
-    "appendage": [("wetted_area", "m^2"), ("aoa", "rad"), ("sideslip_eff", "rad"),
-                  ("aoa_eff", "rad")],
-    "sail": [("awa", "rad"), ("aws", "m/s"), ("cl", "1"), ("cd", "1")],
+    "hull": [("volume", "m^3", "none", "immersed volume"),
+             ("wetted_area", "m^2", "none", "wetted area"),
+             ("immersion", "m", "R0", "immersion depth below the calm surface"),
+             ("froude", "1", "none", "Froude number on the waterline length")],
+    "appendage": [("wetted_area", "m^2", "none", "wetted area"),
+                  ("aoa", "rad", "Re", "area-weighted angle of attack of the wet strips"),
+                  ("sideslip_eff", "rad", "Re", "effective sideslip of the inflow"),
+                  ("aoa_eff", "rad", "Re", "effective angle of attack of the inflow")],
+    "sail": [("awa", "rad", "Rb", "apparent wind angle at the CE (mast-normal plane)"),
+             ("aws", "m/s", "Rb", "apparent wind speed at the CE"),
+             ("cl", "1", "none", "lift coefficient"),
+             ("cd", "1", "none", "drag coefficient")],
 }
 
 
@@ -83,10 +93,13 @@ def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
         idx = [i for i, k in enumerate(kinds) if k == kind]
         if not idx:
             continue
-        for k, (dname, unit) in enumerate(DIAG_NAMES[kind]):
-            data[f"{kind}_{dname}"] = (("time", dim), diag[:, idx, k], {"units": unit})
+        for k, (dname, unit, frame, long) in enumerate(DIAG_NAMES[kind]):
+            data[f"{kind}_{dname}"] = (("time", dim), diag[:, idx, k],
+                                       {"units": unit, "frame": frame, "long_name": long})
     data["control_value"] = (("time", "control"), ctrl,
-                             {"units": "see control_units", "long_name": "control values"})
+                             {"units": "see control_units", "frame": "none",
+                              "long_name": "control values (rake, rudder angle [rad]; "
+                                           "extension, flat, reef [1])"})
     coords = {
         "time": ("time", t, {"units": "s"}),
         "axis": ["x", "y", "z"],
@@ -113,7 +126,9 @@ def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
 
 
 def write_netcdf(ds, path):
-    """Write the Dataset to netCDF-4."""
+    """Write the Dataset to netCDF-4 (into the temporary directory of an output set, see
+    dvpp.simulation.output_set; the netCDF library is never interrupted by an exception:
+    signals only set a flag while it writes, dvpp.interrupt)."""
     ds.to_netcdf(path)
 
 

@@ -1,12 +1,19 @@
 """Time-domain simulation driver: start state, schedules, chunked numba integration, result.
 
 The run starts from the scenario's equilibrium (solved here unless given) or from a given
-state, integrates with the compiled RK4 kernel in chunks (so that a progress bar can follow),
-stops cleanly on an event and returns a :class:`SimulationResult` holding everything recorded
-up to then.
+state, integrates with the compiled RK4 kernel in chunks, stops cleanly on an event or when
+asked to (``should_stop``, checked between chunks) and returns a :class:`SimulationResult`
+holding everything recorded up to then.
+
+Chunks: at most 1/N_CHUNKS of the run (so that a progress bar can follow) and at most about
+CHUNK_WALL_S of wall time (sized from the measured speed of the previous chunk), so that a
+stop request (SIGINT / SIGTERM through dvpp.interrupt) is seen within that time whatever the
+duration. The record arrays are allocated once, before the run; :func:`record_size` gives
+their size so that a run too long for the memory is refused before it starts (dvpp.run).
 """
 
 import math
+import os
 import time
 from dataclasses import dataclass, field
 
@@ -21,6 +28,71 @@ from dvpp.simulation.results import make_dataset
 from dvpp.simulation.state import lock_values, state_from_attitude, z0_for_ride_height
 
 N_CHUNKS = 50
+CHUNK_WALL_S = 0.2  # [s] target wall time of one chunk (stop requests are seen between chunks)
+FIRST_CHUNK_STEPS = 500  # steps of the first chunk, before the speed is known
+
+
+class RecordTooLarge(ValueError):
+    """The record of a run would not fit in memory; ``.nbytes`` and ``.available`` [bytes]."""
+
+    def __init__(self, message, nbytes, available):
+        super().__init__(message)
+        self.nbytes = nbytes
+        self.available = available
+
+
+def record_rows(sim):
+    """Number of record rows of a run with simulation settings ``sim``."""
+    n_steps = int(round(sim.duration / sim.dt))
+    every = max(int(round(sim.record_every / sim.dt)), 1)
+    return n_steps // every + 2
+
+
+def record_size(built):
+    """Bytes of the record arrays of the run of ``built`` (float64 columns x rows)."""
+    n_elem = len(built.element_names)
+    columns = 1 + L.N_STATE + 6 + n_elem * (6 + L.N_DIAG) + len(built.control_names)
+    return 8 * columns * record_rows(built.scenario.simulation)
+
+
+#: peak memory of a run and its outputs / size of the record arrays: the arrays themselves,
+#: the Dataset's derived series and diagnostic copies, and the CSV table built from them
+PEAK_FACTOR = 3.0
+
+
+def available_memory():
+    """Bytes of memory available to this process (Linux MemAvailable, else free pages)."""
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    try:
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+def _gib(nbytes):
+    return f"{nbytes / 2**30:.3g} GiB"
+
+
+def check_record_memory(built, available=None):
+    """Raise :class:`RecordTooLarge` when the run's record (times PEAK_FACTOR) exceeds the
+    available memory; called by :func:`simulate` before anything is computed."""
+    available = available_memory() if available is None else available
+    need = PEAK_FACTOR * record_size(built)
+    if available is None or need <= available:
+        return
+    sim = built.scenario.simulation
+    fits = sim.duration * available / need
+    raise RecordTooLarge(
+        f"{sim.duration:g} s recorded every {sim.record_every:g} s needs about {_gib(need)} "
+        f"of memory for the record and its outputs, {_gib(available)} is available; shorten "
+        f"the run (at most about {fits:.3g} s) or record less often (simulation.record_every)",
+        need, available)
 
 
 @dataclass
@@ -29,16 +101,26 @@ class SimulationResult:
 
     dataset: object  # xarray.Dataset
     equilibrium: object  # dvpp.equilibrium.Equilibrium or None
-    status: str  # 'completed' or the event that stopped the run
+    status: str  # 'completed', 'interrupted' or the event that stopped the run
     events: list = field(default_factory=list)
     simulated_time: float = 0.0  # [s]
     wall_time: float = 0.0  # [s] of the integration (JIT compilation excluded)
     convergence_time: float = None  # [s] after the last perturbation, None if never
     convergence_by_state: dict = field(default_factory=dict)  # state -> [s] or None
 
+    duration: float = None  # [s] the scenario's duration
+    interrupted: bool = False  # stopped on request (should_stop) before the end
+
     @property
     def completed(self):
         return self.status == "completed"
+
+    @property
+    def run_status(self):
+        """'completed', 'stopped_by_event' or 'interrupted' (summary.json ``status``)."""
+        if self.status in ("completed", "interrupted"):
+            return self.status
+        return "stopped_by_event"
 
 
 def initial_state(built, equilibrium):
@@ -54,13 +136,19 @@ def initial_state(built, equilibrium):
     return x, built.control_base.copy()
 
 
-def simulate(built, equilibrium=None, progress=None):
+def simulate(built, equilibrium=None, progress=None, should_stop=None, started=None):
     """Run the scenario of ``built`` (a BuiltModel); ``progress(fraction)`` is called per chunk.
+
+    ``should_stop()`` is asked between chunks (at most about CHUNK_WALL_S apart); when it
+    returns true the run stops there with status 'interrupted', keeping every state computed.
+    ``started()`` is called once, when the equilibrium is solved and the kernel compiled,
+    right before the integration starts (the CLI switches its signal handling there).
 
     Raises dvpp.equilibrium.EquilibriumNotFound if the run starts from an equilibrium that
     does not exist; without an ``equilibrium.adjust`` target an overpowered boat is first
     depowered (dvpp.equilibrium.solve_depowered).
     """
+    check_record_memory(built)
     sc = built.scenario
     sim = sc.simulation
     model = built.model
@@ -76,7 +164,7 @@ def simulate(built, equilibrium=None, progress=None):
     dt = sim.dt
     n_steps = int(round(sim.duration / dt))
     every = max(int(round(sim.record_every / dt)), 1)
-    n_rec = n_steps // every + 2
+    n_rec = record_rows(sim)
     n_elem = len(built.element_names)
     rec_t = np.full(n_rec, np.nan)
     rec_x = np.full((n_rec, L.N_STATE), np.nan)
@@ -90,15 +178,23 @@ def simulate(built, equilibrium=None, progress=None):
     # time below measures the integration alone
     integrate(x0, 0.0, 0, dt, every, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag,
               rec_ctrl)
+    if started is not None:
+        started()
     wall0 = time.perf_counter()
     chunk = max(every * int(math.ceil(n_steps / every / N_CHUNKS)), every)
+    cap = max(every * (FIRST_CHUNK_STEPS // every), every)  # wall-time bound of a chunk
     x = x0.copy()
     j = 0  # rows filled
     t = 0.0
     status = L.ST_OK
     done = 0
+    interrupted = False
     while done < n_steps:
-        steps = min(chunk, n_steps - done)
+        if should_stop is not None and should_stop():
+            interrupted = True
+            break
+        steps = min(chunk, cap, n_steps - done)
+        chunk_wall0 = time.perf_counter()
         start = max(j - 1, 0)  # the chunk's first row re-records the last state
         rows, status, t = integrate(
             x, done * dt, steps, dt, every, model, scr, rec_t[start:], rec_x[start:],
@@ -106,6 +202,9 @@ def simulate(built, equilibrium=None, progress=None):
         j = start + rows
         x = rec_x[j - 1].copy()
         done += steps
+        chunk_wall = time.perf_counter() - chunk_wall0
+        if chunk_wall > 0.0:  # next chunk: about CHUNK_WALL_S at the speed just measured
+            cap = max(every * int(steps * CHUNK_WALL_S / chunk_wall / every), every)
         if progress is not None:
             progress(done / n_steps)
         if status != L.ST_OK:
@@ -113,17 +212,18 @@ def simulate(built, equilibrium=None, progress=None):
     wall = time.perf_counter() - wall0
     ds = make_dataset(built, rec_t[:j], rec_x[:j], rec_tau[:j], rec_elem[:j], rec_diag[:j],
                       rec_ctrl[:j], scr.oob)
-    status_name = L.STATUS_NAMES[status]
+    status_name = "interrupted" if interrupted else L.STATUS_NAMES[status]
     events = []
     if status != L.ST_OK:
         events.append({"type": status_name, "time_s": float(t)})
     t_conv = None
     by_state = {name: None for name in BY_STATE_NAMES.values()}
-    if status == L.ST_OK:
+    if status == L.ST_OK and not interrupted:
         by_state = convergence_times_by_state(ds, sc, equilibrium)
         t_conv = None if any(v is None for v in by_state.values()) else max(by_state.values())
     ds.attrs["status"] = status_name
     ds.attrs["convergence_time_s"] = np.nan if t_conv is None else t_conv
     return SimulationResult(dataset=ds, equilibrium=equilibrium, status=status_name,
                             events=events, simulated_time=float(rec_t[j - 1]), wall_time=wall,
-                            convergence_time=t_conv, convergence_by_state=by_state)
+                            convergence_time=t_conv, convergence_by_state=by_state,
+                            duration=float(sim.duration), interrupted=interrupted)

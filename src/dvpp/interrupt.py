@@ -1,0 +1,130 @@
+"""SIGINT / SIGTERM handling of the command line: stop cleanly, never a traceback or a hang.
+
+The numba integrator cannot see Python signals, so the simulation integrates in short chunks
+and asks :func:`stop_requested` between them. The handler installed here has three modes:
+
+``raise`` (start-up: imports, loading, trimming, JIT compilation)
+    the first signal raises :class:`Interrupted` (a BaseException, like KeyboardInterrupt),
+    which the CLI turns into one line and exit code 128 + signal number; nothing has been
+    computed that could be kept.
+``flag`` (integration and output writing)
+    the first signal only records itself (:func:`stop_requested` becomes true); the driver stops
+    at the end of the current chunk and the outputs of the states computed so far are written.
+    Nothing is raised inside a file writer, so the netCDF library's locks are never left held
+    (the deadlock of an exception raised during ``to_netcdf``).
+any mode, second signal
+    exits at once (``os._exit(128 + signum)``) after deleting the temporary output directories
+    registered with :func:`register_temp_dir`; the target directory keeps its previous complete
+    set (outputs are only moved into place when complete, dvpp.simulation.output_set).
+
+Only the CLI installs the handler (:func:`install`); library calls leave the process's signal
+handling alone. Standard library only.
+"""
+
+import os
+import shutil
+import signal
+import sys
+import threading
+
+EXIT_CODES = {signal.SIGINT: 130, signal.SIGTERM: 143}
+NAMES = {signal.SIGINT: "SIGINT", signal.SIGTERM: "SIGTERM"}
+
+_state = {"mode": "raise", "signum": None, "installed": False, "on_flag": None}
+_temp_dirs = []
+
+
+class Interrupted(BaseException):
+    """Raised by the handler in ``raise`` mode; ``signum`` is the signal received."""
+
+    def __init__(self, signum):
+        self.signum = signum
+        super().__init__(NAMES.get(signum, str(signum)))
+
+    @property
+    def exit_code(self):
+        """130 for SIGINT, 143 for SIGTERM (128 + signal number)."""
+        return exit_code(self.signum)
+
+
+def exit_code(signum):
+    """Shell convention: 128 + signal number."""
+    return EXIT_CODES.get(signum, 128 + int(signum))
+
+
+def signal_name(signum):
+    return NAMES.get(signum, f"signal {int(signum)}")
+
+
+def _hard_exit(signum):
+    for path in list(_temp_dirs):
+        shutil.rmtree(path, ignore_errors=True)
+    try:
+        sys.stderr.write(f"{signal_name(signum)} again: stopped at once; temporary outputs "
+                         f"removed, the output directory is unchanged\n")
+        sys.stderr.flush()
+    except Exception:  # noqa: BLE001 (stderr may be closed; exiting anyway)
+        pass
+    os._exit(exit_code(signum))
+
+
+def _handler(signum, frame):
+    if _state["signum"] is not None:
+        _hard_exit(signum)
+    _state["signum"] = signum
+    if _state["mode"] == "raise":
+        raise Interrupted(signum)
+    callback = _state["on_flag"]
+    if callback is not None:
+        try:
+            callback(signum)
+        except Exception:  # noqa: BLE001 (a message must never break the stop)
+            pass
+
+
+def install():
+    """Install the handler for SIGINT and SIGTERM in ``raise`` mode (main thread only)."""
+    if threading.current_thread() is not threading.main_thread():
+        return
+    _state.update(mode="raise", signum=None, installed=True)
+    for sig in EXIT_CODES:
+        signal.signal(sig, _handler)
+
+
+def installed():
+    return _state["installed"]
+
+
+def set_mode(mode, on_flag=None):
+    """``'raise'`` or ``'flag'``; ``on_flag(signum)`` is called when a signal is flagged.
+
+    Switching to ``raise`` with a signal already flagged raises :class:`Interrupted` at once.
+    """
+    if mode not in ("raise", "flag"):
+        raise ValueError(f"mode must be 'raise' or 'flag', got {mode!r}")
+    _state["mode"] = mode
+    _state["on_flag"] = on_flag
+    if mode == "raise" and _state["signum"] is not None:
+        raise Interrupted(_state["signum"])
+
+
+def stop_requested():
+    """True once a signal was received (the driver stops at the end of its chunk)."""
+    return _state["signum"] is not None
+
+
+def received():
+    """The signal received, or None."""
+    return _state["signum"]
+
+
+def register_temp_dir(path):
+    """Delete ``path`` on a hard (second-signal) exit."""
+    _temp_dirs.append(str(path))
+
+
+def unregister_temp_dir(path):
+    try:
+        _temp_dirs.remove(str(path))
+    except ValueError:
+        pass
