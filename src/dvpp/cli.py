@@ -208,8 +208,8 @@ def _simulate_report(result, s, paths):
 def _finishing_message(signum):
     from dvpp.interrupt import signal_name
 
-    print(f"{signal_name(signum)}: stopping; writing the outputs of the states computed so "
-          f"far (send it again to stop at once and keep the previous outputs)", file=sys.stderr)
+    print(f"{signal_name(signum)}: finishing the outputs of the run (send it again to stop at "
+          f"once and keep the previous outputs)", file=sys.stderr)
 
 
 @app.command()
@@ -237,17 +237,18 @@ def simulate(boat: Path,
         try:
             with Progress(TextColumn("[progress.description]{task.description}"),
                           BarColumn(), TimeElapsedColumn(), console=err_console,
-                          transient=True) as bar:
+                          transient=True, disable=not err_console.is_terminal) as bar:
                 task = bar.add_task("simulating", total=1.0)
                 built, result = simulate_case(
                     boat_cfg, scenario_cfg, progress=lambda f: bar.update(task, completed=f),
                     should_stop=interrupt.stop_requested if handling else None,
-                    started=((lambda: interrupt.set_mode("flag", _finishing_message))
-                             if handling else None))
+                    started=(lambda: interrupt.set_mode("flag")) if handling else None)
         except ConfigError as exc:
             _config_fail(exc)
         except EquilibriumNotFound as exc:
             _equilibrium_fail(exc)
+        if handling:  # a signal while writing: say why it takes a moment, then finish
+            interrupt.set_mode("flag", _finishing_message)
         extra = {}
         if result.interrupted:
             extra["interrupted_by"] = interrupt.signal_name(interrupt.received())
