@@ -298,7 +298,7 @@ def test_run_check_ok(folder, capsys):
 
 def test_warnings_do_not_fail_the_check(folder, capsys):
     def change(d):
-        d["mass"]["lightship"] = "150 t"
+        d["mass"]["lightship"] = "50 kg"  # (150 t would not float: an error, not a warning)
         d["sails"][0]["ce"] = ["5 m", "0 m", "-1 m"]
 
     bad = _edit("minimal_boat.yaml", change)
@@ -307,7 +307,7 @@ def test_warnings_do_not_fail_the_check(folder, capsys):
     assert warnings == [
         "bad.yaml: sails[0].ce: CE z = -1 m is below z = 0 m (the design waterline); a sail CE should be "
         "above the deck",
-        "bad.yaml: mass.lightship: total mass 150 t (lightship + point masses) is outside the plausible "
+        "bad.yaml: mass.lightship: total mass 0.05 t (lightship + point masses) is outside the plausible "
         "range 0.1 t to 100 t",
     ]
     assert run_check(bad) == 0

@@ -98,7 +98,8 @@ def test_summary_json_has_the_documented_keys(simulated):
     _, _, out = simulated
     s = _strict_json((out / "summary.json").read_text())
     assert set(s) == {"equilibrium", "convergence_time_s", "convergence_time_by_state_s",
-                      "events", "status", "simulated_time_s", "wall_time_s"}
+                      "events", "status", "simulated_time_s", "duration_s", "wall_time_s",
+                      "warnings"}
     assert set(s["equilibrium"]) == EQ_KEYS | {"branch", "hulls_in_water", "stable"}
     assert s["equilibrium"]["branch"] in ("displacement", "hybrid", "flying")
     assert isinstance(s["equilibrium"]["stable"], bool)
@@ -114,12 +115,12 @@ def test_summary_json_has_the_documented_keys(simulated):
     assert conv is None or (math.isfinite(conv) and 0.0 <= conv <= 3.0)
     with xr.open_dataset(out / "timeseries.nc") as ds:
         first = ds.isel(time=0)
-        eq = s["equilibrium"]
-        assert float(first["boat_speed"]) / KN == pytest.approx(eq["boat_speed_kn"], rel=1e-12)
-        assert float(first["heel"]) / DEG == pytest.approx(eq["heel_deg"], rel=1e-12)
-        assert float(first["trim"]) / DEG == pytest.approx(eq["trim_deg"], rel=1e-12)
-        assert float(first["leeway"]) / DEG == pytest.approx(eq["leeway_deg"], rel=1e-12)
-        assert float(first["ride_height"]) == pytest.approx(eq["ride_height_m"], abs=1e-12)
+        eq = s["equilibrium"]  # rounded to 6 significant digits (docs/cli.md)
+        assert float(first["boat_speed"]) / KN == pytest.approx(eq["boat_speed_kn"], rel=5e-6)
+        assert float(first["heel"]) / DEG == pytest.approx(eq["heel_deg"], rel=5e-6)
+        assert float(first["trim"]) / DEG == pytest.approx(eq["trim_deg"], rel=5e-6)
+        assert float(first["leeway"]) / DEG == pytest.approx(eq["leeway_deg"], rel=5e-6)
+        assert float(first["ride_height"]) == pytest.approx(eq["ride_height_m"], rel=5e-6)
         assert eq["ride_height_m"] == pytest.approx(2.8, abs=1e-6)  # the scenario's target
 
 
@@ -218,7 +219,7 @@ def test_simulate_reports_an_event(box_boat, tmp_path):
     result = _invoke("simulate", boat.source, "--scenario", scenario, "--out", out)
     assert result.exit_code == 0, result.output + result.stderr
     s = _strict_json((out / "summary.json").read_text())
-    assert s["status"] == "capsize"
+    assert s["status"] == "stopped_by_event"  # the event itself is in "events"
     assert s["events"] == [{"type": "capsize", "time_s": pytest.approx(0.51, abs=1e-9)}]
     assert s["convergence_time_s"] is None
     assert s["simulated_time_s"] == pytest.approx(0.51, abs=1e-9)

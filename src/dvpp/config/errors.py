@@ -39,9 +39,17 @@ def format_path(parts: Iterable[str | int]) -> str:
     return out
 
 
+def _printable(text: str) -> str:
+    """``text`` with control and other non-printable characters escaped (``\\x1e``), so that
+    a key or value from a file can never break the one-line format."""
+    return "".join(ch if ch.isprintable() else ch.encode("unicode_escape").decode("ascii")
+                   for ch in text)
+
+
 def format_line(file: str, path: str, message: str) -> str:
     """``<file>: <path>: <message>`` (path omitted when empty), on one line."""
-    message = " ".join(str(message).split())
+    message = _printable(" ".join(str(message).split()))
+    path = _printable(str(path))
     return f"{file}: {path}: {message}" if path else f"{file}: {message}"
 
 
