@@ -90,7 +90,8 @@ def _assert_stopped_cleanly(res, kind, t_from, t_to, record_every=DT, loads_fini
     assert res.convergence_time is None
     assert math.isnan(ds.attrs["convergence_time_s"])
     s = json.loads(json.dumps(summary(res), allow_nan=False, default=float))
-    assert s["status"] == kind and s["convergence_time_s"] is None
+    assert s["status"] == "stopped_by_event" and s["convergence_time_s"] is None  # docs/cli.md
+    assert [e["type"] for e in s["events"]] == [kind]
     assert s["events"] == [{"type": kind, "time_s": t_event}]
     return ds, t_event
 
@@ -192,7 +193,7 @@ def test_outputs_of_a_stopped_run_are_written(nan_run, tmp_path):
         assert back.sizes["time"] == res.dataset.sizes["time"]
         np.testing.assert_array_equal(back["z0"].values, res.dataset["z0"].values)
     s = json.loads((tmp_path / "summary.json").read_text())
-    assert s["status"] == "nan" and s["events"] == res.events
+    assert s["status"] == "stopped_by_event" and [e["type"] for e in s["events"]] == ["nan"]
     assert s["convergence_time_s"] is None
     assert (tmp_path / "motions.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
