@@ -12,6 +12,15 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
   equilibrium_wall_s  trimming the demo scenario (flat for ride height)
   build_model_s       validating and packing the boat (hydrostatic tables included)
   compile_cold_s      first simulation in a fresh process with an empty numba cache
+  demo_with_outputs_wall_s
+                      the demo as `make demo` runs it after the trim: integration (with the
+                      stop-request check between chunks) + every output file written atomically
+  demo_outputs_write_s, demo_outputs_plain_write_s
+                      writing the output set atomically (temp dir, fsync, swap) / the same files
+                      straight into a directory: their ratio is the cost of atomic outputs
+  sim_300s_wall_stop_check_s, sim_300s_wall_no_stop_check_s
+                      the 300 s integration with / without a should_stop callable asked
+                      between chunks (interleaved runs; their ratio stop_check_over_none)
 Shared machines are noisy: compare ratios measured in one run.
 """
 
@@ -111,6 +120,57 @@ def appendage_model_figures(boat, scenario, repeat):
     return out
 
 
+def output_figures(built, eq, repeat):
+    """The demo with its outputs written (issue 9): atomic set vs plain files, stop checks."""
+    import shutil
+
+    from dvpp.run import write_outputs
+    from dvpp.simulation.results import write_csv, write_netcdf
+    from dvpp.simulation.simulate import simulate
+    from dvpp.viz.plots import write_plots
+
+    res = simulate(built, equilibrium=eq)
+    with tempfile.TemporaryDirectory() as tmp:
+        target = Path(tmp) / "out"
+
+        def atomic():
+            write_outputs(res, target)
+
+        def plain():
+            plain_dir = Path(tmp) / "plain"
+            shutil.rmtree(plain_dir, ignore_errors=True)
+            plain_dir.mkdir()
+            write_netcdf(res.dataset, plain_dir / "timeseries.nc")
+            write_csv(res.dataset, plain_dir / "timeseries.csv")
+            write_plots(res.dataset, plain_dir)
+            (plain_dir / "summary.json").write_text("{}")
+
+        def demo():
+            write_outputs(simulate(built, equilibrium=eq, should_stop=lambda: False), target)
+
+        atomic()
+        plain()
+        # interleaved, so that the load of a shared machine hits both alike
+        write_s, plain_s, demo_s, walls, stop_walls = [], [], [], [], []
+        for _ in range(repeat):
+            write_s.append(_median_time(atomic, 1))
+            plain_s.append(_median_time(plain, 1))
+            demo_s.append(_median_time(demo, 1))
+            walls.append(simulate(built, equilibrium=eq).wall_time)
+            stop_walls.append(simulate(built, equilibrium=eq,
+                                       should_stop=lambda: False).wall_time)
+    med = statistics.median
+    return {
+        "demo_with_outputs_wall_s": med(demo_s),
+        "demo_outputs_write_s": med(write_s),
+        "demo_outputs_plain_write_s": med(plain_s),
+        "demo_outputs_atomic_over_plain": med(write_s) / med(plain_s),
+        "sim_300s_wall_no_stop_check_s": med(walls),
+        "sim_300s_wall_stop_check_s": med(stop_walls),
+        "stop_check_over_none": med(stop_walls) / med(walls),
+    }
+
+
 def cold_compile_seconds():
     """Wall time of a first simulation in a fresh process with an empty numba cache."""
     code = ("import time; t = time.perf_counter(); from dvpp.run import run_simulation; "
@@ -155,6 +215,7 @@ def main():
         "build_model_s": build_s,
         **kernel_figures(built, eq, args.repeat),
         **appendage_model_figures(boat, scenario, args.repeat),
+        **output_figures(built, eq, args.repeat),
         "compile_cold_s": cold_compile_seconds(),
         "machine": {"python": platform.python_version(), "processor": platform.machine(),
                     "cpus": os.cpu_count()},

@@ -113,6 +113,16 @@ def test_stop_request_keeps_the_states_computed(tmp_path):
     assert s["simulated_time_s"] == pytest.approx(res.simulated_time)
 
 
+def test_stop_before_the_first_chunk_keeps_the_initial_state(tmp_path):
+    """A stop request before anything is integrated: one row, the initial state, t = 0."""
+    boat, scenario = load_case(BOAT, demo_scenario(tmp_path / "s.yaml"))
+    res = simulate(build_model(boat, scenario), should_stop=lambda: True)
+    assert res.status == "interrupted" and res.simulated_time == 0.0
+    assert res.dataset.sizes["time"] == 1 and np.all(np.isfinite(res.dataset["z0"].values))
+    write_outputs(res, tmp_path / "out")
+    assert assert_complete_set(tmp_path / "out")["simulated_time_s"] == 0.0
+
+
 def test_too_long_a_run_is_refused_at_once(tmp_path):
     """duration 1e7 s recorded every 0.05 s: about 2e8 rows x 150 columns x 8 B = 240 GB."""
     scenario = demo_scenario(tmp_path / "long.yaml", duration="1e7 s")

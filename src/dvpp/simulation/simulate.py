@@ -184,7 +184,7 @@ def simulate(built, equilibrium=None, progress=None, should_stop=None, started=N
     chunk = max(every * int(math.ceil(n_steps / every / N_CHUNKS)), every)
     cap = max(every * (FIRST_CHUNK_STEPS // every), every)  # wall-time bound of a chunk
     x = x0.copy()
-    j = 0  # rows filled
+    j = 1  # rows filled (row 0: the initial state, recorded above)
     t = 0.0
     status = L.ST_OK
     done = 0
