@@ -233,6 +233,8 @@ def simulate(boat: Path,
         oset = prepare_outputs(out)
     except (ConfigError, OutputPathError) as exc:
         _config_fail(exc)
+    for line in boat_cfg.warnings:  # also listed in summary.json "warnings"
+        print(f"warning: {line}", file=sys.stderr)
     with oset:  # an exception or an interruption before the commit deletes the temp dir
         try:
             with Progress(TextColumn("[progress.description]{task.description}"),

@@ -177,7 +177,7 @@ def write_outputs(result, out_dir=None, output_set=None, warnings=(), extra=None
     """
     from dvpp.viz.plots import write_plots
 
-    oset = output_set if output_set is not None else OutputSet(out_dir)
+    oset = output_set if output_set is not None else OutputSet(out_dir, option="out_dir")
     with oset:
         ds = result.dataset
         write_netcdf(ds, oset.path("timeseries.nc"))

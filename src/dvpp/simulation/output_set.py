@@ -38,7 +38,9 @@ class OutputPathError(Exception):
 
 
 def _fail(path, message, option="--out"):
-    raise OutputPathError(f"<command line>: {option}: {str(path)!r} {message}")
+    """One line: ``<command line>: --out: ...`` for a CLI option, ``out_dir: ...`` else."""
+    where = f"<command line>: {option}" if option.startswith("--") else option
+    raise OutputPathError(f"{where}: {str(path)!r} {message}")
 
 
 def check_output_dir(target, option="--out", allowed=OUTPUT_NAMES):
