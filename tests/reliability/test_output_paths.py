@@ -4,11 +4,11 @@ give one line and exit code 2, at once (no simulation: the check runs right afte
 configuration is loaded)."""
 
 import os
-import time
 
 import pytest
 from typer.testing import CliRunner
 
+import dvpp.run
 from dvpp.cli import app
 from dvpp.simulation.output_set import OutputPathError, OutputSet, check_output_dir
 
@@ -17,10 +17,17 @@ from reliability_helpers import BOAT, DEMO
 runner = CliRunner()
 
 
+@pytest.fixture(autouse=True)
+def nothing_is_computed(monkeypatch):
+    """The --out check comes before the model is built: building it fails these tests."""
+    def refuse(*args, **kwargs):
+        raise AssertionError("the model was built before --out was checked")
+    monkeypatch.setattr(dvpp.run, "simulate_case", refuse)
+
+
 def _simulate_out(out):
-    t0 = time.perf_counter()
     res = runner.invoke(app, ["simulate", str(BOAT), "--scenario", str(DEMO), "--out", str(out)])
-    return res, time.perf_counter() - t0
+    return res, None
 
 
 def _assert_one_line_exit_2(res, *words):
@@ -37,10 +44,9 @@ def _assert_one_line_exit_2(res, *words):
 def test_out_is_a_file(tmp_path):
     target = tmp_path / "results.txt"
     target.write_text("not a directory")
-    res, wall = _simulate_out(target)
+    res, _ = _simulate_out(target)
     _assert_one_line_exit_2(res, "is a file")
     assert target.read_text() == "not a directory"
-    assert wall < 20.0  # refused before the trim and the simulation (which take longer)
 
 
 def test_out_below_a_file(tmp_path):

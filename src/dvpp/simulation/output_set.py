@@ -140,19 +140,23 @@ class OutputSet:
     def __init__(self, target, option="--out", allowed=OUTPUT_NAMES):
         self.target = check_output_dir(target, option, allowed)
         self.committed = False
+        self.tmp = None
         parent = self.target.parent
         try:
             parent.mkdir(parents=True, exist_ok=True)
             _remove_stale(parent, self.target.name)
             self.tmp = Path(tempfile.mkdtemp(prefix=f".{self.target.name}.tmp-{os.getpid()}-",
                                              dir=parent))
+            interrupt.register_temp_dir(self.tmp)
             umask = os.umask(0)
             os.umask(umask)
             os.chmod(self.tmp, 0o777 & ~umask)  # mkdtemp's 0700 would become the target's
         except OSError as exc:
+            if getattr(self, "tmp", None) is not None:
+                shutil.rmtree(self.tmp, ignore_errors=True)
+                interrupt.unregister_temp_dir(self.tmp)
             reason = exc.strerror.lower() if exc.strerror else type(exc).__name__
             _fail(target, f"cannot be created ({reason})", option)
-        interrupt.register_temp_dir(self.tmp)
 
     def path(self, name):
         """Where to write the file ``name`` of the set (inside the temporary directory)."""
