@@ -244,6 +244,7 @@ def simulate(boat: Path,
                 built, result = simulate_case(
                     boat_cfg, scenario_cfg, progress=lambda f: bar.update(task, completed=f),
                     should_stop=interrupt.stop_requested if handling else None,
+                    output_dir=oset.tmp,
                     started=(lambda: interrupt.set_mode("flag")) if handling else None)
         except ConfigError as exc:
             _config_fail(exc)

@@ -7,6 +7,7 @@ Everything the command line does is callable from here::
 
 import json
 import math
+import shutil
 
 from pydantic import ValidationError
 
@@ -19,7 +20,7 @@ from dvpp.equilibrium import solve_depowered, solve_equilibrium
 from dvpp.simulation.model import build_model
 from dvpp.simulation.output_set import OutputSet
 from dvpp.simulation.results import write_csv, write_netcdf
-from dvpp.simulation.simulate import RecordTooLarge, simulate
+from dvpp.simulation.simulate import RecordTooLarge, output_size, simulate
 
 
 def load_case(boat_path, scenario_path=None):
@@ -102,9 +103,27 @@ def run_simulation(boat_path, scenario_path=None, progress=None, should_stop=Non
     return simulate_case(boat, scenario, progress=progress, should_stop=should_stop)
 
 
-def simulate_case(boat, scenario, progress=None, should_stop=None, started=None):
-    """(BuiltModel, SimulationResult) of validated configs (see :func:`run_simulation`)."""
+def check_output_space(built, directory):
+    """ConfigError naming ``simulation.duration`` when the outputs of the run of ``built``
+    (dvpp.simulation.simulate.output_size) would not fit on the disk of ``directory``."""
+    need = output_size(built)
+    free = shutil.disk_usage(directory).free
+    if need > free:
+        sim = built.scenario.simulation
+        raise ConfigError([f"{built.scenario.source or '<scenario>'}: simulation.duration: "
+                           f"{sim.duration:g} s recorded every {sim.record_every:g} s makes "
+                           f"about {need / 2**30:.3g} GiB of output files, {free / 2**30:.3g} "
+                           f"GiB is free on the disk of {directory}; shorten the run or "
+                           f"record less often (simulation.record_every)"])
+
+
+def simulate_case(boat, scenario, progress=None, should_stop=None, started=None,
+                  output_dir=None):
+    """(BuiltModel, SimulationResult) of validated configs (see :func:`run_simulation`);
+    with ``output_dir``, the disk space for the outputs is checked before the run."""
     built = build_model(boat, scenario)
+    if output_dir is not None:
+        check_output_space(built, output_dir)
     try:
         return built, simulate(built, progress=progress, should_stop=should_stop,
                                started=started)

@@ -135,6 +135,22 @@ def test_too_long_a_run_is_refused_at_once(tmp_path):
     assert not (tmp_path / "out").exists() and list(tmp_path.iterdir()) == [scenario]
 
 
+def test_outputs_that_would_not_fit_on_the_disk_are_refused(tmp_path, monkeypatch):
+    """shutil.disk_usage reports 1 MB free: refused before the trim, one line, exit 2."""
+    import collections
+    import shutil
+
+    usage = collections.namedtuple("usage", "total used free")
+    monkeypatch.setattr(shutil, "disk_usage", lambda path: usage(10**9, 10**9 - 10**6, 10**6))
+    scenario = demo_scenario(tmp_path / "s.yaml")
+    res = _invoke("simulate", BOAT, "--scenario", scenario, "--out", tmp_path / "out")
+    assert res.exit_code == 2, res.stdout + res.stderr
+    lines = [ln for ln in res.stderr.splitlines() if ln.strip()]
+    assert len(lines) == 1 and lines[0].startswith(f"{scenario}: simulation.duration: ")
+    assert "free on the disk" in lines[0]
+    assert not (tmp_path / "out").exists() and list(tmp_path.iterdir()) == [scenario]
+
+
 def test_record_size_estimate_and_memory_check(tmp_path):
     boat, scenario = load_case(BOAT, demo_scenario(tmp_path / "s.yaml", duration="100 s"))
     built = build_model(boat, scenario)

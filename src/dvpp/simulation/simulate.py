@@ -55,6 +55,17 @@ def record_size(built):
     return 8 * columns * record_rows(built.scenario.simulation)
 
 
+CSV_BYTES_PER_VALUE = 13  # '%.6g' and a comma, at most
+
+
+def output_size(built):
+    """Estimated bytes of a run's output files: the netCDF holds the record (float64), the CSV
+    26 columns + 12 per element as text, the plots and summary under a few MB."""
+    rows = record_rows(built.scenario.simulation)
+    csv_columns = 26 + 12 * len(built.element_names)
+    return record_size(built) + rows * csv_columns * CSV_BYTES_PER_VALUE + 5 * 2**20
+
+
 #: peak memory of a run and its outputs / size of the record arrays: the arrays themselves,
 #: the Dataset's derived series and diagnostic copies, and the CSV table built from them
 PEAK_FACTOR = 3.0
