@@ -101,7 +101,7 @@ def _outcome(proc, out, previous, sig, how):
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["INT", "TERM"])
 def test_signal_during_start_up(previous, scenarios, tmp_path, sig):
     out = _fresh_out(previous, tmp_path)
-    delay = RNG.uniform(0.05, 1.5)
+    delay = RNG.uniform(0.25, 1.5)  # after the interpreter itself has started
     proc = start_cli("simulate", BOAT, "--scenario", scenarios["demo"], "--out", out)
     time.sleep(delay)
     proc.send_signal(sig)
