@@ -15,6 +15,7 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
   demo_with_outputs_wall_s
                       the demo as `make demo` runs it after the trim: integration (with the
                       stop-request check between chunks) + every output file written atomically
+                      (and its ratio to the integration alone, demo_with_outputs_over_integration)
   demo_outputs_write_s, demo_outputs_plain_write_s
                       writing the output set atomically (temp dir, fsync, swap) / the same files
                       straight into a directory: their ratio is the cost of atomic outputs
@@ -162,6 +163,7 @@ def output_figures(built, eq, repeat):
     med = statistics.median
     return {
         "demo_with_outputs_wall_s": med(demo_s),
+        "demo_with_outputs_over_integration": med(demo_s) / med(stop_walls),
         "demo_outputs_write_s": med(write_s),
         "demo_outputs_plain_write_s": med(plain_s),
         "demo_outputs_atomic_over_plain": med(write_s) / med(plain_s),

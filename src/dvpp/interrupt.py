@@ -82,13 +82,25 @@ def _handler(signum, frame):
             pass
 
 
+_previous = {}
+
+
 def install():
     """Install the handler for SIGINT and SIGTERM in ``raise`` mode (main thread only)."""
     if threading.current_thread() is not threading.main_thread():
         return
-    _state.update(mode="raise", signum=None, installed=True)
+    _state.update(mode="raise", signum=None, installed=True, on_flag=None)
     for sig in EXIT_CODES:
-        signal.signal(sig, _handler)
+        previous = signal.signal(sig, _handler)
+        _previous.setdefault(sig, previous)
+
+
+def uninstall():
+    """Restore the handlers found by :func:`install` and forget any signal received."""
+    for sig, previous in list(_previous.items()):
+        signal.signal(sig, previous)
+    _previous.clear()
+    _state.update(mode="raise", signum=None, installed=False, on_flag=None)
 
 
 def installed():
