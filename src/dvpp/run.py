@@ -15,7 +15,7 @@ from dvpp.config import load_scenario
 from dvpp.config.checks import check_scenario
 from dvpp.config.errors import format_validation_error
 from dvpp.config.schema import ScenarioConfig
-from dvpp.equilibrium import solve_depowered, solve_equilibrium
+from dvpp.equilibrium import solve_case_equilibrium  # noqa: F401  (re-exported: dvpp.run API)
 from dvpp.simulation.model import build_model
 from dvpp.simulation.results import write_csv, write_netcdf
 from dvpp.simulation.simulate import simulate
@@ -81,13 +81,6 @@ def equilibrium_case(boat_path, tws, twa, tack="port", adjust="none", target=Non
         raise ConfigError(lines)
     built = build_model(boat, scenario)
     return built, solve_case_equilibrium(built)
-
-
-def solve_case_equilibrium(built):
-    """The scenario's equilibrium: its branch rule, depowering when nothing is adjusted."""
-    eq_cfg = built.scenario.equilibrium
-    solve = solve_depowered if eq_cfg.adjust == "none" else solve_equilibrium
-    return solve(built, branch=eq_cfg.branch, allow_windward=eq_cfg.allow_windward)
 
 
 def run_simulation(boat_path, scenario_path=None, progress=None):

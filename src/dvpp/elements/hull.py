@@ -13,6 +13,7 @@ from dvpp.core.layout import (H_FORM, H_LWL, H_NRR, H_OX, H_PLO, H_PSTEP, H_TLO,
                               H_ZSTEP, N_HULL_PAR)
 from dvpp.core.hydrostatics import (IDX_DEPTH, IDX_VOLUME, IDX_VX, IDX_VY, IDX_VZ,
                                     IDX_WETTED_AREA)
+from dvpp.preprocess.cache import cached, geometry_key
 from dvpp.preprocess.hull_geometry import build_hydrostatic_table, pack_stations
 
 Z_STEP = 0.1  # [m] height step of the hydrostatic tables
@@ -52,9 +53,12 @@ def table_grid(hulls, theta_max, phi_max):
 def pack_hull(hull, cg_design, z_range, grid, theta_max, phi_max):
     """Parameter row, hydrostatic table (nz, ntheta, nphi, n_out) and residuary table."""
     x_mid = mid_length(hull)
-    table = build_hydrostatic_table(hull_offsets_arrays(hull, x_mid), z_range=z_range,
-                                    theta_range=(-theta_max, theta_max),
-                                    phi_range=(-phi_max, phi_max), n=grid)
+    stations = hull_offsets_arrays(hull, x_mid)
+    # cached by the geometry it depends on (a study case rebuilds only what it changes)
+    key = geometry_key(stations, tuple(z_range), tuple(grid), float(theta_max), float(phi_max))
+    table = cached("hull_table", key, lambda: build_hydrostatic_table(
+        stations, z_range=z_range, theta_range=(-theta_max, theta_max),
+        phi_range=(-phi_max, phi_max), n=grid))
     row = np.zeros(N_HULL_PAR)
     row[H_OX:H_OX + 3] = np.asarray(hull.position, dtype=float) + (x_mid, 0.0, 0.0) - cg_design
     row[H_LWL] = hull.lwl

@@ -8,8 +8,9 @@ by default) among every distinct state found from a documented set of starts
 from dvpp.equilibrium.problem import (DEG, KN, RESIDUAL_TOL, T_STEADY, Equilibrium,
                                       EquilibriumNotFound, SteadyProblem)
 from dvpp.equilibrium.search import (BRANCHES, classify, find_equilibria, select,
-                                     solve_depowered, solve_equilibrium)
+                                     solve_case_equilibrium, solve_depowered,
+                                     solve_equilibrium)
 
 __all__ = ["DEG", "KN", "RESIDUAL_TOL", "T_STEADY", "BRANCHES", "Equilibrium",
            "EquilibriumNotFound", "SteadyProblem", "classify", "find_equilibria", "select",
-           "solve_depowered", "solve_equilibrium"]
+           "solve_case_equilibrium", "solve_depowered", "solve_equilibrium"]

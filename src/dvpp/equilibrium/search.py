@@ -400,6 +400,16 @@ def solve_depowered(built, branch="fastest", initial_guess=None, allow_windward=
     return chosen
 
 
+def solve_case_equilibrium(built):
+    """The scenario's equilibrium: its branch rule, depowering when nothing is adjusted.
+
+    (Used by dvpp.run and dvpp.studies, which may not import dvpp.run.)
+    """
+    eq_cfg = built.scenario.equilibrium
+    solve = solve_depowered if eq_cfg.adjust == "none" else solve_equilibrium
+    return solve(built, branch=eq_cfg.branch, allow_windward=eq_cfg.allow_windward)
+
+
 def _tip_trim_states(built, depth, initial_guess, allow_windward):
     """States with the sail flat solved for the ride height at which the L-foil tips are
     ``depth`` [m] under the surface (upright), from the flying starts; (states, evaluations)."""

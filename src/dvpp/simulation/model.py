@@ -18,6 +18,7 @@ from dvpp.elements.appendage import appendage_controls, pack_appendage
 from dvpp.elements.hull import ANGLE_MARGIN, pack_hull, table_grid
 from dvpp.elements.mass import mass_properties
 from dvpp.elements.sail import pack_sail, pack_windage, sail_controls
+from dvpp.preprocess.cache import cached, geometry_key
 from dvpp.preprocess.lifting_line import circulation_table
 
 #: Velocity-constraint drift correction of locked DOFs [1/s].
@@ -217,7 +218,10 @@ def set_appendage_model(app, packed):
         row[L.A_NSNODE] = 0
         return None
     row[L.A_MODEL] = L.MODEL_LIFTING_LINE
-    nodes, table = circulation_table(strips, app.section.lift_slope, row[L.A_L1])
+    # cached by the appendage's geometry (its packed strips, section slope, first panel)
+    key = geometry_key(strips, float(app.section.lift_slope), float(row[L.A_L1]))
+    nodes, table = cached("lifting_line", key, lambda: circulation_table(
+        strips, app.section.lift_slope, row[L.A_L1]))
     row[L.A_NSNODE] = nodes.size
     return nodes, table
 

@@ -1,0 +1,182 @@
+"""Run a study's cases on dask.distributed; the client is the store's single writer.
+
+By default a LocalCluster of N worker processes (``threads_per_worker=1``, ``processes=True``:
+the numba kernels hold the GIL-free loop of one case per core); ``scheduler`` connects to an
+existing cluster instead through the same code path (``Client(address)``), so a study moves to
+many machines without changes (every machine needs dvpp installed and the study's files at
+the same paths). Cases are submitted at once and gathered with ``as_completed``; each finished
+case is committed to the store (dvpp.studies.store) before the next result is read.
+
+The numba kernels are compiled with ``cache=True`` and their cache sits on disk next to the
+sources (``__pycache__``), shared by every process that imports the same dvpp. The explicit
+warm-up step (:func:`warm_up`) runs first in the client (compiling once if the cache is cold)
+and then on every worker, where it must only *load*: it returns the numba cache hits and
+misses of the core kernels, and a worker that compiled is reported (``warm_up['compiled']``).
+
+Ctrl-C (KeyboardInterrupt) cancels the cases in flight and closes the cluster; everything
+committed stays in the store, and ``resume`` continues from there.
+"""
+
+import time
+
+from dvpp.studies.case import evaluate_case
+from dvpp.studies.store import Store
+
+#: Per-case timeout of a worker that never answers is left to dask; a case whose worker died
+#: more than this many times is recorded failed (KilledWorker).
+ALLOWED_FAILURES = 2
+
+
+def numba_cache_stats():
+    """(hits, misses) summed over the compiled dispatchers of dvpp.core's modules."""
+    import sys
+
+    hits = misses = 0
+    for name, mod in list(sys.modules.items()):
+        if not name.startswith("dvpp.core") or mod is None:
+            continue
+        for obj in vars(mod).values():
+            stats = getattr(obj, "stats", None)
+            if stats is None or not hasattr(stats, "cache_hits"):
+                continue
+            hits += sum(stats.cache_hits.values())
+            misses += sum(stats.cache_misses.values())
+    return hits, misses
+
+
+def warm_up(study):
+    """Load (or compile) every kernel a case uses, on the first case's model; stats dict.
+
+    Builds the first case, evaluates the loads and integrates zero steps (what the trim and
+    the simulation call first), and reports the numba cache hits and misses it caused.
+    """
+    import os
+
+    import numpy as np
+
+    from dvpp.core import layout as L
+    from dvpp.core.integrate import integrate
+    from dvpp.core.loads import total_loads
+    from dvpp.simulation.model import build_model
+    from dvpp.studies.spec import validate_case
+
+    t0 = time.perf_counter()
+    h0, m0 = numba_cache_stats()
+    boat, scenario = validate_case(study, study.cases[0])
+    built = build_model(boat, scenario)
+    x = np.zeros(L.N_STATE)
+    x[L.U] = 10.0
+    scr = built.scratch()
+    tau = np.zeros(6)
+    total_loads(-1.0, x, built.control_base.copy(), built.model, scr, True, tau)
+    n_elem = len(built.element_names)
+    rec = (np.zeros(2), np.zeros((2, L.N_STATE)), np.zeros((2, 6)), np.zeros((2, n_elem, 6)),
+           np.zeros((2, n_elem, L.N_DIAG)), np.zeros((2, len(built.control_names))))
+    integrate(x, 0.0, 0, 0.01, 1, built.model, scr, *rec)
+    h1, m1 = numba_cache_stats()
+    # the first run of the dispatchers above loads the rest lazily; count from here on
+    return {"pid": os.getpid(), "seconds": time.perf_counter() - t0,
+            "cache_hits": h1 - h0, "cache_misses": m1 - m0, "compiled": (m1 - m0) > 0}
+
+
+def _failed_row(case, message):
+    return {"case_id": case.case_id, "status": "failed", "inputs": dict(case.inputs),
+            "inputs_si": {}, "config_hash": None, "outputs": None, "error": message,
+            "traceback": None, "timings": {}, "worker": None, "cache_hits": {}}
+
+
+def open_client(workers=2, scheduler=None):
+    """(client, cluster or None, start-up time [s]): a LocalCluster or a given scheduler."""
+    import logging
+
+    from dask.distributed import Client, LocalCluster
+
+    t0 = time.perf_counter()
+    if scheduler:
+        client = Client(scheduler, timeout="30s")
+        cluster = None
+    else:
+        cluster = LocalCluster(n_workers=int(workers), threads_per_worker=1, processes=True,
+                               dashboard_address=None, silence_logs=logging.ERROR)
+        client = Client(cluster)
+    client.wait_for_workers(1 if scheduler else int(workers))
+    return client, cluster, time.perf_counter() - t0
+
+
+def run_study_cases(study, out_dir, workers=2, scheduler=None, resume=False, progress=None):
+    """Run the cases of ``study`` not yet done into DIR/study.sqlite; a summary dict.
+
+    ``progress(done, failed, total)`` is called after every committed case (and once at the
+    start). Returns keys: total, skipped, done, failed, interrupted, wall_s (cases only),
+    startup_s (cluster), warm_up (client and per-worker stats), workers.
+    """
+    import dask
+    from dask.distributed import as_completed
+
+    store = Store(out_dir)
+    try:
+        store.init_study(study.spec.name, study.path.read_text(encoding="utf-8"), resume)
+        done_before = store.done_ids() if resume else set()
+        todo = [c for c in study.cases if c.case_id not in done_before]
+        counts = {"done": 0, "failed": 0}
+        total = len(todo)
+        summary = {"total": len(study.cases), "skipped": len(done_before), "done": 0,
+                   "failed": 0, "interrupted": False, "wall_s": 0.0, "startup_s": 0.0,
+                   "warm_up": {}, "workers": 0}
+        if progress:
+            progress(0, 0, total)
+        if not todo:
+            return summary
+        summary["warm_up"]["client"] = warm_up(study)
+        with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES}):
+            client, cluster, startup = open_client(workers, scheduler)
+        summary["startup_s"] = startup
+        try:
+            summary["workers"] = len(client.scheduler_info()["workers"])
+            t_w = time.perf_counter()
+            summary["warm_up"]["workers"] = list(client.run(warm_up, study).values())
+            summary["warm_up"]["workers_s"] = time.perf_counter() - t_w
+            t0 = time.perf_counter()
+            [study_f] = client.scatter([study], broadcast=True)
+            futures = {client.submit(evaluate_case, study_f, c, pure=False): c for c in todo}
+            try:
+                for fut in as_completed(futures):
+                    case = futures[fut]
+                    if fut.status == "finished":
+                        row = fut.result()
+                    else:
+                        exc = fut.exception()
+                        row = _failed_row(case, f"{type(exc).__name__}: {exc}")
+                    store.write(row)
+                    counts[row["status"]] += 1
+                    fut.release()
+                    if progress:
+                        progress(counts["done"], counts["failed"], total)
+            except KeyboardInterrupt:
+                summary["interrupted"] = True
+                client.cancel(list(futures))
+            summary["wall_s"] = time.perf_counter() - t0
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+        summary.update(counts)
+        return summary
+    finally:
+        store.close()
+
+
+def rich_progress(console=None):
+    """(context manager, callback) of a rich progress bar: cases done, failed, ETA."""
+    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
+                               TimeElapsedColumn, TimeRemainingColumn)
+
+    bar = Progress(TextColumn("cases"), BarColumn(), MofNCompleteColumn(),
+                   TextColumn("[red]{task.fields[failed]} failed"), TimeElapsedColumn(),
+                   TextColumn("ETA"), TimeRemainingColumn(), console=console, transient=False)
+    task = bar.add_task("cases", total=1, failed=0)
+
+    def callback(done, failed, total):
+        bar.update(task, completed=done + failed, total=max(total, 1), failed=failed)
+
+    return bar, callback
