@@ -1,4 +1,4 @@
-"""dvpp command line: ``simulate``, ``equilibrium``, ``modes``, ``loads``, ``check``.
+"""dvpp command line: ``simulate``, ``equilibrium``, ``modes``, ``loads``, ``check``, ``study``.
 
 A thin shell over dvpp.run: configuration errors print one line each and exit with code 2,
 a missing equilibrium exits with code 1, never with a traceback.
@@ -293,6 +293,46 @@ def loads(boat: Path,
                        f"{math.degrees(result.alpha_eff[i]):.3f}",
                        f"{result.wet_fraction[i]:.3f}", f"{result.gamma[i]:.4f}")
     console.print(strips)
+
+
+# --- study (issue 7): a sweep of cases on dask, resumable store, Dataset, figures ----------------
+
+@app.command()
+def study(study_file: Path,
+          out: Path = typer.Option(..., help="output directory (study.sqlite, study.nc, study.csv, PNGs)"),
+          workers: int = typer.Option(2, min=1, help="worker processes of the local dask cluster"),
+          scheduler: Optional[str] = typer.Option(None, help="address of an existing dask "
+                                                  "scheduler (e.g. tcp://host:8786) instead"),
+          resume: bool = typer.Option(False, "--resume", help="skip the cases already done in OUT")):
+    """Run the cases of STUDY_FILE (boat, scenario, perturbations, sweep) into OUT."""
+    from dvpp.run import run_study
+    from dvpp.studies.runner import rich_progress
+    from dvpp.studies.store import StoreMismatch
+
+    bar, callback = rich_progress(err_console)
+    try:
+        with bar:
+            summary = run_study(study_file, out, workers=workers, scheduler=scheduler,
+                                resume=resume, progress=callback)
+    except ConfigError as exc:
+        _config_fail(exc)
+    except StoreMismatch as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        raise typer.Exit(2)
+    except OSError as exc:
+        print(f"error: cannot connect or write: {exc}", file=sys.stderr)
+        raise typer.Exit(1)
+    counts = summary["store_counts"]
+    console.print(f"{summary['done']} cases done, {summary['failed']} failed this run "
+                  f"({summary['skipped']} already done); store: {counts['done']} done, "
+                  f"{counts['failed']} failed of {summary['total']}")
+    if summary["interrupted"]:
+        console.print("interrupted: the cases in flight were lost; the store is intact "
+                      "(continue with --resume)")
+        raise typer.Exit(130)
+    console.print(f"cases {summary['wall_s']:.1f} s wall on {summary['workers']} workers "
+                  f"(cluster start-up {summary['startup_s']:.1f} s)")
+    console.print("outputs: " + ", ".join(summary["outputs"]))
 
 
 def main():

@@ -121,3 +121,37 @@ def write_outputs(result, out_dir):
         json.dump(summary(result), f, indent=2, default=float)
     pngs = write_plots(ds, out)
     return [out / "timeseries.nc", out / "timeseries.csv", out / "summary.json", *pngs]
+
+
+# --- studies (issue 7): dvpp study STUDY.yaml --out DIR -----------------------------------------
+
+def run_study(study_path, out_dir, workers=2, scheduler=None, resume=False, progress=None):
+    """Run a study file into ``out_dir``: store, Dataset, CSV and figures; a summary dict.
+
+    Every case is validated first (ConfigError with the lines of every failing case, before
+    anything runs); the cases then run on dask (dvpp.studies.runner) and each is committed to
+    DIR/study.sqlite as it finishes; ``resume`` skips the cases already done. Then
+    DIR/study.nc, DIR/study.csv and the PNG figures are written from the store, and the
+    summary (also DIR/study_summary.json) lists them.
+    """
+    from dvpp.studies.dataset import study_dataset, write_study_outputs
+    from dvpp.studies.runner import run_study_cases
+    from dvpp.studies.spec import load_study, validate_all
+    from dvpp.studies.store import Store, clean_for_json
+    from dvpp.viz.study_plots import write_study_figures
+
+    study = load_study(study_path)
+    validate_all(study)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    summary = run_study_cases(study, out, workers=workers, scheduler=scheduler, resume=resume,
+                              progress=progress)
+    with Store(out) as store:
+        rows = store.rows()
+        summary["store_counts"] = store.counts()
+    paths = write_study_outputs(study, rows, out)
+    paths += write_study_figures(study_dataset(study, rows), out)
+    summary["outputs"] = [str(p) for p in paths]
+    with open(out / "study_summary.json", "w") as f:
+        json.dump(clean_for_json(summary), f, indent=2)
+    return summary
