@@ -115,8 +115,9 @@ class Store:
         values = {k: row.get(k) for k in ("case_id", "status", "config_hash", "error",
                                           "traceback", "worker")}
         for k in JSON_COLUMNS:
-            values[k] = json.dumps(clean_for_json(row.get(k)), sort_keys=True,
-                                   allow_nan=False)
+            v = row.get(k)
+            values[k] = None if v is None else json.dumps(clean_for_json(v), sort_keys=True,
+                                                          allow_nan=False)
         values["finished_at"] = time.time()
         cols = list(values)
         sql = (f"INSERT INTO cases ({', '.join(cols)}) VALUES ({', '.join('?' for _ in cols)}) "
