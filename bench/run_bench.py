@@ -12,6 +12,12 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
   equilibrium_wall_s  trimming the demo scenario (flat for ride height)
   build_model_s       validating and packing the boat (hydrostatic tables included)
   compile_cold_s      first simulation in a fresh process with an empty numba cache
+  study_100_wall_s    a 100-case study (10 cants x 10 elevator areas, each a trim plus one
+                      300 s heave Dirac) on a 2-worker LocalCluster, cases only
+  study_100_wall_1_worker_s, study_cases_per_s, study_parallel_efficiency
+                      the same on 1 worker; cases/s on 2; wall(1) / (2 wall(2))
+  study_cluster_startup_s
+                      LocalCluster start-up + worker warm-up (reported apart from the cases)
 Shared machines are noisy: compare ratios measured in one run.
 """
 
@@ -122,11 +128,74 @@ def cold_compile_seconds():
     return float(out.stdout.strip().splitlines()[-1])
 
 
+# --- studies (issue 7): a 100-case study on 1 and 2 workers ----------------------------------
+
+STUDY_100 = """
+name: bench_100
+description: benchmark, 10 cants x 10 elevator areas, trim + one 300 s heave Dirac each
+boat: {boat}
+scenario: {scenario}
+perturbations: [heave]
+duration: "300 s"
+outputs: {{static_indices: false, eigenvalues: true}}
+sweep:
+  mode: product
+  parameters:
+    - name: cant
+      path: ["appendages[foil_port].cant", "appendages[foil_starboard].cant"]
+      range: {{start: 23, stop: 32, step: 1, unit: "deg in"}}
+    - name: elevator_area_scale
+      path:
+        - "appendages[rudder_central].elevator.span"
+        - "appendages[rudder_port].elevator.span"
+        - "appendages[rudder_starboard].elevator.span"
+      scale: [0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6]
+"""
+
+
+def study_figures():
+    """Wall time of the 100-case study on 1 and on 2 workers (cluster start-up apart)."""
+    from dvpp.studies.runner import run_study_cases
+    from dvpp.studies.spec import load_study, validate_all
+
+    out = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "bench_100.yaml"
+        path.write_text(STUDY_100.format(boat=BOAT, scenario=SCENARIO))
+        study = load_study(path)
+        validate_all(study)
+        assert len(study.cases) == 100
+        for workers in (1, 2):
+            s = run_study_cases(study, Path(tmp) / f"w{workers}", workers=workers)
+            out[workers] = s
+    w1, w2 = out[1]["wall_s"], out[2]["wall_s"]
+    return {
+        "study_100_wall_s": w2,
+        "study_100_wall_1_worker_s": w1,
+        "study_cases_per_s": 100.0 / w2,
+        "study_parallel_efficiency": w1 / (2.0 * w2),
+        "study_cluster_startup_s": out[2]["startup_s"] + out[2]["warm_up"].get("workers_s", 0.0),
+        "study_cluster_startup_1_worker_s": (out[1]["startup_s"]
+                                             + out[1]["warm_up"].get("workers_s", 0.0)),
+        "study_failed_cases": out[2]["failed"],
+        "study_workers_compiled": any(w["compiled"] for w in out[2]["warm_up"]["workers"]),
+    }
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(ROOT / "bench" / "results.json"))
     parser.add_argument("--repeat", type=int, default=9)
+    parser.add_argument("--only-study", action="store_true",
+                        help="run only the 100-case study benchmark (and merge it into --out)")
     args = parser.parse_args()
+    if args.only_study:
+        old = json.loads(Path(args.out).read_text()) if Path(args.out).exists() else {}
+        old.update(study_figures())
+        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.out).write_text(json.dumps(old, indent=2))
+        print(json.dumps(old, indent=2))
+        return
 
     from dvpp.equilibrium import find_equilibria, solve_equilibrium
     from dvpp.run import load_case
@@ -134,7 +203,10 @@ def main():
     from dvpp.simulation.simulate import simulate
 
     boat, scenario = load_case(BOAT, SCENARIO)
-    build_s = _median_time(lambda: build_model(boat, scenario), 3)
+    from dvpp.preprocess import cache as build_cache
+
+    # a full build each time: the geometry cache (dvpp.preprocess.cache) would serve repeats
+    build_s = _median_time(lambda: (build_cache.clear(), build_model(boat, scenario)), 3)
     built = build_model(boat, scenario)
     simulate(built)  # warm the JIT cache
     eq_s = _median_time(lambda: solve_equilibrium(built), args.repeat)
@@ -156,6 +228,7 @@ def main():
         **kernel_figures(built, eq, args.repeat),
         **appendage_model_figures(boat, scenario, args.repeat),
         "compile_cold_s": cold_compile_seconds(),
+        **study_figures(),
         "machine": {"python": platform.python_version(), "processor": platform.machine(),
                     "cpus": os.cpu_count()},
     }
