@@ -322,6 +322,10 @@ def study(study_file: Path,
     except OSError as exc:
         print(f"error: cannot connect or write: {exc}", file=sys.stderr)
         raise typer.Exit(1)
+    except KeyboardInterrupt:
+        print("interrupted before the cases ran; the store is intact (continue with --resume)",
+              file=sys.stderr)
+        raise typer.Exit(130)
     counts = summary["store_counts"]
     console.print(f"{summary['done']} cases done, {summary['failed']} failed this run "
                   f"({summary['skipped']} already done); store: {counts['done']} done, "

@@ -66,6 +66,16 @@ def _coord_values(levels):
     return np.asarray([str(v) for v in levels], dtype=object)
 
 
+def _first_finite(a):
+    """First finite value of each row of a 2-D array (NaN for a row without any)."""
+    out = np.full(a.shape[0], np.nan)
+    for i, r in enumerate(a):
+        fin = r[np.isfinite(r)]
+        if fin.size:
+            out[i] = fin[0]
+    return out
+
+
 def _classify(rows):
     """Output keys by kind: numbers, flags, texts."""
     numbers, flags, texts = set(), set(), set()
@@ -151,9 +161,8 @@ def study_dataset(study, rows):
             coords[p.label] = (p.label, _coord_values(levels),
                                {"long_name": f"{'scale of ' if p.scale else ''}{paths}",
                                 "units": "1" if p.scale or unit == "1" else "as written"})
-            si_1d = np.nanmax(np.moveaxis(si[p.label], dims.index(p.label), 0).reshape(
-                len(levels), -1), axis=1) if np.isfinite(si[p.label]).any() else \
-                np.full(len(levels), np.nan)
+            si_1d = _first_finite(np.moveaxis(si[p.label], dims.index(p.label), 0).reshape(
+                len(levels), -1))
             first = dict(study.cases[0].overrides)[p.paths[0]]
             coords[f"{p.label}_si"] = (p.label, si_1d, {
                 "units": si_units_of_level(first) if p.scale else unit, "long_name": paths})
