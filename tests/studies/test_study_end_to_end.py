@@ -151,3 +151,17 @@ def test_sigkill_mid_way_and_resume_gives_the_same_store_and_dataset(runs, tmp_p
     assert all(a == 1 for _, a in attempts if _ in reference and reference[_]["status"] == "done")
     xr.testing.assert_identical(xr.open_dataset(out / "study.nc"),
                                 xr.open_dataset(runs / "w1" / "study.nc"))
+
+
+def test_an_existing_scheduler_runs_the_same_study(runs, tmp_path):
+    """--scheduler ADDRESS: the same code path on a cluster started elsewhere (here: a
+    LocalCluster of this test process) gives the same store as the built-in cluster."""
+    from dask.distributed import LocalCluster
+
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster:
+        out = tmp_path / "sched"
+        proc = subprocess.run(_cmd(out, 1)[:-2] + ["--scheduler", cluster.scheduler_address],
+                              env=_env(), capture_output=True, text=True, timeout=600)
+        assert proc.returncode == 0, proc.stderr[-3000:]
+    assert stable_rows(out) == stable_rows(runs / "w1")

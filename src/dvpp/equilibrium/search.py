@@ -400,14 +400,22 @@ def solve_depowered(built, branch="fastest", initial_guess=None, allow_windward=
     return chosen
 
 
-def solve_case_equilibrium(built):
+def solve_case_equilibrium(built, extra_starts=()):
     """The scenario's equilibrium: its branch rule, depowering when nothing is adjusted.
 
-    (Used by dvpp.run and dvpp.studies, which may not import dvpp.run.)
+    ``extra_starts``: further starts (dicts like :func:`state_start`'s), e.g. the trim of a
+    neighbouring design in a study. (Used by dvpp.run and dvpp.studies, which may not import
+    dvpp.run.)
     """
     eq_cfg = built.scenario.equilibrium
     solve = solve_depowered if eq_cfg.adjust == "none" else solve_equilibrium
-    return solve(built, branch=eq_cfg.branch, allow_windward=eq_cfg.allow_windward)
+    return solve(built, branch=eq_cfg.branch, allow_windward=eq_cfg.allow_windward,
+                 extra_starts=extra_starts)
+
+
+def state_start(eq):
+    """A start of the search (for ``extra_starts``) at the solved state ``eq``."""
+    return _state_start(eq)
 
 
 def _tip_trim_states(built, depth, initial_guess, allow_windward):

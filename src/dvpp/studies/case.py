@@ -16,6 +16,7 @@ import traceback
 from dvpp.config import ConfigError
 from dvpp.config import units as u
 from dvpp.equilibrium import solve_case_equilibrium
+from dvpp.equilibrium.search import state_start
 from dvpp.preprocess import cache as build_cache
 from dvpp.simulation.model import build_model
 from dvpp.simulation.results import config_hash
@@ -61,6 +62,31 @@ def perturbation_triples(study):
     return out
 
 
+#: trim of each study's base case, per process: (study file, text) -> start dict or None
+_BASE_STARTS = {}
+
+
+def base_trim_start(study):
+    """The trim of the study's base files (no override) as an extra start of every case's
+    search, computed once per process; None when the base has no trim.
+
+    A continuation from a neighbouring design: the branch search of dvpp.equilibrium misses
+    some flying trims of a smooth parameter family from its standard starts alone (measured on
+    the 100-case benchmark study), and this start is the same in every process, so the
+    results do not depend on which worker ran a case.
+    """
+    key = (str(study.path), study.path.read_text(encoding="utf-8"))
+    if key not in _BASE_STARTS:
+        from dvpp.studies.spec import Case
+
+        try:
+            built = build_model(*validate_case(study, Case("base", (), {}, [])))
+            _BASE_STARTS[key] = state_start(solve_case_equilibrium(built))
+        except Exception:  # noqa: BLE001 - no base trim: the cases search without it
+            _BASE_STARTS[key] = None
+    return _BASE_STARTS[key]
+
+
 def evaluate_case(study, case):
     """The store row (a JSON-able dict) of one case of ``study`` (dvpp.studies.spec.Study)."""
     t0 = time.perf_counter()
@@ -79,7 +105,8 @@ def evaluate_case(study, case):
         built = build_model(boat, scenario)
         timings["build_s"] = time.perf_counter() - t
         t = time.perf_counter()
-        eq = solve_case_equilibrium(built)
+        start = base_trim_start(study)
+        eq = solve_case_equilibrium(built, extra_starts=[start] if start else ())
         timings["trim_s"] = time.perf_counter() - t
         t = time.perf_counter()
         duration = study.spec.duration or scenario.simulation.duration
