@@ -150,3 +150,21 @@ def test_every_study_file_of_the_repository_parses_and_expands():
         study = load_study(f)
         assert study.cases, f
         validate_all(study)
+
+
+def test_perturbation_amounts_and_their_units(tmp_path):
+    path = write_study(tmp_path, perturbations=[
+        "heave", {"name": "heel_neg", "amount": "2 deg", "at": "3 s"}])
+    specs = load_study(path).spec.perturbation_specs()
+    assert [p.name for p in specs] == ["heave", "heel_neg"]
+    assert specs[0].amount is None and specs[1].at == pytest.approx(3.0)
+    from dvpp.studies.case import perturbation_triples
+
+    triples = perturbation_triples(load_study(path))
+    assert triples[0] == ("heave", None, 5.0)
+    assert triples[1][1] == pytest.approx(0.03490658503988659)
+    bad = write_study(tmp_path, perturbations=[{"name": "heave", "amount": "2 deg"},
+                                               {"name": "pitch", "amount": "-1 deg"}])
+    text = "\n".join(errors_of(bad))
+    assert "perturbations[0]" in text and "length" in text
+    assert "perturbations[1]" in text and "> 0" in text
