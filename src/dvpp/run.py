@@ -141,11 +141,11 @@ def run_study(study_path, out_dir, workers=2, scheduler=None, resume=False, prog
     from dvpp.viz.study_plots import write_study_figures
 
     study = load_study(study_path)
-    validate_all(study)
+    hashes = validate_all(study)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     summary = run_study_cases(study, out, workers=workers, scheduler=scheduler, resume=resume,
-                              progress=progress)
+                              progress=progress, expected_hashes=hashes)
     with Store(out) as store:
         rows = store.rows()
         summary["store_counts"] = store.counts()

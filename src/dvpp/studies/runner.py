@@ -14,13 +14,16 @@ and then on every worker, where it must only *load*: it returns the numba cache 
 misses of the core kernels, and a worker that compiled is reported (``warm_up['compiled']``).
 
 Ctrl-C (KeyboardInterrupt) cancels the cases in flight and closes the cluster; everything
-committed stays in the store, and ``resume`` continues from there.
+committed stays in the store, and ``resume`` continues from there. The LocalCluster's worker
+processes are started with SIGINT ignored, so that only the client reacts to it.
 """
 
+import signal
+import threading
 import time
 
 from dvpp.studies.case import evaluate_case
-from dvpp.studies.store import Store
+from dvpp.studies.store import Store, StoreMismatch
 
 #: Per-case timeout of a worker that never answers is left to dask; a case whose worker died
 #: more than this many times is recorded failed (KilledWorker).
@@ -96,15 +99,29 @@ def open_client(workers=2, scheduler=None):
         client = Client(scheduler, timeout="30s")
         cluster = None
     else:
-        cluster = LocalCluster(n_workers=int(workers), threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=logging.ERROR)
+        # the worker processes ignore Ctrl-C (SIGINT reaches the whole terminal process
+        # group): the client alone handles it and closes the cluster, without a traceback from
+        # every worker. An ignored SIGINT is inherited by the spawned interpreters.
+        main = threading.current_thread() is threading.main_thread()
+        previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+        try:
+            cluster = LocalCluster(n_workers=int(workers), threads_per_worker=1, processes=True,
+                                   dashboard_address=None, silence_logs=logging.ERROR)
+        finally:
+            if main:
+                signal.signal(signal.SIGINT, previous)
         client = Client(cluster)
     client.wait_for_workers(1 if scheduler else int(workers))
     return client, cluster, time.perf_counter() - t0
 
 
-def run_study_cases(study, out_dir, workers=2, scheduler=None, resume=False, progress=None):
+def run_study_cases(study, out_dir, workers=2, scheduler=None, resume=False, progress=None,
+                    expected_hashes=None):
     """Run the cases of ``study`` not yet done into DIR/study.sqlite; a summary dict.
+
+    With ``resume`` and ``expected_hashes`` ({case_id: config hash}, dvpp.studies.spec.
+    validate_all), a done case whose stored hash differs (the boat or scenario file changed
+    since) raises StoreMismatch instead of mixing two designs in one store.
 
     ``progress(done, failed, total)`` is called after every committed case (and once at the
     start). Returns keys: total, skipped, done, failed, interrupted, wall_s (cases only),
@@ -117,6 +134,14 @@ def run_study_cases(study, out_dir, workers=2, scheduler=None, resume=False, pro
     try:
         store.init_study(study.spec.name, study.path.read_text(encoding="utf-8"), resume)
         done_before = store.done_ids() if resume else set()
+        if resume and expected_hashes:
+            stale = sorted(cid for cid, h in store.done_hashes().items()
+                           if cid in expected_hashes and expected_hashes[cid] != h)
+            if stale:
+                raise StoreMismatch(
+                    f"{store.path}: {len(stale)} done cases (e.g. case {stale[0]}) were computed "
+                    f"from other boat or scenario files (their config hash differs); resume "
+                    f"only with the same files, or use another --out")
         todo = [c for c in study.cases if c.case_id not in done_before]
         counts = {"done": 0, "failed": 0}
         total = len(todo)

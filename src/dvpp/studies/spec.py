@@ -477,12 +477,19 @@ def validate_case(study, case):
 
 
 def validate_all(study):
-    """Validate every case up front; ConfigError with the lines of all failing cases."""
-    lines = []
+    """Validate every case up front; ConfigError with the lines of all failing cases.
+
+    Returns {case_id: config hash} (dvpp.simulation.results.config_hash of the validated boat
+    and scenario), which a resumed study compares with the store's.
+    """
+    from dvpp.simulation.results import config_hash
+
+    lines, hashes = [], {}
     for case in study.cases:
         try:
-            validate_case(study, case)
+            hashes[case.case_id] = config_hash(*validate_case(study, case))
         except ConfigError as exc:
             lines += exc.lines
     if lines:
         raise ConfigError(lines)
+    return hashes

@@ -106,6 +106,10 @@ class Store:
                           (name, study_text, time.time(), dvpp.__version__))
         self.conn.execute("COMMIT")
 
+    def done_hashes(self):
+        """{case_id: config_hash} of the 'done' cases."""
+        return dict(self.conn.execute("SELECT case_id, config_hash FROM cases WHERE status='done'"))
+
     def done_ids(self):
         """case_ids with status 'done'."""
         return {r[0] for r in self.conn.execute("SELECT case_id FROM cases WHERE status='done'")}
