@@ -50,10 +50,11 @@ def test_without_indices_convergence_is_drawn_against_the_sweep_parameter(tmp_pa
 
 
 def test_adimensionalisation_outside_is_better():
-    # leeway changes and times: 1 - |x| / max|x| (centre = the largest of the cases)
+    # leeway changes: 1 - |x| / max|x| (centre = the largest of the cases)
     assert adimensional([0.01, 0.02, 0.0], "leeway") == pytest.approx([0.5, 0.0, 1.0])
+    # times: min t / t (outer ring = the fastest; not converged stays NaN, drawn at the centre)
     r = adimensional([10.0, np.nan, 40.0], "time")
-    assert r[0] == pytest.approx(0.75) and np.isnan(r[1]) and r[2] == pytest.approx(0.0)
+    assert r[0] == pytest.approx(1.0) and np.isnan(r[1]) and r[2] == pytest.approx(0.25)
     # stability indices: (I - lo) / (max - lo), lo = min(0, min I)
     assert adimensional([1.0, 2.0, 4.0], "index") == pytest.approx([0.25, 0.5, 1.0])
     assert adimensional([-1.0, 1.0, 3.0], "index") == pytest.approx([0.0, 0.5, 1.0])

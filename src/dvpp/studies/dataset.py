@@ -169,7 +169,9 @@ def study_dataset(study, rows):
         else:
             coords[p.label] = ("case", _coord_values([c.inputs[p.label] for c in study.cases]),
                                {"long_name": paths})
-            coords[f"{p.label}_si"] = ("case", si[p.label], {"long_name": paths})
+            first = dict(study.cases[0].overrides)[p.paths[0]] if study.cases else None
+            coords[f"{p.label}_si"] = ("case", si[p.label], {
+                "long_name": paths, "units": si_units_of_level(first) if p.scale else unit})
     ds = xr.Dataset(data, coords=coords)
     ds.attrs.update({"title": f"dvpp study {study.spec.name}", "study_file": str(study.path),
                      "boat": str(study.boat_path), "scenario": str(study.scenario_path),

@@ -11,10 +11,12 @@
   leeway variation amplitudes on the left and the convergence times on the right, for the
   heave, positive heel and negative heel perturbations. As in the thesis the data are
   adimensionalised for comparison between the cases drawn, and outside is better on every
-  spoke: a leeway change x or a convergence time t is drawn at 1 - |x| / max|x| (the centre
-  is the largest change of the cases compared, the outer ring no change; a case that did not
-  converge is at the centre); a stability index I at (I - lo) / (max I - lo), lo = min(0,
-  min I) (the centre is zero or the least stable case, the outer ring the most stable).
+  spoke: a leeway change x is drawn at 1 - |x| / max|x| (the centre is the largest change of
+  the cases compared, the outer ring no change); a convergence time t at min t / t (the
+  fastest case on the outer ring, a case that did not converge, t infinite, at the centre);
+  a stability index I at (I - lo) / (max I - lo), lo = min(0, min I) (the centre is zero or
+  the least stable case, the outer ring the most stable). Failed cases (no trim) are not
+  drawn.
 """
 
 import math
@@ -53,9 +55,9 @@ def _case_labels(ds):
     return labels
 
 
-def _convergence_plot(ds, pert, x_name, x_label, path):
+def _convergence_plot(ds, pert, x_name, x_label, path, x_scale=1.0):
     t = _flat(ds, f"{pert}_convergence_time_s")
-    x = _flat(ds, x_name)
+    x = _flat(ds, x_name) * x_scale
     conv = _flat(ds, f"{pert}_converged") if f"{pert}_converged" in ds else np.isfinite(t) * 1.0
     done = np.asarray(ds["status"].values).ravel() == "done"
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
@@ -96,8 +98,11 @@ def convergence_figures(ds, out_dir):
                 name = c[:-3]
                 tmp = ds.assign({c + "_var": ds[c].broadcast_like(ds["case_id"])})
                 unit = ds[c].attrs.get("units", "1")
-                paths.append(_convergence_plot(tmp, pert, c + "_var", f"{name} [{unit}]",
-                                               out_dir / f"convergence_{pert}_vs_{name}.png"))
+                scale = 180.0 / math.pi if unit == "rad" else 1.0  # degrees at the edge
+                paths.append(_convergence_plot(tmp, pert, c + "_var",
+                                               f"{name} [{'deg' if unit == 'rad' else unit}]",
+                                               out_dir / f"convergence_{pert}_vs_{name}.png",
+                                               x_scale=scale))
     return paths
 
 
@@ -112,9 +117,13 @@ def adimensional(values, kind):
     out = np.full(v.shape, np.nan)
     if not fin.any():
         return out
-    if kind in ("leeway", "time"):
+    if kind == "leeway":
         worst = np.max(np.abs(v[fin]))
         out[fin] = 1.0 - np.abs(v[fin]) / worst if worst > 0 else 1.0
+    elif kind == "time":
+        best = np.min(v[fin])
+        out[fin] = np.where(v[fin] > 0, best / np.maximum(v[fin], 1e-300), 1.0) if best > 0 else \
+            np.where(v[fin] > 0, 0.0, 1.0)
     else:
         lo, hi = min(0.0, float(np.min(v[fin]))), float(np.max(v[fin]))
         out[fin] = (v[fin] - lo) / (hi - lo) if hi > lo else 1.0
@@ -122,10 +131,12 @@ def adimensional(values, kind):
 
 
 def _radar(ds, left, right, left_title, right_title, path, title, not_converged=()):
-    """Spokes: right half (stability / time) at -60, 0, 60 deg; left half (leeway) at 120,
-    180, 240 deg. ``left``/``right``: lists of (label, variable, kind)."""
-    spokes = [(math.radians(a), item) for a, item in zip((-60, 0, 60), right)]
+    """Spokes: right half (stability / time) at 60, 0, -60 deg; left half (leeway) at 120,
+    180, 240 deg, for heave, heel +, heel - from top to bottom. ``left``/``right``: lists of
+    (label, variable, kind)."""
+    spokes = [(math.radians(a), item) for a, item in zip((60, 0, 300), right)]
     spokes += [(math.radians(a), item) for a, item in zip((120, 180, 240), left)]
+    spokes.sort(key=lambda s: s[0])  # the polygon goes round the circle in order
     labels = _case_labels(ds)
     radii = {}
     for _, (label, var, kind) in spokes:
@@ -133,10 +144,14 @@ def _radar(ds, left, right, left_title, right_title, path, title, not_converged=
         if var in not_converged:
             r = np.where(not_converged[var], 0.0, r)
         radii[var] = r
-    fig = plt.figure(figsize=(7, 6.2))
-    ax = fig.add_subplot(111, projection="polar")
+    fig = plt.figure(figsize=(7.5, 7.5))
+    ax = fig.add_axes([0.17, 0.22, 0.66, 0.62], projection="polar")
+    ax.set_thetalim(0.0, 2.0 * math.pi)
     angles = [a for a, _ in spokes] + [spokes[0][0]]
+    done = np.asarray(ds["status"].values).ravel() == "done"
     for c in range(len(labels)):
+        if not done[c]:
+            continue
         r = [radii[var][c] for _, (_, var, _) in spokes]
         r = [0.0 if not np.isfinite(x) else x for x in r] + [0.0]
         r[-1] = r[0]
@@ -147,10 +162,9 @@ def _radar(ds, left, right, left_title, right_title, path, title, not_converged=
     ax.set_ylim(0, 1.05)
     ax.set_yticks([0.25, 0.5, 0.75, 1.0])
     ax.set_yticklabels([])
-    ax.set_title(f"{title}\nleft: {left_title}; right: {right_title} (outside = better)",
+    fig.suptitle(f"{title}\nleft: {left_title}; right: {right_title} (outside = better)",
                  fontsize=9)
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.05), fontsize=7, ncol=2)
-    fig.tight_layout()
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.08), fontsize=7, ncol=2)
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
