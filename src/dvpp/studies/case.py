@@ -62,7 +62,7 @@ def perturbation_triples(study):
     return out
 
 
-#: trim of each study's base case, per process: (study file, text) -> start dict or None
+#: trim of each study's base case, per process: (study file, its text) -> start dict or None
 _BASE_STARTS = {}
 
 
@@ -75,7 +75,7 @@ def base_trim_start(study):
     the 100-case benchmark study), and this start is the same in every process, so the
     results do not depend on which worker ran a case.
     """
-    key = (str(study.path), study.path.read_text(encoding="utf-8"))
+    key = (str(study.path), study.text)
     if key not in _BASE_STARTS:
         from dvpp.studies.spec import Case
 

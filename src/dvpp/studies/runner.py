@@ -132,7 +132,7 @@ def run_study_cases(study, out_dir, workers=2, scheduler=None, resume=False, pro
 
     store = Store(out_dir)
     try:
-        store.init_study(study.spec.name, study.path.read_text(encoding="utf-8"), resume)
+        store.init_study(study.spec.name, study.text, resume)
         done_before = store.done_ids() if resume else set()
         if resume and expected_hashes:
             stale = sorted(cid for cid, h in store.done_hashes().items()

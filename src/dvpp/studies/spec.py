@@ -194,6 +194,7 @@ class Study:
     boat_raw: dict
     scenario_raw: dict
     cases: list
+    text: str = ""  # the study file's text (the store keeps it; workers need no file access)
 
     @property
     def label(self):
@@ -356,7 +357,8 @@ def load_study(path):
         raise ConfigError(lines)
     study = Study(spec=spec, path=path, boat_path=files["boat"][0],
                   scenario_path=files["scenario"][0], boat_raw=files["boat"][1],
-                  scenario_raw=files["scenario"][1], cases=[])
+                  scenario_raw=files["scenario"][1], cases=[],
+                  text=path.read_text(encoding="utf-8"))
     lines = _check_parameters(study)
     if lines:
         raise ConfigError(lines)
