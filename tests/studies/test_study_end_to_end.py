@@ -5,8 +5,8 @@
   same store and Dataset as an uninterrupted run, with no case lost or duplicated;
 * the diverging case (22.5 deg in: a flying trim with a positive real part, dvpp.stability)
   is recorded 'done' with its convergence time null and ``heave_converged`` false (NaN and 0
-  in the Dataset: the thesis's "infinity"), and the case without a flying trim (20 deg in) is
-  recorded 'failed' with its message; neither stops the study.
+  in the Dataset: the thesis's "infinity"), and the case without a flying trim (the leeward
+  foil raised) is recorded 'failed' with its message; neither stops the study.
 
 The runs share the numba cache of the source tree (compiled by earlier tests or the first run).
 """

@@ -1,8 +1,12 @@
-# End-to-end test study (tests/studies): four cants of ultime32's L-foils, one 20 cm heave
-# Dirac, 20 s runs. On this boat at 20 kn TWA 120 (scenarios/heave_dirac.yaml trim):
-# 25 deg in trims stable and converges; 22.5 deg in trims on an unstable flying state (a
-# positive real eigenvalue) whose response diverges; 20 deg in has no flying trim (a failed
-# case); 27.5 deg in trims stable.
+# End-to-end test study (tests/studies): four cases of ultime32, one 20 cm heave Dirac, 20 s
+# runs, from the flying trim of scenarios/heave_dirac.yaml (20 kn TWA 120, ride height 2.8 m).
+# Observed on this boat (branch study, December 2026; re-check if the flight physics change):
+#   0000  cant 25 deg in: stable trim, converges within the run;
+#   0001  cant 22.5 deg in: a flying trim with a positive real eigenvalue (a slowly growing
+#         sway-surge oscillation): the response does not settle, the "diverging" case;
+#   0002  the leeward (starboard) L-foil raised (extension 0): no flying trim can exist, a
+#         failed case;
+#   0003  cant 27.5 deg in: stable trim.
 name: tiny
 description: end-to-end test study (4 cases)
 boat: ../../../boats/ultime32.yaml
@@ -15,4 +19,7 @@ sweep:
   parameters:
     - name: cant
       path: ["appendages[foil_port].cant", "appendages[foil_starboard].cant"]
-      values: ["25 deg in", "22.5 deg in", "20 deg in", "27.5 deg in"]
+      values: ["25 deg in", "22.5 deg in", "25 deg in", "27.5 deg in"]
+    - name: leeward_foil_extension
+      path: "appendages[foil_starboard].extension"
+      values: [1.0, 1.0, 0.0, 1.0]
