@@ -21,7 +21,8 @@ from dvpp.preprocess import cache as build_cache
 from dvpp.simulation.model import build_model
 from dvpp.simulation.results import config_hash
 from dvpp.studies.responses import dynamic_responses
-from dvpp.studies.spec import split_target, parse_path, validate_case
+from dvpp.studies.keypaths import parse_path, split_target
+from dvpp.studies.spec import validate_case
 
 
 def _value_at(obj, tokens):
