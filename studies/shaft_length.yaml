@@ -1,5 +1,6 @@
 # Thesis Part III §2.3, Fig. 33: the heave-vs-cant study of heave_cant.yaml for two shaft
-# lengths, ultime32's 4.0 m and a 0.5 m shorter shaft (same chords, strips and tip).
+# lengths, ultime32's 4.0 m and a 0.5 m shorter shaft (same chords, strips and tip), over the
+# cants of heave_cant.yaml.
 name: shaft_length
 description: heave Dirac response vs cant for two shaft lengths, Part III Fig. 33
 boat: ../boats/ultime32.yaml
@@ -18,4 +19,4 @@ sweep:
       values: ["4.0 m", "3.5 m"]
     - name: cant
       path: ["appendages[foil_port].cant", "appendages[foil_starboard].cant"]
-      values: ["15 deg in", "20 deg in", "25 deg in", "30 deg in", "35 deg in"]
+      values: ["22.5 deg in", "27.5 deg in", "32.5 deg in", "37.5 deg in", "42.5 deg in"]

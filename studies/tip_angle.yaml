@@ -1,5 +1,6 @@
 # Thesis Part III §2.3, Fig. 34: the heave-vs-cant study for three tip-shaft angles,
-# beta0 - 10 deg, beta0 and beta0 + 10 deg with ultime32's beta0 = 115 deg.
+# beta0 - 10 deg, beta0 and beta0 + 10 deg with ultime32's beta0 = 115 deg, over the cants of
+# heave_cant.yaml.
 name: tip_angle
 description: heave Dirac response vs cant for tip angles beta0 - 10, beta0, beta0 + 10 deg, Part III Fig. 34
 boat: ../boats/ultime32.yaml
@@ -18,4 +19,4 @@ sweep:
       values: ["105 deg", "115 deg", "125 deg"]
     - name: cant
       path: ["appendages[foil_port].cant", "appendages[foil_starboard].cant"]
-      values: ["15 deg in", "20 deg in", "25 deg in", "30 deg in", "35 deg in"]
+      values: ["22.5 deg in", "27.5 deg in", "32.5 deg in", "37.5 deg in", "42.5 deg in"]
