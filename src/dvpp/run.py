@@ -16,9 +16,9 @@ from dvpp.config import load_scenario
 from dvpp.config.checks import check_scenario
 from dvpp.config.errors import format_validation_error
 from dvpp.config.schema import ScenarioConfig
-from dvpp.equilibrium import solve_depowered, solve_equilibrium
+from dvpp.equilibrium import solve_case_equilibrium  # noqa: F401  (re-exported: dvpp.run API)
 from dvpp.simulation.model import build_model
-from dvpp.simulation.output_set import OutputSet
+from dvpp.simulation.output_set import OutputSet, check_output_dir
 from dvpp.simulation.results import write_csv, write_netcdf
 from dvpp.simulation.simulate import RecordTooLarge, output_size, simulate
 
@@ -83,13 +83,6 @@ def equilibrium_case(boat_path, tws, twa, tack="port", adjust="none", target=Non
         raise ConfigError(lines)
     built = build_model(boat, scenario)
     return built, solve_case_equilibrium(built)
-
-
-def solve_case_equilibrium(built):
-    """The scenario's equilibrium: its branch rule, depowering when nothing is adjusted."""
-    eq_cfg = built.scenario.equilibrium
-    solve = solve_depowered if eq_cfg.adjust == "none" else solve_equilibrium
-    return solve(built, branch=eq_cfg.branch, allow_windward=eq_cfg.allow_windward)
 
 
 def run_simulation(boat_path, scenario_path=None, progress=None, should_stop=None):
@@ -231,3 +224,45 @@ def indices_case(boat_path, tws, twa, tack="port", adjust="none", target=None, b
                              heel_step=HEEL_STEP if heel_step is None else heel_step,
                              pitch_step=PITCH_STEP if pitch_step is None else pitch_step)
     return built, eq, indices
+
+
+# --- studies (issue 7): dvpp study STUDY.yaml --out DIR -----------------------------------------
+
+class _StudyOutputs:
+    """The names a study writes into its output directory (store, Dataset, CSV, summary,
+    figures): a directory holding only these can be resumed or rerun; anything else is refused."""
+
+    def __contains__(self, name):
+        return name.startswith("study") or name.endswith(".png")
+
+
+def run_study(study_path, out_dir, workers=2, scheduler=None, resume=False, progress=None):
+    """Run a study file into ``out_dir``: store, Dataset, CSV and figures; a summary dict.
+
+    Every case is validated first (ConfigError with the lines of every failing case, before
+    anything runs); the cases then run on dask (dvpp.studies.runner) and each is committed to
+    DIR/study.sqlite as it finishes; ``resume`` skips the cases already done. Then
+    DIR/study.nc, DIR/study.csv and the PNG figures are written from the store, and the
+    summary (also DIR/study_summary.json) lists them.
+    """
+    from dvpp.studies.dataset import study_dataset, write_study_outputs
+    from dvpp.studies.runner import run_study_cases
+    from dvpp.studies.spec import load_study, validate_all
+    from dvpp.studies.store import Store, clean_for_json
+    from dvpp.viz.study_plots import write_study_figures
+
+    study = load_study(study_path)
+    hashes = validate_all(study)
+    out = check_output_dir(out_dir, allowed=_StudyOutputs())
+    out.mkdir(parents=True, exist_ok=True)
+    summary = run_study_cases(study, out, workers=workers, scheduler=scheduler, resume=resume,
+                              progress=progress, expected_hashes=hashes)
+    with Store(out) as store:
+        rows = store.rows()
+        summary["store_counts"] = store.counts()
+    paths = write_study_outputs(study, rows, out)
+    paths += write_study_figures(study_dataset(study, rows), out)
+    summary["outputs"] = [str(p) for p in paths]
+    with open(out / "study_summary.json", "w") as f:
+        json.dump(clean_for_json(summary), f, indent=2)
+    return summary
