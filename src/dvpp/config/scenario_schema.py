@@ -21,6 +21,7 @@ from pydantic_core import PydanticCustomError
 
 from . import units as u
 from .base import DOFS, ForceVec, MomentVec, Name, StrictModel
+from .waves_schema import WavesConfig
 
 Dof = Literal["surge", "sway", "heave", "roll", "pitch", "yaw"]
 _StartTime = u.quantity(u.TIME, ge="0 s")
@@ -304,6 +305,8 @@ class ScenarioConfig(StrictModel):
     perturbations: list[Perturbation] = Field(default_factory=list)
     events: EventsConfig = Field(default_factory=EventsConfig)
     convergence: ConvergenceConfig = Field(default_factory=ConvergenceConfig)
+    #: incident waves (dvpp.config.waves_schema); None = calm water
+    waves: Optional[WavesConfig] = None
 
     def free_dofs(self) -> list[str]:
         """Dofs not locked, in DOFS order."""

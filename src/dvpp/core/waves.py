@@ -1,0 +1,149 @@
+"""The environment kernel: linear (Airy) waves at any point and time (numba; thesis §II.2).
+
+The sea is a packed array ``wave`` of components, one row each (columns ``WC_*`` below):
+amplitude A [m], circular frequency omega [rad/s], wave number k [rad/m], the unit direction
+of propagation (cos alpha, sin alpha) in R0 (alpha from x0 towards y0, eq. 37), phase eps [rad]
+and e^{-2 k h} [-] (0 in deep water, h the depth [m]); and a parameter row ``wave_par``
+(``WP_*``): the depth h [m] (inf: deep water), the ramp-in time [s] and the number of
+components. Each component, with theta = k (x0 cos alpha + y0 sin alpha) - omega t + eps:
+
+* elevation           eta   = A cos theta                                    (eq. 32)
+* horizontal velocity u_h   = A omega F_c(z) cos theta  (along (cos alpha, sin alpha))
+* vertical velocity   w     = A omega F_s(z) sin theta
+* accelerations       du_h/dt = A omega^2 F_c sin theta,  dw/dt = -A omega^2 F_s cos theta
+* dynamic pressure    p_D   = rho g A F_p(z) cos theta                       (eq. 33-34)
+
+with F_c = cosh k(z+h) / sinh kh, F_s = sinh k(z+h) / sinh kh, F_p = cosh k(z+h) / cosh kh
+(all -> e^{kz} in deep water, eq. 29), from the potential of eq. 28 and the dispersion
+relation omega^2 = g k tanh kh (eq. 30). They are evaluated as e^{kz} (1 +- e^{-2k(z+h)}) /
+(1 -+ e^{-2kh}), which neither overflows in deep water nor loses the finite-depth limit.
+
+**Wheeler stretching** above and below the mean surface: a point at height z under the local
+crest or trough eta takes the kinematics of the linear field at
+z' = (z - eta) h / (h + eta) (deep water: z' = z - eta), so that the surface sees the z = 0
+values and the seabed stays still; z' is clamped to <= 0 (a point above the surface sees the
+surface values). The dynamic pressure is stretched the same way.
+
+**Ramp-in**: all amplitudes are multiplied by the C1 smoothstep S(t / t_ramp) (1 for
+t_ramp = 0), so that a boat trimmed in calm water sails into the sea without a jump; the
+ramp's own time derivative is not added to the accelerations.
+
+The kinematics are evaluated in two passes so that each component costs one cos/sin pair and
+one exp per point: :func:`elevation` stores cos theta and sin theta of every component in the
+scratch ``cs`` (n_comp, 2) and :func:`kinematics` reuses them at the stretched height.
+With no component (``wave_par[WP_N] == 0``) nothing is evaluated and callers keep the
+calm-water path bit for bit.
+"""
+
+import math
+
+from numba import njit
+
+WC_A, WC_OMEGA, WC_K, WC_CX, WC_CY, WC_EPS, WC_E2KH = 0, 1, 2, 3, 4, 5, 6
+N_WAVE_COL = 7
+WP_DEPTH, WP_RAMP, WP_N = 0, 1, 2
+N_WAVE_PAR = 3
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def ramp_factor(t, wave_par):
+    """Ramp-in factor [-] at time ``t`` [s]: C1 smoothstep over wave_par[WP_RAMP] [s]."""
+    t_ramp = wave_par[WP_RAMP]
+    if t_ramp <= 0.0:
+        return 1.0
+    s = t / t_ramp
+    if s <= 0.0:
+        return 0.0
+    if s >= 1.0:
+        return 1.0
+    return s * s * (3.0 - 2.0 * s)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def elevation(wave, wave_par, x0, y0, t, cs):
+    """Surface elevation eta [m] at (x0, y0) [m, R0] and time t [s]; cos/sin of each
+    component's phase into ``cs`` (n_comp, 2) for :func:`kinematics`."""
+    n = int(wave_par[WP_N])
+    if n == 0:
+        return 0.0
+    ramp = ramp_factor(t, wave_par)
+    eta = 0.0
+    for j in range(n):
+        theta = (wave[j, WC_K] * (x0 * wave[j, WC_CX] + y0 * wave[j, WC_CY])
+                 - wave[j, WC_OMEGA] * t + wave[j, WC_EPS])
+        c = math.cos(theta)
+        s = math.sin(theta)
+        cs[j, 0] = c
+        cs[j, 1] = s
+        eta += wave[j, WC_A] * c
+    return ramp * eta
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def stretched_height(z0, eta, depth):
+    """Wheeler-stretched height z' [m] (<= 0) of a point at z0 [m] under the surface eta [m]."""
+    if math.isinf(depth):
+        zs = z0 - eta
+    else:
+        zs = (z0 - eta) * depth / (depth + eta)
+    return zs if zs < 0.0 else 0.0
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def kinematics(wave, wave_par, z0, eta, t, cs):
+    """(u, v, w, ax, ay, az, p_d / (rho g)) at height z0 [m] below the local surface eta [m].
+
+    Velocities [m/s] and accelerations [m/s^2] of the water in R0, and the dynamic pressure
+    head [m] (multiply by rho g for [Pa]); ``cs`` as left by :func:`elevation` at the same
+    horizontal position and time.
+    """
+    n = int(wave_par[WP_N])
+    if n == 0:
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    depth = wave_par[WP_DEPTH]
+    zs = stretched_height(z0, eta, depth)
+    ramp = ramp_factor(t, wave_par)
+    u = v = w = ax = ay = az = pd = 0.0
+    for j in range(n):
+        k = wave[j, WC_K]
+        a = wave[j, WC_A]
+        om = wave[j, WC_OMEGA]
+        ez = math.exp(k * zs)
+        e2kh = wave[j, WC_E2KH]
+        if e2kh > 0.0:
+            em = e2kh / ez  # e^{-k (z + 2h)}
+            fc = (ez + em) / (1.0 - e2kh)
+            fs = (ez - em) / (1.0 - e2kh)
+            fp = (ez + em) / (1.0 + e2kh)
+        else:
+            fc = fs = fp = ez
+        c, s = cs[j, 0], cs[j, 1]
+        uh = a * om * fc * c
+        duh = a * om * om * fc * s
+        u += uh * wave[j, WC_CX]
+        v += uh * wave[j, WC_CY]
+        w += a * om * fs * s
+        ax += duh * wave[j, WC_CX]
+        ay += duh * wave[j, WC_CY]
+        az -= a * om * om * fs * c
+        pd += a * fp * c
+    return ramp * u, ramp * v, ramp * w, ramp * ax, ramp * ay, ramp * az, ramp * pd
+
+
+@njit(cache=True)
+def sea_at(wave, wave_par, x0, y0, z0, t, cs, out):
+    """Everything at one point, for the user layer and tests: ``out`` (8) receives eta [m],
+    (u, v, w) [m/s], (ax, ay, az) [m/s^2] in R0 and the dynamic pressure head [m]."""
+    eta = elevation(wave, wave_par, x0, y0, t, cs)
+    u, v, w, ax, ay, az, pd = kinematics(wave, wave_par, z0, eta, t, cs)
+    out[0] = eta
+    out[1], out[2], out[3] = u, v, w
+    out[4], out[5], out[6] = ax, ay, az
+    out[7] = pd
+
+
+@njit(cache=True)
+def elevation_series(wave, wave_par, x0, y0, times, cs, out):
+    """eta [m] at the fixed point (x0, y0) [m, R0] for every time in ``times`` [s]."""
+    for i in range(times.shape[0]):
+        out[i] = elevation(wave, wave_par, x0, y0, times[i], cs)
