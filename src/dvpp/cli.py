@@ -1,4 +1,5 @@
-"""dvpp command line: ``simulate``, ``equilibrium``, ``modes``, ``loads``, ``check``.
+"""dvpp command line: ``simulate``, ``equilibrium``, ``modes``, ``loads``, ``check``,
+``seakeeping``.
 
 A thin shell over dvpp.run: configuration errors print one line each and exit with code 2,
 a missing equilibrium exits with code 1, never with a traceback.
@@ -293,6 +294,68 @@ def loads(boat: Path,
                        f"{math.degrees(result.alpha_eff[i]):.3f}",
                        f"{result.wet_fraction[i]:.3f}", f"{result.gamma[i]:.4f}")
     console.print(strips)
+
+
+# --------------------------------------------------------------------------- seakeeping (waves)
+
+@app.command()
+def seakeeping(speed: str = typer.Option(..., help="boat speed, e.g. 30kn"),
+               period: str = typer.Option(..., help="wave period, e.g. 10s"),
+               heading: str = typer.Option("180deg", help="wave angle mu: 0 following, "
+                                           "180deg head seas"),
+               amplitude: str = typer.Option("1m", help="wave amplitude zeta_0"),
+               depth: Optional[str] = typer.Option(None, help="water depth (default: deep)"),
+               plot: Optional[Path] = typer.Option(None, help="PNG of the eq. 51-52 domains "
+                                                   "(thesis Figures 17-18)"),
+               as_json: bool = typer.Option(False, "--json", help="print JSON")):
+    """Encounter frequency, delta, wave-form parameter and radiated waves of a boat at SPEED in
+    a regular wave (thesis §II.2-3, dvpp.environment.seakeeping)."""
+    from dvpp.config import units as u
+    from dvpp.environment.seakeeping import plot_domains
+    from dvpp.environment.seakeeping import seakeeping as seakeeping_figures
+
+    v = _option_value("--speed", speed, u.SPEED)
+    t = _option_value("--period", period, u.TIME)
+    mu = _option_value("--heading", heading, u.ANGLE)
+    amp = _option_value("--amplitude", amplitude, u.LENGTH)
+    h = math.inf if depth is None else _option_value("--depth", depth, u.LENGTH)
+    for option, value, text in (("--speed", v, speed), ("--period", t, period),
+                                ("--depth", h, depth)):
+        if not value > 0.0:
+            print(f"<command line>: {option}: {text!r} is out of range (allowed > 0)",
+                  file=sys.stderr)
+            raise typer.Exit(2)
+    if amp < 0.0:
+        print(f"<command line>: --amplitude: {amplitude!r} is out of range (allowed >= 0 m)",
+              file=sys.stderr)
+        raise typer.Exit(2)
+    res = seakeeping_figures(v, t, mu, amp, h)
+    if plot is not None:
+        plot_domains(v, mu, plot, omega=res["omega_rad_s"])
+    if as_json:
+        print(json.dumps(res, indent=2))
+        return
+    table = Table(title=f"{v / KN:.1f} kn, T {t:g} s, mu {math.degrees(mu):.0f} deg, "
+                        f"zeta_0 {amp:g} m")
+    table.add_column("quantity")
+    table.add_column("value", justify="right")
+    rows = [("wave number k [rad/m]", res["wave_number_rad_m"]),
+            ("wavelength [m]", res["wavelength_m"]),
+            ("omega_e [rad/s]", res["omega_e_rad_s"]),
+            ("encounter period T_e [s]", res["encounter_period_s"]),
+            ("delta = zeta_0 |omega_e| / V_b [-]", res["delta"]),
+            ("gamma = |omega_e| V_b / g [-]", res["gamma"]),
+            ("omega_lim (gamma = 1/4) [rad/s]", res["omega_lim_rad_s"])]
+    for name, value in rows:
+        table.add_row(escape(name), f"{value:.4g}")
+    for i, (k, cg) in enumerate(zip(res["k_rad_m"], res["group_velocity_m_s"])):
+        table.add_row(escape(f"radiated k{i + 1} [rad/m], c_g [m/s]"), f"{k:.4g}, {cg:.4g}")
+    dom = ", ".join(f"{lo:.3f}..{'inf' if hi is None else f'{hi:.3f}'}"
+                    for lo, hi in res["admissible_omega_rad_s"])
+    table.add_row(escape("omega with gamma > 1/4 [rad/s]"), dom or "none")
+    console.print(table)
+    if plot is not None:
+        console.print(f"plot: {plot}")
 
 
 def main():

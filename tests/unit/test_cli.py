@@ -393,3 +393,29 @@ def test_readme_demo_in_python(tmp_path, monkeypatch):
     assert sorted(p.name for p in paths) == sorted(OUTPUTS)
     for name in OUTPUTS:
         assert (tmp_path / "out" / name).stat().st_size > 0
+
+
+# --------------------------------------------------------------------------- seakeeping (waves)
+
+SEAKEEPING_KEYS = {"wave_number_rad_m", "wavelength_m", "omega_e_rad_s", "encounter_period_s",
+                   "delta", "gamma", "omega_lim_rad_s", "k_rad_m", "group_velocity_m_s"}
+
+
+def test_seakeeping_json_and_plot(tmp_path):
+    png = tmp_path / "domains.png"
+    res = runner.invoke(app, ["seakeeping", "--speed", "30kn", "--period", "10s", "--heading",
+                              "180deg", "--amplitude", "1m", "--json", "--plot", str(png)])
+    assert res.exit_code == 0, res.output
+    data = json.loads(res.stdout)
+    assert SEAKEEPING_KEYS <= set(data)
+    assert data["encounter_period_s"] == pytest.approx(5.03, abs=0.005)
+    assert isinstance(data["k_rad_m"], list)
+    assert png.read_bytes()[:8] == PNG
+
+
+def test_seakeeping_bad_option_exit_2():
+    res = runner.invoke(app, ["seakeeping", "--speed", "30", "--period", "10s"])
+    assert res.exit_code == 2
+    assert "--speed" in res.stderr and "Traceback" not in res.output
+    res = runner.invoke(app, ["seakeeping", "--speed", "30kn", "--period", "-1s"])
+    assert res.exit_code == 2 and "--period" in res.stderr
