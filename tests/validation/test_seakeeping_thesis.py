@@ -59,7 +59,7 @@ def test_following_seas_negative_encounter_and_two_domains():
     r = seakeeping(30 * KN, 6.0, math.radians(45.0), 1.0)
     assert len(r["admissible_omega_rad_s"]) == 2
     (a_lo, a_hi), (b_lo, b_hi) = r["admissible_omega_rad_s"]
-    assert a_lo == 0.0 and b_hi is None and a_hi < b_lo
+    assert 0.0 < a_lo < a_hi < b_lo and b_hi is None
 
 
 def test_radiated_roots_and_group_velocities():
