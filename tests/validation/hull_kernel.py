@@ -8,6 +8,8 @@ are then seen alone (test_hull_ittc1957_residuary.py, test_hull_jones_munk.py).
 import numpy as np
 
 from dvpp.core.hull import hull_loads
+from dvpp.core.layout import N_HS
+from dvpp.environment.waves import calm_sea
 from dvpp.core.layout import (H_FORM, H_LWL, H_NRR, H_OX, H_OZ, H_PLO, H_PSTEP, H_TLO,
                               H_TSTEP, H_ZLO, H_ZSTEP, HT_DEPTH, HT_MX, HT_MY, HT_MZ, HT_VOL,
                               HT_WET, N_HT, N_HULL_PAR, N_STATE, R, U, V, W, Z0)
@@ -41,8 +43,10 @@ def one_cell_hull(form=0.1, depth=0.0, origin=(0.0, 0.0, 0.0), rr=RR_W, moments=
 def run_hull(par, tab, fn, rr, x, nu=NU):
     """Loads (6) in Rb about the CG and diagnostics (4) of the hull, level attitude."""
     tau, elem, diag = np.zeros(6), np.zeros((1, 6)), np.zeros((1, 4))
+    wave, wave_par = calm_sea()  # calm water: no added-volume stations are read
     hull_loads(0, x, np.eye(3), par, tab, fn, rr, RHO, G, nu, np.zeros(N_HT), np.zeros(3),
-               np.zeros(3), True, tau, elem, diag, 0)
+               np.zeros(3), True, tau, elem, diag, 0, np.zeros((1, 1, N_HS)), 0.0, wave,
+               wave_par, np.zeros((1, 2)))
     np.testing.assert_array_equal(tau, elem[0])
     return elem[0], diag[0]
 

@@ -50,7 +50,7 @@ def test_deep_water_limit():
 
 def _one(amp, omega, alpha, eps, depth=math.inf):
     wave = pack_components([amp], [omega], [alpha], [eps], depth, G)
-    return wave, wave_parameters(1, depth, 0.0)
+    return wave, wave_parameters(wave, 1, depth, 0.0)
 
 
 @pytest.mark.parametrize("depth", [math.inf, 20.0, 5.0])
@@ -165,7 +165,8 @@ def test_realised_hs_and_seed():
         omega, amp = discretise(s, 100, rng, 0.2 * wp, 8 * wp)
         alpha = spreading_directions(10.0, 100, rng)
         eps = rng.random(100) * 2 * math.pi
-        return pack_components(amp, omega, alpha, eps), wave_parameters(100)
+        wave = pack_components(amp, omega, alpha, eps)
+        return wave, wave_parameters(wave, 100)
 
     wave, par = sea(7)
     assert wave.shape == (100, N_WAVE_COL)

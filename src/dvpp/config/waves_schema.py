@@ -93,8 +93,8 @@ class WavesConfig(StrictModel):
     kind: Literal["regular", "jonswap", "pm", "table"]
     amplitude: Optional[u.quantity(u.LENGTH, gt="0 m", le="20 m")] = None
     height: Optional[u.quantity(u.LENGTH, gt="0 m", le="30 m")] = None
-    period: Optional[u.quantity(u.TIME, ge="1 s", le="40 s")] = None
-    tp: Optional[u.quantity(u.TIME, ge="1 s", le="40 s")] = None
+    period: Optional[u.quantity(u.TIME, ge="1 s", le="300 s")] = None
+    tp: Optional[u.quantity(u.TIME, ge="1 s", le="300 s")] = None
     direction: u.quantity(u.ANGLE, ge="-360 deg", le="360 deg") = 3.141592653589793
     phase: u.Angle = 0.0
     gamma: u.bounded(ge=1.0, le=7.0) = 3.3

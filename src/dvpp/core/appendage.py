@@ -38,10 +38,11 @@ from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_D
                      A_MODEL, A_NSTRIP, A_PX, A_PY, A_PZ, A_RAX, A_RAY, A_RAZ, A_REF, A_SPRAY,
                      A_STALL, A_STALL_W, A_STRIP0, LD_ALPHA, LD_CCN, LD_GAMMA, LD_WET,
                      MODEL_LIFTING_LINE, N_STRIP_LOAD, S_AREA, S_CHORD, S_CX,
-                     S_CY, S_CZ, S_KI, S_NX, S_NY, S_NZ, S_SLOPE, S_SX, S_SY, S_SZ,
+                     S_CY, S_CZ, S_DS, S_KI, S_NX, S_NY, S_NZ, S_SLOPE, S_SX, S_SY, S_SZ,
                      S_THICK, S_X, S_Y, S_Z)
 from .lifting_line import lifting_line_forces
-from .wetting import section_flow, wetted_part
+from .wetting import (has_waves, section_flow, strip_elevation, water_motion_b,
+                      wave_inertia_force, wetted_part)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -129,21 +130,27 @@ def reference_angles(vx, vy, vz, cx, cy, cz, nx, ny, nz, work, diag, e):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work, geo,
-                    geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e):
+                    geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e, t, wave,
+                    wave_par, cs):
     """Add the loads of appendage ``a`` (Rb, about CG) to ``tau`` and write them to ``elem[e]``.
+
+    At time ``t`` [s] in the sea ``wave``, ``wave_par`` (dvpp.core.waves; ``cs`` its phase
+    scratch): each strip's immersion below the local surface and the orbital velocity in its
+    flow (eq. 60-62), and the wave inertia force of dvpp.core.wetting.wave_inertia_force.
 
     ``rot``, ``work`` (3x3), ``geo`` and ``geo_ctrl`` (see :func:`place_strips`) and
     ``strip_work`` (dvpp.core.lifting_line) are scratch arrays; ``ll_s``, ``ll_k`` the
     lifting-line tables (Model), ``g`` [m/s^2] gravity. ``diag[e]`` receives the wetted area
     [m^2], the area-weighted angle of attack [rad] and, at the reference strip, the eq. 53-57
-    sideslip psi and angle of attack -theta [rad]; ``strip_load`` (when ``want_diag``) the
-    per-strip load shape (layout.LD_*).
+    sideslip psi and angle of attack -theta [rad], and the immersion [m] (deepest wet point
+    below the local surface); ``strip_load`` (when ``want_diag``) the per-strip load shape
+    (layout.LD_*).
     """
     for k in range(6):
         elem[e, k] = 0.0
     s0 = int(app_par[a, A_STRIP0])
     if want_diag:
-        for k in range(4):
+        for k in range(5):
             diag[e, k] = 0.0
         for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
             for k in range(N_STRIP_LOAD):
@@ -153,7 +160,7 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
     if app_par[a, A_MODEL] == MODEL_LIFTING_LINE:
         lifting_line_appendage(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work,
                                geo, geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag,
-                               e)
+                               e, t, wave, wave_par, cs)
         return
     i_ext = int(app_par[a, A_CEXT])
     extension = ctrl[i_ext] if i_ext >= 0 else 1.0
@@ -169,14 +176,25 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
     aoa_area = 0.0
     fx_t = fy_t = fz_t = mx_t = my_t = mz_t = 0.0
     i_ref = int(app_par[a, A_REF])
+    waves = has_waves(wave_par)
+    depth_max = 0.0
     for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
-        wet, rx, ry, rz, outside, frac, piercing, _ = wetted_part(i, x, geo, strips, e0, e1, e2,
-                                                                  retracted, l_first)
+        eta = strip_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs) if waves else 0.0
+        wet, rx, ry, rz, outside, frac, piercing, z_rel = wetted_part(
+            i, x, geo, strips, e0, e1, e2, retracted, l_first, eta)
         if not wet:
             continue
         cx, cy, cz = geo[i, 3], geo[i, 4], geo[i, 5]
         nx, ny, nz = geo[i, 6], geo[i, 7], geo[i, 8]
-        vx, vy, vz, vc, vn = section_flow(i, x, geo, rx, ry, rz)
+        wu = wv = ww = wax = way = waz = 0.0
+        if waves:
+            wu, wv, ww, wax, way, waz = water_motion_b(x, r_0b, rx, ry, rz, eta, t, wave,
+                                                       wave_par, cs)
+        vx, vy, vz, vc, vn = section_flow(i, x, geo, rx, ry, rz, waves, wu, wv, ww)
+        if want_diag:
+            half = abs(0.5 * strips[i, S_DS] * (e0 * geo[i, 9] + e1 * geo[i, 10]
+                                                + e2 * geo[i, 11]))
+            depth_max = max(depth_max, half - z_rel)
         q2 = vc * vc + vn * vn
         if q2 < 1e-12:
             continue
@@ -206,6 +224,11 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
         fx = fc * cx + fn * nx
         fy = fc * cy + fn * ny
         fz = fc * cz + fn * nz
+        if waves:
+            fix, fiy, fiz = wave_inertia_force(i, geo, strips, rho, area, wax, way, waz)
+            fx += fix
+            fy += fiy
+            fz += fiz
         fx_t += fx
         fy_t += fy
         fz_t += fz
@@ -229,11 +252,25 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
     if want_diag:
         diag[e, 0] = wet_area
         diag[e, 1] = aoa_area / wet_area if wet_area > 0.0 else 0.0
+        diag[e, 4] = depth_max
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def immersion(a, app_par, strips, sw):
+    """Depth [m] of the deepest wet point of appendage ``a`` below the local surface (0 if dry),
+    from the lifting-line work rows (sw[6] wet area, sw[21] lowest-point depth)."""
+    s0 = int(app_par[a, A_STRIP0])
+    d = 0.0
+    for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
+        if sw[6, i] > 0.0 and sw[21, i] > d:
+            d = sw[21, i]
+    return d
 
 
 @njit(cache=True, error_model="numpy", inline="always")
 def lifting_line_appendage(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work, geo,
-                           geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e):
+                           geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e, t,
+                           wave, wave_par, cs):
     """The coupled lifting-line loads of appendage ``a`` (dvpp.core.lifting_line), summed."""
     i_ext = int(app_par[a, A_CEXT])
     extension = ctrl[i_ext] if i_ext >= 0 else 1.0
@@ -241,7 +278,7 @@ def lifting_line_appendage(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g
     retracted = (1.0 - extension) * l_first
     place_strips(a, app_par, strips, ctrl, rot, geo, geo_ctrl)
     lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, strip_work,
-                        retracted, l_first, want_diag, strip_load)
+                        retracted, l_first, want_diag, strip_load, t, wave, wave_par, cs)
     sw = strip_work
     fx_t = fy_t = fz_t = mx_t = my_t = mz_t = 0.0
     wet_area = 0.0
@@ -273,3 +310,4 @@ def lifting_line_appendage(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g
     if want_diag:
         diag[e, 0] = wet_area
         diag[e, 1] = aoa_area / wet_area if wet_area > 0.0 else 0.0
+        diag[e, 4] = immersion(a, app_par, strips, sw)

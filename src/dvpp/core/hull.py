@@ -16,6 +16,10 @@ Per hull, at the current pose (calm water):
   buoyancy; plus the destabilising Munk yaw moment N = -rho V U_x U_y (k2 - k1 ~ 1 for a slender
   body).
 
+In waves (a sea with components), the added-volume Froude-Krylov load of dvpp.core.hull_waves
+is added (thesis §II.5.3), and the surface elevation at the table origin goes to diag[e, 4];
+in calm water neither is evaluated, so the calm loads are unchanged bit for bit.
+
 Dynamic lift (planing), wave making by sinkage/trim changes other than through the Froude
 number, and hull-hull interaction are not modelled (docs/models.md).
 """
@@ -24,22 +28,26 @@ import math
 
 from numba import njit
 
+from .hull_waves import hull_wave_loads
 from .interp import interp_row, trilinear_row
 from .layout import (H_FORM, H_LWL, H_NRR, H_OX, H_OY, H_OZ, H_PLO, H_PSTEP, H_TLO, H_TSTEP,
                      H_ZLO, H_ZSTEP, HT_DEPTH, HT_MX, HT_MY, HT_MZ, HT_VOL, HT_WET, PHI, THETA,
-                     U, V, W, P, Q, R, Z0)
+                     U, V, W, P, Q, R, X0, Y0, Z0)
+from .waves import WP_N, elevation
 
 VOLUME_EPS = 1e-9  # [m^3] below this a hull is considered clear of the water
 
 
 @njit(cache=True, error_model="numpy", inline="always")
 def hull_loads(h, x, r_0b, hull_par, hull_tab, hull_rr_fn, hull_rr, rho, g, nu, hyd, lo, step,
-               want_diag, tau, elem, diag, e):
+               want_diag, tau, elem, diag, e, hull_st, t, wave, wave_par, cs):
     """Add the loads of hull ``h`` (Rb, about CG) to ``tau`` and write them to ``elem[e]``.
 
     Loads in [N, N m]. ``hyd`` float64[n_out], ``lo``/``step`` float64[3] are scratch arrays.
     ``diag[e]`` receives volume [m^3], wetted area [m^2], immersion depth [m] and Froude
-    number [-]. Arrays are passed one by one and indexed by row (no Model tuple, no row views),
+    number [-] (and in waves the elevation [m] at the table origin). ``hull_st`` is the
+    added-volume table (dvpp.elements.hull_waves), ``t`` [s] the time, ``wave``, ``wave_par``
+    the sea and ``cs`` its phase scratch (dvpp.core.waves). Arrays are passed one by one and indexed by row (no Model tuple, no row views),
     so that the signature says what the kernel reads (docs/performance.md).
     """
     ox, oy, oz = hull_par[h, H_OX], hull_par[h, H_OY], hull_par[h, H_OZ]  # table origin, Rb
@@ -55,7 +63,21 @@ def hull_loads(h, x, r_0b, hull_par, hull_tab, hull_rr_fn, hull_rr, rho, g, nu, 
         diag[e, 1] = hyd[HT_WET] if hyd[HT_WET] > 0.0 else 0.0
         diag[e, 2] = hyd[HT_DEPTH] if hyd[HT_DEPTH] > 0.0 else 0.0
         diag[e, 3] = 0.0
-    if vol < VOLUME_EPS:
+    if wave_par[WP_N] > 0.0:
+        fkx, fky, fkz, fkl, fkm, fkn = hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g, t,
+                                                       wave, wave_par, cs)
+        elem[e, 0], elem[e, 1], elem[e, 2] = fkx, fky, fkz
+        elem[e, 3], elem[e, 4], elem[e, 5] = fkl, fkm, fkn
+        if want_diag:
+            diag[e, 4] = elevation(wave, wave_par,
+                                   x[X0] + r_0b[0, 0] * ox + r_0b[0, 1] * oy + r_0b[0, 2] * oz,
+                                   x[Y0] + r_0b[1, 0] * ox + r_0b[1, 1] * oy + r_0b[1, 2] * oz,
+                                   t, cs)
+        if vol < VOLUME_EPS:
+            for k in range(6):
+                tau[k] += elem[e, k]
+            return
+    elif vol < VOLUME_EPS:
         return
     # centre of buoyancy in Rb
     bx = ox + hyd[HT_MX] / vol
@@ -96,7 +118,11 @@ def hull_loads(h, x, r_0b, hull_par, hull_tab, hull_rr_fn, hull_rr, rho, g, nu, 
     mx = by * fz - bz * fy
     my = bz * fx - bx * fz
     mz = bx * fy - by * fx + mz_munk
-    elem[e, 0], elem[e, 1], elem[e, 2] = fx, fy, fz
-    elem[e, 3], elem[e, 4], elem[e, 5] = mx, my, mz
+    elem[e, 0] += fx
+    elem[e, 1] += fy
+    elem[e, 2] += fz
+    elem[e, 3] += mx
+    elem[e, 4] += my
+    elem[e, 5] += mz
     for k in range(6):
         tau[k] += elem[e, k]

@@ -31,7 +31,15 @@ H_NRR = 5  # number of points of the residuary table
 H_ZLO, H_ZSTEP = 6, 7  # table grid in z_h [m]
 H_TLO, H_TSTEP = 8, 9  # table grid in theta [rad]
 H_PLO, H_PSTEP = 10, 11  # table grid in phi [rad]
-N_HULL_PAR = 12
+H_NST = 12  # number of added-volume stations (model.hull_st, dvpp.core.hull_waves)
+N_HULL_PAR = 13
+# added-volume Froude-Krylov stations of each hull: model.hull_st[h, j, HS_*]
+HS_X, HS_Y, HS_Z = 0, 1, 2  # station origin (offsets z = 0 on the centreline) in Rb [m]
+HS_DX = 3  # length of the slice the station stands for [m]
+HS_ZLO, HS_ZSTEP = 4, 5  # local-z grid of the cumulative section area [m]
+HS_C0 = 6  # first of N_HS_Z cumulative section areas C(z) = int 2 b(z) dz [m^2]
+N_HS_Z = 40
+N_HS = HS_C0 + N_HS_Z
 # columns of the run-time hydrostatic tables (a subset of dvpp.core.hydrostatics' outputs)
 HT_VOL, HT_MX, HT_MY, HT_MZ, HT_WET, HT_DEPTH = 0, 1, 2, 3, 4, 5
 N_HT = 6
@@ -79,7 +87,8 @@ LD_ALPHA = 1  # effective angle of attack [rad]
 LD_WET = 2  # wetted fraction [-]
 LD_GAMMA = 3  # circulation Gamma [m^2/s]
 N_STRIP_LOAD = 4
-N_STRIP_WORK = 18  # columns of scr.strip_work (dvpp.core.lifting_line)
+N_STRIP_WORK = 22  # columns of scr.strip_work (dvpp.core.lifting_line; 18-20 wave inertia
+# force [N, Rb], 21 depth of the lowest wet point below the local surface [m])
 
 # --- sails and windage (one row each)
 SL_X, SL_Y, SL_Z = 0, 1, 2  # centre of effort at full hoist, Rb [m]
@@ -106,11 +115,13 @@ N_WIND_PAR = 7
 LAW_NONE, LAW_POWER, LAW_LOG = 0, 1, 2
 
 # --- per-element diagnostics (model.n_diag columns)
-N_DIAG = 4
+N_DIAG = 5
 # hull: volume [m^3], wetted area [m^2], immersion depth [m], Froude number [-]
 # appendage: wetted area [m^2], area-weighted angle of attack [rad],
 #            effective sideslip psi and angle of attack -theta at the reference strip [rad]
 #            (eq. 53-57)
+# column 4 (waves): hull: surface elevation at the table origin [m]; appendage: immersion, the
+#            depth of its deepest wet point below the local surface [m] (0 when dry)
 # sail: effective AWA [rad], AWS [m/s], cl [-], cd [-]
 
 # --- simulation status codes

@@ -7,8 +7,8 @@ interpolated bilinearly here (``model.ll_s``, ``model.ll_k``). All vectors are i
 
 Per evaluation:
 
-1. **Wetted part.** The earth height of the first panel's quarter-chord line (calm surface
-   z0 = 0) gives the along-span position s_cut where it crosses the surface;
+1. **Wetted part.** The earth height of the first panel's quarter-chord line above the local
+   surface (calm: z0 = 0; waves: eta at its first strip, eq. 60-61) gives the along-span position s_cut where it crosses the surface;
    s_start = max(s_cut, retracted length), clamped to the first panel.
 2. **Image factor.** Fixed for ``free_surface`` negative (-1), wall (+1), none (0). For auto,
    the free-surface image follows the chord Froude number F = U / sqrt(g c_root) (U the boat's
@@ -52,9 +52,10 @@ from numba import njit
 
 from .layout import (A_A0, A_CD0, A_CD2, A_CREF, A_FS, A_NSNODE, A_NSTRIP, A_SPRAY, A_STALL,
                      A_STALL_W, A_STRIP0, FS_AUTO, FS_NEGATIVE, FS_NONE, FS_WALL, LD_ALPHA,
-                     LD_CCN, LD_GAMMA, LD_WET, N_LL_K, S_ALONG, S_AREA, S_CHORD, S_THICK, U,
+                     LD_CCN, LD_GAMMA, LD_WET, N_LL_K, S_ALONG, S_AREA, S_CHORD, S_DS, S_THICK, U,
                      V, W, Z0)
-from .wetting import section_flow, wetted_part
+from .wetting import (has_waves, section_flow, strip_elevation, water_motion_b,
+                      wave_inertia_force, wetted_part)
 
 F_LO = 0.5  # chord Froude number below which the free surface is a rigid wall [-]
 F_HI = 3.0  # chord Froude number above which it is a negative image [-]
@@ -104,7 +105,7 @@ def tip_surface_factor(k_app, depth, chord, speed, g, horizontal):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw, retracted,
-                        l_first, want_diag, strip_load):
+                        l_first, want_diag, strip_load, t, wave, wave_par, cs):
     """Per-strip loads of appendage ``a`` (module doc) into ``sw`` (scr.strip_work).
 
     ``geo`` is the controlled strip geometry (dvpp.core.appendage.place_strips). On return,
@@ -112,7 +113,12 @@ def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw
     [m^2], sw[7, i] geometric angle of attack [rad], sw[8:11, i] relative water velocity [m/s];
     a dry strip has sw[6, i] = 0 and zero force. Work rows: 3 tip factor, 4 Gamma, 11
     piercing flag, 12 lattice input vn* [m/s], 13 lift area [m^2], 14 section speed q [m/s],
-    15 wake normal wash w [m/s], 16-17 in-plane velocity (V.x_e, V.z_e) [m/s]. ``ll_k[a]`` is the appendage's table
+    15 wake normal wash w [m/s], 16-17 in-plane velocity (V.x_e, V.z_e) [m/s], 18-20 the
+    wave inertia force [N, Rb] (dvpp.core.wetting.wave_inertia_force), 21 the depth of the
+    strip's lowest wet point below the local surface [m]. In waves (time ``t`` [s], sea
+    ``wave``, ``wave_par``, phase scratch ``cs``) the surface crossing of the first panel is
+    taken under the local surface at its first strip, each strip's wetting under its own
+    local surface, and the orbital velocity enters V (eq. 60-62). ``ll_k[a]`` is the appendage's table
     (dvpp.preprocess.lifting_line.circulation_table) with each matrix transposed, flattened in
     C order.
     """
@@ -122,8 +128,11 @@ def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw
     u, v, w = x[U], x[V], x[W]
     mode = int(app_par[a, A_FS])
     c_ref = app_par[a, A_CREF]
+    waves = has_waves(wave_par)
     # 1. start of the wetted part along the first panel
     z_c = x[Z0] + e0 * geo[s0, 0] + e1 * geo[s0, 1] + e2 * geo[s0, 2]
+    if waves:
+        z_c -= strip_elevation(s0, x, r_0b, geo, strips, t, wave, wave_par, cs)
     dz_ds = e0 * geo[s0, 9] + e1 * geo[s0, 10] + e2 * geo[s0, 11]
     along0 = strips[s0, S_ALONG]
     if dz_ds < -1e-9:
@@ -141,18 +150,29 @@ def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw
         sw[15, i] = 0.0
         sw[6, i] = 0.0  # wet area: 0 marks a dry strip
         sw[12, i] = 0.0  # lattice input
-        wet, rx, ry, rz, outside, frac, piercing, z_mid = wetted_part(i, x, geo, strips, e0, e1,
-                                                                      e2, retracted, l_first)
+        eta = strip_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs) if waves else 0.0
+        wet, rx, ry, rz, outside, frac, piercing, z_mid = wetted_part(
+            i, x, geo, strips, e0, e1, e2, retracted, l_first, eta)
         if not wet:
             continue
         first = strips[i, S_ALONG] < l_first
-        vx, vy, vz, vc, vn = section_flow(i, x, geo, rx, ry, rz)
+        wu = wv = ww = wax = way = waz = 0.0
+        if waves:
+            wu, wv, ww, wax, way, waz = water_motion_b(x, r_0b, rx, ry, rz, eta, t, wave,
+                                                       wave_par, cs)
+        vx, vy, vz, vc, vn = section_flow(i, x, geo, rx, ry, rz, waves, wu, wv, ww)
+        if want_diag:
+            sw[21, i] = abs(0.5 * strips[i, S_DS] * (e0 * geo[i, 9] + e1 * geo[i, 10]
+                                                     + e2 * geo[i, 11])) - z_mid
         q2 = vc * vc + vn * vn
         if q2 < 1e-12:
             continue
         alpha = math.atan2(vn, vc)
         sw[0, i], sw[1, i], sw[2, i] = rx, ry, rz
         sw[6, i] = strips[i, S_AREA] * outside * frac
+        if waves:
+            sw[18, i], sw[19, i], sw[20, i] = wave_inertia_force(i, geo, strips, rho, sw[6, i],
+                                                                 wax, way, waz)
         sw[7, i] = alpha
         sw[8, i], sw[9, i], sw[10, i] = vx, vy, vz
         sw[11, i] = 1.0 if piercing else 0.0  # carries the spray drag
@@ -243,6 +263,10 @@ def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw
         sw[3, i] = fc * geo[i, 3] + fn * geo[i, 6]
         sw[4, i] = fc * geo[i, 4] + fn * geo[i, 7]
         sw[5, i] = fc * geo[i, 5] + fn * geo[i, 8]
+        if waves:
+            sw[3, i] += sw[18, i]
+            sw[4, i] += sw[19, i]
+            sw[5, i] += sw[20, i]
         if want_diag:
             strip_load[i, LD_CCN] = chord * cl * area_l / strips[i, S_AREA]
             strip_load[i, LD_ALPHA] = alpha_e

@@ -1,7 +1,7 @@
 """The one loads function, shared by simulation, equilibrium and stability (numba).
 
 ``total_loads`` sums, in Rb about the CG, gravity, every hull, appendage, sail and windage
-element, the linear damping matrix and the scheduled external impulses. ``state_derivative``
+element (hulls and appendages in the sea of ``model.wave``, dvpp.core.waves), the linear damping matrix and the scheduled external impulses. ``state_derivative``
 adds the rigid-body dynamics with locked DOFs and the kinematics of eta.
 
 The controls are an explicit input ``u`` (one value per control channel: rudder angles, rakes,
@@ -72,9 +72,11 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
     elem, diag = scr.elem, scr.diag
     hull_par, hull_tab = model.hull_par, model.hull_tab
     n_hull = hull_par.shape[0]
+    wave, wave_par, wave_cs = model.wave, model.wave_par, scr.wave_cs
     for h in range(n_hull):
         hull_loads(h, x, r_0b, hull_par, hull_tab, model.hull_rr_fn, model.hull_rr, rho_w, g, nu,
-                   scr.hyd, scr.lo, scr.step, want_diag, tau, elem, diag, h)
+                   scr.hyd, scr.lo, scr.step, want_diag, tau, elem, diag, h, model.hull_st, t,
+                   wave, wave_par, wave_cs)
         if outside_table(x[THETA], x[PHI], hull_par, h, hull_tab.shape):
             scr.oob[h] += 1.0
     app_par, strips = model.app_par, model.strip
@@ -82,7 +84,8 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
     for a in range(n_app):
         appendage_loads(a, x, r_0b, app_par, strips, model.ll_s, model.ll_k, ctrl, rho_w, g,
                         scr.rot, scr.work, scr.strip_geo, scr.strip_ctrl, scr.strip_work,
-                        scr.strip_load, want_diag, tau, elem, diag, n_hull + a)
+                        scr.strip_load, want_diag, tau, elem, diag, n_hull + a, t, wave,
+                        wave_par, wave_cs)
     rho_a = body[B_RHO_A]
     sail_par = model.sail_par
     for s in range(sail_par.shape[0]):

@@ -38,6 +38,9 @@ Model = namedtuple(
         "ctrl_n",  # (n_ctrl,) number of schedule points
         "impulse",  # (n_imp, 8) t_start, t_end [s], force (3) [N], moment (3) [N m] in Rb
         "dirac",  # (n_dirac, 3) time [s], DOF index, displacement [m or rad]
+        "hull_st",  # (n_hull, n_st, N_HS) added-volume Froude-Krylov stations (hull_waves)
+        "wave",  # (max(n_comp, 1), N_WAVE_COL) sea components (dvpp.core.waves)
+        "wave_par",  # (N_WAVE_PAR,) depth, ramp, number of components, sum of amplitudes
     ],
 )
 
@@ -67,6 +70,7 @@ Scratch = namedtuple(
         "x_stage",  # (N_STATE,) state at an RK4 stage
         "k",  # (N_STATE,) slope of the current RK4 stage
         "k_sum",  # (N_STATE,) weighted sum of the RK4 slopes
+        "wave_cs",  # (max(n_comp, 1), 2) cos and sin of each wave component's phase
     ],
 )
 
@@ -101,4 +105,5 @@ def make_scratch(model):
         x_stage=np.zeros(N_STATE),
         k=np.zeros(N_STATE),
         k_sum=np.zeros(N_STATE),
+        wave_cs=np.zeros((max(model.wave.shape[0], 1), 2)),
     )

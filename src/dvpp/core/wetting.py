@@ -1,28 +1,101 @@
 """The wetted part of one appendage strip and its local flow (numba, shared by both load models).
 
 A strip of the first panel still partly inside the hull (retraction) keeps its outer part; the
-immersed fraction of a strip is found from the earth heights of its two ends (calm surface
-z0 = 0) and its load point moves to the centre of the immersed part (thesis §II.4.1, partly
-emerged appendage). The relative water velocity at the load point includes the rotation of
-the boat, V = -(v + omega ^ r) (Rb, [m/s]).
+immersed fraction of a strip is found from the earth heights of its two ends relative to the
+local surface eta (z0 = eta, the calm surface eta = 0 without waves; thesis eq. 60-61) and its
+load point moves to the centre of the immersed part (thesis §II.4.1, partly emerged
+appendage). The relative water velocity at the load point includes the rotation of the boat
+and the orbital velocity of the waves, V = u_w - (v + omega ^ r) (Rb, [m/s], eq. 62).
+
+In waves the surface is taken as the plane z0 = eta(strip centre) across one strip (a strip is
+a few tens of centimetres long, the shortest waves metres), and the orbital velocity and the
+water acceleration are those of the Wheeler-stretched field at the centre of the wet part
+(dvpp.core.waves).
 """
+
+import math
 
 from numba import njit
 
-from .layout import P, Q, R, S_ALONG, S_DS, U, V, W, Z0
+from .layout import (P, Q, R, S_ALONG, S_CHORD, S_DS, S_THICK, U, V, W, X0, Y0, Z0)
+from .waves import WP_AMAX, WP_N, elevation, kinematics
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def wetted_part(i, x, geo, strips, e0, e1, e2, retracted, l_first):
-    """(wet, rx, ry, rz, outside, frac, piercing, z_mid) of strip ``i``.
+def strip_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs):
+    """Surface elevation eta [m] above the centre of strip ``i`` (earth horizontal position).
+
+    0 when the strip cannot reach the water, whatever the waves (its lowest end above the
+    sum of the amplitudes): the strip is then dry in :func:`wetted_part` without evaluating
+    the sea. ``cs`` then keeps the phases of the previous evaluation.
+    """
+    rx, ry, rz = geo[i, 0], geo[i, 1], geo[i, 2]
+    e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
+    z_mid = x[Z0] + e0 * rx + e1 * ry + e2 * rz
+    half = abs(0.5 * strips[i, S_DS] * (e0 * geo[i, 9] + e1 * geo[i, 10] + e2 * geo[i, 11]))
+    if z_mid - half >= wave_par[WP_AMAX]:
+        return 0.0
+    x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
+    y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
+    return elevation(wave, wave_par, x0, y0, t, cs)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def water_motion_b(x, r_0b, rx, ry, rz, eta, t, wave, wave_par, cs):
+    """(u, v, w, ax, ay, az) [m/s, m/s^2] of the water in Rb at the point r [m, Rb] below the
+    local surface eta [m]; ``cs`` as left by :func:`strip_elevation` for that strip."""
+    z0 = x[Z0] + r_0b[2, 0] * rx + r_0b[2, 1] * ry + r_0b[2, 2] * rz
+    u, v, w, ax, ay, az, _ = kinematics(wave, wave_par, z0, eta, t, cs)
+    # R0 -> Rb: the transpose of r_0b
+    ub = r_0b[0, 0] * u + r_0b[1, 0] * v + r_0b[2, 0] * w
+    vb = r_0b[0, 1] * u + r_0b[1, 1] * v + r_0b[2, 1] * w
+    wb = r_0b[0, 2] * u + r_0b[1, 2] * v + r_0b[2, 2] * w
+    axb = r_0b[0, 0] * ax + r_0b[1, 0] * ay + r_0b[2, 0] * az
+    ayb = r_0b[0, 1] * ax + r_0b[1, 1] * ay + r_0b[2, 1] * az
+    azb = r_0b[0, 2] * ax + r_0b[1, 2] * ay + r_0b[2, 2] * az
+    return ub, vb, wb, axb, ayb, azb
+
+
+SECTION_AREA_FACTOR = 0.685  # cross-section area / (t c) of a NACA 4-digit section [-]
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def wave_inertia_force(i, geo, strips, rho, area, axb, ayb, azb):
+    """Force [N, Rb] of the accelerating wave flow on the wet ``area`` [m^2] of strip ``i``.
+
+    Morison's inertia term on a section fixed in accelerating water (Faltinsen 1990, ch. 7):
+    Froude-Krylov rho V a (V = 0.685 t c ds_wet, the section area of a NACA 4-digit foil of
+    thickness t) plus the added mass of the section normal to its chord plane,
+    m_a = rho pi c^2 / 4 ds_wet (thesis eq. 58 per strip) times the normal water acceleration.
+    The body's own acceleration term is in the generalised mass (dvpp.elements.added_mass).
+    """
+    chord = strips[i, S_CHORD]
+    ds_wet = area / chord
+    m_fk = rho * SECTION_AREA_FACTOR * strips[i, S_THICK] * chord * ds_wet
+    m_a = rho * 0.25 * math.pi * chord * chord * ds_wet
+    nx, ny, nz = geo[i, 6], geo[i, 7], geo[i, 8]
+    a_n = m_a * (axb * nx + ayb * ny + azb * nz)
+    return m_fk * axb + a_n * nx, m_fk * ayb + a_n * ny, m_fk * azb + a_n * nz
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def has_waves(wave_par):
+    """True if the sea has at least one component."""
+    return wave_par[WP_N] > 0.0
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def wetted_part(i, x, geo, strips, e0, e1, e2, retracted, l_first, eta):
+    """(wet, rx, ry, rz, outside, frac, piercing, z_mid) of strip ``i`` under the local surface
+    at height ``eta`` [m] (0: calm water).
 
     ``geo[i]`` is its controlled geometry in Rb (dvpp.core.appendage.place_strips), (e0, e1, e2)
     the earth-z row of R_0b, ``retracted`` [m] the length of the first panel (``l_first`` [m])
     inside the hull. ``wet`` False: inside the hull or dry. (rx, ry, rz) [m, Rb] the centre of
     the immersed part, ``outside`` [-] the fraction of the strip outside the hull, ``frac``
     [-] the immersed fraction of that, ``piercing`` True when its upper end reaches the
-    surface (it carries the spray drag), ``z_mid`` [m] the earth height of the strip's (outer
-    part's) centre.
+    surface (it carries the spray drag), ``z_mid`` [m] the height of the strip's (outer
+    part's) centre above the local surface.
     """
     ds = strips[i, S_DS]
     along = strips[i, S_ALONG]
@@ -40,7 +113,7 @@ def wetted_part(i, x, geo, strips, e0, e1, e2, retracted, l_first):
         rz += step_out * sz
         outside = ds_out / ds
         ds = ds_out
-    z_mid = x[Z0] + e0 * rx + e1 * ry + e2 * rz
+    z_mid = x[Z0] + e0 * rx + e1 * ry + e2 * rz - eta
     dz_half = 0.5 * ds * (e0 * sx + e1 * sy + e2 * sz)  # earth-z change from centre to tip end
     half = abs(dz_half)
     if z_mid - half >= 0.0:
@@ -61,12 +134,18 @@ def wetted_part(i, x, geo, strips, e0, e1, e2, retracted, l_first):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def section_flow(i, x, geo, rx, ry, rz):
+def section_flow(i, x, geo, rx, ry, rz, waves, wu, wv, ww):
     """(vx, vy, vz, vc, vn): the relative water velocity [m/s, Rb] at the point r of strip
-    ``i`` and its components along the chord x_e and the section normal z_e."""
+    ``i`` and its components along the chord x_e and the section normal z_e; with ``waves``
+    the orbital velocity (wu, wv, ww) [m/s, Rb] is added (not touched in calm water, so that
+    the calm loads stay bit for bit)."""
     vx = -(x[U] + x[Q] * rz - x[R] * ry)
     vy = -(x[V] + x[R] * rx - x[P] * rz)
     vz = -(x[W] + x[P] * ry - x[Q] * rx)
+    if waves:
+        vx += wu
+        vy += wv
+        vz += ww
     vc = vx * geo[i, 3] + vy * geo[i, 4] + vz * geo[i, 5]
     vn = vx * geo[i, 6] + vy * geo[i, 7] + vz * geo[i, 8]
     return vx, vy, vz, vc, vn

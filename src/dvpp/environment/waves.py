@@ -35,7 +35,7 @@ import math
 import numpy as np
 
 from dvpp.core.waves import (N_WAVE_COL, N_WAVE_PAR, WC_A, WC_CX, WC_CY, WC_E2KH, WC_EPS, WC_K,
-                             WC_OMEGA, WP_DEPTH, WP_N, WP_RAMP)
+                             WC_OMEGA, WP_AMAX, WP_DEPTH, WP_N, WP_RAMP)
 
 ENERGY_TAIL = 1e-3  # fraction of the energy left out at each end of the discretised band [-]
 
@@ -160,18 +160,20 @@ def pack_components(amp, omega, alpha, eps, depth=math.inf, g=9.81):
     return wave
 
 
-def wave_parameters(n, depth=math.inf, ramp=0.0):
-    """The kernel's (N_WAVE_PAR,) parameter row."""
+def wave_parameters(wave, n, depth=math.inf, ramp=0.0):
+    """The kernel's (N_WAVE_PAR,) parameter row for the first ``n`` rows of ``wave``."""
     par = np.zeros(N_WAVE_PAR)
     par[WP_DEPTH] = depth
     par[WP_RAMP] = ramp
     par[WP_N] = n
+    par[WP_AMAX] = float(np.abs(wave[:n, WC_A]).sum()) if n else 0.0
     return par
 
 
 def calm_sea():
     """(wave, wave_par) of calm water: no component."""
-    return np.zeros((1, N_WAVE_COL)), wave_parameters(0)
+    wave = np.zeros((1, N_WAVE_COL))
+    return wave, wave_parameters(wave, 0)
 
 
 def build_sea(cfg, heading, g=9.81):
@@ -184,7 +186,7 @@ def build_sea(cfg, heading, g=9.81):
     if cfg.kind == "regular":
         wave = pack_components([cfg.amplitude], [2.0 * math.pi / cfg.period], [alpha0],
                                [cfg.phase], depth, g)
-        return wave, wave_parameters(1, depth, cfg.ramp)
+        return wave, wave_parameters(wave, 1, depth, cfg.ramp)
     rng = np.random.default_rng(cfg.seed)
     spectrum = spectrum_function(cfg)
     w_lo, w_hi = frequency_range(cfg)
@@ -192,7 +194,7 @@ def build_sea(cfg, heading, g=9.81):
     alpha = alpha0 + spreading_directions(cfg.spreading, cfg.components, rng)
     eps = rng.random(cfg.components) * 2.0 * math.pi
     wave = pack_components(amp, omega, alpha, eps, depth, g)
-    return wave, wave_parameters(cfg.components, depth, cfg.ramp)
+    return wave, wave_parameters(wave, cfg.components, depth, cfg.ramp)
 
 
 def frequency_range(cfg):

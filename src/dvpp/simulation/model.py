@@ -13,11 +13,14 @@ import numpy as np
 
 from dvpp.core import layout as L
 from dvpp.core.model import Model, make_scratch
+from dvpp.core.waves import WP_N
 from dvpp.elements.added_mass import appendage_added_mass
 from dvpp.elements.appendage import appendage_controls, pack_appendage
 from dvpp.elements.hull import ANGLE_MARGIN, pack_hull, table_grid
+from dvpp.elements.hull_waves import pack_hull_stations
 from dvpp.elements.mass import mass_properties
 from dvpp.elements.sail import pack_sail, pack_windage, sail_controls
+from dvpp.environment.waves import build_sea, calm_sea
 from dvpp.preprocess.lifting_line import circulation_table
 
 #: Velocity-constraint drift correction of locked DOFs [1/s].
@@ -321,6 +324,14 @@ def build_model(boat, scenario):
     # the appendages' added mass from their wetted strips (eq. 58), at rest upright on the DWL
     mp = dataclasses.replace(mp, appendage_added_mass=appendage_added_mass(
         app_par, strip, base, env.water_density, -cg[2]))
+    # waves: the added-volume stations of every hull and the sea's components
+    st_tabs = [pack_hull_stations(h, cg) for h in boat.hulls]
+    n_st = max(t.shape[0] for t in st_tabs)
+    hull_st = np.zeros((len(st_tabs), n_st, L.N_HS))
+    for i, tab in enumerate(st_tabs):
+        hull_st[i, :tab.shape[0]] = tab
+        hull_rows[i][L.H_NST] = tab.shape[0]
+    wave, wave_par = build_sea(getattr(scenario, "waves", None), scenario.heading, env.gravity)
     impulses = [[p.at, p.at + p.duration, *p.force, *p.moment]
                 for p in scenario.perturbations if p.type == "impulse"]
     model = Model(
@@ -350,6 +361,9 @@ def build_model(boat, scenario):
         ctrl_n=ctrl_n,
         impulse=np.asarray(impulses, float).reshape(-1, 8),
         dirac=dirac_table(scenario.perturbations, scenario.dofs.locked, tack),
+        hull_st=hull_st,
+        wave=wave,
+        wave_par=wave_par,
     )
     return BuiltModel(
         model=model, boat=boat, scenario=scenario, mass=mp, element_names=names,
@@ -370,3 +384,12 @@ def with_true_wind(built, tws, twa):
     scenario = built.scenario.model_copy(update={"wind": wind})
     par = _wind_par(scenario, int(built.model.wind_par[L.W_NTAB]))
     return dataclasses.replace(built, scenario=scenario, model=built.model._replace(wind_par=par))
+
+
+def calm_copy(built):
+    """A copy of ``built`` in calm water (the same boat and scenario, no wave component): the
+    equilibrium a run in waves starts from is trimmed in calm water."""
+    if built.model.wave_par[WP_N] == 0.0:
+        return built
+    wave, wave_par = calm_sea()
+    return dataclasses.replace(built, model=built.model._replace(wave=wave, wave_par=wave_par))

@@ -16,7 +16,7 @@ from dvpp.core import layout as L
 from dvpp.core.integrate import integrate
 from dvpp.equilibrium import solve_depowered, solve_equilibrium
 from dvpp.simulation.convergence import BY_STATE_NAMES, convergence_times_by_state
-from dvpp.simulation.model import control_schedule
+from dvpp.simulation.model import calm_copy, control_schedule
 from dvpp.simulation.results import make_dataset
 from dvpp.simulation.state import lock_values, state_from_attitude, z0_for_ride_height
 
@@ -66,7 +66,8 @@ def simulate(built, equilibrium=None, progress=None):
     model = built.model
     if sim.start == "equilibrium" and equilibrium is None:
         solve = solve_depowered if sc.equilibrium.adjust == "none" else solve_equilibrium
-        equilibrium = solve(built, branch=sc.equilibrium.branch,
+        # in waves, the boat is trimmed in calm water, then sails into the (ramped-in) sea
+        equilibrium = solve(calm_copy(built), branch=sc.equilibrium.branch,
                             allow_windward=sc.equilibrium.allow_windward)
     x0, base = initial_state(built, equilibrium)
     ctrl_t, ctrl_v, ctrl_n = control_schedule(base, built.control_names, sc.perturbations,

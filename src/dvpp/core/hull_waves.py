@@ -1,0 +1,71 @@
+"""Froude-Krylov load of a hull in waves by the added-volume method (numba; thesis §II.5.3).
+
+The hull is cut into its offset stations, each standing for a slice of length dx (trapezoidal
+weights). Per slice, the cumulative section area C(z) = int 2 b(z') dz' over the station's
+local height z (offsets frame, tabulated on a regular grid, dvpp.elements.hull_waves) gives
+the volume between the calm surface and the local wave surface eta (at the station's
+horizontal earth position, dvpp.core.waves):
+
+    dV = dx [C(z_w) - C(z_c)],   z_c = (0 - z_s) / c,   z_w = (eta - z_s) / c,
+
+with z_s the earth height of the station's origin and c = cos(phi) cos(theta) the vertical
+component of z_b (the section is taken as seen along its own z axis). The added (or, in a
+trough, removed) volume carries the hydrostatic force rho g dV, vertical in R0, at the station;
+its moment about the CG uses the station's position, so heave, pitch and, through the floats'
+lateral offsets, roll are loaded.
+
+This is the thesis's method: the incident-wave pressure is represented by the hydrostatic head
+of the displaced surface alone (no e^{kz} decay of the dynamic pressure with depth, i.e. the
+long-wave / shallow-draught limit; the Smith effect is left out), no horizontal Froude-Krylov
+force, and no diffraction (valid for waves short against the hull, Gerritsma 1991; growing
+error for long waves). The calm-water hull loads (dvpp.core.hull) are unchanged.
+"""
+
+from numba import njit
+
+from .layout import H_NST, HS_C0, HS_DX, HS_X, HS_Y, HS_Z, HS_ZLO, HS_ZSTEP, N_HS_Z, X0, Y0, Z0
+from .waves import WP_AMAX, elevation
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def section_area_below(hull_st, h, j, z):
+    """C(z) [m^2]: the section area of station ``j`` of hull ``h`` below its local height z."""
+    u = (z - hull_st[h, j, HS_ZLO]) / hull_st[h, j, HS_ZSTEP]
+    if u <= 0.0:
+        return 0.0
+    if u >= N_HS_Z - 1:
+        return hull_st[h, j, HS_C0 + N_HS_Z - 1]
+    i = int(u)
+    f = u - i
+    return (1.0 - f) * hull_st[h, j, HS_C0 + i] + f * hull_st[h, j, HS_C0 + i + 1]
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g, t, wave, wave_par, cs):
+    """(fx, fy, fz, mx, my, mz): the added-volume Froude-Krylov load [N, N m] of hull ``h`` in
+    Rb about the CG at time ``t`` [s] (module doc)."""
+    fx = fy = fz = mx = my = mz = 0.0
+    c = r_0b[2, 2]
+    if c < 0.1:
+        return fx, fy, fz, mx, my, mz  # beyond 84 deg of heel or trim: not defined
+    e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
+    amax = wave_par[WP_AMAX]
+    for j in range(int(hull_par[h, H_NST])):
+        rx, ry, rz = hull_st[h, j, HS_X], hull_st[h, j, HS_Y], hull_st[h, j, HS_Z]
+        z_s = x[Z0] + e0 * rx + e1 * ry + e2 * rz
+        if z_s + hull_st[h, j, HS_ZLO] * c >= amax:
+            continue  # the station's keel is above any crest
+        x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
+        y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
+        eta = elevation(wave, wave_par, x0, y0, t, cs)
+        dv = hull_st[h, j, HS_DX] * (section_area_below(hull_st, h, j, (eta - z_s) / c)
+                                     - section_area_below(hull_st, h, j, -z_s / c))
+        f = rho * g * dv
+        sx, sy, sz = f * e0, f * e1, f * e2
+        fx += sx
+        fy += sy
+        fz += sz
+        mx += ry * sz - rz * sy
+        my += rz * sx - rx * sz
+        mz += rx * sy - ry * sx
+    return fx, fy, fz, mx, my, mz
