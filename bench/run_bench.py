@@ -12,6 +12,12 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
   equilibrium_wall_s  trimming the demo scenario (flat for ride height)
   build_model_s       validating and packing the boat (hydrostatic tables included)
   compile_cold_s      first simulation in a fresh process with an empty numba cache
+  sim_300s_regular_wave_wall_s, sim_300s_irregular_100_components_wall_s
+                      300 s of the demo boat from the same trim in scenarios/head_seas.yaml
+                      (one component) and scenarios/jonswap.yaml (100 components, directional)
+  loads_eval_us_irregular_100, wave_cost_ns_per_component_point
+                      one loads evaluation in that sea (after the ramp-in) and its extra cost
+                      per wave component per evaluated point (wet strips and hull stations)
 Shared machines are noisy: compare ratios measured in one run.
 """
 
@@ -111,6 +117,62 @@ def appendage_model_figures(boat, scenario, repeat):
     return out
 
 
+# --------------------------------------------------------------------------- waves
+
+def wave_figures(boat, eq, repeat):
+    """300 s runs in regular and irregular seas from the calm trim ``eq``, and the cost of the
+    sea per component and point (kernel_figures at t = 60 s, after the ramp-in)."""
+    from numba import njit
+
+    from dvpp.core.jit import HOT_KERNEL_OPTIONS
+    from dvpp.core.loads import total_loads
+    from dvpp.run import load_case
+    from dvpp.simulation.model import build_model, calm_copy
+    from dvpp.simulation.simulate import simulate
+
+    @njit(**dict(HOT_KERNEL_OPTIONS, cache=False))
+    def loop_loads(n, t, x, u, m, scr):
+        for _ in range(n):
+            total_loads(t, x, u, m, scr, False, scr.tau)
+
+    out = {}
+    for key, name in (("sim_300s_regular_wave_wall_s", "head_seas.yaml"),
+                      ("sim_300s_irregular_100_components_wall_s", "jonswap.yaml")):
+        _, sc = load_case(BOAT, ROOT / "scenarios" / name)
+        sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(
+            update={"duration": 300.0})})
+        built = build_model(boat, sc)
+        res = simulate(built, equilibrium=eq)  # warm
+        walls = [simulate(built, equilibrium=eq).wall_time for _ in range(max(repeat // 3, 1))]
+        out[key] = statistics.median(walls)
+        out[key.replace("_wall_s", "_status")] = res.status
+    _, sc = load_case(BOAT, ROOT / "scenarios" / "jonswap.yaml")
+    built = build_model(boat, sc)
+    calm = calm_copy(built)
+    u = np.asarray(eq.controls, dtype=float)
+    x = eq.state.copy()
+    n = 5000
+    per = {}
+    for label, b in (("calm", calm), ("waves", built)):
+        scr = b.scratch()
+        loop_loads(1, 60.0, x, u, b.model, scr)
+        per[label] = 1e6 * _median_time(lambda: loop_loads(n, 60.0, x, u, b.model, scr),
+                                        repeat) / n
+    # points that evaluate the sea at this state: wet (or reachable) strips + hull stations
+    scr = built.scratch()
+    total_loads(60.0, x, u, built.model, scr, True, scr.tau)
+    n_app = built.n_app
+    n_wet = int(np.count_nonzero(scr.strip_load[:, 2] > 0.0))
+    n_comp = int(built.model.wave_par[2])
+    out["loads_eval_us_irregular_100"] = per["waves"]
+    out["loads_eval_us_calm_same_state"] = per["calm"]
+    out["wave_wet_strips_at_trim"] = n_wet
+    out["wave_cost_ns_per_component_point"] = (1e3 * (per["waves"] - per["calm"])
+                                               / (n_comp * max(n_wet, 1)))
+    out["wave_n_appendages"] = n_app
+    return out
+
+
 def cold_compile_seconds():
     """Wall time of a first simulation in a fresh process with an empty numba cache."""
     code = ("import time; t = time.perf_counter(); from dvpp.run import run_simulation; "
@@ -155,6 +217,7 @@ def main():
         "build_model_s": build_s,
         **kernel_figures(built, eq, args.repeat),
         **appendage_model_figures(boat, scenario, args.repeat),
+        **wave_figures(boat, eq, args.repeat),
         "compile_cold_s": cold_compile_seconds(),
         "machine": {"python": platform.python_version(), "processor": platform.machine(),
                     "cpus": os.cpu_count()},

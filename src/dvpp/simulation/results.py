@@ -13,6 +13,7 @@ import xarray as xr
 
 import dvpp
 from dvpp.core import layout as L
+from dvpp.core.waves import WP_N, sea_at
 from dvpp.simulation.state import readable_states
 
 STATES = [
@@ -38,9 +39,10 @@ DERIVED = {
 }
 CONTROL_UNITS = {"rake": "rad", "rudder_angle": "rad", "extension": "1", "flat": "1", "reef": "1"}
 DIAG_NAMES = {
-    "hull": [("volume", "m^3"), ("wetted_area", "m^2"), ("immersion", "m"), ("froude", "1")],
+    "hull": [("volume", "m^3"), ("wetted_area", "m^2"), ("immersion", "m"), ("froude", "1"),
+             ("wave_elevation", "m")],
     "appendage": [("wetted_area", "m^2"), ("aoa", "rad"), ("sideslip_eff", "rad"),
-                  ("aoa_eff", "rad")],
+                  ("aoa_eff", "rad"), ("immersion", "m")],
     "sail": [("awa", "rad"), ("aws", "m/s"), ("cl", "1"), ("cd", "1")],
 }
 
@@ -50,6 +52,19 @@ def config_hash(boat, scenario):
     blob = json.dumps([boat.model_dump(mode="json"), scenario.model_dump(mode="json")],
                       sort_keys=True, default=str)
     return hashlib.sha256(blob.encode()).hexdigest()
+
+
+def wave_elevation_at_cg(model, t, x):
+    """Surface elevation [m] at the CG's horizontal earth position for each recorded row."""
+    out = np.zeros(len(t))
+    if model.wave_par[WP_N] == 0.0:
+        return out
+    cs = np.zeros((model.wave.shape[0], 2))
+    sea = np.zeros(8)
+    for i in range(len(t)):
+        sea_at(model.wave, model.wave_par, x[i, L.X0], x[i, L.Y0], 0.0, t[i], cs, sea)
+        out[i] = sea[0]
+    return out
 
 
 def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
@@ -85,6 +100,10 @@ def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
             continue
         for k, (dname, unit) in enumerate(DIAG_NAMES[kind]):
             data[f"{kind}_{dname}"] = (("time", dim), diag[:, idx, k], {"units": unit})
+    data["wave_elevation_cg"] = ("time", wave_elevation_at_cg(built.model, t, x),
+                                 {"units": "m", "frame": "R0",
+                                  "long_name": "surface elevation above the calm surface at the "
+                                               "CG's horizontal position (0 in calm water)"})
     data["control_value"] = (("time", "control"), ctrl,
                              {"units": "see control_units", "long_name": "control values"})
     coords = {

@@ -56,9 +56,41 @@ def plot_element_loads(ds, path):
     plt.close(fig)
 
 
+def in_waves(ds):
+    """True if the run had waves (a non-zero surface elevation at the CG)."""
+    return "wave_elevation_cg" in ds and bool(np.nanmax(np.abs(ds["wave_elevation_cg"].values),
+                                                        initial=0.0) > 0.0)
+
+
+def plot_waves(ds, path):
+    """Surface elevation at the CG, the boat's heave and each appendage's immersion [m]."""
+    fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    t = ds["time"].values
+    axes[0].plot(t, ds["wave_elevation_cg"].values, lw=1.0, label="surface elevation at the CG")
+    axes[0].plot(t, ds["z0"].values - ds["z0"].values[0], lw=1.0,
+                 label="heave z0 - z0(0)")
+    axes[0].set_ylabel("[m]")
+    axes[0].legend(fontsize=7)
+    if "appendage_immersion" in ds:
+        for a, name in enumerate(ds["appendage"].values):
+            axes[1].plot(t, ds["appendage_immersion"].values[:, a], lw=1.0, label=str(name))
+        axes[1].legend(fontsize=7, ncol=3)
+    axes[1].set_ylabel("immersion below the local surface [m]")
+    axes[1].set_xlabel("time [s]")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
 def write_plots(ds, out_dir):
-    """Write motions.png and element_loads.png into ``out_dir``; return the paths."""
+    """Write motions.png and element_loads.png (and waves.png for a run in waves) into
+    ``out_dir``; return the paths."""
     paths = [out_dir / "motions.png", out_dir / "element_loads.png"]
     plot_motions(ds, paths[0])
     plot_element_loads(ds, paths[1])
+    if in_waves(ds):
+        paths.append(out_dir / "waves.png")
+        plot_waves(ds, paths[-1])
     return paths
