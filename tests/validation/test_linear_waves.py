@@ -196,3 +196,28 @@ def test_cos2s_spreading_moments():
     # circular spread sigma^2 = 2 (1 - r1), r1 = s / (s + 1) for cos-2s (Kuik et al. 1988)
     r1 = np.mean(np.cos(th))
     assert r1 == pytest.approx(s / (s + 1), rel=0.01)
+
+
+def test_elevation_step_matches_direct_evaluation():
+    """The phasor stepping along equally and unequally spaced points (used for strips and
+    hull stations) gives the directly evaluated elevation to round-off (1e-12 m)."""
+    from dvpp.core.waves import elevation, elevation_step
+
+    rng = np.random.default_rng(5)
+    n = 60
+    omega = rng.uniform(0.4, 2.5, n)
+    wave = pack_components(rng.uniform(0.01, 0.1, n), omega, rng.uniform(-3, 3, n),
+                           rng.uniform(0, 6.3, n), 30.0)
+    par = wave_parameters(wave, n, 30.0, 0.0)
+    cs = np.zeros((n, 4))
+    ref = np.zeros((n, 4))
+    t = 12.3
+    pts = [(1.0, 2.0), (1.6, 2.4), (2.2, 2.8), (2.8, 3.2), (3.0, 5.0), (3.2, 7.0), (3.4, 9.0)]
+    elevation(wave, par, *pts[0], t, cs)
+    step = None
+    for (xa, ya), (xb, yb) in zip(pts, pts[1:]):
+        d = (round(xb - xa, 12), round(yb - ya, 12))
+        eta = elevation_step(wave, par, xb - xa, yb - ya, t, cs, d == step)
+        step = d
+        assert eta == pytest.approx(elevation(wave, par, xb, yb, t, ref), abs=1e-12)
+        np.testing.assert_allclose(cs[:, :2], ref[:, :2], atol=1e-12)

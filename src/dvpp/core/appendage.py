@@ -41,7 +41,7 @@ from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_D
                      S_CY, S_CZ, S_DS, S_KI, S_NX, S_NY, S_NZ, S_SLOPE, S_SX, S_SY, S_SZ,
                      S_THICK, S_X, S_Y, S_Z)
 from .lifting_line import lifting_line_forces
-from .wetting import (has_waves, section_flow, strip_elevation, water_motion_b,
+from .wetting import (chained_elevation, has_waves, section_flow, water_motion_b,
                       wave_inertia_force, wetted_part)
 
 
@@ -178,8 +178,11 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
     i_ref = int(app_par[a, A_REF])
     waves = has_waves(wave_par)
     depth_max = 0.0
+    chain = (-1, 0.0, 0.0, 0.0, 0.0)
     for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
-        eta = strip_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs) if waves else 0.0
+        eta = 0.0
+        if waves:
+            eta, chain = chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain)
         wet, rx, ry, rz, outside, frac, piercing, z_rel = wetted_part(
             i, x, geo, strips, e0, e1, e2, retracted, l_first, eta)
         if not wet:

@@ -21,10 +21,14 @@ force, and no diffraction (valid for waves short against the hull, Gerritsma 199
 error for long waves). The calm-water hull loads (dvpp.core.hull) are unchanged.
 """
 
+import math
+
 from numba import njit
 
 from .layout import H_NST, HS_C0, HS_DX, HS_X, HS_Y, HS_Z, HS_ZLO, HS_ZSTEP, N_HS_Z, X0, Y0, Z0
-from .waves import WP_AMAX, elevation
+from .waves import WP_AMAX, elevation, elevation_step
+
+STEP_TOL = 1e-9  # [m] two steps between stations closer than this are the same step
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -50,14 +54,25 @@ def hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g, t, wave, wave_par, cs
         return fx, fy, fz, mx, my, mz  # beyond 84 deg of heel or trim: not defined
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
     amax = wave_par[WP_AMAX]
+    j_prev = -1  # last station whose phases are in cs (stations along x_b: dx only)
+    step = math.nan
     for j in range(int(hull_par[h, H_NST])):
         rx, ry, rz = hull_st[h, j, HS_X], hull_st[h, j, HS_Y], hull_st[h, j, HS_Z]
         z_s = x[Z0] + e0 * rx + e1 * ry + e2 * rz
         if z_s + hull_st[h, j, HS_ZLO] * c >= amax:
+            j_prev = -1
             continue  # the station's keel is above any crest
-        x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
-        y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
-        eta = elevation(wave, wave_par, x0, y0, t, cs)
+        if j_prev < 0:
+            x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
+            y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
+            eta = elevation(wave, wave_par, x0, y0, t, cs)
+            step = math.nan
+        else:
+            dx = rx - hull_st[h, j_prev, HS_X]
+            same = abs(dx - step) < STEP_TOL
+            eta = elevation_step(wave, wave_par, r_0b[0, 0] * dx, r_0b[1, 0] * dx, t, cs, same)
+            step = dx
+        j_prev = j
         dv = hull_st[h, j, HS_DX] * (section_area_below(hull_st, h, j, (eta - z_s) / c)
                                      - section_area_below(hull_st, h, j, -z_s / c))
         f = rho * g * dv

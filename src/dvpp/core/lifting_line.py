@@ -54,7 +54,7 @@ from .layout import (A_A0, A_CD0, A_CD2, A_CREF, A_FS, A_NSNODE, A_NSTRIP, A_SPR
                      A_STALL_W, A_STRIP0, FS_AUTO, FS_NEGATIVE, FS_NONE, FS_WALL, LD_ALPHA,
                      LD_CCN, LD_GAMMA, LD_WET, N_LL_K, S_ALONG, S_AREA, S_CHORD, S_DS, S_THICK, U,
                      V, W, Z0)
-from .wetting import (has_waves, section_flow, strip_elevation, water_motion_b,
+from .wetting import (chained_elevation, has_waves, section_flow, water_motion_b,
                       wave_inertia_force, wetted_part)
 
 F_LO = 0.5  # chord Froude number below which the free surface is a rigid wall [-]
@@ -129,10 +129,12 @@ def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw
     mode = int(app_par[a, A_FS])
     c_ref = app_par[a, A_CREF]
     waves = has_waves(wave_par)
+    chain = (-1, 0.0, 0.0, 0.0, 0.0)
     # 1. start of the wetted part along the first panel
     z_c = x[Z0] + e0 * geo[s0, 0] + e1 * geo[s0, 1] + e2 * geo[s0, 2]
     if waves:
-        z_c -= strip_elevation(s0, x, r_0b, geo, strips, t, wave, wave_par, cs)
+        eta0, chain = chained_elevation(s0, x, r_0b, geo, strips, t, wave, wave_par, cs, chain)
+        z_c -= eta0
     dz_ds = e0 * geo[s0, 9] + e1 * geo[s0, 10] + e2 * geo[s0, 11]
     along0 = strips[s0, S_ALONG]
     if dz_ds < -1e-9:
@@ -150,7 +152,9 @@ def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw
         sw[15, i] = 0.0
         sw[6, i] = 0.0  # wet area: 0 marks a dry strip
         sw[12, i] = 0.0  # lattice input
-        eta = strip_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs) if waves else 0.0
+        eta = 0.0
+        if waves:
+            eta, chain = chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain)
         wet, rx, ry, rz, outside, frac, piercing, z_mid = wetted_part(
             i, x, geo, strips, e0, e1, e2, retracted, l_first, eta)
         if not wet:

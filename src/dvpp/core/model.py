@@ -70,7 +70,7 @@ Scratch = namedtuple(
         "x_stage",  # (N_STATE,) state at an RK4 stage
         "k",  # (N_STATE,) slope of the current RK4 stage
         "k_sum",  # (N_STATE,) weighted sum of the RK4 slopes
-        "wave_cs",  # (max(n_comp, 1), 2) cos and sin of each wave component's phase
+        "wave_cs",  # (max(n_comp, 1), 4) cos, sin of each wave component's phase and step
     ],
 )
 
@@ -105,5 +105,5 @@ def make_scratch(model):
         x_stage=np.zeros(N_STATE),
         k=np.zeros(N_STATE),
         k_sum=np.zeros(N_STATE),
-        wave_cs=np.zeros((max(model.wave.shape[0], 1), 2)),
+        wave_cs=np.zeros((max(model.wave.shape[0], 1), 4)),
     )

@@ -30,7 +30,9 @@ ramp's own time derivative is not added to the accelerations.
 
 The kinematics are evaluated in two passes so that each component costs one cos/sin pair and
 one exp per point: :func:`elevation` stores cos theta and sin theta of every component in the
-scratch ``cs`` (n_comp, 2) and :func:`kinematics` reuses them at the stretched height.
+scratch ``cs`` (n_comp, 4: phases, then the phasor of the last step) and :func:`kinematics`
+reuses them at the stretched height; along equally spaced points :func:`elevation_step`
+replaces the cos/sin pair by a complex multiplication.
 With no component (``wave_par[WP_N] == 0``) nothing is evaluated and callers keep the
 calm-water path bit for bit.
 """
@@ -74,6 +76,33 @@ def elevation(wave, wave_par, x0, y0, t, cs):
                  - wave[j, WC_OMEGA] * t + wave[j, WC_EPS])
         c = math.cos(theta)
         s = math.sin(theta)
+        cs[j, 0] = c
+        cs[j, 1] = s
+        eta += wave[j, WC_A] * c
+    return ramp * eta
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def elevation_step(wave, wave_par, dx0, dy0, t, cs, same_step):
+    """eta [m] at the point (dx0, dy0) [m, R0] from the one ``cs`` holds the phases of.
+
+    The phases are advanced by complex multiplication: by the step's phasor
+    e^{i k (dx0 cos alpha + dy0 sin alpha)}, computed into cs[:, 2:4] unless ``same_step``
+    (the step is the one of the previous call: points equally spaced along a line, such as
+    the strips of one panel or the stations of one hull, cost one multiplication each instead
+    of a cos/sin pair). Exact up to rounding (a few 1e-16 per step).
+    """
+    n = int(wave_par[WP_N])
+    ramp = ramp_factor(t, wave_par)
+    eta = 0.0
+    for j in range(n):
+        if not same_step:
+            dth = wave[j, WC_K] * (dx0 * wave[j, WC_CX] + dy0 * wave[j, WC_CY])
+            cs[j, 2] = math.cos(dth)
+            cs[j, 3] = math.sin(dth)
+        c0, s0 = cs[j, 0], cs[j, 1]
+        c = c0 * cs[j, 2] - s0 * cs[j, 3]
+        s = s0 * cs[j, 2] + c0 * cs[j, 3]
         cs[j, 0] = c
         cs[j, 1] = s
         eta += wave[j, WC_A] * c

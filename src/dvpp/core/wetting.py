@@ -18,32 +18,49 @@ import math
 from numba import njit
 
 from .layout import (P, Q, R, S_ALONG, S_CHORD, S_DS, S_THICK, U, V, W, X0, Y0, Z0)
-from .waves import WP_AMAX, WP_N, elevation, kinematics
+from .waves import WP_AMAX, WP_N, elevation, elevation_step, kinematics
+
+STEP_TOL = 1e-9  # [m] two steps between strips closer than this are the same step
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def strip_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs):
-    """Surface elevation eta [m] above the centre of strip ``i`` (earth horizontal position).
+def chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain):
+    """(eta, chain'): the surface elevation eta [m] above the centre of strip ``i`` (earth
+    horizontal position), along the strips of one appendage, reusing the phases of the
+    previous strip (dvpp.core.waves.elevation_step) when the strips are equally spaced.
 
     0 when the strip cannot reach the water, whatever the waves (its lowest end above the
     sum of the amplitudes): the strip is then dry in :func:`wetted_part` without evaluating
-    the sea. ``cs`` then keeps the phases of the previous evaluation.
-    """
+    the sea. ``chain`` = (i_prev, eta_prev, sx, sy, sz): the last strip evaluated (-1:
+    none, the phases in ``cs`` are not usable), its elevation and the last step [m, Rb]."""
+    i_prev, eta_prev, sx, sy, sz = chain
     rx, ry, rz = geo[i, 0], geo[i, 1], geo[i, 2]
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
     z_mid = x[Z0] + e0 * rx + e1 * ry + e2 * rz
     half = abs(0.5 * strips[i, S_DS] * (e0 * geo[i, 9] + e1 * geo[i, 10] + e2 * geo[i, 11]))
     if z_mid - half >= wave_par[WP_AMAX]:
-        return 0.0
-    x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
-    y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
-    return elevation(wave, wave_par, x0, y0, t, cs)
+        return 0.0, (-1, 0.0, 0.0, 0.0, 0.0)  # out of reach: the phases are not advanced
+    if i_prev == i:
+        return eta_prev, chain
+    if i_prev < 0:
+        x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
+        y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
+        eta = elevation(wave, wave_par, x0, y0, t, cs)
+        return eta, (i, eta, math.nan, 0.0, 0.0)
+    dx, dy, dz = rx - geo[i_prev, 0], ry - geo[i_prev, 1], rz - geo[i_prev, 2]
+    same = abs(dx - sx) < STEP_TOL and abs(dy - sy) < STEP_TOL and abs(dz - sz) < STEP_TOL
+    dx0 = r_0b[0, 0] * dx + r_0b[0, 1] * dy + r_0b[0, 2] * dz
+    dy0 = r_0b[1, 0] * dx + r_0b[1, 1] * dy + r_0b[1, 2] * dz
+    eta = elevation_step(wave, wave_par, dx0, dy0, t, cs, same)
+    if same:
+        return eta, (i, eta, sx, sy, sz)
+    return eta, (i, eta, dx, dy, dz)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
 def water_motion_b(x, r_0b, rx, ry, rz, eta, t, wave, wave_par, cs):
     """(u, v, w, ax, ay, az) [m/s, m/s^2] of the water in Rb at the point r [m, Rb] below the
-    local surface eta [m]; ``cs`` as left by :func:`strip_elevation` for that strip."""
+    local surface eta [m]; ``cs`` as left by :func:`chained_elevation` for that strip."""
     z0 = x[Z0] + r_0b[2, 0] * rx + r_0b[2, 1] * ry + r_0b[2, 2] * rz
     u, v, w, ax, ay, az, _ = kinematics(wave, wave_par, z0, eta, t, cs)
     # R0 -> Rb: the transpose of r_0b
