@@ -152,8 +152,7 @@ def test_pm_moments():
 def test_realised_hs_and_seed():
     """A 100-component realisation of JONSWAP Hs 2 m, Tp 8 s, sampled for 3 h at 2 Hz: 4 std(eta)
     within 3 % of Hs (DNV-RP-C205: Hs = 4 sqrt(m0); a 3 h record of ~1700 waves has a
-    sampling scatter of sqrt(m0) of about 1 %, and the equal-energy discretisation drops 0.2 %
-    of the energy in the tails). Same seed -> the same sea bit for bit, another seed differs."""
+    sampling scatter of sqrt(m0) of about 1 %; the discretisation keeps m0 exactly). Same seed -> the same sea bit for bit, another seed differs."""
     hs, tp = 2.0, 8.0
     wp = 2 * math.pi / tp
 

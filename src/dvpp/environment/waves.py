@@ -14,7 +14,8 @@ packed component array of the environment kernel (dvpp.core.waves): one row per 
 * **Frequency discretisation**: the band holding the spectrum's energy between its 0.1 % and
   99.9 % points (quadrature on a fine grid) is cut into N bins of *equal energy*; each
   component takes a frequency drawn uniformly at random within its bin (seeded) and the
-  amplitude A = sqrt(2 m0 / N) of its bin's energy. The frequencies are irregular, so the
+  amplitude A = sqrt(2 m0 / N), m0 the whole spectrum's variance (so the sea's variance is
+  exact; the 0.1 % tails are carried by the end bins). The frequencies are irregular, so the
   realisation does not repeat over any run length (a uniform spacing d omega would repeat after
   2 pi / d omega), and every component carries the same energy, so no component is wasted in the
   tails.
