@@ -184,3 +184,57 @@ def test_appendages_in_a_very_long_wave(demo):
     assert diag_c[app, 4].max() > 0.5  # the foils are in the water
     # the surface elevation diagnostic of the hulls is the crest
     np.testing.assert_allclose(diag_w[:n_hull, 4], amp, rtol=1e-3)
+
+
+def _pressure_fk(boat, built, x, t):
+    from dvpp.elements.hull_waves import hull_panels, pressure_loads
+    from dvpp.elements.mass import mass_properties
+    from dvpp.environment.waves import calm_sea
+
+    cg = mass_properties(boat).cg_design
+    c, a = hull_panels(boat.hulls[0], cg, n_x=60, n_z=150)
+    fw, mw = pressure_loads(c, a, x, t, built.model.wave, built.model.wave_par)
+    fc, mc = pressure_loads(c, a, x, t, *calm_sea())
+    return fw - fc, mw - mc, fc
+
+
+def test_pressure_integration_calm_buoyancy(tmp_path):
+    """The panel integration of the hydrostatic pressure is the box's buoyancy rho g L B T
+    (Archimedes; 0.5 % for the waterline cut of the panels)."""
+    boat = _box_boat(tmp_path)
+    built = build_model(boat, _box_scenario(_regular(0.1, 100.0, 0.0)))
+    x = np.zeros(L.N_STATE)
+    x[L.Z0] = -0.3  # draught 0.6 m
+    _, _, fc = _pressure_fk(boat, built, x, 0.0)
+    assert fc[2] == pytest.approx(RHO * G * 10.0 * 2.0 * 0.6, rel=5e-3)
+    assert abs(fc[0]) < 1e-6 * fc[2] and abs(fc[1]) < 1e-6 * fc[2]
+
+
+@pytest.mark.parametrize("lam, phase_x", [(2000.0, 0.0), (60.0, 0.0), (60.0, 12.0)])
+def test_two_hull_fk_methods(tmp_path, lam, phase_x):
+    """Added volumes (kernel) against pressure integration (elements.hull_waves) on a box of
+    draught T = 0.6 m. Long waves: the same heave force and pitch moment (1 %, the panels'
+    waterline cut). Shorter waves (lambda = 6 L): the pressure integration carries the decay of
+    the dynamic pressure with depth that the added volumes leave out (Smith effect). On a
+    wall-sided box only the bottom carries vertical pressure, rho g (T + eta e^{-k(T + eta)})
+    with Wheeler stretching, so the heave-force ratio to the added-volume rho g B int eta dx
+    lies between e^{-k(T + A)} and 1 (linear theory: e^{-kT}; Newman 1977 §6.17)."""
+    boat = _box_boat(tmp_path)
+    amp = 0.2
+    k = 2 * math.pi / lam
+    built = build_model(boat, _box_scenario(_regular(amp, lam, 0.0)))
+    calm = calm_copy(built)
+    x = np.zeros(L.N_STATE)
+    x[L.Z0] = -0.3
+    x[L.X0] = phase_x
+    ctrl = built.control_base
+    _, elem_w, _ = _loads(built, 0.0, x, ctrl)
+    _, elem_c, _ = _loads(calm, 0.0, x, ctrl)
+    fk_av = elem_w[0] - elem_c[0]
+    f_p, m_p, _ = _pressure_fk(boat, built, x, 0.0)
+    if lam > 1000.0:
+        assert f_p[2] == pytest.approx(fk_av[2], rel=1e-2)
+    else:
+        ratio = f_p[2] / fk_av[2]
+        assert math.exp(-k * (0.6 + amp)) * 0.99 < ratio < 1.0
+        assert m_p[1] * fk_av[4] > 0.0  # pitch moments of the same sign

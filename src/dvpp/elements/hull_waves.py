@@ -48,3 +48,95 @@ def pack_hull_stations(hull, cg_design):
         out[j, HS_ZSTEP] = (z_hi - z_lo) / (N_HS_Z - 1)
         out[j, HS_C0:HS_C0 + N_HS_Z] = cumulative_section_area(s.z, s.half_breadth, z_grid)
     return out
+
+
+# --------------------------------------------------------------------------- pressure integration
+
+def hull_panels(hull, cg_design, n_x=80, n_z=120):
+    """Quadrilateral panels of the hull surface from its offsets, in Rb about ``cg_design``.
+
+    Returns (centres (n, 3) [m], area vectors (n, 3) [m^2], normals pointing out of the hull,
+    |a| = the panel area). The surface is resampled to ``n_x`` sections between the end
+    stations and ``n_z`` heights (half-breadths linear between offset points, 0 outside a
+    station's z range); both sides, the flat bottom of a section whose lowest point has a
+    breadth, and the end sections' flat caps (a square transom or bow).
+    """
+    stations = sorted(hull.stations, key=lambda s: s.x)
+    xs = np.array([s.x for s in stations], float)
+    z_lo = min(float(np.min(s.z)) for s in stations)
+    z_hi = max(float(np.max(s.z)) for s in stations)
+    xg = np.linspace(xs[0], xs[-1], n_x + 1)
+    zg = np.linspace(z_lo, z_hi, n_z + 1)
+    hb_st = np.zeros((len(stations), n_z + 1))
+    for j, s in enumerate(stations):
+        z = np.asarray(s.z, float)
+        hb = np.interp(zg, z, np.asarray(s.half_breadth, float))
+        hb[(zg < z[0] - 1e-12) | (zg > z[-1] + 1e-12)] = 0.0
+        hb_st[j] = hb
+    hb = np.array([np.interp(x, xs, hb_st[:, k]) for x in xg for k in range(n_z + 1)])
+    hb = hb.reshape(n_x + 1, n_z + 1)
+    pos = np.asarray(hull.position, float) - np.asarray(cg_design, float)
+    centres, areas = [], []
+
+    def quad(p, outward=-1.0):
+        # p: (4, 3) corners in order; area vector by the diagonals' cross product, turned out
+        # of the hull (the side and bottom corners below run the other way round)
+        a = outward * 0.5 * np.cross(p[2] - p[0], p[3] - p[1])
+        centres.append(p.mean(axis=0) + pos)
+        areas.append(a)
+
+    for i in range(n_x):
+        for k in range(n_z):
+            for side in (1.0, -1.0):
+                p = np.array([[xg[i], side * hb[i, k], zg[k]], [xg[i + 1], side * hb[i + 1, k], zg[k]],
+                              [xg[i + 1], side * hb[i + 1, k + 1], zg[k + 1]],
+                              [xg[i], side * hb[i, k + 1], zg[k + 1]]])
+                if side < 0.0:
+                    p = p[::-1]
+                quad(p)
+        # flat bottom under a section whose lowest height has a breadth
+        if hb[i, 0] > 0.0 or hb[i + 1, 0] > 0.0:
+            quad(np.array([[xg[i], -hb[i, 0], zg[0]], [xg[i + 1], -hb[i + 1, 0], zg[0]],
+                           [xg[i + 1], hb[i + 1, 0], zg[0]], [xg[i], hb[i, 0], zg[0]]]))
+    for i, sign in ((0, -1.0), (n_x, 1.0)):  # end caps, outward normal along -x / +x
+        for k in range(n_z):
+            p = np.array([[xg[i], -hb[i, k], zg[k]], [xg[i], hb[i, k], zg[k]],
+                          [xg[i], hb[i, k + 1], zg[k + 1]], [xg[i], -hb[i, k + 1], zg[k + 1]]])
+            if sign < 0.0:
+                p = p[::-1]
+            quad(p, 1.0)
+    c, a = np.array(centres), np.array(areas)
+    keep = np.linalg.norm(a, axis=1) > 0.0
+    return c[keep], a[keep]
+
+
+def pressure_loads(centres_b, areas_b, x, t, wave, wave_par, rho=1025.0, g=9.81):
+    """(F, M) [N, N m] in Rb about the CG of the incident-wave pressure on the hull panels.
+
+    The pressure of the undisturbed incident wave, p = rho g (-z0 + p_D/(rho g)) with the
+    Wheeler-stretched dynamic pressure of dvpp.core.waves, integrated over the panels whose
+    centre is below the local surface (F = -sum p a). In calm water this is the buoyancy of the
+    immersed hull; the difference with the calm-water value is the Froude-Krylov load, in all
+    6 DOF and with the decay of the dynamic pressure with depth, to compare with the
+    added-volume method (dvpp.core.hull_waves). A validation tool: it is not in the time loop.
+    """
+    from dvpp.core.frames import rotation_zyx
+    from dvpp.core.layout import PHI, PSI, THETA, X0, Y0, Z0
+    from dvpp.core.waves import sea_at
+
+    r = np.zeros((3, 3))
+    rotation_zyx(x[PHI], x[THETA], x[PSI], r)
+    p0 = centres_b @ r.T + np.array([x[X0], x[Y0], x[Z0]])
+    cs = np.zeros((max(wave.shape[0], 1), 4))
+    out = np.zeros(8)
+    f = np.zeros(3)
+    m = np.zeros(3)
+    for c_b, a_b, (px, py, pz) in zip(centres_b, areas_b, p0):
+        sea_at(wave, wave_par, px, py, pz, t, cs, out)
+        if pz >= out[0]:
+            continue  # above the local surface
+        p = rho * g * (-pz + out[7])
+        df = -p * a_b
+        f += df
+        m += np.cross(c_b, df)
+    return f, m
