@@ -237,4 +237,5 @@ def test_two_hull_fk_methods(tmp_path, lam, phase_x):
     else:
         ratio = f_p[2] / fk_av[2]
         assert math.exp(-k * (0.6 + amp)) * 0.99 < ratio < 1.0
-        assert m_p[1] * fk_av[4] > 0.0  # pitch moments of the same sign
+        if phase_x != 0.0:  # (with the crest over the CG the pitch moment vanishes)
+            assert 0.5 < m_p[1] / fk_av[4] < 1.0  # the same sign, reduced by the decay
