@@ -220,3 +220,26 @@ def test_elevation_step_matches_direct_evaluation():
         step = d
         assert eta == pytest.approx(elevation(wave, par, xb, yb, t, ref), abs=1e-12)
         np.testing.assert_allclose(cs[:, :2], ref[:, :2], atol=1e-12)
+
+
+def test_sin_cos_against_libm():
+    """The kernel's polynomial sin/cos within 3e-16 of libm for phases up to 1e6 rad (a
+    300 s run at 40 kn in 1 s waves reaches about 3e4 rad)."""
+    from numba import njit
+
+    from dvpp.core.waves import sin_cos
+
+    @njit
+    def worst(xs):
+        e = 0.0
+        for x in xs:
+            s, c = sin_cos(x)
+            e = max(e, abs(s - math.sin(x)), abs(c - math.cos(x)))
+        return e
+
+    rng = np.random.default_rng(2)
+    for lim in (4.0, 1e3, 1e6):
+        assert worst(rng.uniform(-lim, lim, 200000)) < 3e-16
+    # the quadrant boundaries
+    edges = np.array([j * math.pi / 4 for j in range(-40, 41)])
+    assert worst(np.concatenate([edges, np.nextafter(edges, 10), np.nextafter(edges, -10)])) < 3e-16
