@@ -4,8 +4,9 @@
 * Encounter (eq. 38-40): omega_e = omega - k V_b cos mu (deep water: omega - omega^2 V_b cos mu
   / g), T_e = 2 pi / |omega_e|; omega_e < 0 when the boat overtakes following waves
   (the encounter period is then reported positive, and omega_e keeps its sign).
-* delta = zeta_0 |omega_e| / V_b (§II.4.5, the wave velocity amplitude to boat speed ratio
-  that scales the angle-of-attack changes of eq. 63-66).
+* delta = zeta_0 |omega_e| / V_b (§II.4.5, the thesis's wave velocity amplitude to boat speed
+  ratio that scales the angle-of-attack changes of eq. 63-66; the orbital velocity of linear
+  theory is zeta_0 omega e^{kz}, with the wave frequency: docs/models.md §11.4).
 * Wave-form parameter gamma = |omega_e| V_b / g (eq. 43) and omega_lim = g / (4 V_b), the
   oscillation frequency at gamma = 1/4 (§II.3.3: 0.159 rad/s at 30 kn).
 * Radiated-wave numbers of an oscillating source at omega_e (eq. 48-49):
