@@ -13,6 +13,7 @@ import xarray as xr
 
 import dvpp
 from dvpp.core import layout as L
+from dvpp.core.waves import WP_N, sea_at
 from dvpp.simulation.state import readable_states
 
 STATES = [
@@ -43,11 +44,15 @@ DIAG_NAMES = {
     "hull": [("volume", "m^3", "none", "immersed volume"),
              ("wetted_area", "m^2", "none", "wetted area"),
              ("immersion", "m", "R0", "immersion depth below the calm surface"),
-             ("froude", "1", "none", "Froude number on the waterline length")],
+             ("froude", "1", "none", "Froude number on the waterline length"),
+             ("wave_elevation", "m", "R0", "surface elevation above the calm surface at the "
+              "hull table origin (0 in calm water)")],
     "appendage": [("wetted_area", "m^2", "none", "wetted area"),
                   ("aoa", "rad", "Re", "area-weighted angle of attack of the wet strips"),
                   ("sideslip_eff", "rad", "Re", "effective sideslip of the inflow"),
-                  ("aoa_eff", "rad", "Re", "effective angle of attack of the inflow")],
+                  ("aoa_eff", "rad", "Re", "effective angle of attack of the inflow"),
+                  ("immersion", "m", "R0", "depth of the deepest wet point below the local "
+                   "surface (0 when dry)")],
     "sail": [("awa", "rad", "Rb", "apparent wind angle at the CE (mast-normal plane)"),
              ("aws", "m/s", "Rb", "apparent wind speed at the CE"),
              ("cl", "1", "none", "lift coefficient"),
@@ -60,6 +65,19 @@ def config_hash(boat, scenario):
     blob = json.dumps([boat.model_dump(mode="json"), scenario.model_dump(mode="json")],
                       sort_keys=True, default=str)
     return hashlib.sha256(blob.encode()).hexdigest()
+
+
+def wave_elevation_at_cg(model, t, x):
+    """Surface elevation [m] at the CG's horizontal earth position for each recorded row."""
+    out = np.zeros(len(t))
+    if model.wave_par[WP_N] == 0.0:
+        return out
+    cs = np.zeros((model.wave.shape[0], 2))
+    sea = np.zeros(8)
+    for i in range(len(t)):
+        sea_at(model.wave, model.wave_par, x[i, L.X0], x[i, L.Y0], 0.0, t[i], cs, sea)
+        out[i] = sea[0]
+    return out
 
 
 def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
@@ -96,6 +114,10 @@ def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
         for k, (dname, unit, frame, long) in enumerate(DIAG_NAMES[kind]):
             data[f"{kind}_{dname}"] = (("time", dim), diag[:, idx, k],
                                        {"units": unit, "frame": frame, "long_name": long})
+    data["wave_elevation_cg"] = ("time", wave_elevation_at_cg(built.model, t, x),
+                                 {"units": "m", "frame": "R0",
+                                  "long_name": "surface elevation above the calm surface at the "
+                                               "CG's horizontal position (0 in calm water)"})
     data["control_value"] = (("time", "control"), ctrl,
                              {"units": "see control_units", "frame": "none",
                               "long_name": "control values (rake, rudder angle [rad]; "
