@@ -191,7 +191,9 @@ def output_figures(built, eq, repeat):
         "sim_300s_wall_stop_check_s": med(stop_walls),
         "stop_check_over_none": med(stop_walls) / med(walls),
     }
-# --------------------------------------------------------------------------- waves
+
+
+# --- waves (scenarios/head_seas.yaml, scenarios/jonswap.yaml) ------------------------------
 
 def wave_figures(boat, eq, repeat):
     """300 s runs in regular and irregular seas from the calm trim ``eq``, and the cost of the
