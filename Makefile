@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench install clean
+.PHONY: demo test bench install clean studies studies-fresh studies-report
 
 # (Re)create the virtual environment when it is missing or pyproject.toml changed.
 $(STAMP): pyproject.toml
@@ -29,3 +29,16 @@ bench: $(STAMP)
 clean:
 	rm -rf demo-output out bench/results.json .pytest_cache
 	find . -name __pycache__ -prune -exec rm -rf {} +
+
+# Thesis Part III stability studies (studies/*.yaml, Fig. 29-37) into studies-output/<name>/;
+# an existing output is resumed; studies-fresh re-runs everything (after a physics change);
+# studies-report prints the tables that docs/stability-report.md quotes.
+studies: $(STAMP)
+	$(PY) studies/run_all.py --workers 2 --out studies-output
+
+studies-fresh: $(STAMP)
+	$(PY) studies/run_all.py --workers 2 --out studies-output --fresh
+
+studies-report: $(STAMP)
+	$(PY) studies/report_tables.py --out studies-output > studies-output/report_tables.md
+	@echo "wrote studies-output/report_tables.md"
