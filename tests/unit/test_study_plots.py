@@ -58,3 +58,33 @@ def test_adimensionalisation_outside_is_better():
     # stability indices: (I - lo) / (max - lo), lo = min(0, min I)
     assert adimensional([1.0, 2.0, 4.0], "index") == pytest.approx([0.25, 0.5, 1.0])
     assert adimensional([-1.0, 1.0, 3.0], "index") == pytest.approx([0.0, 0.5, 1.0])
+
+
+def product_dataset():
+    """A 2 x 3 product sweep (shaft_span x cant, as studies/shaft_length.yaml)."""
+    shape = (2, 3)
+    t = np.array([[40.0, 20.0, 10.0], [np.nan, 25.0, 12.0]])
+    data = {"case_id": (("shaft_span", "cant"), np.array([[f"{i * 3 + j:04d}" for j in range(3)]
+                                                          for i in range(2)])),
+            "status": (("shaft_span", "cant"), np.full(shape, "done")),
+            "heave_convergence_time_s": (("shaft_span", "cant"), t, {"units": "s"}),
+            "heave_converged": (("shaft_span", "cant"), np.isfinite(t) * 1.0),
+            "istab_heave": (("shaft_span", "cant"), np.array([[-1e4, 1e5, 2e5], [-2e4, 9e4, 1.9e5]]),
+                            {"units": "N/m"})}
+    coords = {"shaft_span": ("shaft_span", ["4.0 m", "3.5 m"]),
+              "cant": ("cant", ["22.5 deg in", "27.5 deg in", "32.5 deg in"])}
+    return xr.Dataset(data, coords=coords, attrs={"title": "product"})
+
+
+def test_product_sweep_gives_one_series_per_level_of_the_shorter_dimension(tmp_path):
+    from dvpp.viz.study_plots import series
+
+    groups = series(product_dataset())
+    # the line runs along cant (3 levels); one series per shaft span, in the Dataset's order
+    assert [label for label, _ in groups] == ["shaft_span=4.0 m", "shaft_span=3.5 m"]
+    assert groups[0][1].tolist() == [True, True, True, False, False, False]
+    assert groups[1][1].tolist() == [False, False, False, True, True, True]
+    # a one-dimensional sweep is one unlabelled series
+    assert [(label, m.tolist()) for label, m in series(synthetic())] == [("", [True] * 3)]
+    paths = write_study_figures(product_dataset(), tmp_path)
+    assert [p.name for p in paths] == ["convergence_heave_vs_istab_heave.png"]

@@ -4,7 +4,8 @@
   convergence time [s] against the static index that predicts it (:data:`INDEX_OF`: Vstab and
   dM_y/d eta5 for pitch, Istab for heave, the heel indices for the heel Diracs), one marker per
   case; cases that did not converge within the run (the thesis's infinity) are drawn as
-  triangles on the top edge, labelled "not converged". Without static indices in the
+  triangles on the top edge, labelled "not converged"; a product sweep of several
+  parameters gives one line per level of the others (:func:`series`). Without static indices in the
   Dataset the convergence time is drawn against each swept parameter instead.
 * **Radar diagrams** (Fig. 35-37), one polygon per case: the static one with the leeway
   indices on the left half and the stability indices on the right; the dynamic one with the
@@ -55,6 +56,34 @@ def _case_labels(ds):
     return labels
 
 
+def series(ds):
+    """[(label, mask)] over the flattened cases: one series per level combination of every
+    sweep dimension but the longest (the one a line runs along; ties: the last), so that a
+    product sweep such as shaft length x cant gives one line per shaft length (Fig. 33-34)
+    instead of one line zig-zagging through every case. A single dimension: one series."""
+    dims = list(ds["case_id"].dims)
+    shape = ds["case_id"].shape
+    n = int(np.prod(shape)) if shape else 1
+    if len(dims) < 2:
+        return [("", np.ones(n, dtype=bool))]
+    along = max(range(len(dims)), key=lambda i: (shape[i], i))
+    others = [i for i in range(len(dims)) if i != along]
+    out = []
+    for combo in np.ndindex(*[shape[i] for i in others]):
+        mask = np.zeros(shape, dtype=bool)
+        index = [slice(None)] * len(dims)
+        parts = []
+        for i, k in zip(others, combo):
+            index[i] = k
+            d = dims[i]
+            v = ds[d].values[k] if d in ds.coords else k
+            v = v.item() if hasattr(v, "item") else v
+            parts.append(f"{d}={v:g}" if isinstance(v, float) else f"{d}={v}")
+        mask[tuple(index)] = True
+        out.append((", ".join(parts), mask.ravel()))
+    return out
+
+
 def _convergence_plot(ds, pert, x_name, x_label, path, x_scale=1.0):
     t = _flat(ds, f"{pert}_convergence_time_s")
     x = _flat(ds, x_name) * x_scale
@@ -62,13 +91,18 @@ def _convergence_plot(ds, pert, x_name, x_label, path, x_scale=1.0):
     done = np.asarray(ds["status"].values).ravel() == "done"
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     ok = done & np.isfinite(x) & np.isfinite(t)
-    order = np.argsort(x[ok])
-    ax.plot(x[ok][order], t[ok][order], "o-", color="C0", label="converged")
-    div = done & np.isfinite(x) & (conv == 0)
     top = max(np.nanmax(t[ok]) if ok.any() else 1.0, 1.0) * 1.15
-    if div.any():
-        ax.plot(x[div], np.full(div.sum(), top), "^", color="C3",
-                label="not converged (infinity)")
+    groups = series(ds)
+    for k, (label, mask) in enumerate(groups):
+        sel = ok & mask
+        order = np.argsort(x[sel])
+        name = f"{label}: converged" if label else "converged"
+        ax.plot(x[sel][order], t[sel][order], "o-", color=f"C{k}", label=name)
+        div = done & np.isfinite(x) & (conv == 0) & mask
+        if div.any():
+            name = f"{label}: not converged (infinity)" if label else "not converged (infinity)"
+            ax.plot(x[div], np.full(div.sum(), top), "^", color=f"C{k}" if len(groups) > 1
+                    else "C3", mfc="none" if len(groups) > 1 else None, ms=8, label=name)
     ax.set_ylim(0, top * 1.05)
     ax.set_xlabel(x_label)
     ax.set_ylabel(f"convergence time after the {pert} Dirac [s]")
