@@ -22,9 +22,12 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 
-#: In the order of the thesis's figures.
-STUDIES = ("pitch_elevator_area", "pitch_elevator_area_cg_aft", "rudder_split", "heave_cant",
-           "shaft_length", "tip_angle", "radar_cant_board")
+#: The thesis's seven studies, in the order of its figures (issue 7, Deliver 5).
+THESIS_STUDIES = ("pitch_elevator_area", "pitch_elevator_area_cg_aft", "rudder_split",
+                  "heave_cant", "shaft_length", "tip_angle", "radar_cant_board")
+#: Studies added for docs/stability-report.md (each file says why).
+SUPPLEMENTS = ("pitch_elevator_area_low",)
+STUDIES = THESIS_STUDIES + SUPPLEMENTS
 
 
 def main(argv=None):
