@@ -79,8 +79,7 @@ def _conv(row, pert, key):
     """Convergence time cell: 'inf' when the run ended outside the band (null + flag)."""
     v = row.get(key)
     if v is None or (isinstance(v, float) and math.isnan(v)):
-        status = row.get(f"{pert}_status")
-        return "inf" if row.get("status") == "done" else "—" if not status else "inf"
+        return "inf"  # only done cases come here: a null time is "not settled in the run"
     return f"{float(v):.1f}"
 
 
