@@ -24,7 +24,7 @@ mass:
   # 0.27 x length = 8.1 m, yaw 9.4 m (ultime32's 10.0 m x 30/32); the ratios of ultime32.
   gyradius: ["6.3 m", "8.1 m", "9.4 m"]
   products_of_inertia: {ixy: "0 kg m^2", ixz: "0 kg m^2", iyz: "0 kg m^2"}
-  added_mass:
+  added_mass: {}   # no extra term: the appendages' and the sails' are computed (below)
     # The appendages' added mass is computed from their geometry (thesis eq. 58, pi/4 rho c^2 ds
     # per wetted strip along its normal, with every coupling at the CG: docs/models.md) and
     # ADDED to the terms below. On port tack (starboard foil down, canted 25 deg in) it gives
@@ -33,10 +33,12 @@ mass:
     # its share. The vertical shafts, blades and board also give sway 5.6 t, roll 1.1e5 kg m^2,
     # yaw 1.5e5 kg m^2 and the couplings (e.g. heave-roll -9.0e3 kg m), computed at rest on
     # the DWL (in flight the shafts' upper parts are dry: docs/models.md §4.1).
-    # Roll: sail plan added inertia, pi/4 rho_air c A z_CE (thesis eq. 73) with c = 9.2 m (the
-    # mainsail's mean chord, 280 m2 / 30.4 m luff), A = 430 m2 (upwind set) and z_CE = 13.0 m
-    # (its area-weighted centre of effort, below): 0.785 * 1.225 * 9.2 * 430 * 13.0 = 5.0e4 kg m^2.
-    roll: "5.0e4 kg m^2"
+    # The sails' added mass is also computed (eq. 73 generalised: each sail of the set a flat
+    # plate pi/4 rho_air c A lumped at its CE, dvpp.elements.added_mass.sail_added_mass) and
+    # added. The roll term this file used to set (pi/4 rho_air c A z_CE, eq. 73 as printed) is
+    # the sway-roll coupling in kg m, mis-used as a roll inertia; the roll term is
+    # pi/4 rho_air c A z_CE^2, about ten times larger (docs/models.md "Sail added mass").
+    # No extra term is set here.
 
 point_masses:
   # Positions: ultime32's x 30/32 along the boat, heights x ~0.93.

@@ -20,7 +20,7 @@ mass:
   # 0.27 x length, yaw from both (usual ratios for racing trimarans).
   gyradius: ["6.8 m", "8.6 m", "10.0 m"]
   products_of_inertia: {ixy: "0 kg m^2", ixz: "0 kg m^2", iyz: "0 kg m^2"}
-  added_mass:
+  added_mass: {}   # no extra term: the appendages' and the sails' are computed (below)
     # The appendages' added mass is computed from their geometry (thesis eq. 58, pi/4 rho c^2 ds
     # per wetted strip along its normal, with every coupling at the CG: docs/models.md) and
     # ADDED to the terms below. On port tack (starboard foil down, canted 25 deg in) it gives
@@ -29,9 +29,12 @@ mass:
     # its share. The vertical shafts, blades and board also give sway 6.9 t, roll 1.6e5 kg m^2,
     # yaw 2.1e5 kg m^2 and the couplings (e.g. heave-roll -1.2e4 kg m), computed at rest on
     # the DWL (in flight the shafts' upper parts are dry: docs/models.md §4.1).
-    # Roll: sail plan added inertia, pi/4 rho_air c A z_CE (thesis eq. 73) with c = 10 m,
-    # A = 610 m2, z_CE = 15 m.
-    roll: "8.8e4 kg m^2"
+    # The sails' added mass is also computed (eq. 73 generalised: each sail of the set a flat
+    # plate pi/4 rho_air c A lumped at its CE, dvpp.elements.added_mass.sail_added_mass) and
+    # added. The roll term this file used to set (pi/4 rho_air c A z_CE, eq. 73 as printed) is
+    # the sway-roll coupling in kg m, mis-used as a roll inertia; the roll term is
+    # pi/4 rho_air c A z_CE^2, about ten times larger (docs/models.md "Sail added mass").
+    # No extra term is set here.
 
 point_masses:
   - {name: crew, mass: "475 kg", position: ["10 m", "0 m", "1.8 m"]}   # 5 sailors x 95 kg in the cockpit

@@ -81,14 +81,17 @@ def test_t_rudder_blade_and_elevator_by_hand(box_boat):
 
 
 def test_generalised_mass_and_minv_include_both(box_boat, ultime32):
-    """M = M_rb + the boat file's added mass + the appendages'; the model's minv is its inverse."""
+    """M = M_rb + the boat file's added mass + the appendages' + the sails'; the model's minv is
+    its inverse."""
     built = build_model(ultime32, scenario())
     mp = built.mass
     m_rb = np.zeros((6, 6))
     m_rb[:3, :3] = mp.mass * np.eye(3)
     m_rb[3:, 3:] = mp.inertia
-    total = m_rb + mp.added_mass + mp.appendage_added_mass
-    assert mp.added_mass[3, 3] == 8.8e4 and mp.added_mass[2, 2] == 0.0  # file: sail roll only
+    total = m_rb + mp.added_mass + mp.appendage_added_mass + mp.sail_added_mass
+    assert not mp.added_mass.any()  # the file sets no extra term (eq. 73 is computed)
+    # the sails' roll term is pi/4 rho_air c A z_CE^2 summed over the set (test_sail_added_mass)
+    assert mp.sail_added_mass[3, 3] > 1e5
     # regression check of the figure quoted in docs/models.md §4.1 (its validation is the
     # single-plate tests above)
     assert mp.appendage_added_mass[2, 2] == pytest.approx(2057.0, abs=1.0)

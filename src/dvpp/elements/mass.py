@@ -1,8 +1,9 @@
 """Mass properties: lightship plus point masses -> total mass, CG, inertia tensor, M^-1.
 
-The generalised mass is M_rb + A_file + A_app: the boat file's ``mass.added_mass`` (e.g. the
-sail plan's roll inertia, eq. 73) plus the appendages' added mass from their geometry
-(eq. 58, dvpp.elements.added_mass), which dvpp.simulation.model.build_model fills in.
+The generalised mass is M_rb + A_file + A_app + A_sail: the boat file's ``mass.added_mass``
+(any extra term the user knows), the appendages' added mass from their geometry (eq. 58) and
+the sails' (eq. 73 generalised, dvpp.elements.added_mass), which
+dvpp.simulation.model.build_model fills in.
 
 The body frame Rb has its origin at the total centre of gravity with axes parallel to the design
 frame (x forward, y port, z up), so every design-frame position p maps to p - cg in Rb.
@@ -28,15 +29,17 @@ class MassProperties:
     damping: np.ndarray  # (6, 6) [N s/m, N s, N m s]
     #: (6, 6) appendages' added mass from their geometry (eq. 58), zero until build_model
     appendage_added_mass: np.ndarray = field(default_factory=lambda: np.zeros((6, 6)))
+    #: (6, 6) the sail set's added mass (eq. 73 generalised), zero until build_model
+    sail_added_mass: np.ndarray = field(default_factory=lambda: np.zeros((6, 6)))
 
     @property
     def generalised_mass(self):
         """M_rb + A (6x6): diag(m, m, m) and the inertia tensor, plus the added masses (the boat
-        file's and the appendages')."""
+        file's, the appendages' and the sails')."""
         m = np.zeros((6, 6))
         m[:3, :3] = self.mass * np.eye(3)
         m[3:, 3:] = self.inertia
-        return m + self.added_mass + self.appendage_added_mass
+        return m + self.added_mass + self.appendage_added_mass + self.sail_added_mass
 
 
 def _dof_matrix(terms):

@@ -14,7 +14,7 @@ import numpy as np
 from dvpp.core import layout as L
 from dvpp.core.model import Model, make_scratch
 from dvpp.core.waves import WP_N
-from dvpp.elements.added_mass import appendage_added_mass
+from dvpp.elements.added_mass import appendage_added_mass, sail_added_mass
 from dvpp.elements.appendage import appendage_controls, pack_appendage
 from dvpp.elements.hull import ANGLE_MARGIN, pack_hull, table_grid
 from dvpp.elements.hull_waves import pack_hull_stations
@@ -326,8 +326,10 @@ def build_model(boat, scenario):
     app_par = _pad(app_rows, L.N_APP_PAR)
     strip = np.vstack(strips) if strips else np.zeros((0, L.N_STRIP_PAR))
     # the appendages' added mass from their wetted strips (eq. 58), at rest upright on the DWL
+    # and the sail set's (eq. 73 generalised: each sail a plate lumped at its CE)
     mp = dataclasses.replace(mp, appendage_added_mass=appendage_added_mass(
-        app_par, strip, base, env.water_density, -cg[2]))
+        app_par, strip, base, env.water_density, -cg[2]),
+        sail_added_mass=sail_added_mass(sails, cg, env.air_density))
     # waves: the added-volume stations of every hull and the sea's components
     st_tabs = [pack_hull_stations(h, cg) for h in boat.hulls]
     n_st = max(t.shape[0] for t in st_tabs)
