@@ -140,6 +140,12 @@ class HullConfig(StrictModel):
     lwl: u.PositiveLength
     form_factor: u.Fraction = 0.1
     residuary: ResiduaryConfig
+    #: 2D+t dynamic lift and its state-dependent added mass when the hull touches the water
+    #: (dvpp.core.planing_hull; docs/models.md "Planing"): ``planing`` or ``none``
+    dynamic_lift: Literal["planing", "none"] = "planing"
+    #: wetted half-beam factor of the 2D+t water entry: ``wagner`` (pi/2, pile-up) or
+    #: ``von_karman`` (1, no pile-up: a lower bound)
+    pile_up: Literal["wagner", "von_karman"] = "wagner"
 
     _stations: tuple[Station, ...] = PrivateAttr(default=())
 

@@ -32,7 +32,16 @@ H_ZLO, H_ZSTEP = 6, 7  # table grid in z_h [m]
 H_TLO, H_TSTEP = 8, 9  # table grid in theta [rad]
 H_PLO, H_PSTEP = 10, 11  # table grid in phi [rad]
 H_NST = 12  # number of added-volume stations (model.hull_st, dvpp.core.hull_waves)
-N_HULL_PAR = 13
+H_PLAN = 13  # 1 if the hull has 2D+t dynamic lift (dvpp.core.planing_hull), 0 if not
+H_KW = 14  # its pile-up factor k_w on the wetted half-beam [-] (pi/2 Wagner, 1 von Karman)
+H_NPS = 15  # number of its 2D+t sections (model.plan_sec)
+N_HULL_PAR = 16
+# 2D+t sections of each hull, bow to transom: model.plan_sec[h, k, PS_*]
+PS_X, PS_Y, PS_Z = 0, 1, 2  # keel point (the section's lowest offset) in Rb [m]
+PS_DZ = 3  # immersion step of the half-breadth table [m]
+PS_HB0 = 4  # first of N_PS_Z half-breadths [m] at immersions j * dz above the keel
+N_PS_Z = 128
+N_PS = PS_HB0 + N_PS_Z
 # added-volume Froude-Krylov stations of each hull: model.hull_st[h, j, HS_*]
 HS_X, HS_Y, HS_Z = 0, 1, 2  # station origin (offsets z = 0 on the centreline) in Rb [m]
 HS_DX = 3  # length of the slice the station stands for [m]

@@ -23,11 +23,14 @@ from .appendage import appendage_loads
 from .frames import euler_rates, rotation_zyx
 from .hull import hull_loads
 from .interp import interp_row
+from .hull import VOLUME_EPS
 from .jit import hot_kernel
-from .layout import (B_BAUMGARTE, B_G, B_MASS, B_NU_W, B_RHO_A, B_RHO_W, H_PLO, H_PSTEP, H_TLO,
-                     H_TSTEP, PHI, PSI, THETA, U, W_ZREF)
+from .layout import (B_BAUMGARTE, B_G, B_MASS, B_NU_W, B_RHO_A, B_RHO_W, H_PLAN, H_PLO, H_PSTEP,
+                     H_TLO, H_TSTEP, HT_VOL, PHI, PSI, THETA, U, W_ZREF)
+from .planing_hull import hull_planing, invert6
 from .rigid_body import body_accelerations
 from .sail import sail_loads
+from .waves import WP_N
 from .wind import time_factors, true_wind_velocity
 
 
@@ -73,10 +76,26 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
     hull_par, hull_tab = model.hull_par, model.hull_tab
     n_hull = hull_par.shape[0]
     wave, wave_par, wave_cs = model.wave, model.wave_par, scr.wave_cs
+    plan_a = scr.plan_a
+    if scr.plan_wet[0] != 0.0:
+        scr.plan_wet[0] = 0.0
+        for i in range(6):
+            for j in range(6):
+                plan_a[i, j] = 0.0
     for h in range(n_hull):
         hull_loads(h, x, r_0b, hull_par, hull_tab, model.hull_rr_fn, model.hull_rr, rho_w, g, nu,
                    scr.hyd, scr.lo, scr.step, want_diag, tau, elem, diag, h, model.hull_st, t,
                    wave, wave_par, wave_cs)
+        # 2D+t dynamic lift (dvpp.core.planing_hull); in calm water only if the table says wet
+        if hull_par[h, H_PLAN] != 0.0 and (wave_par[WP_N] > 0.0 or scr.hyd[HT_VOL] >= VOLUME_EPS):
+            pl = scr.plan_load
+            if hull_planing(h, x, r_0b, hull_par, model.plan_sec, rho_w, t, wave, wave_par,
+                            wave_cs, scr.plan_z[0], scr.plan_z[1], scr.plan_work, scr.plan_out,
+                            pl, plan_a):
+                scr.plan_wet[0] = 1.0
+                for k in range(6):
+                    tau[k] += pl[k]
+                    elem[h, k] += pl[k]
         if outside_table(x[THETA], x[PHI], hull_par, h, hull_tab.shape):
             scr.oob[h] += 1.0
     app_par, strips = model.app_par, model.strip
@@ -110,7 +129,11 @@ def accelerations(t, x, ctrl, model, scr, want_diag):
     """Loads into ``scr.tau`` and the constrained body accelerations nu_dot into ``scr.acc``."""
     total_loads(t, x, ctrl, model, scr, want_diag, scr.tau)
     body = model.body
-    body_accelerations(x, scr.tau, body[B_MASS], model.inertia, model.minv, model.locked,
+    minv = model.minv
+    if scr.plan_wet[0] != 0.0:  # a wet planing hull: (M + A_planing(x))^-1 (planing_hull)
+        invert6(model.gmass, scr.plan_a, scr.plan_gj, scr.plan_minv)
+        minv = scr.plan_minv
+    body_accelerations(x, scr.tau, body[B_MASS], model.inertia, minv, model.locked,
                        scr.lock_value, body[B_BAUMGARTE], scr.ka, scr.ks, scr.acc)
 
 

@@ -41,6 +41,9 @@ Model = namedtuple(
         "hull_st",  # (n_hull, n_st, N_HS) added-volume Froude-Krylov stations (hull_waves)
         "wave",  # (max(n_comp, 1), N_WAVE_COL) sea components (dvpp.core.waves)
         "wave_par",  # (N_WAVE_PAR,) depth, ramp, number of components, sum of amplitudes
+        # 2D+t dynamic lift (dvpp.core.planing_hull)
+        "plan_sec",  # (n_hull, n_sec, N_PS) 2D+t sections, bow to transom (layout.PS_*)
+        "gmass",  # (6, 6) the generalised mass M_rb + A whose inverse is minv [SI]
     ],
 )
 
@@ -71,6 +74,15 @@ Scratch = namedtuple(
         "k",  # (N_STATE,) slope of the current RK4 stage
         "k_sum",  # (N_STATE,) weighted sum of the RK4 slopes
         "wave_cs",  # (max(n_comp, 1), 4) cos, sin of each wave component's phase and step
+        # 2D+t dynamic lift (dvpp.core.planing_hull)
+        "plan_z",  # (2, n_sec) zeta [m], zeta_dot [m/s] of each section of the current hull
+        "plan_work",  # (4, n_sec) planing_loads' work rows
+        "plan_out",  # (N_PLANING_OUT,) planing_loads' outputs
+        "plan_load",  # (6,) a hull's 2D+t load in Rb about the CG [N, N m]
+        "plan_a",  # (6, 6) the wet planing hulls' added mass at the current state [SI]
+        "plan_wet",  # (1,) 1.0 if a planing hull is wet at the current state (plan_a non-zero)
+        "plan_minv",  # (6, 6) (gmass + plan_a)^-1 when plan_wet
+        "plan_gj",  # (6, 12) Gauss-Jordan work of invert6
     ],
 )
 
@@ -78,6 +90,7 @@ Scratch = namedtuple(
 def make_scratch(model):
     """Allocate the Scratch buffers matching ``model``."""
     from .layout import N_DIAG, N_STATE, N_STRIP_LOAD, N_STRIP_WORK
+    from .planing import N_PLANING_OUT
 
     n_elem = model.hull_par.shape[0] + model.app_par.shape[0] + model.sail_par.shape[0]
     n_out = model.hull_tab.shape[-1]
@@ -106,4 +119,12 @@ def make_scratch(model):
         k=np.zeros(N_STATE),
         k_sum=np.zeros(N_STATE),
         wave_cs=np.zeros((max(model.wave.shape[0], 1), 4)),
+        plan_z=np.zeros((2, max(model.plan_sec.shape[1], 2))),
+        plan_work=np.zeros((4, max(model.plan_sec.shape[1], 2))),
+        plan_out=np.zeros(N_PLANING_OUT),
+        plan_load=np.zeros(6),
+        plan_a=np.zeros((6, 6)),
+        plan_wet=np.zeros(1),
+        plan_minv=np.zeros((6, 6)),
+        plan_gj=np.zeros((6, 12)),
     )

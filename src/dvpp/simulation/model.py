@@ -19,6 +19,7 @@ from dvpp.elements.appendage import appendage_controls, pack_appendage
 from dvpp.elements.hull import ANGLE_MARGIN, pack_hull, table_grid
 from dvpp.elements.hull_waves import pack_hull_stations
 from dvpp.elements.mass import mass_properties
+from dvpp.elements.planing_hull import pack_planing
 from dvpp.elements.sail import pack_sail, pack_windage, sail_controls
 from dvpp.environment.waves import build_sea, calm_sea
 from dvpp.preprocess.cache import cached, geometry_key
@@ -337,6 +338,7 @@ def build_model(boat, scenario):
     for i, tab in enumerate(st_tabs):
         hull_st[i, :tab.shape[0]] = tab
         hull_rows[i][L.H_NST] = tab.shape[0]
+    plan_sec = pack_planing(boat.hulls, cg, hull_rows)  # 2D+t sections (dvpp.core.planing_hull)
     wave, wave_par = build_sea(getattr(scenario, "waves", None), scenario.heading, env.gravity)
     impulses = [[p.at, p.at + p.duration, *p.force, *p.moment]
                 for p in scenario.perturbations if p.type == "impulse"]
@@ -370,6 +372,8 @@ def build_model(boat, scenario):
         hull_st=hull_st,
         wave=wave,
         wave_par=wave_par,
+        plan_sec=plan_sec,
+        gmass=mp.generalised_mass,
     )
     return BuiltModel(
         model=model, boat=boat, scenario=scenario, mass=mp, element_names=names,

@@ -1,0 +1,150 @@
+"""A hull's 2D+t dynamic lift in the loads loop, and the state-dependent generalised mass (numba).
+
+Wiring of dvpp.core.planing (Faltinsen 2005 ch. 9, Zarnick 1978) into ``total_loads``: for
+every hull with ``hull_par[h, H_PLAN] == 1``, each 2D+t section's keel point (model.plan_sec,
+Rb from the CG, bow to transom) gets its immersion zeta below the local surface and its rate
+zeta_dot (:func:`dvpp.core.planing.section_immersion`; in waves eta and d eta/dt at the keel
+point's horizontal position, else 0), and :func:`dvpp.core.planing.planing_loads` gives the
+normal force Fz along zb and its moment, plus the added mass A33, A35, A55.
+
+Split with the other hull loads (dvpp.core.hull), so that nothing is counted twice:
+
+* buoyancy: the hydrostatic table only (2D+t has no hydrostatic term);
+* dynamic lift: 2D+t only, a force along zb through the sections (no longitudinal part: the
+  pressure drag of the lift, -f tan(tau), is left out, as the residuary resistance of the hull's
+  table is a towing-tank total that already holds its mean);
+* resistance: friction + residuary (dvpp.core.hull), along the flow.
+
+The force acts at the sections' keel points, so its moment about the CG is
+(ry Fz, My, 0) with ry the hull's lateral offset (all its sections share it) and My = -sum x f.
+The added mass acts along g = (0, 0, 1, ry, -x, 0) per section, so that
+
+    A[2, 2] = A33, A[2, 3] = ry A33, A[3, 3] = ry^2 A33,
+    A[2, 4] = A35, A[3, 4] = ry A35, A[4, 4] = A55        (symmetric)
+
+is added to ``scr.plan_a`` and ``scr.plan_wet[0]`` is set. ``accelerations`` then solves
+(M_rb + A_const + A_planing(x)) nu_dot = F by :func:`invert6` instead of using the constant
+``model.minv``. A hull whose keel points are all above the surface (above the sum of the
+amplitudes in waves, above z = 0 in calm water) is skipped after one pass over its keel heights;
+in calm water the pass is not even made when the hydrostatic table says the hull is dry, so the
+flying path costs what it did.
+
+Simplifications are those of dvpp.core.planing (docs/models.md "Planing"); in addition the
+sections' zeta is taken vertically (the keel normal to first order in heel and trim), the ramp's
+time derivative is not in d eta/dt, and a hull going astern (u < 0) gets u = 0 (no 2D+t).
+"""
+
+from .jit import hot_kernel
+from .layout import H_KW, H_NPS, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, X0, Y0, Z0
+from .planing import PL_A33, PL_A35, PL_A55, PL_FZ, PL_MY, planing_loads, section_immersion
+from .waves import WC_A, WC_OMEGA, WP_AMAX, WP_N, elevation, ramp_factor
+
+
+@hot_kernel(inline=True)
+def surface_rate(wave, wave_par, t, cs):
+    """d eta / dt [m/s] at the point whose phases :func:`dvpp.core.waves.elevation` left in
+    ``cs`` (sum of A omega sin(theta), times the ramp)."""
+    n = int(wave_par[WP_N])
+    s = 0.0
+    for j in range(n):
+        s += wave[j, WC_A] * wave[j, WC_OMEGA] * cs[j, 1]
+    return ramp_factor(t, wave_par) * s
+
+
+@hot_kernel
+def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz, pzd, work, out,
+                 load, a_pl):
+    """2D+t dynamic lift of hull ``h``: True if a section is wet, then ``load`` (6) [N, N m]
+    (Rb about the CG) and the added mass added into ``a_pl`` (6, 6) [kg, kg m, kg m^2].
+
+    ``pz``, ``pzd`` (n_sec,) (zeta, zeta_dot per section), ``work`` (4, n_sec) and ``out``
+    (N_PLANING_OUT,) are scratch; ``cs`` the waves' phase scratch.
+    """
+    n = int(hull_par[h, H_NPS])
+    e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
+    waves = wave_par[WP_N] > 0.0
+    z_wet = wave_par[WP_AMAX] if waves else 0.0
+    lowest = 1e300
+    for k in range(n):
+        zk = x[Z0] + e0 * plan_sec[h, k, PS_X] + e1 * plan_sec[h, k, PS_Y] + e2 * plan_sec[h, k, PS_Z]
+        if zk < lowest:
+            lowest = zk
+    if lowest >= z_wet:
+        return False
+    nu = x[U:U + 6]
+    any_wet = False
+    for k in range(n):
+        rx, ry, rz = plan_sec[h, k, PS_X], plan_sec[h, k, PS_Y], plan_sec[h, k, PS_Z]
+        eta = 0.0
+        eta_dot = 0.0
+        if waves:
+            eta = elevation(wave, wave_par, x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry
+                            + r_0b[0, 2] * rz, x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry
+                            + r_0b[1, 2] * rz, t, cs)
+            eta_dot = surface_rate(wave, wave_par, t, cs)
+        zeta, zeta_dot = section_immersion(rx, ry, rz, e0, e1, e2, x[Z0], nu, eta, eta_dot)
+        pz[k] = zeta
+        pzd[k] = zeta_dot
+        if zeta > 0.0:
+            any_wet = True
+    if not any_wet:
+        return False
+    u = x[U] if x[U] > 0.0 else 0.0
+    planing_loads(plan_sec[h, :n, PS_X], pz[:n], pzd[:n], plan_sec[h, :n, PS_HB0:],
+                  plan_sec[h, :n, PS_DZ], hull_par[h, H_KW], rho, u, work[:, :n], out)
+    ry = plan_sec[h, 0, PS_Y]
+    fz = out[PL_FZ]
+    load[0] = 0.0
+    load[1] = 0.0
+    load[2] = fz
+    load[3] = ry * fz
+    load[4] = out[PL_MY]
+    load[5] = 0.0
+    a33, a35, a55 = out[PL_A33], out[PL_A35], out[PL_A55]
+    a_pl[2, 2] += a33
+    a_pl[2, 3] += ry * a33
+    a_pl[3, 2] += ry * a33
+    a_pl[3, 3] += ry * ry * a33
+    a_pl[2, 4] += a35
+    a_pl[4, 2] += a35
+    a_pl[3, 4] += ry * a35
+    a_pl[4, 3] += ry * a35
+    a_pl[4, 4] += a55
+    return True
+
+
+@hot_kernel
+def invert6(m, a, gj, out):
+    """``out`` = (m + a)^-1 of two 6x6 matrices by Gauss-Jordan with partial pivoting.
+
+    ``gj`` (6, 12) scratch. The generalised mass is symmetric positive definite, so the pivots
+    never vanish.
+    """
+    for i in range(6):
+        for j in range(6):
+            gj[i, j] = m[i, j] + a[i, j]
+            gj[i, 6 + j] = 1.0 if i == j else 0.0
+    for c in range(6):
+        piv = c
+        best = abs(gj[c, c])
+        for r in range(c + 1, 6):
+            if abs(gj[r, c]) > best:
+                best = abs(gj[r, c])
+                piv = r
+        if piv != c:
+            for j in range(12):
+                tmp = gj[c, j]
+                gj[c, j] = gj[piv, j]
+                gj[piv, j] = tmp
+        inv_p = 1.0 / gj[c, c]
+        for j in range(12):
+            gj[c, j] *= inv_p
+        for r in range(6):
+            if r != c:
+                f = gj[r, c]
+                if f != 0.0:
+                    for j in range(12):
+                        gj[r, j] -= f * gj[c, j]
+    for i in range(6):
+        for j in range(6):
+            out[i, j] = gj[i, 6 + j]

@@ -1,0 +1,200 @@
+"""2D+t dynamic lift of a hull in the loads loop (dvpp.core.planing_hull).
+
+The wiring (keel points, rotation, signs, units, the split into load and added mass) is checked
+exactly against the standalone kernel dvpp.core.planing on immersions computed here from the
+geometry; the kernel's own validation is tests/validation/test_planing_2d_t.py.
+
+The ultime32 touch-down (30 kn, deepest keel point 0.1 m in, 3 deg bow up, steady) is compared
+with the closed forms of steady planing (Faltinsen 2005 §9.2): the lift is the momentum flux at
+the transom U V m_a(T), the heave damping dF/dw = -2 U m_a(T). These hold for any hull whose
+sections all enter (V > 0), if the entry term is V Dm_a/Dt with the *total* rate
+Dm_a/Dt = -U dm_a/dx. The kernel uses V^2 dm_a/dzeta, the chain rule at a fixed section shape
+(exact for a prismatic hull); ultime32's afterbody narrows towards the transom, so the kernel
+gives a positive entry force where m_a no longer grows: measured +48 % on the lift (2.65 kN
+against 1.79 kN) and +25 % on B33 (3.66e4 against 2.93e4 N s/m), converged in the section
+spacing (0.125-1 m) and the table step. The tolerances are set to contain that documented
+difference (docs/models.md, "Planing"), not tighter. The figures issue 8 quotes for this case
+(9.7 kN, A33 30 t, B33 7.6e4 N s/m, 16.5 m wetted) could not be reproduced with any reading
+of "3 deg bow up" (this module gives 2.6 kN, 3.7 t, 5.5 m; 1 deg bow up wets 16.3 m).
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from dvpp.config.schema import ScenarioConfig
+from dvpp.core.layout import B_BAUMGARTE, B_MASS, H_NPS, N_STATE, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, THETA, U, W, Z0
+from dvpp.core.loads import accelerations, total_loads
+from dvpp.core.model import make_scratch
+from dvpp.core.planing import (N_PLANING_OUT, PL_A33, PL_A35, PL_A55, PL_FZ, PL_MA_TRANSOM,
+                               PL_MY, PL_WET_LENGTH, WAGNER_PILE_UP, planing_loads)
+from dvpp.core.planing_hull import hull_planing, invert6
+from dvpp.core.rigid_body import body_accelerations
+from dvpp.core.frames import rotation_zyx
+from dvpp.simulation.model import build_model
+
+KN = 1852.0 / 3600.0
+FLUX_TOL = 1.6  # module doc: the kernel's entry term misses the sections' taper (+48 %)
+B33_TOL = 0.35  # the same (+25 %)
+
+
+def scenario():
+    return ScenarioConfig.model_validate({"name": "s", "wind": {"tws": "0 kn", "twa": "90 deg",
+                                                                "tack": "port"}})
+
+
+@pytest.fixture(scope="module")
+def built(ultime32):
+    return build_model(ultime32, scenario())
+
+
+@pytest.fixture(scope="module")
+def built_none(ultime32):
+    hulls = [h.model_copy(update={"dynamic_lift": "none"}) for h in ultime32.hulls]
+    for new, old in zip(hulls, ultime32.hulls):
+        new._stations = old._stations
+    return build_model(ultime32.model_copy(update={"hulls": hulls}), scenario())
+
+
+def touchdown_state(model, immersion=0.1, trim_deg=-3.0, speed=30.0 * KN):
+    """Steady planing: upright, ``trim_deg`` (negative: bow up), the central hull's deepest keel
+    point ``immersion`` [m] below the calm surface, sailing horizontally at ``speed`` [m/s]
+    (body velocity (U cos, 0, U sin) of the trim, so that the earth-vertical speed is 0)."""
+    x = np.zeros(N_STATE)
+    x[THETA] = math.radians(trim_deg)
+    x[U] = speed * math.cos(x[THETA])
+    x[W] = speed * math.sin(x[THETA])
+    r = np.zeros((3, 3))
+    rotation_zyx(0.0, x[THETA], 0.0, r)
+    x[Z0] = -immersion - keel_heights(model, r, 0.0).min()
+    return x, r
+
+
+def keel_heights(model, r, z0):
+    """Earth heights [m] of the central hull's keel points for the rotation ``r``."""
+    n = int(model.hull_par[0, H_NPS])
+    sec = model.plan_sec[0, :n]
+    return z0 + r[2, 0] * sec[:, PS_X] + r[2, 1] * sec[:, PS_Y] + r[2, 2] * sec[:, PS_Z]
+
+
+def central(model, scr, x, r):
+    load = np.zeros(6)
+    a = np.zeros((6, 6))
+    wet = hull_planing(0, x, r, model.hull_par, model.plan_sec, 1025.0, 0.0, model.wave,
+                       model.wave_par, scr.wave_cs, scr.plan_z[0], scr.plan_z[1],
+                       scr.plan_work, scr.plan_out, load, a)
+    return wet, load, a
+
+
+def test_wiring_matches_the_kernel(built):
+    """The loads-loop wiring gives the standalone kernel's result on the keel immersions computed
+    here from the geometry; in steady planing zeta_dot = 0; the force acts along zb at the
+    sections, so My = -sum x f and Fx = Fy = Mx = Mz = 0 on the centreline."""
+    model = built.model
+    scr = make_scratch(model)
+    x, r = touchdown_state(model)
+    wet, load, a = central(model, scr, x, r)
+    assert wet
+    n = int(model.hull_par[0, H_NPS])
+    sec = model.plan_sec[0, :n]
+    zeta = -keel_heights(model, r, x[Z0])
+    assert np.allclose(scr.plan_z[0, :n], zeta, rtol=0.0, atol=1e-12)
+    assert np.abs(scr.plan_z[1, :n]).max() < 1e-12
+    out = np.zeros(N_PLANING_OUT)
+    planing_loads(np.ascontiguousarray(sec[:, PS_X]), zeta, np.zeros(n),
+                  np.ascontiguousarray(sec[:, PS_HB0:]), np.ascontiguousarray(sec[:, PS_DZ]),
+                  WAGNER_PILE_UP, 1025.0, x[U], np.zeros((4, n)), out)
+    assert load[2] == pytest.approx(out[PL_FZ], rel=1e-12)
+    assert load[4] == pytest.approx(out[PL_MY], rel=1e-12)
+    assert a[2, 2] == out[PL_A33] and a[2, 4] == out[PL_A35] and a[4, 4] == out[PL_A55]
+    assert load[0] == load[1] == load[5] == 0.0 and abs(load[3]) < 1e-9
+    assert a[3, 3] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_central_hull_touching_down_at_30_kn(built):
+    """Touch-down at 30 kn, 0.1 m, 3 deg bow up (module doc for the tolerances)."""
+    model = built.model
+    scr = make_scratch(model)
+    x, r = touchdown_state(model)
+    _, load, a = central(model, scr, x, r)
+    ma_t = scr.plan_out[PL_MA_TRANSOM]
+    v_t = scr.plan_work[1, int(model.hull_par[0, H_NPS]) - 1]
+    flux = x[U] * v_t * ma_t  # steady-planing lift: the momentum flux at the transom
+    lift = load[2]
+    assert flux < lift < FLUX_TOL * flux
+    # wetted length: the keel, straight-ish aft, from the transom to where it leaves the
+    # water, 0.1 m / tan(3 deg) = 1.9 m for a straight keel; the rocker makes it longer
+    assert 1.9 < scr.plan_out[PL_WET_LENGTH] < 8.0
+    # the lift acts aft of the CG (the transom is in): a bow-down moment, My > 0 (x fwd, z up)
+    assert load[4] > 0.0
+    # added mass: A33 = int m_a dx, bounded by m_a(transom) times the wetted length (m_a grows
+    # aft), A55 ~ A33 x^2 of the wetted part, A35 = -int m_a x dx > 0 (wet part aft of the CG)
+    assert 0.3 * ma_t * scr.plan_out[PL_WET_LENGTH] < a[2, 2] < ma_t * scr.plan_out[PL_WET_LENGTH]
+    assert a[2, 4] > 0.0 and a[4, 4] > 0.0
+    assert a[2, 4] ** 2 <= a[2, 2] * a[4, 4]  # positive semi-definite
+    # heave damping B33 = -dFz/dw by central difference on the body's heave velocity
+    dw = 0.01
+    xp, xm = x.copy(), x.copy()
+    xp[W] += dw
+    xm[W] -= dw
+    b33 = -(central(model, scr, xp, r)[1][2] - central(model, scr, xm, r)[1][2]) / (2.0 * dw)
+    assert b33 == pytest.approx(2.0 * x[U] * ma_t, rel=B33_TOL)
+
+
+def test_in_the_loads_and_the_accelerations(built, built_none):
+    """Wet: the loads differ from the hull without dynamic lift by exactly the 2D+t load, and
+    the accelerations solve (M + A_planing) nu_dot = F."""
+    m1, m0 = built.model, built_none.model
+    s1, s0 = make_scratch(m1), make_scratch(m0)
+    x, r = touchdown_state(m1)
+    ctrl = built.control_base.copy()
+    tau1, tau0 = np.zeros(6), np.zeros(6)
+    total_loads(0.0, x, ctrl, m1, s1, False, tau1)
+    total_loads(0.0, x, ctrl, m0, s0, False, tau0)
+    _, load, a = central(m1, make_scratch(m1), x, r)
+    assert s1.plan_wet[0] == 1.0 and s0.plan_wet[0] == 0.0
+    assert np.allclose(tau1 - tau0, load, rtol=0.0, atol=1e-6 * np.abs(load).max())
+    assert np.allclose(s1.plan_a, a)  # the floats are dry at zero heel
+    accelerations(0.0, x, ctrl, m1, s1, False)
+    accelerations(0.0, x, ctrl, m0, s0, False)
+    # the rigid-body solve with the state's inverse (M + A_planing)^-1 (and the scenario's locks)
+    acc = np.zeros(6)
+    body_accelerations(x, s1.tau, m1.body[B_MASS], m1.inertia, np.linalg.inv(m1.gmass + a),
+                       m1.locked, s1.lock_value, m1.body[B_BAUMGARTE], np.zeros((6, 6)),
+                       np.zeros((6, 8)), acc)
+    assert np.allclose(s1.acc, acc, rtol=1e-12, atol=1e-12)
+    assert np.allclose(np.linalg.inv(m0.gmass), m0.minv, rtol=1e-12, atol=1e-16)
+    assert s1.acc[2] != s0.acc[2]
+
+
+def test_dry_hull_is_bit_identical(built, built_none):
+    """Flying (every keel point above the surface): loads and accelerations bit for bit the
+    same as without dynamic lift, and the constant inverse is used."""
+    m1, m0 = built.model, built_none.model
+    s1, s0 = make_scratch(m1), make_scratch(m0)
+    x, _ = touchdown_state(m1, immersion=-0.3)
+    ctrl = built.control_base.copy()
+    for sc, m in ((s1, m1), (s0, m0)):
+        accelerations(0.0, x, ctrl, m, sc, True)
+    assert s1.plan_wet[0] == 0.0
+    assert np.array_equal(s1.tau, s0.tau) and np.array_equal(s1.acc, s0.acc)
+    assert np.array_equal(s1.elem, s0.elem)
+    # after a wet evaluation the next dry one is clean again
+    xw, _ = touchdown_state(m1)
+    accelerations(0.0, xw, ctrl, m1, s1, False)
+    assert s1.plan_wet[0] == 1.0
+    accelerations(0.0, x, ctrl, m1, s1, True)
+    assert s1.plan_wet[0] == 0.0 and not s1.plan_a.any()
+    assert np.array_equal(s1.acc, s0.acc)
+
+
+def test_invert6_against_numpy():
+    rng = np.random.default_rng(3)
+    b = rng.normal(size=(6, 6))
+    m = b @ b.T + 6.0 * np.eye(6)
+    a = np.zeros((6, 6))
+    a[2, 2], a[2, 4], a[4, 2], a[4, 4] = 3.0, -1.0, -1.0, 5.0
+    out = np.zeros((6, 6))
+    invert6(m, a, np.zeros((6, 12)), out)
+    assert np.allclose(out, np.linalg.inv(m + a), rtol=1e-12, atol=1e-14)
