@@ -179,11 +179,23 @@ class SteadyProblem:
         u0 = np.array([start[n] for n in self.names])
         lo, hi = self.bounds(start["z0"])
         u0 = np.clip(u0, lo + 1e-9, hi - 1e-9)
-        sol = least_squares(self.residual, u0, bounds=(lo, hi), x_scale=np.array(
-            [_SCALE[n] for n in self.names]), method="trf", xtol=1e-14, ftol=1e-14, gtol=1e-14,
-            max_nfev=400)
+        x_scale = np.array([_SCALE[n] for n in self.names])
+        sol = least_squares(self.residual, u0, bounds=(lo, hi), x_scale=x_scale, method="trf",
+                            xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=400)
         err = float(np.max(np.abs(sol.fun))) if sol.fun.size else 0.0
-        return err, sol.x, dict(self.fixed), sol.nfev
+        n_eval = sol.nfev
+        if err > RESIDUAL_TOL and sol.fun.size:
+            # the trust-region reflective steps can stall in a narrow valley (ultime32's demo
+            # trim with the sails' added mass: 6 of 7 starts stop at 2.7e-3); the dogbox
+            # trust region from the same start, kept only if it does better
+            alt = least_squares(self.residual, u0, bounds=(lo, hi), x_scale=x_scale,
+                                method="dogbox", xtol=1e-14, ftol=1e-14, gtol=1e-14,
+                                max_nfev=400)
+            n_eval += alt.nfev
+            err_alt = float(np.max(np.abs(alt.fun)))
+            if err_alt < err:
+                sol, err = alt, err_alt
+        return err, sol.x, dict(self.fixed), n_eval
 
     def finish(self, u, fixed, n_eval):
         """The :class:`Equilibrium` of the unknowns ``u`` (loads and diagnostics evaluated)."""
