@@ -367,8 +367,9 @@ def test_python_m_dvpp_check_on_a_bad_boat(bad_boat):
 def test_readme_demo_in_python(tmp_path, monkeypatch):
     """README: ``run_simulation("boats/ultime32.yaml", "scenarios/heave_dirac.yaml")`` (the
     300 s demo) completes from the fully flying trim (42.5 kn, heel 1.2 deg, ride height 2.8 m)
-    with a finite convergence time - docs/cli.md prints 9.4 s, a multiple of the 0.05 s
-    sampling (regression check of the documented figures) - and ``write_outputs(result,
+    with a finite convergence time - docs/cli.md prints 10.8 s, a multiple of the 0.05 s
+    sampling (regression check of the documented figures; 9.4 s before the sails' added mass
+    in roll) - and ``write_outputs(result,
     "out")`` writes the five files."""
     from dvpp.run import run_simulation, write_outputs
 
@@ -382,7 +383,7 @@ def test_readme_demo_in_python(tmp_path, monkeypatch):
     assert eq["ride_height_m"] == pytest.approx(2.8, abs=1e-6)
     conv = result.convergence_time
     assert conv is not None and math.isfinite(conv) and 0.0 < conv < 295.0
-    assert conv == pytest.approx(9.4, abs=0.5)
+    assert conv == pytest.approx(10.8, abs=0.5)
     # it did leave the band (the 20 cm Dirac is 20 x the 1 cm heave band) and came back
     ds = result.dataset
     z = ds["z0"].values - result.equilibrium.state[2]

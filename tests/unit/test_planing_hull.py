@@ -198,3 +198,13 @@ def test_invert6_against_numpy():
     out = np.zeros((6, 6))
     invert6(m, a, np.zeros((6, 12)), out)
     assert np.allclose(out, np.linalg.inv(m + a), rtol=1e-12, atol=1e-14)
+
+
+@pytest.mark.parametrize("kernel", [hull_planing, invert6], ids=lambda k: k.py_func.__name__)
+def test_kernels_compile_without_reference_counting(kernel):
+    """Called from the loads loop: compiled as hot kernels (dvpp.core.jit, test_hot_kernels)."""
+    from numba.core.compiler import Flags
+
+    flags = Flags()
+    kernel.targetdescr.options.parse_as_flags(flags, kernel.targetoptions)
+    assert flags.nrt is False
