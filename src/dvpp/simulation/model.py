@@ -14,11 +14,12 @@ import numpy as np
 from dvpp.core import layout as L
 from dvpp.core.model import Model, make_scratch
 from dvpp.core.waves import WP_N
-from dvpp.elements.added_mass import appendage_added_mass
+from dvpp.elements.added_mass import appendage_added_mass, sail_added_mass
 from dvpp.elements.appendage import appendage_controls, pack_appendage
 from dvpp.elements.hull import ANGLE_MARGIN, pack_hull, table_grid
 from dvpp.elements.hull_waves import pack_hull_stations
 from dvpp.elements.mass import mass_properties
+from dvpp.elements.planing_hull import pack_planing
 from dvpp.elements.sail import pack_sail, pack_windage, sail_controls
 from dvpp.environment.waves import build_sea, calm_sea
 from dvpp.preprocess.cache import cached, geometry_key
@@ -326,8 +327,10 @@ def build_model(boat, scenario):
     app_par = _pad(app_rows, L.N_APP_PAR)
     strip = np.vstack(strips) if strips else np.zeros((0, L.N_STRIP_PAR))
     # the appendages' added mass from their wetted strips (eq. 58), at rest upright on the DWL
+    # and the sail set's (eq. 73 generalised: each sail a plate lumped at its CE)
     mp = dataclasses.replace(mp, appendage_added_mass=appendage_added_mass(
-        app_par, strip, base, env.water_density, -cg[2]))
+        app_par, strip, base, env.water_density, -cg[2]),
+        sail_added_mass=sail_added_mass(sails, cg, env.air_density))
     # waves: the added-volume stations of every hull and the sea's components
     st_tabs = [pack_hull_stations(h, cg) for h in boat.hulls]
     n_st = max(t.shape[0] for t in st_tabs)
@@ -335,6 +338,7 @@ def build_model(boat, scenario):
     for i, tab in enumerate(st_tabs):
         hull_st[i, :tab.shape[0]] = tab
         hull_rows[i][L.H_NST] = tab.shape[0]
+    plan_sec = pack_planing(boat.hulls, cg, hull_rows)  # 2D+t sections (dvpp.core.planing_hull)
     wave, wave_par = build_sea(getattr(scenario, "waves", None), scenario.heading, env.gravity)
     impulses = [[p.at, p.at + p.duration, *p.force, *p.moment]
                 for p in scenario.perturbations if p.type == "impulse"]
@@ -368,6 +372,8 @@ def build_model(boat, scenario):
         hull_st=hull_st,
         wave=wave,
         wave_par=wave_par,
+        plan_sec=plan_sec,
+        gmass=mp.generalised_mass,
     )
     return BuiltModel(
         model=model, boat=boat, scenario=scenario, mass=mp, element_names=names,
