@@ -174,16 +174,32 @@ class SteadyProblem:
 
     def solve(self, start):
         """Least squares from ``start`` (dict of boat_speed, leeway, z0, heel, trim, flat,
-        rudder); returns (scaled residual, unknowns, fixed values, evaluations)."""
+        rudder); returns (scaled residual, unknowns, fixed values, evaluations).
+
+        Trust-region reflective first; when it stops short of ``RESIDUAL_TOL`` the same start
+        is solved again with the dogleg method (``SOLVER_FALLBACK``) and the better of the two
+        kept. The residual is only piecewise smooth (a strip's tip crossing the surface, the
+        lifting line's root-node switch): trf can stall on such a step with a finite residual
+        while an equilibrium lies next to it, which dogbox's rectangular trust region reaches.
+        Both runs are deterministic functions of the start.
+        """
         self.fixed = {n: start[n] for n in ("boat_speed", "leeway", "z0", "heel", "trim")}
         u0 = np.array([start[n] for n in self.names])
         lo, hi = self.bounds(start["z0"])
         u0 = np.clip(u0, lo + 1e-9, hi - 1e-9)
-        sol = least_squares(self.residual, u0, bounds=(lo, hi), x_scale=np.array(
-            [_SCALE[n] for n in self.names]), method="trf", xtol=1e-14, ftol=1e-14, gtol=1e-14,
-            max_nfev=400)
-        err = float(np.max(np.abs(sol.fun))) if sol.fun.size else 0.0
-        return err, sol.x, dict(self.fixed), sol.nfev
+        scale = np.array([_SCALE[n] for n in self.names])
+        best, n_eval = None, 0
+        for method, max_nfev in SOLVER_METHODS:
+            sol = least_squares(self.residual, u0, bounds=(lo, hi), x_scale=scale,
+                                method=method, xtol=1e-14, ftol=1e-14, gtol=1e-14,
+                                max_nfev=max_nfev)
+            n_eval += sol.nfev
+            err = float(np.max(np.abs(sol.fun))) if sol.fun.size else 0.0
+            if best is None or err < best[0]:
+                best = (err, sol.x)
+            if best[0] < RESIDUAL_TOL:
+                break
+        return best[0], best[1], dict(self.fixed), n_eval
 
     def finish(self, u, fixed, n_eval):
         """The :class:`Equilibrium` of the unknowns ``u`` (loads and diagnostics evaluated)."""
@@ -212,6 +228,10 @@ class SteadyProblem:
             reef=float(np.min(ctrl[reef_channels])) if reef_channels else float("nan"),
             evaluations=n_eval, element_loads=scr.elem.copy(), element_diag=scr.diag.copy())
 
+
+#: The least-squares methods tried in turn from one start, with their evaluation budgets
+#: (:meth:`SteadyProblem.solve`).
+SOLVER_METHODS = (("trf", 400), ("dogbox", 200))
 
 _SCALE = {"boat_speed": 1.0, "leeway": 0.01, "z0": 0.1, "heel": 0.01, "trim": 0.01,
           "flat": 0.1, "rudder": 0.01}
