@@ -400,17 +400,48 @@ def solve_depowered(built, branch="fastest", initial_guess=None, allow_windward=
     return chosen
 
 
-def solve_case_equilibrium(built, extra_starts=()):
+def solve_case_equilibrium(built, extra_starts=(), first_starts=()):
     """The scenario's equilibrium: its branch rule, depowering when nothing is adjusted.
 
     ``extra_starts``: further starts (dicts like :func:`state_start`'s), e.g. the trim of a
     neighbouring design in a study. (Used by dvpp.run and dvpp.studies, which may not import
     dvpp.run.)
+
+    ``first_starts`` (a study's fast path, :func:`quick_equilibrium`): when the scenario
+    adjusts a setting (``equilibrium.adjust`` is not 'none'), these starts are solved alone
+    first, and a state they reach is returned when it is on the requested branch and stable;
+    otherwise the full search follows (with ``first_starts`` among its extra starts).
     """
     eq_cfg = built.scenario.equilibrium
+    if eq_cfg.adjust != "none" and first_starts:
+        quick = quick_equilibrium(built, first_starts, eq_cfg.branch, eq_cfg.allow_windward)
+        if quick is not None:
+            return quick
+        extra_starts = list(extra_starts) + list(first_starts)
     solve = solve_depowered if eq_cfg.adjust == "none" else solve_equilibrium
     return solve(built, branch=eq_cfg.branch, allow_windward=eq_cfg.allow_windward,
                  extra_starts=extra_starts)
+
+
+def quick_equilibrium(built, starts, branch="fastest", allow_windward=False):
+    """The state reached from ``starts`` alone when it is stable and on ``branch``, else None.
+
+    The selection rule of :func:`select` is applied to the states these starts reach, with
+    the same acceptance tests as the full search (residual, bounds, windward heel), so the
+    result is a deterministic function of the starts. It is the full search's choice whenever
+    the requested branch has one stable state at the scenario's target (the flying branch at
+    a target ride height, as in the study files); when that branch has several stable states,
+    the full search could return a faster one that these starts do not reach. ``branches``
+    lists only the states these starts reached.
+    """
+    states, _, n_eval = find_equilibria(built, extra_starts=starts,
+                                        allow_windward=allow_windward, standard=False)
+    chosen = select(states, branch)
+    if chosen is None or not chosen.stable:
+        return None
+    chosen.branches = states
+    chosen.evaluations = n_eval
+    return chosen
 
 
 def state_start(eq):

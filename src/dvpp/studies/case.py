@@ -5,7 +5,8 @@ becomes a ``failed`` row carrying its message, so one case never stops the study
 build reuses the hull tables and lifting-line matrices of earlier cases in the same process
 when their geometry is unchanged (dvpp.preprocess.cache), so a case rebuilds only what its
 parameters touch. The trim is solved once per case (the scenario's rule: Part III §2.1, sail
-flat adjusted for the target ride height) and every perturbation starts from it.
+flat adjusted for the target ride height), first from the base design's trim alone
+(:func:`base_trim_start`), and every perturbation starts from it.
 """
 
 import os
@@ -68,13 +69,14 @@ _BASE_STARTS = {}
 
 
 def base_trim_start(study):
-    """The trim of the study's base files (no override) as an extra start of every case's
+    """The trim of the study's base files (no override) as the first start of every case's
     search, computed once per process; None when the base has no trim.
 
-    A continuation from a neighbouring design: the branch search of dvpp.equilibrium misses
-    some flying trims of a smooth parameter family from its standard starts alone (measured on
-    the 100-case benchmark study), and this start is the same in every process, so the
-    results do not depend on which worker ran a case.
+    The case's trim is first solved from this start alone and accepted when it is stable on
+    the scenario's branch (dvpp.equilibrium.search.quick_equilibrium: a few evaluations and one
+    linearisation instead of the full branch search); otherwise the full search runs with this
+    start among its extra starts. The start is the same in every process, so the result of a
+    case does not depend on which worker ran it or in what order.
     """
     key = (str(study.path), study.text)
     if key not in _BASE_STARTS:
@@ -107,7 +109,7 @@ def evaluate_case(study, case):
         timings["build_s"] = time.perf_counter() - t
         t = time.perf_counter()
         start = base_trim_start(study)
-        eq = solve_case_equilibrium(built, extra_starts=[start] if start else ())
+        eq = solve_case_equilibrium(built, first_starts=[start] if start else ())
         timings["trim_s"] = time.perf_counter() - t
         t = time.perf_counter()
         duration = study.spec.duration or scenario.simulation.duration
