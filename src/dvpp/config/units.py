@@ -30,6 +30,7 @@ of the wrong dimension is an error naming the expected and the given unit.
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from dataclasses import dataclass
@@ -128,6 +129,13 @@ def parse_quantity(value: Any, kind: Kind) -> float:
             f"{kind.label} needs a unit, e.g. {kind.unit_suggestions(describe_input(value))}, "
             f"got {describe_input(value)}"
         )
+    return _parse_string(value, kind)
+
+
+@functools.lru_cache(maxsize=4096)
+def _parse_string(value: str, kind: Kind) -> float:
+    """SI value of the quantity string ``value`` as ``kind`` (pure; cached: a study validates
+    the same strings for every case, and pint's parser is most of the validation time)."""
     text = value.strip()
     match = _NUMBER_RE.match(text)
     if not match:
