@@ -36,6 +36,8 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
                       the same on 1 worker; cases/s on 2; wall(1) / (2 wall(2))
   study_cluster_startup_s
                       LocalCluster start-up + worker warm-up (reported apart from the cases)
+  study_case_{validate,build,trim,responses,total}_median_s, study_failed_case_ids
+                      per-case medians of each phase and the failed cases, 2-worker run
 Shared machines are noisy: compare ratios measured in one run.
 """
 
@@ -309,6 +311,23 @@ sweep:
 """
 
 
+def _study_phase_medians(out_dir):
+    """Median time per case of each phase (validate, build, trim, responses, total) and the
+    ids of the failed cases, from a study's store."""
+    import statistics
+
+    from dvpp.studies.store import Store
+
+    with Store(out_dir) as store:
+        rows = store.rows()
+    out = {"study_failed_case_ids": [r["case_id"] for r in rows if r["status"] != "done"]}
+    for phase in ("validate_s", "build_s", "trim_s", "responses_s", "total_s"):
+        values = [r["timings"][phase] for r in rows if r["timings"] and phase in r["timings"]]
+        if values:
+            out[f"study_case_{phase[:-2]}_median_s"] = statistics.median(values)
+    return out
+
+
 def study_figures():
     """Wall time of the 100-case study on 1 and on 2 workers (cluster start-up apart)."""
     from dvpp.studies.runner import run_study_cases
@@ -324,8 +343,10 @@ def study_figures():
         for workers in (1, 2):
             s = run_study_cases(study, Path(tmp) / f"w{workers}", workers=workers)
             out[workers] = s
+        phases = _study_phase_medians(Path(tmp) / "w2")
     w1, w2 = out[1]["wall_s"], out[2]["wall_s"]
     return {
+        **phases,
         "study_100_wall_s": w2,
         "study_100_wall_1_worker_s": w1,
         "study_cases_per_s": 100.0 / w2,
