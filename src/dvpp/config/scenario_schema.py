@@ -21,6 +21,7 @@ from pydantic_core import PydanticCustomError
 
 from . import units as u
 from .base import DOFS, ForceVec, MomentVec, Name, StrictModel
+from .hydrodynamics_schema import HydrodynamicsConfig
 from .waves_schema import WavesConfig
 
 Dof = Literal["surge", "sway", "heave", "roll", "pitch", "yaw"]
@@ -307,6 +308,8 @@ class ScenarioConfig(StrictModel):
     convergence: ConvergenceConfig = Field(default_factory=ConvergenceConfig)
     #: incident waves (dvpp.config.waves_schema); None = calm water
     waves: Optional[WavesConfig] = None
+    #: unsteady hydrodynamics (dvpp.config.hydrodynamics_schema): the circulation lag
+    hydrodynamics: HydrodynamicsConfig = Field(default_factory=HydrodynamicsConfig)
 
     def free_dofs(self) -> list[str]:
         """Dofs not locked, in DOFS order."""

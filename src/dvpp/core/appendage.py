@@ -34,9 +34,11 @@ import math
 from numba import njit
 
 from .frames import effective_angles
+from .internal import lag_corrections
 from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_DSY, A_DSZ, A_L1,
                      A_MODEL, A_NSTRIP, A_PX, A_PY, A_PZ, A_RAX, A_RAY, A_RAZ, A_REF, A_SPRAY,
                      A_STALL, A_STALL_W, A_STRIP0, LD_ALPHA, LD_CCN, LD_GAMMA, LD_WET,
+                     LS_ALPHA, LS_DALPHA, LS_SPEED, LS_WEIGHT,
                      MODEL_LIFTING_LINE, N_STRIP_LOAD, S_AREA, S_CHORD, S_CX,
                      S_CY, S_CZ, S_DS, S_KI, S_NX, S_NY, S_NZ, S_SLOPE, S_SX, S_SY, S_SZ,
                      S_THICK, S_X, S_Y, S_Z)
@@ -131,7 +133,7 @@ def reference_angles(vx, vy, vz, cx, cy, cz, nx, ny, nz, work, diag, e):
 @njit(cache=True, error_model="numpy", inline="always")
 def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work, geo,
                     geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e, t, wave,
-                    wave_par, cs):
+                    wave_par, cs, lag_par, strip_lag, lag_qs):
     """Add the loads of appendage ``a`` (Rb, about CG) to ``tau`` and write them to ``elem[e]``.
 
     At time ``t`` [s] in the sea ``wave``, ``wave_par`` (dvpp.core.waves; ``cs`` its phase
@@ -144,7 +146,12 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
     [m^2], the area-weighted angle of attack [rad] and, at the reference strip, the eq. 53-57
     sideslip psi and angle of attack -theta [rad], and the immersion [m] (deepest wet point
     below the local surface); ``strip_load`` (when ``want_diag``) the per-strip load shape
-    (layout.LD_*).
+    (layout.LD_*). ``lag_par``, ``strip_lag``, ``lag_qs``: the circulation lag of the panels
+    (dvpp.core.internal); with no row in ``lag_par`` the loads are the quasi-steady ones.
+
+    Strip model: a first pass finds every strip's wetting and flow (into ``strip_work``, rows
+    as in dvpp.core.lifting_line), the lag correction of each panel is formed from those angles,
+    and a second pass computes the coefficients and forces.
     """
     for k in range(6):
         elem[e, k] = 0.0
@@ -160,7 +167,7 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
     if app_par[a, A_MODEL] == MODEL_LIFTING_LINE:
         lifting_line_appendage(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work,
                                geo, geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag,
-                               e, t, wave, wave_par, cs)
+                               e, t, wave, wave_par, cs, lag_par, strip_lag, lag_qs)
         return
     i_ext = int(app_par[a, A_CEXT])
     extension = ctrl[i_ext] if i_ext >= 0 else 1.0
@@ -179,7 +186,13 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
     waves = has_waves(wave_par)
     depth_max = 0.0
     chain = (-1, 0.0, 0.0, 0.0, 0.0)
+    sw = strip_work
+    lagging = lag_par.shape[0] > 0
+    # pass 1: wetting, flow and quasi-steady angle of every strip (sw[6, i] = 0: no load)
     for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
+        sw[6, i] = 0.0
+        if lagging:
+            strip_lag[i, LS_WEIGHT] = 0.0
         eta = 0.0
         if waves:
             eta, chain = chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain)
@@ -187,8 +200,6 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
             i, x, geo, strips, e0, e1, e2, retracted, l_first, eta)
         if not wet:
             continue
-        cx, cy, cz = geo[i, 3], geo[i, 4], geo[i, 5]
-        nx, ny, nz = geo[i, 6], geo[i, 7], geo[i, 8]
         wu = wv = ww = wax = way = waz = 0.0
         if waves:
             wu, wv, ww, wax, way, waz = water_motion_b(x, r_0b, rx, ry, rz, eta, t, wave,
@@ -201,7 +212,34 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
         q2 = vc * vc + vn * vn
         if q2 < 1e-12:
             continue
-        alpha = math.atan2(vn, vc)
+        sw[0, i], sw[1, i], sw[2, i] = rx, ry, rz
+        sw[6, i] = strips[i, S_AREA] * outside * frac
+        sw[7, i] = math.atan2(vn, vc)
+        sw[8, i], sw[9, i], sw[10, i] = vx, vy, vz
+        sw[11, i] = 1.0 if piercing else 0.0
+        sw[14, i] = math.sqrt(q2)
+        sw[16, i] = vc
+        sw[17, i] = vn
+        sw[18, i], sw[19, i], sw[20, i] = wax, way, waz
+        if lagging:
+            strip_lag[i, LS_ALPHA] = sw[7, i]
+            strip_lag[i, LS_SPEED] = sw[14, i]
+            strip_lag[i, LS_WEIGHT] = strips[i, S_SLOPE] * sw[6, i] * q2
+    lagged = False
+    if lagging:
+        lagged = lag_corrections(a, x, lag_par, strip_lag, lag_qs)
+    # pass 2: coefficients at the (lagged) circulatory angle, forces
+    for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
+        area = sw[6, i]
+        if area == 0.0:
+            continue
+        rx, ry, rz = sw[0, i], sw[1, i], sw[2, i]
+        cx, cy, cz = geo[i, 3], geo[i, 4], geo[i, 5]
+        nx, ny, nz = geo[i, 6], geo[i, 7], geo[i, 8]
+        vc, vn = sw[16, i], sw[17, i]
+        alpha = sw[7, i]
+        if lagged:
+            alpha += strip_lag[i, LS_DALPHA]
         abs_alpha = abs(alpha)
         cl = strips[i, S_SLOPE] * alpha
         cd = cd0 + cd2 * alpha * alpha
@@ -213,13 +251,12 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
             cl = cl * (1.0 - sigma) + sigma * 2.0 * sin_a * math.cos(alpha)
             cd = cd0 + cd2 * alpha * alpha * (1.0 - sigma) + sigma * 2.0 * sin_a * sin_a
         cd += strips[i, S_KI] * cl * cl
-        area = strips[i, S_AREA] * outside * frac
-        speed = math.sqrt(q2)
+        speed = sw[14, i]
         # 1/2 rho q^2 A (C_D d + C_L l) with d = (vc, vn)/speed and l = (-vn, vc)/speed
         k = 0.5 * rho * area * speed
         fc = k * (cd * vc - cl * vn)
         fn = k * (cd * vn + cl * vc)
-        if piercing:
+        if sw[11, i] != 0.0:
             thick = strips[i, S_THICK]
             k_spray = 0.5 * rho * speed * c_spray * thick * thick
             fc += k_spray * vc
@@ -228,7 +265,8 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
         fy = fc * cy + fn * ny
         fz = fc * cz + fn * nz
         if waves:
-            fix, fiy, fiz = wave_inertia_force(i, geo, strips, rho, area, wax, way, waz)
+            fix, fiy, fiz = wave_inertia_force(i, geo, strips, rho, area, sw[18, i], sw[19, i],
+                                               sw[20, i])
             fx += fix
             fy += fiy
             fz += fiz
@@ -247,7 +285,8 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
             strip_load[i, LD_WET] = wet
             strip_load[i, LD_GAMMA] = 0.5 * strips[i, S_CHORD] * speed * cl * wet
             if i == i_ref:
-                reference_angles(vx, vy, vz, cx, cy, cz, nx, ny, nz, work, diag, e)
+                reference_angles(sw[8, i], sw[9, i], sw[10, i], cx, cy, cz, nx, ny, nz, work,
+                                 diag, e)
     elem[e, 0], elem[e, 1], elem[e, 2] = fx_t, fy_t, fz_t
     elem[e, 3], elem[e, 4], elem[e, 5] = mx_t, my_t, mz_t
     for k in range(6):
@@ -273,7 +312,7 @@ def immersion(a, app_par, strips, sw):
 @njit(cache=True, error_model="numpy", inline="always")
 def lifting_line_appendage(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work, geo,
                            geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e, t,
-                           wave, wave_par, cs):
+                           wave, wave_par, cs, lag_par, strip_lag, lag_qs):
     """The coupled lifting-line loads of appendage ``a`` (dvpp.core.lifting_line), summed."""
     i_ext = int(app_par[a, A_CEXT])
     extension = ctrl[i_ext] if i_ext >= 0 else 1.0
@@ -281,7 +320,8 @@ def lifting_line_appendage(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g
     retracted = (1.0 - extension) * l_first
     place_strips(a, app_par, strips, ctrl, rot, geo, geo_ctrl)
     lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, strip_work,
-                        retracted, l_first, want_diag, strip_load, t, wave, wave_par, cs)
+                        retracted, l_first, want_diag, strip_load, t, wave, wave_par, cs,
+                        lag_par, strip_lag, lag_qs)
     sw = strip_work
     fx_t = fy_t = fz_t = mx_t = my_t = mz_t = 0.0
     wet_area = 0.0

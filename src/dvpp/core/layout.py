@@ -11,6 +11,23 @@ X0, Y0, Z0, PHI, THETA, PSI = 0, 1, 2, 3, 4, 5
 U, V, W, P, Q, R = 6, 7, 8, 9, 10, 11
 N_STATE = 12
 DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+# internal element states follow the N_STATE body states when the model has any
+# (dvpp.core.internal): 2 circulation-lag states [rad] per lagged lifting surface, in the order
+# of model.lag_par. A state vector of exactly N_STATE entries means "quasi-steady" (the
+# equilibrium solver and the linearisation pass those).
+
+# --- lagged lifting surfaces (one row per surface, model.lag_par; dvpp.core.internal)
+LG_APP = 0  # appendage index
+LG_STRIP0, LG_NSTRIP = 1, 2  # global strip range of the surface (a panel of the appendage)
+LG_CHORD = 3  # mean aerodynamic chord: the lag's time scale 2U/c [m]
+LG_STATE = 4  # index of the surface's first lag state in the state vector
+N_LAG_PAR = 5
+# columns of scr.strip_lag (per strip, written by the appendage kernels when lag_par has rows)
+LS_DALPHA = 0  # lag correction alpha_eff - alpha_qs added to the circulatory angle [rad]
+LS_ALPHA = 1  # quasi-steady angle of attack [rad]
+LS_WEIGHT = 2  # lift per unit angle a A q^2 (0 if dry) [m^4/s^2], weight of the surface mean
+LS_SPEED = 3  # section speed q [m/s]
+N_STRIP_LAG = 4
 
 # --- body: scalar parameters of the rigid body and environment
 B_MASS = 0  # total mass [kg]

@@ -52,8 +52,9 @@ from numba import njit
 
 from .layout import (A_A0, A_CD0, A_CD2, A_CREF, A_FS, A_NSNODE, A_NSTRIP, A_SPRAY, A_STALL,
                      A_STALL_W, A_STRIP0, FS_AUTO, FS_NEGATIVE, FS_NONE, FS_WALL, LD_ALPHA,
-                     LD_CCN, LD_GAMMA, LD_WET, N_LL_K, S_ALONG, S_AREA, S_CHORD, S_DS, S_THICK, U,
-                     V, W, Z0)
+                     LD_CCN, LD_GAMMA, LD_WET, LS_ALPHA, LS_DALPHA, LS_SPEED, LS_WEIGHT, N_LL_K,
+                     S_ALONG, S_AREA, S_CHORD, S_DS, S_THICK, U, V, W, Z0)
+from .internal import lag_corrections
 from .wetting import (chained_elevation, has_waves, section_flow, water_motion_b,
                       wave_inertia_force, wetted_part)
 
@@ -105,7 +106,8 @@ def tip_surface_factor(k_app, depth, chord, speed, g, horizontal):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw, retracted,
-                        l_first, want_diag, strip_load, t, wave, wave_par, cs):
+                        l_first, want_diag, strip_load, t, wave, wave_par, cs, lag_par,
+                        strip_lag, lag_qs):
     """Per-strip loads of appendage ``a`` (module doc) into ``sw`` (scr.strip_work).
 
     ``geo`` is the controlled strip geometry (dvpp.core.appendage.place_strips). On return,
@@ -121,6 +123,11 @@ def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw
     local surface, and the orbital velocity enters V (eq. 60-62). ``ll_k[a]`` is the appendage's table
     (dvpp.preprocess.lifting_line.circulation_table) with each matrix transposed, flattened in
     C order.
+
+    Circulation lag (dvpp.core.internal; only when ``lag_par`` has rows): after step 3 each
+    wet strip's geometric angle, speed and lift per unit angle a0 A_L q^2 go to ``strip_lag``,
+    the panel's correction dalpha is formed and the lattice input becomes q (alpha_g + dalpha)
+    (the circulatory angle is lagged; the geometric angle sw[7] is kept).
     """
     s0 = int(app_par[a, A_STRIP0])
     n = int(app_par[a, A_NSTRIP])
@@ -196,6 +203,18 @@ def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw
                 fade = smoothstep(TIP_DEPTH_MAX - depth / c_i)
                 sw[3, i] = 1.0 + fade * (tip_surface_factor(k_app, depth, c_i, speed_b, g,
                                                             nz * nz) - 1.0)
+    if lag_par.shape[0] > 0:
+        a0_lag = app_par[a, A_A0]
+        for i in range(s0, s0 + n):
+            strip_lag[i, LS_WEIGHT] = 0.0
+            if sw[6, i] > 0.0:
+                strip_lag[i, LS_ALPHA] = sw[7, i]
+                strip_lag[i, LS_SPEED] = sw[14, i]
+                strip_lag[i, LS_WEIGHT] = a0_lag * sw[13, i] * sw[14, i] * sw[14, i]
+        if lag_corrections(a, x, lag_par, strip_lag, lag_qs):
+            for i in range(s0, s0 + n):
+                if sw[6, i] > 0.0:
+                    sw[12, i] += sw[14, i] * strip_lag[i, LS_DALPHA]
     # 4. circulation: bilinear weights in (s_start, k) over the table nodes
     n_s = int(app_par[a, A_NSNODE])
     js = 0

@@ -22,6 +22,7 @@ from numba import njit
 from .appendage import appendage_loads
 from .frames import euler_rates, rotation_zyx
 from .hull import hull_loads
+from .internal import internal_derivative, reset_lag_inputs
 from .interp import interp_row
 from .jit import hot_kernel
 from .layout import (B_BAUMGARTE, B_G, B_MASS, B_NU_W, B_RHO_A, B_RHO_W, H_PLO, H_PSTEP, H_TLO,
@@ -81,11 +82,14 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
             scr.oob[h] += 1.0
     app_par, strips = model.app_par, model.strip
     n_app = app_par.shape[0]
+    lag_par = model.lag_par
+    if lag_par.shape[0] > 0:
+        reset_lag_inputs(x, lag_par, scr.lag_qs)
     for a in range(n_app):
         appendage_loads(a, x, r_0b, app_par, strips, model.ll_s, model.ll_k, ctrl, rho_w, g,
                         scr.rot, scr.work, scr.strip_geo, scr.strip_ctrl, scr.strip_work,
                         scr.strip_load, want_diag, tau, elem, diag, n_hull + a, t, wave,
-                        wave_par, wave_cs)
+                        wave_par, wave_cs, lag_par, scr.strip_lag, scr.lag_qs)
     rho_a = body[B_RHO_A]
     sail_par = model.sail_par
     for s in range(sail_par.shape[0]):
@@ -116,8 +120,8 @@ def accelerations(t, x, ctrl, model, scr, want_diag):
 
 @hot_kernel(inline=True)
 def state_derivative(t, x, ctrl, model, scr, dx):
-    """Time derivative ``dx`` (12) of the state ``x`` at controls ``ctrl``: eta_dot (R0) then
-    nu_dot (Rb)."""
+    """Time derivative ``dx`` (len(x)) of the state ``x`` at controls ``ctrl``: eta_dot (R0),
+    nu_dot (Rb), then the internal element states' (dvpp.core.internal) when x has them."""
     accelerations(t, x, ctrl, model, scr, False)
     r_0b = scr.r_0b
     u, v, w = x[U], x[U + 1], x[U + 2]
@@ -129,6 +133,7 @@ def state_derivative(t, x, ctrl, model, scr, dx):
     dx[5] = dpsi
     for i in range(6):
         dx[6 + i] = scr.acc[i]
+    internal_derivative(x, model.lag_par, scr.lag_qs, dx)
 
 
 @hot_kernel

@@ -41,6 +41,7 @@ Model = namedtuple(
         "hull_st",  # (n_hull, n_st, N_HS) added-volume Froude-Krylov stations (hull_waves)
         "wave",  # (max(n_comp, 1), N_WAVE_COL) sea components (dvpp.core.waves)
         "wave_par",  # (N_WAVE_PAR,) depth, ramp, number of components, sum of amplitudes
+        "lag_par",  # (n_lag, N_LAG_PAR) circulation-lagged lifting surfaces (dvpp.core.internal)
     ],
 )
 
@@ -66,18 +67,36 @@ Scratch = namedtuple(
         "strip_ctrl",  # (n_app, 3) controls the cached geometry was computed for
         "strip_work",  # (N_STRIP_WORK, n_strip) lifting-line work columns (dvpp.core.lifting_line)
         "strip_load",  # (n_strip, N_STRIP_LOAD) per-strip load shape, when want_diag (LD_*)
-        "x_run",  # (N_STATE,) state advanced by the integrator
-        "x_stage",  # (N_STATE,) state at an RK4 stage
-        "k",  # (N_STATE,) slope of the current RK4 stage
-        "k_sum",  # (N_STATE,) weighted sum of the RK4 slopes
+        "x_run",  # (n_states(model),) state advanced by the integrator
+        "x_stage",  # (n_states(model),) state at an RK4 stage
+        "k",  # (n_states(model),) slope of the current RK4 stage
+        "k_sum",  # (n_states(model),) weighted sum of the RK4 slopes
         "wave_cs",  # (max(n_comp, 1), 4) cos, sin of each wave component's phase and step
+        "strip_lag",  # (n_strip, N_STRIP_LAG) per-strip lag inputs and correction (LS_*)
+        "lag_qs",  # (max(n_lag, 1), 2) each lagged surface's alpha_qs [rad] and speed U [m/s]
     ],
 )
 
 
+def n_internal(model):
+    """Number of internal element states of ``model`` (after the N_STATE body states)."""
+    from .unsteady_lift import N_LAG_STATES
+
+    return N_LAG_STATES * model.lag_par.shape[0]
+
+
+def n_states(model):
+    """Length of the state vector the integrator advances: body plus internal states."""
+    from .layout import N_STATE
+
+    return N_STATE + n_internal(model)
+
+
 def make_scratch(model):
     """Allocate the Scratch buffers matching ``model``."""
-    from .layout import N_DIAG, N_STATE, N_STRIP_LOAD, N_STRIP_WORK
+    from .layout import N_DIAG, N_STRIP_LAG, N_STRIP_LOAD, N_STRIP_WORK
+
+    n_x = n_states(model)
 
     n_elem = model.hull_par.shape[0] + model.app_par.shape[0] + model.sail_par.shape[0]
     n_out = model.hull_tab.shape[-1]
@@ -101,9 +120,11 @@ def make_scratch(model):
         strip_ctrl=np.full((max(model.app_par.shape[0], 1), 3), np.nan),
         strip_work=np.zeros((N_STRIP_WORK, max(model.strip.shape[0], 1))),
         strip_load=np.zeros((max(model.strip.shape[0], 1), N_STRIP_LOAD)),
-        x_run=np.zeros(N_STATE),
-        x_stage=np.zeros(N_STATE),
-        k=np.zeros(N_STATE),
-        k_sum=np.zeros(N_STATE),
+        x_run=np.zeros(n_x),
+        x_stage=np.zeros(n_x),
+        k=np.zeros(n_x),
+        k_sum=np.zeros(n_x),
         wave_cs=np.zeros((max(model.wave.shape[0], 1), 4)),
+        strip_lag=np.zeros((max(model.strip.shape[0], 1), N_STRIP_LAG)),
+        lag_qs=np.zeros((max(model.lag_par.shape[0], 1), 2)),
     )

@@ -57,3 +57,29 @@ def lag_surfaces(appendages):
 def lag_chords(appendages):
     """The chords [m] of :func:`lag_surfaces` as a float64 array (the kernel's parameter block)."""
     return np.array([s.chord for s in lag_surfaces(appendages)], dtype=float)
+
+
+def lag_table(appendages, app_strip0, n_body_states):
+    """The kernel's parameter block ``model.lag_par`` (n_surfaces, layout.N_LAG_PAR).
+
+    ``app_strip0[k]`` is the first strip of appendage k in the model's strip table and
+    ``n_body_states`` the index of the first internal state (layout.N_STATE).
+    """
+    from dvpp.core import layout as L
+
+    index = {app.name: k for k, app in enumerate(appendages)}
+    surfaces = lag_surfaces(appendages)
+    par = np.zeros((len(surfaces), L.N_LAG_PAR))
+    for j, s in enumerate(surfaces):
+        k = index[s.appendage]
+        par[j, L.LG_APP] = k
+        par[j, L.LG_STRIP0] = app_strip0[k] + s.strip0
+        par[j, L.LG_NSTRIP] = s.n_strips
+        par[j, L.LG_CHORD] = s.chord
+        par[j, L.LG_STATE] = n_body_states + s.state0
+    return par
+
+
+def lag_state_names(appendages):
+    """'appendage.panelJ' of every lagged surface, in state order."""
+    return [f"{s.appendage}.panel{s.panel}" for s in lag_surfaces(appendages)]

@@ -19,6 +19,7 @@ from dvpp.elements.appendage import appendage_controls, pack_appendage
 from dvpp.elements.hull import ANGLE_MARGIN, pack_hull, table_grid
 from dvpp.elements.hull_waves import pack_hull_stations
 from dvpp.elements.mass import mass_properties
+from dvpp.elements.unsteady_lift import lag_state_names, lag_table
 from dvpp.elements.sail import pack_sail, pack_windage, sail_controls
 from dvpp.environment.waves import build_sea, calm_sea
 from dvpp.preprocess.cache import cached, geometry_key
@@ -43,6 +44,8 @@ class BuiltModel:
     tack_sign: float  # +1 wind over port (leeward = starboard), -1 starboard tack
     main_hull_points_b: np.ndarray  # (n, 3) offsets points of the first hull in Rb [m]
     sail_names: list = field(default_factory=list)
+    #: lifting surfaces with a circulation lag ('appendage.panelJ'), in internal-state order
+    lag_names: list = field(default_factory=list)
 
     def scratch(self):
         """Fresh scratch buffers for this model."""
@@ -277,10 +280,11 @@ def build_model(boat, scenario):
     sail_ctrl_idx = [_register_controls(s, sail_controls(s), scenario.settings.sails,
                                         control_names, control_base) for s in sails]
     # appendages
-    app_rows, strips, ll_tables = [], [], []
+    app_rows, strips, ll_tables, app_strip0 = [], [], [], []
     n_strip = 0
     for i, a in enumerate(boat.appendages):
         active = not (a.retract_when_windward and a.side == windward_side)
+        app_strip0.append(n_strip)
         packed = pack_appendage(a, i, n_strip, cg, app_ctrl_idx[i], active)
         ll_tables.append(set_appendage_model(a, packed))
         app_rows.append(packed.row)
@@ -336,6 +340,11 @@ def build_model(boat, scenario):
         hull_st[i, :tab.shape[0]] = tab
         hull_rows[i][L.H_NST] = tab.shape[0]
     wave, wave_par = build_sea(getattr(scenario, "waves", None), scenario.heading, env.gravity)
+    # internal states: the circulation lag of every panel (docs/models.md §11.1)
+    in_waves = wave_par[WP_N] > 0.0
+    lag_on = scenario.hydrodynamics.lift_lag_on(in_waves) and len(boat.appendages) > 0
+    lag_par = (lag_table(boat.appendages, app_strip0, L.N_STATE) if lag_on
+               else np.zeros((0, L.N_LAG_PAR)))
     impulses = [[p.at, p.at + p.duration, *p.force, *p.moment]
                 for p in scenario.perturbations if p.type == "impulse"]
     model = Model(
@@ -368,11 +377,13 @@ def build_model(boat, scenario):
         hull_st=hull_st,
         wave=wave,
         wave_par=wave_par,
+        lag_par=lag_par,
     )
     return BuiltModel(
         model=model, boat=boat, scenario=scenario, mass=mp, element_names=names,
         element_kinds=kinds, control_names=control_names, control_base=base, tack_sign=tack,
         main_hull_points_b=_hull_points(boat.hulls[0], cg), sail_names=[s.name for s in sails],
+        lag_names=lag_state_names(boat.appendages) if lag_on else [],
     )
 
 

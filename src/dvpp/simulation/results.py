@@ -118,6 +118,16 @@ def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
                                  {"units": "m", "frame": "R0",
                                   "long_name": "surface elevation above the calm surface at the "
                                                "CG's horizontal position (0 in calm water)"})
+    lag_names = getattr(built, "lag_names", [])
+    if lag_names and x.shape[1] >= L.N_STATE + 2 * len(lag_names):
+        k0 = L.N_STATE  # the lag block: (x1, x2) per surface (dvpp.core.internal)
+        for j in range(2):
+            data[f"lag_state_{j + 1}"] = (
+                ("time", "lag_surface"), x[:, k0 + j:k0 + 2 * len(lag_names):2],
+                {"units": "rad", "frame": "Re",
+                 "long_name": f"circulation-lag state x{j + 1} of each lifting surface (R. T. "
+                              f"Jones, rate b{j + 1} 2U/c; equals the surface's quasi-steady "
+                              f"angle of attack in a steady state)"})
     data["control_value"] = (("time", "control"), ctrl,
                              {"units": "see control_units", "frame": "none",
                               "long_name": "control values (rake, rudder angle [rad]; "
@@ -128,6 +138,7 @@ def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
         "element": names,
         "element_kind": ("element", kinds),
         "control": built.control_names,
+        **({"lag_surface": list(built.lag_names)} if getattr(built, "lag_names", []) else {}),
         "control_units": ("control", [CONTROL_UNITS[n.split(".")[-1]]
                                       for n in built.control_names]),
         "hull": [n for n, k in zip(names, kinds) if k == "hull"],

@@ -22,7 +22,9 @@ import numpy as np
 from dvpp.core import layout as L
 from dvpp.core.integrate import integrate
 from dvpp.equilibrium import solve_depowered, solve_equilibrium
+from dvpp.core.model import n_states
 from dvpp.simulation.convergence import BY_STATE_NAMES, convergence_times_by_state
+from dvpp.simulation.internal import with_internal_states
 from dvpp.simulation.model import calm_copy, control_schedule
 from dvpp.simulation.results import make_dataset
 from dvpp.simulation.state import lock_values, state_from_attitude, z0_for_ride_height
@@ -51,7 +53,7 @@ def record_rows(sim):
 def record_size(built):
     """Bytes of the record arrays of the run of ``built`` (float64 columns x rows)."""
     n_elem = len(built.element_names)
-    columns = 1 + L.N_STATE + 6 + n_elem * (6 + L.N_DIAG) + len(built.control_names)
+    columns = 1 + n_states(built.model) + 6 + n_elem * (6 + L.N_DIAG) + len(built.control_names)
     return 8 * columns * record_rows(built.scenario.simulation)
 
 
@@ -173,13 +175,14 @@ def simulate(built, equilibrium=None, progress=None, should_stop=None, started=N
                                               sim.duration)
     # this run's schedule, around the trimmed controls, in a copy of the model tuple
     model = model._replace(ctrl_t=ctrl_t, ctrl_v=ctrl_v, ctrl_n=ctrl_n)
+    x0 = with_internal_states(model, x0)  # the lag states at the start's alpha_qs
     dt = sim.dt
     n_steps = int(round(sim.duration / dt))
     every = max(int(round(sim.record_every / dt)), 1)
     n_rec = record_rows(sim)
     n_elem = len(built.element_names)
     rec_t = np.full(n_rec, np.nan)
-    rec_x = np.full((n_rec, L.N_STATE), np.nan)
+    rec_x = np.full((n_rec, x0.shape[0]), np.nan)
     rec_tau = np.full((n_rec, 6), np.nan)
     rec_elem = np.full((n_rec, n_elem, 6), np.nan)
     rec_diag = np.full((n_rec, n_elem, L.N_DIAG), np.nan)

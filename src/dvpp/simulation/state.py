@@ -81,5 +81,5 @@ def lock_values(x, locked):
     for k in range(6):
         if locked[k]:
             constraint_row(k, x[L.PHI], x[L.THETA], 0.0, 0.0, rows, drows, 0)
-            values[k] = rows[0] @ x[L.U:]
+            values[k] = rows[0] @ x[L.U:L.U + 6]
     return values

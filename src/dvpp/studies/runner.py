@@ -68,13 +68,15 @@ def warm_up(study):
     h0, m0 = numba_cache_stats()
     boat, scenario = validate_case(study, study.cases[0])
     built = build_model(boat, scenario)
-    x = np.zeros(L.N_STATE)
+    from dvpp.core.model import n_states
+
+    x = np.zeros(n_states(built.model))
     x[L.U] = 10.0
     scr = built.scratch()
     tau = np.zeros(6)
     total_loads(-1.0, x, built.control_base.copy(), built.model, scr, True, tau)
     n_elem = len(built.element_names)
-    rec = (np.zeros(2), np.zeros((2, L.N_STATE)), np.zeros((2, 6)), np.zeros((2, n_elem, 6)),
+    rec = (np.zeros(2), np.zeros((2, x.shape[0])), np.zeros((2, 6)), np.zeros((2, n_elem, 6)),
            np.zeros((2, n_elem, L.N_DIAG)), np.zeros((2, len(built.control_names))))
     integrate(x, 0.0, 0, 0.01, 1, built.model, scr, *rec)
     h1, m1 = numba_cache_stats()
