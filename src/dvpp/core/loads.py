@@ -2,7 +2,9 @@
 
 ``total_loads`` sums, in Rb about the CG, gravity, every hull, appendage, sail and windage
 element (hulls and appendages in the sea of ``model.wave``, dvpp.core.waves), the linear damping matrix and the scheduled external impulses. ``state_derivative``
-adds the rigid-body dynamics with locked DOFs and the kinematics of eta.
+adds the rigid-body dynamics with locked DOFs, the kinematics of eta and the derivatives of the
+internal element states that follow the 12 body states (dvpp.core.internal: the circulation
+lag of the lifting surfaces) when ``x`` carries them.
 
 The controls are an explicit input ``u`` (one value per control channel: rudder angles, rakes,
 extensions, flats, reefs, in the order of ``BuiltModel.control_names``), as in a right-hand side
