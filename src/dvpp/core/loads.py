@@ -2,7 +2,9 @@
 
 ``total_loads`` sums, in Rb about the CG, gravity, every hull, appendage, sail and windage
 element (hulls and appendages in the sea of ``model.wave``, dvpp.core.waves), the linear damping matrix and the scheduled external impulses. ``state_derivative``
-adds the rigid-body dynamics with locked DOFs and the kinematics of eta.
+adds the rigid-body dynamics with locked DOFs, the kinematics of eta and the derivatives of the
+internal element states that follow the 12 body states (dvpp.core.internal: the circulation
+lag of the lifting surfaces) when ``x`` carries them.
 
 The controls are an explicit input ``u`` (one value per control channel: rudder angles, rakes,
 extensions, flats, reefs, in the order of ``BuiltModel.control_names``), as in a right-hand side
@@ -22,6 +24,7 @@ from numba import njit
 from .appendage import appendage_loads
 from .frames import euler_rates, rotation_zyx
 from .hull import hull_loads
+from .internal import internal_derivative, reset_lag_inputs
 from .interp import interp_row
 from .hull import VOLUME_EPS
 from .jit import hot_kernel
@@ -100,11 +103,14 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
             scr.oob[h] += 1.0
     app_par, strips = model.app_par, model.strip
     n_app = app_par.shape[0]
+    lag_par = model.lag_par
+    if lag_par.shape[0] > 0:
+        reset_lag_inputs(x, lag_par, scr.lag_qs)
     for a in range(n_app):
         appendage_loads(a, x, r_0b, app_par, strips, model.ll_s, model.ll_k, ctrl, rho_w, g,
                         scr.rot, scr.work, scr.strip_geo, scr.strip_ctrl, scr.strip_work,
                         scr.strip_load, want_diag, tau, elem, diag, n_hull + a, t, wave,
-                        wave_par, wave_cs)
+                        wave_par, wave_cs, lag_par, scr.strip_lag, scr.lag_qs)
     rho_a = body[B_RHO_A]
     sail_par = model.sail_par
     for s in range(sail_par.shape[0]):
@@ -139,8 +145,8 @@ def accelerations(t, x, ctrl, model, scr, want_diag):
 
 @hot_kernel(inline=True)
 def state_derivative(t, x, ctrl, model, scr, dx):
-    """Time derivative ``dx`` (12) of the state ``x`` at controls ``ctrl``: eta_dot (R0) then
-    nu_dot (Rb)."""
+    """Time derivative ``dx`` (len(x)) of the state ``x`` at controls ``ctrl``: eta_dot (R0),
+    nu_dot (Rb), then the internal element states' (dvpp.core.internal) when x has them."""
     accelerations(t, x, ctrl, model, scr, False)
     r_0b = scr.r_0b
     u, v, w = x[U], x[U + 1], x[U + 2]
@@ -152,6 +158,7 @@ def state_derivative(t, x, ctrl, model, scr, dx):
     dx[5] = dpsi
     for i in range(6):
         dx[6 + i] = scr.acc[i]
+    internal_derivative(x, model.lag_par, scr.lag_qs, dx)
 
 
 @hot_kernel

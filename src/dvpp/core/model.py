@@ -44,6 +44,8 @@ Model = namedtuple(
         # 2D+t dynamic lift (dvpp.core.planing_hull)
         "plan_sec",  # (n_hull, n_sec, N_PS) 2D+t sections, bow to transom (layout.PS_*)
         "gmass",  # (6, 6) the generalised mass M_rb + A whose inverse is minv [SI]
+        # circulation lag of the lifting surfaces (dvpp.core.internal)
+        "lag_par",  # (n_lag, N_LAG_PAR) circulation-lagged lifting surfaces (dvpp.core.internal)
     ],
 )
 
@@ -69,10 +71,10 @@ Scratch = namedtuple(
         "strip_ctrl",  # (n_app, 3) controls the cached geometry was computed for
         "strip_work",  # (N_STRIP_WORK, n_strip) lifting-line work columns (dvpp.core.lifting_line)
         "strip_load",  # (n_strip, N_STRIP_LOAD) per-strip load shape, when want_diag (LD_*)
-        "x_run",  # (N_STATE,) state advanced by the integrator
-        "x_stage",  # (N_STATE,) state at an RK4 stage
-        "k",  # (N_STATE,) slope of the current RK4 stage
-        "k_sum",  # (N_STATE,) weighted sum of the RK4 slopes
+        "x_run",  # (n_states(model),) state advanced by the integrator
+        "x_stage",  # (n_states(model),) state at an RK4 stage
+        "k",  # (n_states(model),) slope of the current RK4 stage
+        "k_sum",  # (n_states(model),) weighted sum of the RK4 slopes
         "wave_cs",  # (max(n_comp, 1), 4) cos, sin of each wave component's phase and step
         # 2D+t dynamic lift (dvpp.core.planing_hull)
         "plan_z",  # (2, n_sec) zeta [m], zeta_dot [m/s] of each section of the current hull
@@ -83,14 +85,33 @@ Scratch = namedtuple(
         "plan_wet",  # (1,) 1.0 if a planing hull is wet at the current state (plan_a non-zero)
         "plan_minv",  # (6, 6) (gmass + plan_a)^-1 when plan_wet
         "plan_gj",  # (6, 12) Gauss-Jordan work of invert6
+        # circulation lag (dvpp.core.internal)
+        "strip_lag",  # (n_strip, N_STRIP_LAG) per-strip lag inputs and correction (LS_*)
+        "lag_qs",  # (max(n_lag, 1), 2) each lagged surface's alpha_qs [rad] and speed U [m/s]
     ],
 )
 
 
+def n_internal(model):
+    """Number of internal element states of ``model`` (after the N_STATE body states)."""
+    from .unsteady_lift import N_LAG_STATES
+
+    return N_LAG_STATES * model.lag_par.shape[0]
+
+
+def n_states(model):
+    """Length of the state vector the integrator advances: body plus internal states."""
+    from .layout import N_STATE
+
+    return N_STATE + n_internal(model)
+
+
 def make_scratch(model):
     """Allocate the Scratch buffers matching ``model``."""
-    from .layout import N_DIAG, N_STATE, N_STRIP_LOAD, N_STRIP_WORK
+    from .layout import N_DIAG, N_STRIP_LAG, N_STRIP_LOAD, N_STRIP_WORK
     from .planing import N_PLANING_OUT
+
+    n_x = n_states(model)
 
     n_elem = model.hull_par.shape[0] + model.app_par.shape[0] + model.sail_par.shape[0]
     n_out = model.hull_tab.shape[-1]
@@ -114,10 +135,10 @@ def make_scratch(model):
         strip_ctrl=np.full((max(model.app_par.shape[0], 1), 3), np.nan),
         strip_work=np.zeros((N_STRIP_WORK, max(model.strip.shape[0], 1))),
         strip_load=np.zeros((max(model.strip.shape[0], 1), N_STRIP_LOAD)),
-        x_run=np.zeros(N_STATE),
-        x_stage=np.zeros(N_STATE),
-        k=np.zeros(N_STATE),
-        k_sum=np.zeros(N_STATE),
+        x_run=np.zeros(n_x),
+        x_stage=np.zeros(n_x),
+        k=np.zeros(n_x),
+        k_sum=np.zeros(n_x),
         wave_cs=np.zeros((max(model.wave.shape[0], 1), 4)),
         plan_z=np.zeros((2, max(model.plan_sec.shape[1], 2))),
         plan_work=np.zeros((4, max(model.plan_sec.shape[1], 2))),
@@ -127,4 +148,6 @@ def make_scratch(model):
         plan_wet=np.zeros(1),
         plan_minv=np.zeros((6, 6)),
         plan_gj=np.zeros((6, 12)),
+        strip_lag=np.zeros((max(model.strip.shape[0], 1), N_STRIP_LAG)),
+        lag_qs=np.zeros((max(model.lag_par.shape[0], 1), 2)),
     )
