@@ -16,6 +16,8 @@ import pytest
 from reliability_helpers import BOAT, assert_complete_set, demo_scenario, strict_json
 from typer.testing import CliRunner
 
+from dvpp.core.layout import N_DIAG
+from dvpp.core.model import n_states
 from dvpp.cli import app
 from dvpp.run import load_case, write_outputs
 from dvpp.simulation.model import build_model
@@ -156,7 +158,10 @@ def test_record_size_estimate_and_memory_check(tmp_path):
     built = build_model(boat, scenario)
     n_elem, n_ctrl = len(built.element_names), len(built.control_names)
     rows = 100 / 0.05 + 2
-    assert record_size(built) == 8 * rows * (1 + 12 + 6 + 10 * n_elem + n_ctrl)
+    # columns: time, the state (12 body states + the internal ones: none in calm water), the
+    # generalised load, per element its 6 loads and N_DIAG diagnostics, the controls
+    assert n_states(built.model) == 12
+    assert record_size(built) == 8 * rows * (1 + 12 + 6 + (6 + N_DIAG) * n_elem + n_ctrl)
     check_record_memory(built, available=10 * record_size(built))  # fits
     with pytest.raises(RecordTooLarge) as info:
         check_record_memory(built, available=record_size(built))
