@@ -14,7 +14,7 @@ from .base import StrictModel
 
 
 class HydrodynamicsConfig(StrictModel):
-    """Unsteady hydrodynamic options of a scenario (docs/models.md §11.1)."""
+    """Unsteady hydrodynamic options of a scenario (docs/models.md §12.1)."""
 
     unsteady_lift: Literal["auto", "on", "off"] = "auto"
 

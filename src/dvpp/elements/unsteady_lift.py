@@ -7,7 +7,7 @@ have different chords and meet the flow at different angles, but their strips sh
 chord-weighted chord). A per-strip lag would multiply the states by the strip
 count (8-16 per panel) for a time-scale difference of the order of the taper.
 
-The table returned here is what the loads loop needs to plug the lag in (docs/models.md §11.1):
+The table returned here is what the loads loop needs to plug the lag in (docs/models.md §12.1):
 for surface j, states x[n_body + 2j] and x[n_body + 2j + 1], driven by the panel's quasi-steady
 angle alpha_qs (the lift-weighted mean of its strips' angles: the system is linear, so this is
 the exact input for the panel's total circulatory lift). Every strip of the panel then gets the

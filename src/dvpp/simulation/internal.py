@@ -4,7 +4,7 @@ At an equilibrium (or any start state, taken as steady) the two lag states of ev
 surface equal its quasi-steady angle alpha_qs: they are derived from one loads evaluation at
 the start state, not solved for. The equilibrium solver and the linearisation work on the 12
 body states alone (a 12-entry state is the quasi-steady model, dvpp.core.internal), so the
-linearisation holds the lag states at their equilibrium values (docs/models.md §11.1).
+linearisation holds the lag states at their equilibrium values (docs/models.md §12.1).
 """
 
 import numpy as np

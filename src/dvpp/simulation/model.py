@@ -344,7 +344,7 @@ def build_model(boat, scenario):
         hull_rows[i][L.H_NST] = tab.shape[0]
     plan_sec = pack_planing(boat.hulls, cg, hull_rows)  # 2D+t sections (dvpp.core.planing_hull)
     wave, wave_par = build_sea(getattr(scenario, "waves", None), scenario.heading, env.gravity)
-    # internal states: the circulation lag of every panel (docs/models.md §11.1)
+    # internal states: the circulation lag of every panel (docs/models.md §12.1)
     in_waves = wave_par[WP_N] > 0.0
     lag_on = scenario.hydrodynamics.lift_lag_on(in_waves) and len(boat.appendages) > 0
     lag_par = (lag_table(boat.appendages, app_strip0, L.N_STATE) if lag_on
