@@ -3,7 +3,8 @@
 ``box_boat(**sections)`` builds a one-hull boat on a wall-sided box (L x B x D, flat bottom,
 vertical sides: its waterplane area is exactly L B at every draught below D) and a sail whose
 coefficient table is all zeros, so that it is inert; any top-level section of the boat file
-can be given to replace the default one (a dict, in the YAML's own unit strings).
+can be given to replace the default one (a dict, in the YAML's own unit strings). Its hull has
+``dynamic_lift: none``.
 """
 
 import copy
@@ -38,6 +39,10 @@ BOX_BOAT = {
         "name": "hull", "position": ["0 m", "0 m", "0 m"], "offsets": "data/box.csv",
         "lwl": "10 m", "form_factor": 0.0,
         "residuary": {"froude": [0.0, 1.0], "rr_over_weight": [0.0, 0.0]},
+        # the box's tests compare with closed forms built on the boat file's own added mass;
+        # the 2D+t planing model (a high-speed theory whose sectional added mass would add to
+        # it, docs/models.md §12.3) is off here and tested on its own
+        "dynamic_lift": "none",
     }],
     "sails": [{"name": "main", "kind": "main", "area": "1 m^2", "ce": ["5 m", "0 m", "3 m"],
                "coefficients": "data/zero_sail.csv", "effective_height": "3 m"}],
