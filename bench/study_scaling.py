@@ -39,7 +39,9 @@ def main(n=20):
                 rows = store.rows()
             fig = {"wall_s": s["wall_s"], "startup_s": s["startup_s"],
                    "warm_up_workers_s": s["warm_up"].get("workers_s"),
-                   "failed": s["failed"], "load_before": load0, "load_after": load1,
+                   "failed": s["failed"],
+                   "base_trim_s": [w.get("base_trim_s") for w in s["warm_up"]["workers"]],
+                   "threads_env": s["warm_up"]["workers"][0].get("threads_env"), "load_before": load0, "load_after": load1,
                    "busy_fraction": sum(r["timings"].get("total_s", 0.0) for r in rows)
                    / (workers * s["wall_s"])}
             for phase in ("validate_s", "build_s", "trim_s", "responses_s", "total_s"):

@@ -79,6 +79,9 @@ def test_one_and_two_workers_give_identical_results(runs):
     # the workers load the numba kernels from the on-disk cache, they do not compile
     assert summary["warm_up"]["workers"] and not any(w["compiled"]
                                                       for w in summary["warm_up"]["workers"])
+    # one thread per library in each worker; the base trim is solved in the warm-up
+    for w in summary["warm_up"]["workers"]:
+        assert set(w["threads_env"].values()) == {"1"} and w["base_trim_s"] >= 0.0
 
 
 def test_diverging_and_failing_cases_are_recorded_not_fatal(runs):

@@ -29,6 +29,9 @@ from dvpp.studies.store import Store, StoreMismatch
 #: Per-case timeout of a worker that never answers is left to dask; a case whose worker died
 #: more than this many times is recorded failed (KilledWorker).
 ALLOWED_FAILURES = 2
+#: thread-count variables set to 1 in a LocalCluster's worker processes before they start
+WORKER_THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
+                      "NUMBA_NUM_THREADS")
 
 
 def numba_cache_stats():
@@ -48,11 +51,14 @@ def numba_cache_stats():
     return hits, misses
 
 
-def warm_up(study):
+def warm_up(study, base_trim=False):
     """Load (or compile) every kernel a case uses, on the first case's model; stats dict.
 
     Builds the first case, evaluates the loads and integrates zero steps (what the trim and
-    the simulation call first), and reports the numba cache hits and misses it caused.
+    the simulation call first), and reports the numba cache hits and misses it caused. With
+    ``base_trim`` (on the workers) it also solves the base design's trim that every case of
+    this process starts from (dvpp.studies.case.base_trim_start, cached per process), so that
+    this once-per-worker cost is start-up (``base_trim_s``), not the first case's.
     """
     import os
 
@@ -78,9 +84,18 @@ def warm_up(study):
            np.zeros((2, n_elem, L.N_DIAG)), np.zeros((2, len(built.control_names))))
     integrate(x, 0.0, 0, 0.01, 1, built.model, scr, *rec)
     h1, m1 = numba_cache_stats()
+    out = {"pid": os.getpid(), "cache_hits": h1 - h0, "cache_misses": m1 - m0,
+           "compiled": (m1 - m0) > 0,
+           "threads_env": {k: os.environ.get(k) for k in WORKER_THREAD_VARS}}
+    if base_trim:
+        from dvpp.studies.case import base_trim_start
+
+        t = time.perf_counter()
+        base_trim_start(study)
+        out["base_trim_s"] = time.perf_counter() - t
     # the first run of the dispatchers above loads the rest lazily; count from here on
-    return {"pid": os.getpid(), "seconds": time.perf_counter() - t0,
-            "cache_hits": h1 - h0, "cache_misses": m1 - m0, "compiled": (m1 - m0) > 0}
+    out["seconds"] = time.perf_counter() - t0
+    return out
 
 
 def _failed_row(case, message):
@@ -93,6 +108,7 @@ def open_client(workers=2, scheduler=None):
     """(client, cluster or None, start-up time [s]): a LocalCluster or a given scheduler."""
     import logging
 
+    import dask
     from dask.distributed import Client, LocalCluster
 
     t0 = time.perf_counter()
@@ -106,8 +122,13 @@ def open_client(workers=2, scheduler=None):
         main = threading.current_thread() is threading.main_thread()
         previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
         try:
-            cluster = LocalCluster(n_workers=int(workers), threads_per_worker=1, processes=True,
-                                   dashboard_address=None, silence_logs=logging.ERROR)
+            # one thread per worker process for every library (set before the worker imports
+            # numpy; dask's defaults already hold OMP/MKL/OPENBLAS = 1, kept explicit here)
+            with dask.config.set({f"distributed.nanny.pre-spawn-environ.{k}": 1
+                                  for k in WORKER_THREAD_VARS}):
+                cluster = LocalCluster(n_workers=int(workers), threads_per_worker=1,
+                                       processes=True, dashboard_address=None,
+                                       silence_logs=logging.ERROR)
         finally:
             if main:
                 signal.signal(signal.SIGINT, previous)
@@ -160,7 +181,7 @@ def run_study_cases(study, out_dir, workers=2, scheduler=None, resume=False, pro
         try:
             summary["workers"] = len(client.scheduler_info()["workers"])
             t_w = time.perf_counter()
-            summary["warm_up"]["workers"] = list(client.run(warm_up, study).values())
+            summary["warm_up"]["workers"] = list(client.run(warm_up, study, True).values())
             summary["warm_up"]["workers_s"] = time.perf_counter() - t_w
             t0 = time.perf_counter()
             [study_f] = client.scatter([study], broadcast=True)
