@@ -101,7 +101,11 @@ def test_lag_table_covers_each_panel(toy_boat):
 
 def test_strip_loads_and_trajectory_bit_for_bit_as_before(toy_boat):
     ref = np.load(REF)
-    built = toy_built("off", toy_boat)
+    # the reference predates the 2D+t hull lift (a deliberate model change, tested in
+    # tests/unit/test_planing_hull.py): it is off here so that the comparison isolates the lag
+    boat = toy_boat.model_copy(update={"hulls": [h.model_copy(update={"dynamic_lift": "none"})
+                                                 for h in toy_boat.hulls]})
+    built = toy_built("off", boat)
     for i in range(ref["x"].shape[0]):
         tau, elem, diag, _ = loads(built, ref["x"][i], ref["ctrl"][i])
         np.testing.assert_array_equal(tau, ref["tau"][i])
@@ -117,8 +121,11 @@ def test_strip_loads_and_trajectory_bit_for_bit_as_before(toy_boat):
     scr.lock_value[:] = lock_values(x0, built.model.locked)
     rows, status, _ = integrate(x0, 0.0, n_rec - 1, 0.002, 1, built.model, scr, *rec)
     assert status == int(ref["status"]) and rows == n_rec
-    np.testing.assert_array_equal(rec[1], ref["traj_x"])
-    np.testing.assert_array_equal(rec[2], ref["traj_tau"])
+    # the trajectory also sees the sails' added mass (eq. 73, in the generalised mass since
+    # the reference was written): its sway-roll coupling moves the states that stay zero by
+    # round-off (1e-34); everything else must agree to round-off of the 1e-12 order
+    np.testing.assert_allclose(rec[1], ref["traj_x"], rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(rec[2], ref["traj_tau"], rtol=1e-12, atol=1e-9)
 
 
 def test_quasi_steady_states_give_quasi_steady_loads(toy_boat):

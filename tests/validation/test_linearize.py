@@ -81,8 +81,8 @@ def test_heave_eigenvalues_of_a_box_are_the_damped_oscillator(box_boat, damping)
 
 def test_roll_eigenvalues_of_a_box_use_its_metacentric_height(box_boat):
     """Roll of the box, heave free too (decoupled by symmetry): k44 = rho g V GM_T with
-    GM_T = T/2 + B^2/(12 T) - KG [Biran], inertia m k_x^2 + A44 (the point masses of the
-    fixture are none). Tolerance: the hull tables are interpolated linearly between nodes in
+    GM_T = T/2 + B^2/(12 T) - KG [Biran], inertia m k_x^2 + A44 + the sail's roll added mass (the point masses
+    of the fixture are none). Tolerance: the hull tables are interpolated linearly between nodes in
     the hull's height z and in heel. The buoyancy moment of the upright box is
     rho g (I_T + V (KB - KG)) phi, and V KB = L B T^2 / 2 is quadratic in the draught: linear
     interpolation over a height step h_z misses up to L B h_z^2 / 8 of it; in heel, the
@@ -96,7 +96,9 @@ def test_roll_eigenvalues_of_a_box_use_its_metacentric_height(box_boat):
     draught = MASS * boat.environment.gravity / (rho_g * 20.0)
     gm = draught / 2 + 2.0 ** 2 / (12 * draught) - KG
     k44 = rho_g * 20.0 * draught * gm
-    i44 = MASS * K_ROLL ** 2 + A44
+    # plus the air's roll added mass of the box's 1 m^2 sail (eq. 73 generalised,
+    # dvpp.elements.added_mass.sail_added_mass; 0.05 % of the inertia here)
+    i44 = MASS * K_ROLL ** 2 + A44 + built.mass.sail_added_mass[3, 3]
     expected_roll = _oscillator(i44, 2000.0, k44)
     expected_heave = _oscillator(MASS + A33, 0.0, rho_g * 20.0)
     h_phi, h_z = built.model.hull_par[0, H_PSTEP], built.model.hull_par[0, H_ZSTEP]

@@ -118,7 +118,8 @@ def test_roll_and_sway_diracs_go_to_leeward_on_both_tacks(box_boat, tack):
     schema): on port tack (wind over port) leeward is starboard, phi > 0 (starboard down) and
     the CG moves towards -y (R0 y is West, the heading North); on starboard tack the other way.
     The readable heel rises by the amount on both tacks. Roll: 3 deg at 0.5 s; sway: 0.25 m at
-    1.0 s (the box has no sway stiffness and is at rest, so the sway jump is exact)."""
+    1.0 s (the box has no sway stiffness, so the sway jump is exact but for one step of the roll-coupled
+    sway velocity)."""
     tack_sign = 1.0 if tack == "port" else -1.0
     dt = 0.001
     _, res, ds = _run(_box(box_boat), _box_scenario(
@@ -133,7 +134,10 @@ def test_roll_and_sway_diracs_go_to_leeward_on_both_tacks(box_boat, tack):
     assert ds["phi"].values[i + 1] == pytest.approx(tack_sign * 3.0 * DEG, rel=1e-3)
     k = _index(t, 1.0)
     dy = ds["y0"].values[k + 1] - ds["y0"].values[k]
-    assert dy == pytest.approx(-tack_sign * 0.25, abs=1e-9)
+    # the jump itself is exact; within the same 1 ms step the box also moves with the sway
+    # velocity that the rolling (3 deg Dirac at 0.5 s) induces through the sails' sway-roll
+    # added mass (eq. 73 generalised): O(1e-5 m/s) x 1 ms
+    assert dy == pytest.approx(-tack_sign * 0.25, abs=1e-6)
     assert ds["x0"].values[k + 1] == pytest.approx(ds["x0"].values[k], abs=1e-9)
 
 

@@ -205,7 +205,7 @@ def test_reef_scales_area_effective_height_and_ce_height(reef):
     cl, cd = orc_coefficients(awa_deg, flat=flat, area=reef * AREA, heff=math.sqrt(reef) * HEFF)
     cl_full, cd_full = orc_coefficients(awa_deg, flat=flat)
     assert (cl, cd) == pytest.approx((cl_full, cd_full), rel=1e-14)
-    assert diag[2:] == pytest.approx([cl, cd], rel=1e-12)
+    assert diag[2:4] == pytest.approx([cl, cd], rel=1e-12)  # columns 2-3 (layout: sail diag)
     drive, side = orc_forces(awa_deg, aws, cl, cd, reef * AREA)
     np.testing.assert_allclose(f[:2], [drive, side], rtol=1e-12)
     twist = 1.0 - 0.203 * (1.0 - flat) - 0.451 * (1.0 - flat) * (1.0 - FRACTIONALITY)
@@ -235,7 +235,7 @@ def test_heel_gives_the_effective_wind_in_the_plane_normal_to_the_mast(awa_deg, 
     assert math.degrees(diag[0]) == pytest.approx(awa_eff, rel=1e-12)
     assert diag[1] == pytest.approx(aws_eff, rel=1e-12)
     cl, cd = orc_coefficients(awa_eff)
-    assert diag[2:] == pytest.approx([cl, cd], rel=1e-12)
+    assert diag[2:4] == pytest.approx([cl, cd], rel=1e-12)  # columns 2-3 (layout: sail diag)
     drive, side = orc_forces(awa_eff, aws_eff, cl, cd, AREA)
     np.testing.assert_allclose(f[:3], [drive, side, 0.0], rtol=1e-12, atol=1e-9)
     assert abs(awa_eff - awa_deg) > 0.25  # the heel matters in every case (least: 0.28 deg)
@@ -290,7 +290,7 @@ def test_sail_of_a_boat_file_through_the_packers(box_boat):
     assert aws == pytest.approx(10.0, rel=1e-12)
     area, heff = reef * 40.0, math.sqrt(reef) * 12.0
     cl, cd = orc_coefficients(awa_deg, flat=flat, area=area, heff=heff)
-    assert diag[2:] == pytest.approx([cl, cd], rel=1e-12)
+    assert diag[2:4] == pytest.approx([cl, cd], rel=1e-12)  # columns 2-3 (layout: sail diag)
     drive, side = orc_forces(awa_deg, aws, cl, cd, area)
     if diag[0] < 0.0:  # wind from starboard: the side force is mirrored
         side = -side

@@ -61,7 +61,11 @@ def demo():
 
 def test_calm_loads_bit_for_bit_as_before_the_waves(demo):
     ref = np.load(REF)
-    built = build_model(demo, _scenario())
+    # the reference predates the 2D+t hull lift (a deliberate model change, tested in
+    # tests/unit/test_planing_hull.py): it is off here so that the comparison isolates the sea
+    boat = demo.model_copy(update={"hulls": [h.model_copy(update={"dynamic_lift": "none"})
+                                             for h in demo.hulls]})
+    built = build_model(boat, _scenario())
     assert built.model.wave_par[3] == 0.0
     for i in range(ref["x"].shape[0]):
         tau, elem, _ = _loads(built, ref["t"][i], ref["x"][i], ref["ctrl"][i])

@@ -2,8 +2,10 @@
 # runs, from the flying trim of scenarios/heave_dirac.yaml (20 kn TWA 120, ride height 2.8 m).
 # Observed on this boat (branch study, December 2026; re-check if the flight physics change):
 #   0000  cant 25 deg in: stable trim, converges within the run;
-#   0001  cant 22.5 deg in: a flying trim with a positive real eigenvalue (a slowly growing
-#         sway-surge oscillation): the response does not settle, the "diverging" case;
+#   0001  cant 22.5 deg in: a flying trim at the edge of stability (since the sails' added
+#         mass, a barely damped sway-surge pair, about -0.005 +- 0.08i 1/s; before it, a
+#         growing one); the 20 cm Dirac does not settle within the run (over 300 s it crashes
+#         onto the hulls: docs/stability-report.md), the "not converged" case;
 #   0002  the leeward (starboard) L-foil raised (extension 0): no flying trim can exist, a
 #         failed case;
 #   0003  cant 27.5 deg in: stable trim.
