@@ -30,31 +30,19 @@ Metrics of each run (flat keys ``<perturbation>_<metric>``, SI):
 
 Times of events are from the Dirac. The eigenvalues at the trim (:func:`trim_modes`) give the
 least-damped mode's decay time constant -1/sigma next to the convergence times.
-
-Speed (docs/performance.md, studies): a study's run is integrated by :func:`run_record`, the
-simulation driver's steps (dvpp.simulation.simulate) without what a study does not use: one
-kernel call for the whole run instead of ~50 chunks (no progress bar or stop request inside a
-worker), and the metrics read the raw record arrays (:class:`RawRecord`) instead of an xarray
-Dataset with every element's forces and diagnostics. The metrics are the same functions of the
-same records; tests/unit/test_study_responses_fast.py checks them against
-dvpp.simulation.simulate's Dataset.
 """
 
 import dataclasses
 import math
-import time
 
 import numpy as np
 
 from dvpp.config.schema import DiracPerturbation
 from dvpp.core import layout as L
 from dvpp.equilibrium.search import assess_stability
-from dvpp.core.integrate import integrate
-from dvpp.simulation.convergence import BY_STATE_NAMES, convergence_times_by_state
-from dvpp.simulation.model import control_schedule, dirac_table
-from dvpp.simulation.simulate import (SimulationResult, check_record_memory, initial_state,
-                                      record_rows, simulate)
-from dvpp.simulation.state import lock_values, readable_states
+from dvpp.simulation.convergence import BY_STATE_NAMES
+from dvpp.simulation.model import dirac_table
+from dvpp.simulation.simulate import (simulate)
 
 #: name -> (DOF, default amount [m or rad], sign: +1 as given, -1 to windward)
 PERTURBATIONS = {
@@ -82,84 +70,6 @@ def perturbed_model(built, name, amount=None, at=DEFAULT_AT, duration=None):
     scenario = sc.model_copy(update={"perturbations": [pert], "simulation": sim})
     table = dirac_table([pert], scenario.dofs.locked, built.tack_sign)
     return dataclasses.replace(built, scenario=scenario, model=built.model._replace(dirac=table))
-
-
-class _Column:
-    """One recorded series, read like an xarray variable (``.values``)."""
-
-    __slots__ = ("values",)
-
-    def __init__(self, values):
-        self.values = values
-
-
-class RawRecord:
-    """The series of a run the metrics read, from the raw record arrays, with the names of
-    the run's Dataset (dvpp.simulation.results.make_dataset): ``time`` [s], ``z0`` [m],
-    ``boat_speed`` [m/s], ``leeway``, ``heel``, ``trim`` [rad] (R0), ``hull_volume`` [m^3]
-    and ``appendage_wetted_area`` [m^2] (time x element of that kind)."""
-
-    def __init__(self, built, t, x, diag):
-        kinds = built.element_kinds
-        self._cols = {"time": t, "z0": x[:, L.Z0]}
-        readable = readable_states(x, built.tack_sign, built.main_hull_points_b)
-        for name in ("boat_speed", "leeway", "heel", "trim"):
-            self._cols[name] = readable[name]
-        for kind, var in (("hull", "hull_volume"), ("appendage", "appendage_wetted_area")):
-            idx = [i for i, k in enumerate(kinds) if k == kind]
-            if idx:
-                self._cols[var] = diag[:, idx, 0]
-
-    def __contains__(self, name):
-        return name in self._cols
-
-    def __getitem__(self, name):
-        return _Column(self._cols[name])
-
-
-def run_record(built, equilibrium):
-    """Run the scenario of ``built`` from ``equilibrium`` (a study's Dirac run): a
-    SimulationResult whose ``dataset`` is a :class:`RawRecord`.
-
-    The steps of dvpp.simulation.simulate (same start state, control schedule, locks, record
-    rows and convergence rule) in one kernel call; ``wall_time`` is the integration's.
-    """
-    check_record_memory(built)
-    sc = built.scenario
-    sim = sc.simulation
-    x0, base = initial_state(built, equilibrium)
-    ctrl_t, ctrl_v, ctrl_n = control_schedule(base, built.control_names, sc.perturbations,
-                                              sim.duration)
-    model = built.model._replace(ctrl_t=ctrl_t, ctrl_v=ctrl_v, ctrl_n=ctrl_n)
-    dt = sim.dt
-    n_steps = int(round(sim.duration / dt))
-    every = max(int(round(sim.record_every / dt)), 1)
-    n_rec = record_rows(sim)
-    n_elem = len(built.element_names)
-    rec_t = np.full(n_rec, np.nan)
-    rec_x = np.full((n_rec, L.N_STATE), np.nan)
-    rec_tau = np.full((n_rec, 6), np.nan)
-    rec_elem = np.full((n_rec, n_elem, 6), np.nan)
-    rec_diag = np.full((n_rec, n_elem, L.N_DIAG), np.nan)
-    rec_ctrl = np.full((n_rec, len(built.control_names)), np.nan)
-    scr = built.scratch()
-    scr.lock_value[:] = lock_values(x0, model.locked)
-    wall0 = time.perf_counter()
-    rows, status, t = integrate(x0.copy(), 0.0, n_steps, dt, every, model, scr, rec_t, rec_x,
-                                rec_tau, rec_elem, rec_diag, rec_ctrl)
-    wall = time.perf_counter() - wall0
-    rec = RawRecord(built, rec_t[:rows], rec_x[:rows], rec_diag[:rows])
-    status_name = L.STATUS_NAMES[status]
-    events = [] if status == L.ST_OK else [{"type": status_name, "time_s": float(t)}]
-    t_conv = None
-    by_state = {name: None for name in BY_STATE_NAMES.values()}
-    if status == L.ST_OK:
-        by_state = convergence_times_by_state(rec, sc, equilibrium)
-        t_conv = None if any(v is None for v in by_state.values()) else max(by_state.values())
-    return SimulationResult(dataset=rec, equilibrium=equilibrium, status=status_name,
-                            events=events, simulated_time=float(rec_t[rows - 1]),
-                            wall_time=wall, convergence_time=t_conv,
-                            convergence_by_state=by_state, duration=float(sim.duration))
 
 
 def last_panel_areas(built):
@@ -257,15 +167,15 @@ def trim_modes(built, eq):
     }
 
 
-def dynamic_responses(built, eq, perturbations, duration=300.0, eigenvalues=True, fast=True):
+def dynamic_responses(built, eq, perturbations, duration=300.0, eigenvalues=True):
     """Responses of ``built`` (a BuiltModel) from the trim ``eq`` to each perturbation.
 
     ``perturbations``: names of :data:`PERTURBATIONS` or (name, amount [m or rad] or None,
     at [s]) triples. Returns a flat JSON-able dict: ``<name>_<metric>`` for every metric of
     :func:`response_metrics`, the trim's ``trim_*`` quantities and, with ``eigenvalues``, the
     :func:`trim_modes` keys with ``<name>_convergence_over_decay`` (convergence time over the
-    least-damped decay time, None when either is undefined). ``fast`` integrates each run with
-    :func:`run_record` (raw records), else with dvpp.simulation.simulate (a full Dataset).
+    least-damped decay time, None when either is undefined). Each run is
+    dvpp.simulation.simulate's, from the same trim.
     """
     out = {}
     q = eq.quantities
@@ -278,7 +188,7 @@ def dynamic_responses(built, eq, perturbations, duration=300.0, eigenvalues=True
     for p in perturbations:
         name, amount, at = (p, None, DEFAULT_AT) if isinstance(p, str) else p
         run_model = perturbed_model(built, name, amount, at, duration)
-        result = (run_record if fast else simulate)(run_model, eq)
+        result = simulate(run_model, eq)
         metrics = response_metrics(result, eq, at, run_model)
         for k, v in metrics.items():
             out[f"{name}_{k}"] = v
