@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 import xarray as xr
 import yaml
+from conftest import BOX_BOAT, ZERO_SAIL_CSV, box_offsets_csv  # the box boat of tests/conftest.py
 
 REPO = Path(__file__).resolve().parents[2]
 BOAT = REPO / "boats" / "ultime32.yaml"
@@ -22,33 +23,6 @@ STATUSES = ("completed", "stopped_by_event", "interrupted")
 PNG = b"\x89PNG\r\n\x1a\n"
 WATCHDOG_S = 240.0  # a hung process fails the test after this long (compilation included)
 
-
-ZERO_SAIL_CSV = "awa_deg,cl,cd\n0,0,0\n90,0,0\n180,0,0\n"
-#: a one-hull boat on a wall-sided 10 m x 2 m x 1.5 m box (as tests/conftest.py's box_boat)
-BOX_BOAT = {
-    "name": "box",
-    "mass": {"lightship": "2 t", "cg": ["5 m", "0 m", "0.3 m"],
-             "gyradius": ["0.8 m", "2.5 m", "2.6 m"]},
-    "hulls": [{
-        "name": "hull", "position": ["0 m", "0 m", "0 m"], "offsets": "data/box.csv",
-        "lwl": "10 m", "form_factor": 0.0,
-        "residuary": {"froude": [0.0, 1.0], "rr_over_weight": [0.0, 0.0]},
-    }],
-    "sails": [{"name": "main", "kind": "main", "area": "1 m^2", "ce": ["5 m", "0 m", "3 m"],
-               "coefficients": "data/zero_sail.csv", "effective_height": "3 m"}],
-    "sail_sets": {"upwind": ["main"]},
-}
-
-
-def box_offsets_csv(length=10.0, beam=2.0, depth=1.5, n_stations=5, n_points=4):
-    """Offsets of a wall-sided box, keel at z = 0, x from 0 to ``length`` [m]."""
-    lines = ["x_m,z_m,half_breadth_m"]
-    for i in range(n_stations):
-        for k in range(n_points):
-            x = length * i / (n_stations - 1)
-            z = depth * k / (n_points - 1)
-            lines.append(f"{x:.6g},{z:.6g},{0.5 * beam:.6g}")
-    return "\n".join(lines) + "\n"
 
 
 def write_box_boat(folder, offsets_csv=None, **sections):
