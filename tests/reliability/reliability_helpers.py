@@ -21,8 +21,11 @@ OUTPUTS = ("timeseries.nc", "timeseries.csv", "summary.json", "motions.png",
            "element_loads.png")
 STATUSES = ("completed", "stopped_by_event", "interrupted")
 PNG = b"\x89PNG\r\n\x1a\n"
-WATCHDOG_S = 240.0  # a hung process fails the test after this long (compilation included)
-
+WATCHDOG_S = 240.0  # a hung process fails the test after this long (numba cache warm)
+# The first run of a clean clone compiles every numba kernel into the on-disk cache: 3-6 min on
+# a quiet 2-core machine, much longer while the other test worker compiles too. That run is the
+# set-up of the signal tests, not one of them, so it gets this limit instead of the watchdog.
+COLD_START_S = 1800.0
 
 
 def write_box_boat(folder, offsets_csv=None, **sections):

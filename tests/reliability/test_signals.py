@@ -25,8 +25,8 @@ from pathlib import Path
 
 import pytest
 import xarray as xr
-from reliability_helpers import (BOAT, assert_complete_set, demo_scenario, finish, leftovers,
-                                 run_cli, start_cli)
+from reliability_helpers import (BOAT, COLD_START_S, assert_complete_set, demo_scenario, finish,
+                                 leftovers, run_cli, start_cli)
 
 pytestmark = pytest.mark.slow
 
@@ -38,11 +38,15 @@ POLL_S = 0.005
 
 @pytest.fixture(scope="module")
 def previous(tmp_path_factory):
-    """A complete output set of a 4 s run, its summary.json text and its variable names."""
+    """A complete output set of a 4 s run, its summary.json text and its variable names.
+
+    This first subprocess run also fills the numba cache, so it runs under COLD_START_S; the
+    tests proper run warm under the watchdog.
+    """
     folder = tmp_path_factory.mktemp("signals")
     out = folder / "previous"
     code, _, err = run_cli("simulate", BOAT, "--scenario", demo_scenario(folder / "short.yaml"),
-                           "--out", out)
+                           "--out", out, timeout=COLD_START_S)
     assert code == 0, err
     with xr.open_dataset(out / "timeseries.nc") as ds:
         variables = sorted(ds.data_vars)
