@@ -297,7 +297,7 @@ def seaway_kernel_figures(repeat, n=100000):
     @njit(**opts)
     def loop_rad(n, z, nu, idx, a, b, c, dz, force):
         for _ in range(n):
-            radiation_memory_force(z, idx, c, force)
+            radiation_memory_force(z, 0, idx, c, 1.0, force)
             radiation_derivative(z, nu, idx, a, b, dz)
 
     @njit(**opts)
@@ -308,10 +308,14 @@ def seaway_kernel_figures(repeat, n=100000):
     rng = np.random.default_rng(0)
     chords = rng.uniform(0.3, 1.0, 11)
     x_lag, alpha, dx_lag = rng.normal(0, 0.05, 22), rng.normal(0, 0.05, 11), np.zeros(22)
-    idx = np.array([[2, 2, 0, 6], [2, 4, 6, 6], [4, 2, 12, 6], [4, 4, 18, 6]], dtype=np.int64)
+    # one hull, heave and pitch pairs of 6 states each, after the 12 body states
+    # (columns layout.RP_*: hull row, i, j, first state, first row, order)
+    idx = np.array([[0, 2, 2, 12, 0, 6], [0, 2, 4, 18, 6, 6], [0, 4, 2, 24, 12, 6],
+                    [0, 4, 4, 30, 18, 6]], dtype=float)
     a = -np.eye(24)[:, :6] - 0.1
-    b, c, z = rng.normal(size=24), rng.normal(size=24), rng.normal(size=24)
-    nu, dz, force = rng.normal(size=6), np.zeros(24), np.zeros(6)
+    b, c = rng.normal(size=24), rng.normal(size=24)
+    z = np.concatenate([np.zeros(12), rng.normal(size=24)])
+    nu, dz, force = rng.normal(size=(1, 6)), np.zeros(36), np.zeros(6)
     xs = np.linspace(16.0, -16.0, 25)
     zeta = 0.1 + (xs[0] - xs) * 0.01 - 0.2
     tab = np.tile(np.linspace(0.0, 1.2, 24), (25, 1))

@@ -69,7 +69,7 @@ def test_unsteady_lift_key_path_error(tmp_path, monkeypatch):
     Path("bad.yaml").write_text(yaml.safe_dump(data, sort_keys=False))
     errors = check_files("full_boat.yaml", "bad.yaml")
     assert errors == ["bad.yaml: hydrodynamics.unsteady_lif: unknown key (allowed: "
-                      "unsteady_lift)"]
+                      "unsteady_lift, radiation)"]
 
 
 def test_auto_is_off_in_calm_water_and_on_in_waves(toy_boat):

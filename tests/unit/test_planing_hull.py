@@ -153,9 +153,9 @@ def test_in_the_loads_and_the_accelerations(built, built_none):
     total_loads(0.0, x, ctrl, m1, s1, False, tau1)
     total_loads(0.0, x, ctrl, m0, s0, False, tau0)
     _, load, a = central(m1, make_scratch(m1), x, r)
-    assert s1.plan_wet[0] == 1.0 and s0.plan_wet[0] == 0.0
+    assert s1.hull_wet[0] == 1.0 and s0.hull_wet[0] == 0.0
     assert np.allclose(tau1 - tau0, load, rtol=0.0, atol=1e-6 * np.abs(load).max())
-    assert np.allclose(s1.plan_a, a)  # the floats are dry at zero heel
+    assert np.allclose(s1.hull_a, a)  # the floats are dry at zero heel
     accelerations(0.0, x, ctrl, m1, s1, False)
     accelerations(0.0, x, ctrl, m0, s0, False)
     # the rigid-body solve with the state's inverse (M + A_planing)^-1 (and the scenario's locks)
@@ -177,15 +177,15 @@ def test_dry_hull_is_bit_identical(built, built_none):
     ctrl = built.control_base.copy()
     for sc, m in ((s1, m1), (s0, m0)):
         accelerations(0.0, x, ctrl, m, sc, True)
-    assert s1.plan_wet[0] == 0.0
+    assert s1.hull_wet[0] == 0.0
     assert np.array_equal(s1.tau, s0.tau) and np.array_equal(s1.acc, s0.acc)
     assert np.array_equal(s1.elem, s0.elem)
     # after a wet evaluation the next dry one is clean again
     xw, _ = touchdown_state(m1)
     accelerations(0.0, xw, ctrl, m1, s1, False)
-    assert s1.plan_wet[0] == 1.0
+    assert s1.hull_wet[0] == 1.0
     accelerations(0.0, x, ctrl, m1, s1, True)
-    assert s1.plan_wet[0] == 0.0 and not s1.plan_a.any()
+    assert s1.hull_wet[0] == 0.0 and not s1.hull_a.any()
     assert np.array_equal(s1.acc, s0.acc)
 
 

@@ -45,32 +45,39 @@ X0 = 0.2
 
 
 @pytest.fixture(scope="module")
-def box(tmp_path_factory):
+def cache_root(tmp_path_factory):
+    """A DVPP_CACHE_DIR for the module: the runs through ``simulate`` find the fixture's BEM
+    solve of the same mesh in it (the same key) instead of solving again."""
+    return tmp_path_factory.mktemp("dvpp-cache")
+
+
+@pytest.fixture(scope="module")
+def box(cache_root):
     omegas = np.linspace(0.1, 5.0, 50)
     ds = hull_radiation(box_stations(L, B, D), (L / 2, 0.0, T), omegas, z_waterline=T,
-                        n_girth=10, dx_max=0.5, rho=RHO, g=G,
-                        cache_dir=tmp_path_factory.mktemp("bem"))
+                        x_ref=L / 2, n_girth=10, dx_max=0.5, rho=RHO, g=G,
+                        cache_dir=cache_root / "bem")
     fit = fit_retardation(ds, pairs=(("heave", "heave"),), order=8)
     return ds, fit
 
 
 def time_domain(fit, t_end=30.0, dt=0.01, memory=True):
-    pair_idx, a, b, c = fit.packed()
+    rad_pair, a, b, c = fit.packed(first_state=2)  # the memory after (x, v) in the state
     m_tot = M + fit.a_inf[2, 2]
-    nu = np.zeros(6)
+    nu = np.zeros((1, 6))
     force = np.zeros(6)
-    dz = np.zeros(fit.n_states)
+    ds = np.zeros(2 + fit.n_states)
 
     def rhs(s):
-        x, v, z = s[0], s[1], s[2:]
-        nu[2] = v
+        nu[0, 2] = s[1]
         force[:] = 0.0
+        ds[:] = 0.0
         if memory:
-            radiation_memory_force(z, pair_idx, c, force)
-            radiation_derivative(z, nu, pair_idx, a, b, dz)
-        else:
-            dz[:] = 0.0
-        return np.concatenate([[v, (force[2] - C33 * x) / m_tot], dz])
+            radiation_memory_force(s, 0, rad_pair, c, 1.0, force)
+            radiation_derivative(s, nu, rad_pair, a, b, ds)
+        ds[0] = s[1]
+        ds[1] = (force[2] - C33 * s[0]) / m_tot
+        return ds.copy()
 
     s = np.zeros(2 + fit.n_states)
     s[0] = X0
@@ -133,3 +140,109 @@ def test_constant_coefficients(box):
                                            + ds.radiation_damping.values[4, 2, 2]))
     a_hi, b_hi = constant_coefficients(ds, -100.0)  # |omega_e|, clamped at the grid's top
     assert np.array_equal(a_hi, ds.added_mass.values[-1])
+
+
+# --- the same box as a boat, through dvpp.simulation.simulate (hydrodynamics.radiation)
+
+DT = 0.01  # [s]
+T_DIRAC = 0.5  # [s]
+
+
+def _box_as_boat(box_boat, tmp_path):
+    """The 10 x 4 x 3 m box at draft 2 m as a boat: hull keel 2 m below the DWL, CG on the DWL
+    at mid-length (the BEM fixture's rotation centre), mass rho L B T; no friction (kinematic
+    viscosity 1e-300 m^2/s, as tests/validation/test_undamped.py), no residuary resistance,
+    no wind and an inert sail: the radiation is the only damping."""
+    from conftest import box_offsets_csv
+
+    offsets = tmp_path / "box_10x4x3.csv"
+    offsets.write_text(box_offsets_csv(L, B, D, n_stations=2, n_points=2))
+    hull = {"name": "box", "position": ["0 m", "0 m", f"{-T} m"], "offsets": str(offsets),
+            "lwl": f"{L} m", "form_factor": 0.0, "dynamic_lift": "none",
+            "residuary": {"froude": [0.0, 1.0], "rr_over_weight": [0.0, 0.0]}}
+    mass = {"lightship": f"{M} kg", "cg": [f"{L / 2} m", "0 m", "0 m"],
+            "gyradius": ["1.5 m", "3 m", "3 m"]}
+    env = {"water_density": f"{RHO} kg/m^3", "gravity": f"{G} m/s^2",
+           "water_kinematic_viscosity": "1e-300 m^2/s"}
+    return box_boat(hulls=[hull], mass=mass, environment=env)
+
+
+def _radiation_scenario(radiation, duration=30.0 + T_DIRAC):
+    from dvpp.config.schema import ScenarioConfig
+
+    return ScenarioConfig.model_validate({
+        "name": "box_radiation", "wind": {"tws": "0 kn", "twa": "90 deg"},
+        "dofs": {"locked": ["surge", "sway", "roll", "pitch", "yaw"]},
+        "equilibrium": {"initial_guess": {"boat_speed": "0 kn", "heel": "0 deg",
+                                          "trim": "0 deg", "leeway": "0 deg"}},
+        "simulation": {"duration": f"{duration} s", "dt": f"{DT} s", "record_every": f"{DT} s",
+                       "start": "equilibrium"},
+        "perturbations": [{"type": "dirac", "at": f"{T_DIRAC} s", "dof": "heave",
+                           "amount": f"{X0} m"}],
+        "hydrodynamics": {"radiation": {
+            "dofs": ["heave"], "panel_size": "0.5 m", "girth_panels": 10,
+            "frequencies": {"min": "0.1 rad/s", "max": "5 rad/s", "count": 50}, **radiation}},
+    })
+
+
+def _simulated_decay(box_boat, tmp_path, monkeypatch, cache_root, radiation):
+    from dvpp.simulation.model import build_model
+    from dvpp.simulation.simulate import simulate
+
+    monkeypatch.setenv("DVPP_CACHE_DIR", str(cache_root))
+    built = build_model(_box_as_boat(box_boat, tmp_path), _radiation_scenario(radiation))
+    res = simulate(built)
+    assert res.status == "completed"
+    t = res.dataset["time"].values
+    z = res.dataset["z0"].values - res.equilibrium.state[2]
+    after = t >= T_DIRAC + 0.5 * DT
+    return built, t[after] - T_DIRAC, z[after]
+
+
+def test_simulated_box_heave_decay_vs_frequency_domain(box, box_boat, tmp_path, monkeypatch,
+                                                       cache_root):
+    """The box as a boat, with ``hydrodynamics.radiation: {model: memory, dofs: [heave]}``,
+    released by a 0.2 m heave Dirac from its equilibrium, decays as the frequency-domain
+    solution of the same BEM data: the build (BEM from the boat's offsets, the fit, A_inf in
+    the generalised mass), the memory states in the state vector and their loads, all through
+    ``simulate``. Tolerance 1 % of x0, as the stand-alone decay above (measured: the same
+    0.26 %: the same fit, integrated by the same RK4 at the same step)."""
+    ds, fit = box
+    built, t, z = _simulated_decay(box_boat, tmp_path, monkeypatch, cache_root,
+                                   {"model": "memory", "order": 8})
+    assert built.radiation_hulls == ["box"]
+    assert built.model.rad_b.shape[0] == 8  # one heave-heave pair, 8 states
+    assert built.model.rad_mass[0, 2, 2] == pytest.approx(fit.a_inf[2, 2])
+    sel = slice(0, None, 25)
+    x_fd = frequency_domain(ds, t[sel])
+    err = abs(z[sel] - x_fd).max()
+    print(f"simulated box heave decay: max error {100 * err / X0:.3f} % of x0 over 30 s")
+    assert err <= 0.01 * X0
+    # the memory matters: a free oscillation with A_inf and no damping is far off
+    omega = math.sqrt(C33 / (M + fit.a_inf[2, 2]))
+    assert abs(X0 * np.cos(omega * t[sel]) - x_fd).max() > 0.3 * X0
+
+
+def test_simulated_box_with_constant_coefficients_is_a_damped_oscillator(box, box_boat, tmp_path,
+                                                                         monkeypatch, cache_root):
+    """``model: constant`` at omega_e: heave obeys (M + A(omega_e)) x'' + B(omega_e) x' + C x = 0,
+    whose free decay from x0 at rest is x0 e^(-zeta w t) (cos w_d t + zeta / sqrt(1 - zeta^2)
+    sin w_d t), w = sqrt(C / (M + A)), zeta = B / (2 sqrt(C (M + A))) (Thomson & Dahleh,
+    *Theory of Vibration with Applications*, 5th ed., 1998, §2.6). Tolerance 1e-4 x0: the RK4
+    error at w dt ~ 0.02 is ~1e-9 x0; the margin covers the Dirac landing between samples."""
+    ds, _ = box
+    omega_e = 1.2
+    a, b = constant_coefficients(ds, omega_e)
+    built, t, z = _simulated_decay(box_boat, tmp_path, monkeypatch, cache_root,
+                                   {"model": "constant", "encounter_frequency": f"{omega_e} rad/s"})
+    assert built.model.rad_b.shape[0] == 0  # no memory states
+    m_tot = M + a[2, 2]
+    w = math.sqrt(C33 / m_tot)
+    zeta = b[2, 2] / (2.0 * math.sqrt(C33 * m_tot))
+    wd = w * math.sqrt(1.0 - zeta ** 2)
+    x_ref = X0 * np.exp(-zeta * w * t) * (np.cos(wd * t) + zeta / math.sqrt(1 - zeta ** 2)
+                                          * np.sin(wd * t))
+    print(f"constant coefficients: zeta {zeta:.4f}, max error "
+          f"{abs(z - x_ref).max() / X0:.2e} x0")
+    assert zeta > 0.05  # a visibly damped decay, so the check can fail
+    assert abs(z - x_ref).max() <= 1e-4 * X0

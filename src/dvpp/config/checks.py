@@ -356,6 +356,7 @@ def scenario_against_boat(boat: BoatConfig, scenario: ScenarioConfig, rep: Repor
         elif setting.rudder_angle is not None and apps[name].kind != "t_rudder":
             rep.error(f"settings.appendages.{name}.rudder_angle",
                       f"only allowed for kind 't_rudder', {name!r} is {apps[name].kind!r}")
+    _radiation_against_boat(boat, scenario.hydrodynamics.radiation, rep)
     for i, pert in enumerate(scenario.perturbations):
         if not isinstance(pert, ControlPerturbation):
             continue
@@ -368,6 +369,28 @@ def scenario_against_boat(boat: BoatConfig, scenario: ScenarioConfig, rep: Repor
             what = f"sail {element.name!r}" if element.name in sails else f"{element.kind} {element.name!r}"
             rep.error(path, f"{what} has no control {pert.control!r} (allowed: {', '.join(element.controls)})")
     return rep
+
+
+def _radiation_against_boat(boat: BoatConfig, radiation, rep: Report) -> None:
+    if radiation.model == "none":
+        return
+    path = "hydrodynamics.radiation.hulls"
+    hulls = {h.name: h for h in boat.hulls}
+    if radiation.hulls is None and not radiation.hull_names(boat):
+        rep.error(path, "no hull qualifies by default (one reaching below the DWL with "
+                        "dynamic_lift: none); name the hulls, and give them dynamic_lift: none")
+    for i, name in enumerate(radiation.hulls or []):
+        hull = hulls.get(name)
+        if hull is None:
+            rep.error(f"{path}[{i}]", f"unknown hull {name!r} (hulls: {', '.join(hulls)})")
+        elif hull.dynamic_lift != "none":
+            rep.error(f"{path}[{i}]", f"hull {name!r} has dynamic_lift: {hull.dynamic_lift}; "
+                                      f"the BEM radiation and the 2D+t lift would both give its "
+                                      f"added mass: set its dynamic_lift to none")
+        elif not hull.reaches_below_dwl():
+            rep.error(f"{path}[{i}]", f"hull {name!r} is above the design waterline: the BEM "
+                                      f"is solved at rest on the DWL, where it has no wetted "
+                                      f"surface")
 
 
 def check_scenario_against_boat(boat: BoatConfig, scenario: ScenarioConfig) -> list[str]:

@@ -159,6 +159,10 @@ class HullConfig(StrictModel):
         """Stations read from the offsets CSV (empty until loaded), sorted by x."""
         return self._stations
 
+    def reaches_below_dwl(self) -> bool:
+        """True if some offsets point is below the design waterline (design-frame z = 0)."""
+        return any(self.position[2] + min(st.z) < 0.0 for st in self.stations)
+
 
 # --------------------------------------------------------------------------- appendages
 

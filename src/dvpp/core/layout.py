@@ -29,6 +29,17 @@ LS_WEIGHT = 2  # lift per unit angle a A q^2 (0 if dry) [m^4/s^2], weight of the
 LS_SPEED = 3  # section speed q [m/s]
 N_STRIP_LAG = 4
 
+# --- hull radiation (dvpp.core.radiation, model.rad_hull / model.rad_pair)
+RH_HULL = 0  # index of the radiating hull in hull_par
+RH_VFADE = 1  # immersed volume [m^3] at and above which the radiation acts in full
+N_RAD_HULL = 2
+RP_HULL = 0  # row of the pair's hull in rad_hull
+RP_I, RP_J = 1, 2  # force DOF i, velocity DOF j (0-5: surge ... yaw)
+RP_STATE = 3  # index of the pair's first memory state in the state vector
+RP_ROW = 4  # its first row in rad_a, rad_b, rad_c
+RP_ORDER = 5  # number of memory states of the pair
+N_RAD_PAIR = 6
+
 # --- body: scalar parameters of the rigid body and environment
 B_MASS = 0  # total mass [kg]
 B_G = 1  # gravity [m/s^2]
@@ -52,7 +63,8 @@ H_NST = 12  # number of added-volume stations (model.hull_st, dvpp.core.hull_wav
 H_PLAN = 13  # 1 if the hull has 2D+t dynamic lift (dvpp.core.planing_hull), 0 if not
 H_KW = 14  # its pile-up factor k_w on the wetted half-beam [-] (pi/2 Wagner, 1 von Karman)
 H_NPS = 15  # number of its 2D+t sections (model.plan_sec)
-N_HULL_PAR = 16
+H_RAD = 16  # 1 + its row in model.rad_hull if the hull radiates (dvpp.core.radiation), else 0
+N_HULL_PAR = 17
 # 2D+t sections of each hull, bow to transom: model.plan_sec[h, k, PS_*]
 PS_X, PS_Y, PS_Z = 0, 1, 2  # keel point (the section's lowest offset) in Rb [m]
 PS_DZ = 3  # immersion step of the half-breadth table [m]

@@ -4,7 +4,8 @@
 element (hulls and appendages in the sea of ``model.wave``, dvpp.core.waves), the linear damping matrix and the scheduled external impulses. ``state_derivative``
 adds the rigid-body dynamics with locked DOFs, the kinematics of eta and the derivatives of the
 internal element states that follow the 12 body states (dvpp.core.internal: the circulation
-lag of the lifting surfaces) when ``x`` carries them.
+lag of the lifting surfaces; dvpp.core.radiation: the hulls' radiation memory) when ``x``
+carries them.
 
 The controls are an explicit input ``u`` (one value per control channel: rudder angles, rakes,
 extensions, flats, reefs, in the order of ``BuiltModel.control_names``), as in a right-hand side
@@ -29,8 +30,9 @@ from .interp import interp_row
 from .hull import VOLUME_EPS
 from .jit import hot_kernel
 from .layout import (B_BAUMGARTE, B_G, B_MASS, B_NU_W, B_RHO_A, B_RHO_W, H_PLAN, H_PLO, H_PSTEP,
-                     H_TLO, H_TSTEP, HT_VOL, PHI, PSI, THETA, U, W_ZREF)
+                     H_RAD, H_TLO, H_TSTEP, HT_VOL, N_STATE, PHI, PSI, THETA, U, W_ZREF)
 from .planing_hull import hull_planing, invert6
+from .radiation import hull_radiation, radiation_derivative
 from .rigid_body import body_accelerations
 from .sail import sail_loads
 from .waves import WP_N
@@ -79,23 +81,33 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
     hull_par, hull_tab = model.hull_par, model.hull_tab
     n_hull = hull_par.shape[0]
     wave, wave_par, wave_cs = model.wave, model.wave_par, scr.wave_cs
-    plan_a = scr.plan_a
-    if scr.plan_wet[0] != 0.0:
-        scr.plan_wet[0] = 0.0
+    hull_a = scr.hull_a  # the wet hulls' state-dependent added mass, rebuilt per evaluation
+    if scr.hull_wet[0] != 0.0:
+        scr.hull_wet[0] = 0.0
         for i in range(6):
             for j in range(6):
-                plan_a[i, j] = 0.0
+                hull_a[i, j] = 0.0
     for h in range(n_hull):
         hull_loads(h, x, r_0b, hull_par, hull_tab, model.hull_rr_fn, model.hull_rr, rho_w, g, nu,
                    scr.hyd, scr.lo, scr.step, want_diag, tau, elem, diag, h, model.hull_st, t,
                    wave, wave_par, wave_cs)
+        r = int(hull_par[h, H_RAD]) - 1  # BEM radiation (dvpp.core.radiation)
+        if r >= 0:
+            rl = scr.rad_load
+            if hull_radiation(r, x, r_0b, scr.hyd[HT_VOL], model.rad_hull, model.rad_pair,
+                              model.rad_c, model.rad_mass, model.rad_damp, scr.rad_in, hull_a,
+                              rl):
+                scr.hull_wet[0] = 1.0
+                for k in range(6):
+                    tau[k] += rl[k]
+                    elem[h, k] += rl[k]
         # 2D+t dynamic lift (dvpp.core.planing_hull); in calm water only if the table says wet
         if hull_par[h, H_PLAN] != 0.0 and (wave_par[WP_N] > 0.0 or scr.hyd[HT_VOL] >= VOLUME_EPS):
             pl = scr.plan_load
             if hull_planing(h, x, r_0b, hull_par, model.plan_sec, rho_w, t, wave, wave_par,
                             wave_cs, scr.plan_z[0], scr.plan_z[1], scr.plan_work, scr.plan_out,
-                            pl, plan_a):
-                scr.plan_wet[0] = 1.0
+                            pl, hull_a):
+                scr.hull_wet[0] = 1.0
                 for k in range(6):
                     tau[k] += pl[k]
                     elem[h, k] += pl[k]
@@ -136,9 +148,9 @@ def accelerations(t, x, ctrl, model, scr, want_diag):
     total_loads(t, x, ctrl, model, scr, want_diag, scr.tau)
     body = model.body
     minv = model.minv
-    if scr.plan_wet[0] != 0.0:  # a wet planing hull: (M + A_planing(x))^-1 (planing_hull)
-        invert6(model.gmass, scr.plan_a, scr.plan_gj, scr.plan_minv)
-        minv = scr.plan_minv
+    if scr.hull_wet[0] != 0.0:  # a wet 2D+t or radiating hull: (M + A_hull(x))^-1
+        invert6(model.gmass, scr.hull_a, scr.hull_gj, scr.hull_minv)
+        minv = scr.hull_minv
     body_accelerations(x, scr.tau, body[B_MASS], model.inertia, minv, model.locked,
                        scr.lock_value, body[B_BAUMGARTE], scr.ka, scr.ks, scr.acc)
 
@@ -158,7 +170,9 @@ def state_derivative(t, x, ctrl, model, scr, dx):
     dx[5] = dpsi
     for i in range(6):
         dx[6 + i] = scr.acc[i]
-    internal_derivative(x, model.lag_par, scr.lag_qs, dx)
+    if x.shape[0] > N_STATE:
+        internal_derivative(x, model.lag_par, scr.lag_qs, dx)
+        radiation_derivative(x, scr.rad_in, model.rad_pair, model.rad_a, model.rad_b, dx)
 
 
 @hot_kernel

@@ -46,6 +46,14 @@ Model = namedtuple(
         "gmass",  # (6, 6) the generalised mass M_rb + A whose inverse is minv [SI]
         # circulation lag of the lifting surfaces (dvpp.core.internal)
         "lag_par",  # (n_lag, N_LAG_PAR) circulation-lagged lifting surfaces (dvpp.core.internal)
+        # hull radiation (dvpp.core.radiation)
+        "rad_hull",  # (n_rad, N_RAD_HULL) radiating hulls (layout.RH_*)
+        "rad_pair",  # (n_pair, N_RAD_PAIR) their fitted DOF pairs (layout.RP_*)
+        "rad_a",  # (n_mem, max order) rows of the pairs' state matrices A_n [1/s]
+        "rad_b",  # (n_mem,) the pairs' input vectors B_n
+        "rad_c",  # (n_mem,) the pairs' output vectors C_n [SI]
+        "rad_mass",  # (max(n_rad, 1), 6, 6) A_inf or A(omega_e) of each radiating hull [SI]
+        "rad_damp",  # (max(n_rad, 1), 6, 6) B(omega_e) (model constant) or 0 [SI]
     ],
 )
 
@@ -76,27 +84,36 @@ Scratch = namedtuple(
         "k",  # (n_states(model),) slope of the current RK4 stage
         "k_sum",  # (n_states(model),) weighted sum of the RK4 slopes
         "wave_cs",  # (max(n_comp, 1), 4) cos, sin of each wave component's phase and step
-        # 2D+t dynamic lift (dvpp.core.planing_hull)
+        # 2D+t dynamic lift (dvpp.core.planing_hull) and the wet hulls' added mass
         "plan_z",  # (2, n_sec) zeta [m], zeta_dot [m/s] of each section of the current hull
         "plan_work",  # (4, n_sec) planing_loads' work rows
         "plan_out",  # (N_PLANING_OUT,) planing_loads' outputs
         "plan_load",  # (6,) a hull's 2D+t load in Rb about the CG [N, N m]
-        "plan_a",  # (6, 6) the wet planing hulls' added mass at the current state [SI]
-        "plan_wet",  # (1,) 1.0 if a planing hull is wet at the current state (plan_a non-zero)
-        "plan_minv",  # (6, 6) (gmass + plan_a)^-1 when plan_wet
-        "plan_gj",  # (6, 12) Gauss-Jordan work of invert6
+        "hull_a",  # (6, 6) the wet hulls' state-dependent added mass (2D+t, radiation) [SI]
+        "hull_wet",  # (1,) 1.0 if such a hull is wet at the current state (hull_a non-zero)
+        "hull_minv",  # (6, 6) (gmass + hull_a)^-1 when hull_wet
+        "hull_gj",  # (6, 12) Gauss-Jordan work of invert6
         # circulation lag (dvpp.core.internal)
         "strip_lag",  # (n_strip, N_STRIP_LAG) per-strip lag inputs and correction (LS_*)
         "lag_qs",  # (max(n_lag, 1), 2) each lagged surface's alpha_qs [rad] and speed U [m/s]
+        # hull radiation (dvpp.core.radiation)
+        "rad_in",  # (max(n_rad, 1), 6) each radiating hull's faded input velocities
+        "rad_load",  # (6,) a radiating hull's load in Rb about the CG [N, N m]
     ],
 )
 
 
-def n_internal(model):
-    """Number of internal element states of ``model`` (after the N_STATE body states)."""
+def n_lag_states(model):
+    """Number of circulation-lag states of ``model`` (the first internal block)."""
     from .unsteady_lift import N_LAG_STATES
 
     return N_LAG_STATES * model.lag_par.shape[0]
+
+
+def n_internal(model):
+    """Number of internal element states of ``model`` (after the N_STATE body states): the
+    circulation-lag block, then the radiation memory block."""
+    return n_lag_states(model) + model.rad_b.shape[0]
 
 
 def n_states(model):
@@ -144,10 +161,12 @@ def make_scratch(model):
         plan_work=np.zeros((4, max(model.plan_sec.shape[1], 2))),
         plan_out=np.zeros(N_PLANING_OUT),
         plan_load=np.zeros(6),
-        plan_a=np.zeros((6, 6)),
-        plan_wet=np.zeros(1),
-        plan_minv=np.zeros((6, 6)),
-        plan_gj=np.zeros((6, 12)),
+        hull_a=np.zeros((6, 6)),
+        hull_wet=np.zeros(1),
+        hull_minv=np.zeros((6, 6)),
+        hull_gj=np.zeros((6, 12)),
         strip_lag=np.zeros((max(model.strip.shape[0], 1), N_STRIP_LAG)),
         lag_qs=np.zeros((max(model.lag_par.shape[0], 1), 2)),
+        rad_in=np.zeros((max(model.rad_hull.shape[0], 1), 6)),
+        rad_load=np.zeros(6),
     )

@@ -22,7 +22,7 @@ The added mass acts along g = (0, 0, 1, ry, -x, 0) per section, so that
     A[2, 2] = A33, A[2, 3] = ry A33, A[3, 3] = ry^2 A33,
     A[2, 4] = A35, A[3, 4] = ry A35, A[4, 4] = A55        (symmetric)
 
-is added to ``scr.plan_a`` and ``scr.plan_wet[0]`` is set. ``accelerations`` then solves
+is added to ``scr.hull_a`` and ``scr.hull_wet[0]`` is set. ``accelerations`` then solves
 (M_rb + A_const + A_planing(x)) nu_dot = F by :func:`invert6` instead of using the constant
 ``model.minv``. A hull whose keel points are all above the surface (above the sum of the
 amplitudes in waves, above z = 0 in calm water) is skipped after one pass over its keel heights;

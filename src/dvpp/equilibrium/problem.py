@@ -208,7 +208,7 @@ class SteadyProblem:
         built, scr = self.built, self.scr
         scr.lock_value[:] = lock_values(x, self.model.locked)
         accelerations(T_STEADY, x, ctrl, self.model, scr, True)
-        gen = (built.mass.generalised_mass + scr.plan_a) @ scr.acc  # plan_a: wet planing hulls
+        gen = (built.mass.generalised_mass + scr.hull_a) @ scr.acc  # hull_a: wet planing hulls
         q = readable_states(x, built.tack_sign, built.main_hull_points_b)
         q = {k: float(v) for k, v in q.items()}
         i_sail = _first_sail(built)

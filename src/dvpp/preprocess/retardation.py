@@ -142,23 +142,28 @@ class RetardationFit:
     def n_states(self):
         return int(sum(a.shape[0] for a in self.a))
 
-    def packed(self):
-        """Arrays for dvpp.core.radiation: (pair_idx (n, 4) int64 [i, j, start, order],
-        a (n_states, n_max), b (n_states,), c (n_states,))."""
+    def packed(self, first_state=0, first_row=0, hull_row=0):
+        """Arrays for dvpp.core.radiation: (rad_pair (n_pairs, layout.N_RAD_PAIR), a
+        (n_states, max order), b (n_states,), c (n_states,)); the pairs' memory states are
+        numbered from ``first_state``, their rows in a, b, c from ``first_row``, and they
+        belong to radiating hull ``hull_row``."""
+        from dvpp.core import layout as L
+
         n_max = max(a.shape[0] for a in self.a)
-        idx = np.zeros((len(self.pairs), 4), dtype=np.int64)
+        pairs = np.zeros((len(self.pairs), L.N_RAD_PAIR))
         a_rows = np.zeros((self.n_states, n_max))
         b_all = np.zeros(self.n_states)
         c_all = np.zeros(self.n_states)
         start = 0
         for n, ((i, j), a, b, c) in enumerate(zip(self.pairs, self.a, self.b, self.c)):
             order = a.shape[0]
-            idx[n] = (i, j, start, order)
+            pairs[n, [L.RP_HULL, L.RP_I, L.RP_J, L.RP_STATE, L.RP_ROW, L.RP_ORDER]] = (
+                hull_row, i, j, first_state + start, first_row + start, order)
             a_rows[start:start + order, :order] = a
             b_all[start:start + order] = b
             c_all[start:start + order] = c
             start += order
-        return idx, a_rows, b_all, c_all
+        return pairs, a_rows, b_all, c_all
 
 
 def fit_retardation(ds, pairs=(("heave", "heave"), ("heave", "pitch"), ("pitch", "heave"),

@@ -2,7 +2,8 @@
 
 At an equilibrium (or any start state, taken as steady) the two lag states of every lifting
 surface equal its quasi-steady angle alpha_qs: they are derived from one loads evaluation at
-the start state, not solved for. The equilibrium solver and the linearisation work on the 12
+the start state, not solved for. The radiation memory states of the hulls (dvpp.core.radiation)
+start at zero: at rest, as their input (the perturbation velocity) is zero in a steady state. The equilibrium solver and the linearisation work on the 12
 body states alone (a 12-entry state is the quasi-steady model, dvpp.core.internal), so the
 linearisation holds the lag states at their equilibrium values (docs/models.md §12.1).
 """

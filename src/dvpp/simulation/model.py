@@ -13,10 +13,12 @@ import numpy as np
 
 from dvpp.core import layout as L
 from dvpp.core.model import Model, make_scratch
+from dvpp.core.unsteady_lift import N_LAG_STATES
 from dvpp.core.waves import WP_N
 from dvpp.elements.added_mass import appendage_added_mass, sail_added_mass
 from dvpp.elements.appendage import appendage_controls, pack_appendage
 from dvpp.elements.hull import ANGLE_MARGIN, pack_hull, table_grid
+from dvpp.elements.hull_radiation import pack_radiation
 from dvpp.elements.hull_waves import pack_hull_stations
 from dvpp.elements.mass import mass_properties
 from dvpp.elements.planing_hull import pack_planing
@@ -47,6 +49,10 @@ class BuiltModel:
     sail_names: list = field(default_factory=list)
     #: lifting surfaces with a circulation lag ('appendage.panelJ'), in internal-state order
     lag_names: list = field(default_factory=list)
+    #: radiation memory states ('hull.force-dof_velocity-dof.k'), after the lag states
+    radiation_state_names: list = field(default_factory=list)
+    #: hulls with BEM radiation (hydrodynamics.radiation)
+    radiation_hulls: list = field(default_factory=list)
 
     def scratch(self):
         """Fresh scratch buffers for this model."""
@@ -349,6 +355,12 @@ def build_model(boat, scenario):
     lag_on = scenario.hydrodynamics.lift_lag_on(in_waves) and len(boat.appendages) > 0
     lag_par = (lag_table(boat.appendages, app_strip0, L.N_STATE) if lag_on
                else np.zeros((0, L.N_LAG_PAR)))
+    # then the hulls' radiation memory (docs/models.md §12.2)
+    radiation = pack_radiation(boat, scenario.hydrodynamics.radiation, cg,
+                               L.N_STATE + N_LAG_STATES * lag_par.shape[0], env.water_density,
+                               env.gravity)
+    for h, r in radiation.hull_rows.items():
+        hull_rows[h][L.H_RAD] = r + 1
     impulses = [[p.at, p.at + p.duration, *p.force, *p.moment]
                 for p in scenario.perturbations if p.type == "impulse"]
     model = Model(
@@ -384,12 +396,21 @@ def build_model(boat, scenario):
         plan_sec=plan_sec,
         gmass=mp.generalised_mass,
         lag_par=lag_par,
+        rad_hull=radiation.rad_hull,
+        rad_pair=radiation.rad_pair,
+        rad_a=radiation.rad_a,
+        rad_b=radiation.rad_b,
+        rad_c=radiation.rad_c,
+        rad_mass=radiation.rad_mass,
+        rad_damp=radiation.rad_damp,
     )
     return BuiltModel(
         model=model, boat=boat, scenario=scenario, mass=mp, element_names=names,
         element_kinds=kinds, control_names=control_names, control_base=base, tack_sign=tack,
         main_hull_points_b=_hull_points(boat.hulls[0], cg), sail_names=[s.name for s in sails],
         lag_names=lag_state_names(boat.appendages) if lag_on else [],
+        radiation_state_names=radiation.state_names,
+        radiation_hulls=[boat.hulls[h].name for h in radiation.hull_rows],
     )
 
 
