@@ -18,9 +18,14 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(PY) -m dvpp simulate boats/ultime32.yaml --scenario scenarios/heave_dirac.yaml --out demo-output
 
+# The demo run first fills the numba cache (src/**/__pycache__) in one process: on a fresh
+# clone both test workers would otherwise compile every kernel at the same time.
 test: $(STAMP)
 	$(VENV)/bin/ruff check src tests bench boats docs
 	$(VENV)/bin/lint-imports
+	@tmp=$$(mktemp -d) && $(PY) -m dvpp simulate boats/ultime32.yaml \
+	  --scenario scenarios/heave_dirac.yaml --out $$tmp/warm-up > /dev/null; \
+	  status=$$?; rm -rf $$tmp; test $$status -eq 0
 	$(PY) -m pytest -q -n 2
 
 bench: $(STAMP)
