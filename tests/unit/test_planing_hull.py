@@ -7,15 +7,14 @@ geometry; the kernel's own validation is tests/validation/test_planing_2d_t.py.
 The ultime32 touch-down (30 kn, deepest keel point 0.1 m in, 3 deg bow up, steady) is compared
 with the closed forms of steady planing (Faltinsen 2005 §9.2): the lift is the momentum flux at
 the transom U V m_a(T), the heave damping dF/dw = -2 U m_a(T). These hold for any hull whose
-sections all enter (V > 0), if the entry term is V Dm_a/Dt with the *total* rate
-Dm_a/Dt = -U dm_a/dx. The kernel uses V^2 dm_a/dzeta, the chain rule at a fixed section shape
-(exact for a prismatic hull); ultime32's afterbody narrows towards the transom, so the kernel
-gives a positive entry force where m_a no longer grows: measured +48 % on the lift (2.65 kN
-against 1.79 kN) and +25 % on B33 (3.66e4 against 2.93e4 N s/m), converged in the section
-spacing (0.125-1 m) and the table step. The tolerances are set to contain that documented
-difference (docs/models.md, "Planing"), not tighter. The figures issue 8 quotes for this case
-(9.7 kN, A33 30 t, B33 7.6e4 N s/m, 16.5 m wetted) could not be reproduced with any reading
-of "3 deg bow up" (this module gives 2.6 kN, 3.7 t, 5.5 m; 1 deg bow up wets 16.3 m).
+sections all enter (V > 0) along a straight keel, with the entry term V Dm_a/Dt of the total
+rate Dm_a/Dt = -U dm_a/dx, which the kernel has (dm_a/dzeta V plus the sections' shape change
+at fixed immersion). Measured: lift 1.90 kN against 1.79 kN (+6 %), B33 3.25e4 against
+2.93e4 N s/m (+11 %); ultime32's keel has rocker, so V is not constant along it and the
+m_a DV/Dt term, zero in the closed form, is not. Tolerances 10 % and 15 %. (Before the shape
+term the kernel gave +48 % and +25 %.) The figures issue 8 quotes for this case (9.7 kN, A33
+30 t, B33 7.6e4 N s/m, 16.5 m wetted) could not be reproduced with any reading of "3 deg bow
+up" (this module gives 1.9 kN, 3.7 t, 5.5 m; 1 deg bow up wets 16.3 m).
 """
 
 import math
@@ -35,8 +34,8 @@ from dvpp.core.frames import rotation_zyx
 from dvpp.simulation.model import build_model
 
 KN = 1852.0 / 3600.0
-FLUX_TOL = 1.6  # module doc: the kernel's entry term misses the sections' taper (+48 %)
-B33_TOL = 0.35  # the same (+25 %)
+FLUX_TOL = 1.10  # module doc: measured +6 % (the keel's rocker)
+B33_TOL = 0.15  # measured +11 %
 
 
 def scenario():

@@ -112,6 +112,45 @@ def test_exit_rule():
     assert out[PL_A33] > 0.0  # the added mass stays
 
 
+def flattening_aft(n=241, x_entry=4.0, beta_bow=25.0, beta_transom=15.0, n_z=400, z_top=2.0):
+    """A wedge hull whose deadrise falls from ``beta_bow`` at x = +6 m to ``beta_transom`` at the
+    transom (x = -6 m), 1 / tan^2(beta) linear in x, keel line straight at the trim TAU: a
+    non-prismatic hull whose sections widen at fixed immersion towards the stern."""
+    x = np.linspace(6.0, -6.0, n)
+    zeta = (x_entry - x) * math.tan(TAU)
+    inv_bow, inv_tr = (1.0 / math.tan(math.radians(b)) ** 2 for b in (beta_bow, beta_transom))
+    inv_t2 = inv_bow + (inv_tr - inv_bow) * (6.0 - x) / 12.0
+    dz = np.full(n, z_top / (n_z - 1))
+    hb = np.outer(np.sqrt(inv_t2), np.arange(n_z) * dz[0])  # hb = z / tan(beta) per section
+    work = np.zeros((4, n))
+    out = np.zeros(N_PLANING_OUT)
+    planing_loads(x, zeta, np.zeros(n), hb, dz, WAGNER_PILE_UP, RHO, U, work, out)
+    return x, zeta, inv_t2, (inv_tr - inv_bow) / -12.0, work, out
+
+
+def test_non_prismatic_steady_lift_is_the_transom_momentum_flux():
+    """[2D+t] for any section shape: in steady planing f = D(m_a V)/Dt = -U V dm_a/dx (V constant
+    along a straight keel), with m_a(x) = rho pi (k_w zeta(x))^2 / (2 tan^2 beta(x)), so the
+    lift is U V m_a(transom) whatever the sections, as long as m_a grows aft. The sections'
+    f equal -U V dm_a/dx (both parts, the immersion's and the shape's, exact for the linear
+    zeta and 1/tan^2 beta: tolerance 1e-9 relative, as the prismatic check); the total within
+    1e-3 (trapezoidal rule on a quadratic f, O(dx^2) ~ 1e-4). Leaving out the shape term
+    (the chain rule at a fixed section, V^2 dm_a/dzeta) gives a lift 20 % low on this hull:
+    the check can fail."""
+    x, zeta, inv_t2, d_inv_dx, work, out = flattening_aft()
+    v = U * math.tan(TAU)
+    wet = zeta > 0.0
+    k2 = WAGNER_PILE_UP ** 2
+    dm_dx = 0.5 * RHO * math.pi * k2 * (2.0 * zeta * -math.tan(TAU) * inv_t2
+                                        + zeta ** 2 * d_inv_dx)
+    assert np.allclose(work[2][wet], -U * v * dm_dx[wet], rtol=1e-9)
+    m_transom = 0.5 * RHO * math.pi * k2 * zeta[-1] ** 2 * inv_t2[-1]
+    assert out[PL_MA_TRANSOM] == pytest.approx(m_transom, rel=1e-9)
+    assert out[PL_FZ] == pytest.approx(U * v * m_transom, rel=1e-3)
+    chain_rule_only = np.trapezoid(v * v * work[3][wet], -x[wet])
+    assert chain_rule_only < 0.9 * out[PL_FZ]
+
+
 @pytest.mark.parametrize("lam", [2.0, 3.0])
 def test_chine_wetted_lift_against_savitsky(lam):
     """Published comparison: Savitsky, *Hydrodynamic design of planing hulls*, Marine Technology

@@ -12,7 +12,8 @@ sees the hull's sections pass through it, so that a section at body abscissa x b
 and the normal force on the hull per unit length is the rate of change of the fluid momentum
 following the cross plane, D/Dt = d/dt - U d/dx (U the forward speed, x forward):
 
-    f(x) = D(m_a V)/Dt = m_a DV/Dt + V Dm_a/Dt,   Dm_a/Dt = (dm_a/dzeta) V,
+    f(x) = D(m_a V)/Dt = m_a DV/Dt + V Dm_a/Dt,
+    Dm_a/Dt = (dm_a/dzeta) V - U (dm_a/dx)_zeta   (the second term zero for a prismatic hull),
 
 with zeta(x, t) the keel's immersion below the local free surface and V = Dzeta/Dt =
 zeta_dot - U dzeta/dx its normal entry velocity (U tan(tau) for a steady trim tau). The wetted
@@ -23,8 +24,13 @@ Karman), capped at the chine (the table's last half-breadth), beyond which dm_a/
 Split for the time loop: m_a DV/Dt = m_a (dV/dt - U dV/dx) and dV/dt = zeta_ddot - U
 d(zeta_dot)/dx; zeta_ddot = -(w_dot - x q_dot) (rigid body) is the implicit part -- the added
 mass A33 = int m_a dx, A35 = -int m_a x dx, A55 = int m_a x^2 dx returned for the generalised
-mass -- and the rest is explicit. Zarnick's exit rule: a section leaving the water (V < 0) gets
-no V Dm_a/Dt term (the fluid's momentum is not returned to the hull).
+mass -- and the rest is explicit. (dm_a/dx)_zeta, the change of the sections' shape along the
+hull at a fixed immersion, is the neighbouring sections' m_a at the same zeta by the same finite
+differences as dzeta/dx; without it a hull whose sections widen or flatten aft would get a
+transom momentum flux that is not its own.
+Zarnick's exit rule: a section leaving the water (V < 0) or whose added mass decreases
+(Dm_a/Dt < 0: an immersed section narrowing towards the stern) gets no V Dm_a/Dt term (the
+fluid's momentum is not returned to the hull).
 
 Closed forms (tests): steady planing of a prismatic wedge (deadrise beta, trim tau): f(xi) =
 rho pi^3 U^2 tan^3(tau) xi / (4 tan^2 beta) at xi behind the keel's entry point, Wagner's 2-D
@@ -83,6 +89,17 @@ def _ddx(a, x, k, n):
 
 
 @hot_kernel(inline=True)
+def _shape_gradient(zeta, hb_tab, dz, x, k, n, k_w, rho):
+    """dm_a/dx [kg/m^2] at node k at the fixed immersion ``zeta``: the neighbouring sections'
+    added mass at the same immersion (central inside, one-sided at the ends)."""
+    lo = k - 1 if k > 0 else k
+    hi = k + 1 if k < n - 1 else k
+    m_hi, _ = section_added_mass(zeta, hb_tab[hi], dz[hi], k_w, rho)
+    m_lo, _ = section_added_mass(zeta, hb_tab[lo], dz[lo], k_w, rho)
+    return (m_hi - m_lo) / (x[hi] - x[lo])
+
+
+@hot_kernel(inline=True)
 def section_immersion(rx, ry, rz, e0, e1, e2, z0, nu, eta, eta_dot):
     """(zeta [m], zeta_dot [m/s]) of a keel point at (rx, ry, rz) [m, Rb from the CG].
 
@@ -125,7 +142,12 @@ def planing_loads(x, zeta, zeta_dot, hb_tab, dz, k_w, rho, u, work, out):
     for k in range(n):
         dv_dt_explicit = -u * _ddx(zeta_dot, x, k, n)  # d/dt of -U dzeta/dx
         dv = dv_dt_explicit - u * _ddx(vel, x, k, n)
-        entry = vel[k] * vel[k] * dm[k] if vel[k] > 0.0 else 0.0
+        # Dm_a/Dt = dm_a/dzeta V - U (dm_a/dx at fixed immersion): the second term is the
+        # change of the sections' shape along the hull (zero for a prismatic hull)
+        dma_dt = dm[k] * vel[k]
+        if m_a[k] > 0.0:
+            dma_dt -= u * _shape_gradient(zeta[k], hb_tab, dz, x, k, n, k_w, rho)
+        entry = vel[k] * dma_dt if dma_dt > 0.0 and vel[k] > 0.0 else 0.0
         f[k] = m_a[k] * dv + entry if m_a[k] > 0.0 or entry > 0.0 else 0.0
     fz = 0.0
     my = 0.0
