@@ -12,7 +12,7 @@ from dvpp.core.layout import N_HS
 from dvpp.environment.waves import calm_sea
 from dvpp.core.layout import (H_FORM, H_LWL, H_NRR, H_OX, H_OZ, H_PLO, H_PSTEP, H_TLO,
                               H_TSTEP, H_ZLO, H_ZSTEP, HT_DEPTH, HT_MX, HT_MY, HT_MZ, HT_VOL,
-                              HT_WET, N_HT, N_HULL_PAR, N_STATE, R, U, V, W, Z0)
+                              HT_WET, N_FK, N_HT, N_HULL_PAR, N_STATE, R, U, V, W, Z0)
 
 RHO, G = 1025.0, 9.81  # [kg/m^3], [m/s^2]
 NU = 1.0e-6  # [m^2/s]: a round viscosity makes Re = 1e7, 1e8, 1e9 exact decimal speeds
@@ -45,7 +45,8 @@ def run_hull(par, tab, fn, rr, x, nu=NU):
     tau, elem, diag = np.zeros(6), np.zeros((1, 6)), np.zeros((1, 4))
     wave, wave_par = calm_sea()  # calm water: no added-volume stations are read
     hull_loads(0, x, np.eye(3), par, tab, fn, rr, RHO, G, nu, np.zeros(N_HT), np.zeros(3),
-               np.zeros(3), True, tau, elem, diag, 0, np.zeros((1, 1, N_HS)), 0.0, wave,
+               np.zeros(3), True, tau, elem, diag, 0, np.zeros((1, 1, N_HS)),
+               np.zeros((1, 0, N_FK)), 0.0, wave,
                wave_par, np.zeros((1, 2)))
     np.testing.assert_array_equal(tau, elem[0])
     return elem[0], diag[0]

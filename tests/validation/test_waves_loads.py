@@ -243,3 +243,58 @@ def test_two_hull_fk_methods(tmp_path, lam, phase_x):
         assert math.exp(-k * (0.6 + amp)) * 0.99 < ratio < 1.0
         if phase_x != 0.0:  # (with the crest over the CG the pitch moment vanishes)
             assert 0.5 < m_p[1] / fk_av[4] < 1.0  # the same sign, reduced by the decay
+
+
+@pytest.mark.parametrize("lam, direction, heel_deg", [(2000.0, 0.0, 0.0), (60.0, 0.0, 0.0),
+                                                      (25.0, 150.0, 0.0), (25.0, 90.0, 8.0)])
+def test_pressure_method_in_the_loads_loop(tmp_path, lam, direction, heel_deg):
+    """``waves.froude_krylov: pressure`` in the time loop (dvpp.core.hull_waves.
+    hull_pressure_loads, 40 x 30 panels per side) against the pressure integration of the
+    Python reference tool on 60 x 150 panels (elements.hull_waves.pressure_loads, itself checked
+    above against Archimedes, the long-wave hydrostatic limit and the Smith-effect bounds), in
+    all 6 DOF, on the box at 0.6 m draught in head, oblique and beam seas, upright and heeled
+    8 deg. Tolerance: 3 % of the largest force or moment component (the coarser panels' cut of
+    the local waterline, half a 5 cm panel height along the waterline; measured: 0.4 % at most
+    upright, 1.6 % on the heeled box's roll moment); both sum the same pressure, so a wrong
+    sign, frame or lever in the kernel shows at 100 %."""
+    boat = _box_boat(tmp_path)
+    waves = dict(_regular(0.2, lam, direction), froude_krylov="pressure")
+    built = build_model(boat, _box_scenario(waves))
+    assert built.model.hull_par[0, L.H_FKM] == L.FKM_PRESSURE
+    calm = calm_copy(built)
+    x = np.zeros(L.N_STATE)
+    x[L.Z0] = -0.3
+    x[L.X0] = 3.0
+    x[L.PHI] = math.radians(heel_deg)
+    ctrl = built.control_base
+    _, elem_w, _ = _loads(built, 0.7, x, ctrl)
+    _, elem_c, _ = _loads(calm, 0.7, x, ctrl)
+    fk_loop = elem_w[0] - elem_c[0]
+    f_p, m_p, _ = _pressure_fk(boat, built, x, 0.7)
+    ref = np.concatenate([f_p, m_p])
+    f_scale = np.abs(ref[:3]).max()
+    m_scale = np.abs(ref[3:]).max()
+    print(f"lambda {lam} m, mu {direction} deg, heel {heel_deg}: loop {np.round(fk_loop, 1)}, "
+          f"reference {np.round(ref, 1)}")
+    np.testing.assert_allclose(fk_loop[:3], ref[:3], atol=0.03 * f_scale)
+    np.testing.assert_allclose(fk_loop[3:], ref[3:], atol=0.03 * m_scale)
+    assert f_scale > 1e3  # a wave load of some kN, so the comparison can fail
+
+
+def test_pressure_method_is_not_the_added_volume_method(tmp_path):
+    """In a 25 m wave on the 0.6 m-draught box the two methods differ by the decay of the
+    dynamic pressure (e^{-kT} = 0.86) and the pressure method has a surge force the added
+    volumes do not (the end caps): the scenario key really switches the method."""
+    boat = _box_boat(tmp_path)
+    x = np.zeros(L.N_STATE)
+    x[L.Z0] = -0.3
+    x[L.X0] = 3.0
+    out = {}
+    for method in ("added_volume", "pressure"):
+        built = build_model(boat, _box_scenario(dict(_regular(0.2, 25.0, 0.0),
+                                                     froude_krylov=method)))
+        _, elem_w, _ = _loads(built, 0.0, x, built.control_base)
+        _, elem_c, _ = _loads(calm_copy(built), 0.0, x, built.control_base)
+        out[method] = elem_w[0] - elem_c[0]
+    assert out["added_volume"][0] == 0.0 and abs(out["pressure"][0]) > 100.0
+    assert abs(out["pressure"][2]) < 0.95 * abs(out["added_volume"][2])

@@ -16,6 +16,8 @@ waves:
   depth: "50 m"            # water depth; omitted = deep water
   ramp: "10 s"             # ramp-in time of the amplitudes (0 s: none)
   table: {omega: ["0.4 rad/s", ...], density: ["0.5 m^2 s", ...]}   # kind table
+  froude_krylov: added_volume   # hulls' Froude-Krylov load: added_volume (thesis §II.5.3) |
+                                # pressure (incident pressure integrated over hull panels)
 ```
 """
 
@@ -104,6 +106,7 @@ class WavesConfig(StrictModel):
     depth: Optional[u.quantity(u.LENGTH, gt="0 m")] = None
     ramp: u.quantity(u.TIME, ge="0 s") = 10.0
     table: Optional[SpectrumTable] = None
+    froude_krylov: Literal["added_volume", "pressure"] = "added_volume"
 
     @model_validator(mode="after")
     def _consistent(self):

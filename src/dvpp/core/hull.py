@@ -28,10 +28,10 @@ import math
 
 from numba import njit
 
-from .hull_waves import hull_wave_loads
+from .hull_waves import hull_pressure_loads, hull_wave_loads
 from .interp import interp_row, trilinear_row
-from .layout import (H_FORM, H_LWL, H_NRR, H_OX, H_OY, H_OZ, H_PLO, H_PSTEP, H_TLO, H_TSTEP,
-                     H_ZLO, H_ZSTEP, HT_DEPTH, HT_MX, HT_MY, HT_MZ, HT_VOL, HT_WET, PHI, THETA,
+from .layout import (FKM_PRESSURE, H_FKM, H_FORM, H_LWL, H_NRR, H_OX, H_OY, H_OZ, H_PLO,
+                     H_PSTEP, H_TLO, H_TSTEP, H_ZLO, H_ZSTEP, HT_DEPTH, HT_MX, HT_MY, HT_MZ, HT_VOL, HT_WET, PHI, THETA,
                      U, V, W, P, Q, R, X0, Y0, Z0)
 from .waves import WP_N, elevation
 
@@ -40,13 +40,14 @@ VOLUME_EPS = 1e-9  # [m^3] below this a hull is considered clear of the water
 
 @njit(cache=True, error_model="numpy", inline="always")
 def hull_loads(h, x, r_0b, hull_par, hull_tab, hull_rr_fn, hull_rr, rho, g, nu, hyd, lo, step,
-               want_diag, tau, elem, diag, e, hull_st, t, wave, wave_par, cs):
+               want_diag, tau, elem, diag, e, hull_st, hull_fk, t, wave, wave_par, cs):
     """Add the loads of hull ``h`` (Rb, about CG) to ``tau`` and write them to ``elem[e]``.
 
     Loads in [N, N m]. ``hyd`` float64[n_out], ``lo``/``step`` float64[3] are scratch arrays.
     ``diag[e]`` receives volume [m^3], wetted area [m^2], immersion depth [m] and Froude
-    number [-] (and in waves the elevation [m] at the table origin). ``hull_st`` is the
-    added-volume table (dvpp.elements.hull_waves), ``t`` [s] the time, ``wave``, ``wave_par``
+    number [-] (and in waves the elevation [m] at the table origin). ``hull_st`` and
+    ``hull_fk`` are the added-volume table and the pressure panels of the Froude-Krylov load
+    (dvpp.core.hull_waves; ``hull_par[h, H_FKM]`` selects the method), ``t`` [s] the time, ``wave``, ``wave_par``
     the sea and ``cs`` its phase scratch (dvpp.core.waves). Arrays are passed one by one and indexed by row (no Model tuple, no row views),
     so that the signature says what the kernel reads (docs/performance.md).
     """
@@ -64,8 +65,12 @@ def hull_loads(h, x, r_0b, hull_par, hull_tab, hull_rr_fn, hull_rr, rho, g, nu, 
         diag[e, 2] = hyd[HT_DEPTH] if hyd[HT_DEPTH] > 0.0 else 0.0
         diag[e, 3] = 0.0
     if wave_par[WP_N] > 0.0:
-        fkx, fky, fkz, fkl, fkm, fkn = hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g, t,
-                                                       wave, wave_par, cs)
+        if hull_par[h, H_FKM] == FKM_PRESSURE:
+            fkx, fky, fkz, fkl, fkm, fkn = hull_pressure_loads(h, x, r_0b, hull_par, hull_fk, rho,
+                                                               g, t, wave, wave_par, cs)
+        else:
+            fkx, fky, fkz, fkl, fkm, fkn = hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g,
+                                                           t, wave, wave_par, cs)
         elem[e, 0], elem[e, 1], elem[e, 2] = fkx, fky, fkz
         elem[e, 3], elem[e, 4], elem[e, 5] = fkl, fkm, fkn
         if want_diag:

@@ -1,4 +1,8 @@
-"""Froude-Krylov load of a hull in waves by the added-volume method (numba; thesis §II.5.3).
+"""Froude-Krylov load of a hull in waves (numba): the added-volume method (thesis §II.5.3) or
+the incident-wave pressure integrated over the hull's panels, selected per scenario
+(``waves.froude_krylov``, hull_par[h, H_FKM]).
+
+**Added volume** (:func:`hull_wave_loads`).
 
 The hull is cut into its offset stations, each standing for a slice of length dx (trapezoidal
 weights). Per slice, the cumulative section area C(z) = int 2 b(z') dz' over the station's
@@ -19,14 +23,30 @@ of the displaced surface alone (no e^{kz} decay of the dynamic pressure with dep
 long-wave / shallow-draught limit; the Smith effect is left out), no horizontal Froude-Krylov
 force, and no diffraction (valid for waves short against the hull, Gerritsma 1991; growing
 error for long waves). The calm-water hull loads (dvpp.core.hull) are unchanged.
+
+**Pressure integration** (:func:`hull_pressure_loads`). The hull surface is cut into flat
+panels from its offsets (dvpp.elements.hull_waves.hull_panels: both sides, the flat bottom, the
+end caps; centre c and outward area vector a in Rb). Each panel whose centre is below the local
+surface eta (at the centre's horizontal earth position) carries the undisturbed incident
+pressure p = rho g (-z + p_D / (rho g)), p_D the Wheeler-stretched dynamic pressure of
+dvpp.core.waves, and each panel below the calm surface the calm hydrostatic pressure
+p_0 = -rho g z; the Froude-Krylov load is F = -sum (p - p_0) a, with its moment c x F about the
+CG: 6 DOF, with the e^{kz} decay of the dynamic pressure (the Smith effect) that the
+added-volume method leaves out, the horizontal forces and the yaw moment. The calm part is
+subtracted panel by panel, so the panels' own discretisation of the buoyancy (a panel counts
+whole or not at all) cancels and the calm-water buoyancy stays the hydrostatic table's. Left
+out as in the added-volume method: diffraction (the hull's disturbance of the wave) and the
+pressure's second-order terms. A panel above the highest crest (WP_AMAX) is skipped, so a
+flying hull costs one height per panel.
 """
 
 import math
 
 from numba import njit
 
-from .layout import H_NST, HS_C0, HS_DX, HS_X, HS_Y, HS_Z, HS_ZLO, HS_ZSTEP, N_HS_Z, X0, Y0, Z0
-from .waves import WP_AMAX, elevation, elevation_step
+from .layout import (FK_AX, FK_AY, FK_AZ, FK_X, FK_Y, FK_Z, H_NFK, H_NST, HS_C0, HS_DX, HS_X,
+                     HS_Y, HS_Z, HS_ZLO, HS_ZSTEP, N_HS_Z, X0, Y0, Z0)
+from .waves import WP_AMAX, elevation, elevation_step, pressure_head
 
 STEP_TOL = 1e-9  # [m] two steps between stations closer than this are the same step
 
@@ -83,4 +103,37 @@ def hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g, t, wave, wave_par, cs
         mx += ry * sz - rz * sy
         my += rz * sx - rx * sz
         mz += rx * sy - ry * sx
+    return fx, fy, fz, mx, my, mz
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def hull_pressure_loads(h, x, r_0b, hull_par, hull_fk, rho, g, t, wave, wave_par, cs):
+    """(fx, fy, fz, mx, my, mz): the Froude-Krylov load [N, N m] of hull ``h`` by pressure
+    integration over its panels, in Rb about the CG at time ``t`` [s] (module doc)."""
+    fx = fy = fz = mx = my = mz = 0.0
+    amax = wave_par[WP_AMAX]
+    rg = rho * g
+    for j in range(int(hull_par[h, H_NFK])):
+        cx, cy, cz = hull_fk[h, j, FK_X], hull_fk[h, j, FK_Y], hull_fk[h, j, FK_Z]
+        z0 = x[Z0] + r_0b[2, 0] * cx + r_0b[2, 1] * cy + r_0b[2, 2] * cz
+        if z0 >= amax and z0 >= 0.0:
+            continue  # above any crest and above the calm surface
+        x0 = x[X0] + r_0b[0, 0] * cx + r_0b[0, 1] * cy + r_0b[0, 2] * cz
+        y0 = x[Y0] + r_0b[1, 0] * cx + r_0b[1, 1] * cy + r_0b[1, 2] * cz
+        eta = elevation(wave, wave_par, x0, y0, t, cs)
+        dp = 0.0  # (p - p_0) / (rho g) [m]
+        if z0 < eta:
+            dp = -z0 + pressure_head(wave, wave_par, z0, eta, t, cs)
+        if z0 < 0.0:
+            dp += z0
+        if dp == 0.0:
+            continue
+        f = -rg * dp
+        sx, sy, sz = f * hull_fk[h, j, FK_AX], f * hull_fk[h, j, FK_AY], f * hull_fk[h, j, FK_AZ]
+        fx += sx
+        fy += sy
+        fz += sz
+        mx += cy * sz - cz * sy
+        my += cz * sx - cx * sz
+        mz += cx * sy - cy * sx
     return fx, fy, fz, mx, my, mz

@@ -64,7 +64,9 @@ H_PLAN = 13  # 1 if the hull has 2D+t dynamic lift (dvpp.core.planing_hull), 0 i
 H_KW = 14  # its pile-up factor k_w on the wetted half-beam [-] (pi/2 Wagner, 1 von Karman)
 H_NPS = 15  # number of its 2D+t sections (model.plan_sec)
 H_RAD = 16  # 1 + its row in model.rad_hull if the hull radiates (dvpp.core.radiation), else 0
-N_HULL_PAR = 17
+H_FKM = 17  # Froude-Krylov method in waves: FKM_ADDED_VOLUME or FKM_PRESSURE
+H_NFK = 18  # number of its pressure panels (model.hull_fk)
+N_HULL_PAR = 19
 # 2D+t sections of each hull, bow to transom: model.plan_sec[h, k, PS_*]
 PS_X, PS_Y, PS_Z = 0, 1, 2  # keel point (the section's lowest offset) in Rb [m]
 PS_DZ = 3  # immersion step of the half-breadth table [m]
@@ -78,6 +80,11 @@ HS_ZLO, HS_ZSTEP = 4, 5  # local-z grid of the cumulative section area [m]
 HS_C0 = 6  # first of N_HS_Z cumulative section areas C(z) = int 2 b(z) dz [m^2]
 N_HS_Z = 40
 N_HS = HS_C0 + N_HS_Z
+# pressure-integration Froude-Krylov panels of each hull: model.hull_fk[h, j, FK_*]
+FK_X, FK_Y, FK_Z = 0, 1, 2  # panel centre in Rb [m]
+FK_AX, FK_AY, FK_AZ = 3, 4, 5  # area vector, out of the hull, in Rb [m^2]
+N_FK = 6
+FKM_ADDED_VOLUME, FKM_PRESSURE = 0, 1  # hull_par[h, H_FKM]: the Froude-Krylov method
 # columns of the run-time hydrostatic tables (a subset of dvpp.core.hydrostatics' outputs)
 HT_VOL, HT_MX, HT_MY, HT_MZ, HT_WET, HT_DEPTH = 0, 1, 2, 3, 4, 5
 N_HT = 6

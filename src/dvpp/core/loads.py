@@ -89,8 +89,8 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
                 hull_a[i, j] = 0.0
     for h in range(n_hull):
         hull_loads(h, x, r_0b, hull_par, hull_tab, model.hull_rr_fn, model.hull_rr, rho_w, g, nu,
-                   scr.hyd, scr.lo, scr.step, want_diag, tau, elem, diag, h, model.hull_st, t,
-                   wave, wave_par, wave_cs)
+                   scr.hyd, scr.lo, scr.step, want_diag, tau, elem, diag, h, model.hull_st,
+                   model.hull_fk, t, wave, wave_par, wave_cs)
         r = int(hull_par[h, H_RAD]) - 1  # BEM radiation (dvpp.core.radiation)
         if r >= 0:
             rl = scr.rad_load

@@ -39,6 +39,7 @@ Model = namedtuple(
         "impulse",  # (n_imp, 8) t_start, t_end [s], force (3) [N], moment (3) [N m] in Rb
         "dirac",  # (n_dirac, 3) time [s], DOF index, displacement [m or rad]
         "hull_st",  # (n_hull, n_st, N_HS) added-volume Froude-Krylov stations (hull_waves)
+        "hull_fk",  # (n_hull, n_panel, N_FK) pressure Froude-Krylov panels (hull_waves)
         "wave",  # (max(n_comp, 1), N_WAVE_COL) sea components (dvpp.core.waves)
         "wave_par",  # (N_WAVE_PAR,) depth, ramp, number of components, sum of amplitudes
         # 2D+t dynamic lift (dvpp.core.planing_hull)

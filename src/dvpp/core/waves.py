@@ -190,6 +190,23 @@ def kinematics(wave, wave_par, z0, eta, t, cs):
     return ramp * u, ramp * v, ramp * w, ramp * ax, ramp * ay, ramp * az, ramp * pd
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def pressure_head(wave, wave_par, z0, eta, t, cs):
+    """p_D / (rho g) [m]: the dynamic pressure head of :func:`kinematics` alone (the
+    Froude-Krylov pressure integration needs no velocity)."""
+    n = int(wave_par[WP_N])
+    if n == 0:
+        return 0.0
+    zs = stretched_height(z0, eta, wave_par[WP_DEPTH])
+    pd = 0.0
+    for j in range(n):
+        ez = math.exp(wave[j, WC_K] * zs)
+        e2kh = wave[j, WC_E2KH]
+        fp = (ez + e2kh / ez) / (1.0 + e2kh) if e2kh > 0.0 else ez
+        pd += wave[j, WC_A] * fp * cs[j, 0]
+    return ramp_factor(t, wave_par) * pd
+
+
 @njit(cache=True)
 def sea_at(wave, wave_par, x0, y0, z0, t, cs, out):
     """Everything at one point, for the user layer and tests: ``out`` (8) receives eta [m],

@@ -110,6 +110,29 @@ def hull_panels(hull, cg_design, n_x=80, n_z=120):
     return c[keep], a[keep]
 
 
+#: panel resolution of the time loop's pressure integration (sections x heights per side):
+#: tests/validation/test_waves_loads.py checks it against the 60 x 150 reference
+LOOP_PANELS = (40, 30)
+
+
+def pack_pressure_panels(hulls, cg_design, hull_rows, on):
+    """(n_hull, n_panel, layout.N_FK) pressure panels of every hull (``hull_panels`` at
+    LOOP_PANELS), their counts and the method flag written into ``hull_rows``; an empty table
+    (n_hull, 0, N_FK) when ``on`` is False (the added-volume method)."""
+    from dvpp.core import layout as L
+
+    if not on:
+        return np.zeros((len(hulls), 0, L.N_FK))
+    sets = [hull_panels(h, cg_design, *LOOP_PANELS) for h in hulls]
+    out = np.zeros((len(hulls), max(c.shape[0] for c, _ in sets), L.N_FK))
+    for i, (c, a) in enumerate(sets):
+        out[i, :c.shape[0], L.FK_X:L.FK_Z + 1] = c
+        out[i, :c.shape[0], L.FK_AX:L.FK_AZ + 1] = a
+        hull_rows[i][L.H_NFK] = c.shape[0]
+        hull_rows[i][L.H_FKM] = L.FKM_PRESSURE
+    return out
+
+
 def pressure_loads(centres_b, areas_b, x, t, wave, wave_par, rho=1025.0, g=9.81):
     """(F, M) [N, N m] in Rb about the CG of the incident-wave pressure on the hull panels.
 
@@ -118,7 +141,8 @@ def pressure_loads(centres_b, areas_b, x, t, wave, wave_par, rho=1025.0, g=9.81)
     centre is below the local surface (F = -sum p a). In calm water this is the buoyancy of the
     immersed hull; the difference with the calm-water value is the Froude-Krylov load, in all
     6 DOF and with the decay of the dynamic pressure with depth, to compare with the
-    added-volume method (dvpp.core.hull_waves). A validation tool: it is not in the time loop.
+    added-volume method (dvpp.core.hull_waves). A validation tool, in Python on any panel set:
+    the time loop's kernel is dvpp.core.hull_waves.hull_pressure_loads.
     """
     from dvpp.core.frames import rotation_zyx
     from dvpp.core.layout import PHI, PSI, THETA, X0, Y0, Z0

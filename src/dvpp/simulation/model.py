@@ -19,7 +19,7 @@ from dvpp.elements.added_mass import appendage_added_mass, sail_added_mass
 from dvpp.elements.appendage import appendage_controls, pack_appendage
 from dvpp.elements.hull import ANGLE_MARGIN, pack_hull, table_grid
 from dvpp.elements.hull_radiation import pack_radiation
-from dvpp.elements.hull_waves import pack_hull_stations
+from dvpp.elements.hull_waves import pack_hull_stations, pack_pressure_panels
 from dvpp.elements.mass import mass_properties
 from dvpp.elements.planing_hull import pack_planing
 from dvpp.elements.unsteady_lift import lag_state_names, lag_table
@@ -349,7 +349,10 @@ def build_model(boat, scenario):
         hull_st[i, :tab.shape[0]] = tab
         hull_rows[i][L.H_NST] = tab.shape[0]
     plan_sec = pack_planing(boat.hulls, cg, hull_rows)  # 2D+t sections (dvpp.core.planing_hull)
-    wave, wave_par = build_sea(getattr(scenario, "waves", None), scenario.heading, env.gravity)
+    waves = getattr(scenario, "waves", None)
+    wave, wave_par = build_sea(waves, scenario.heading, env.gravity)
+    hull_fk = pack_pressure_panels(boat.hulls, cg, hull_rows,
+                                   waves is not None and waves.froude_krylov == "pressure")
     # internal states: the circulation lag of every panel (docs/models.md §12.1)
     in_waves = wave_par[WP_N] > 0.0
     lag_on = scenario.hydrodynamics.lift_lag_on(in_waves) and len(boat.appendages) > 0
@@ -391,6 +394,7 @@ def build_model(boat, scenario):
         impulse=np.asarray(impulses, float).reshape(-1, 8),
         dirac=dirac_table(scenario.perturbations, scenario.dofs.locked, tack),
         hull_st=hull_st,
+        hull_fk=hull_fk,
         wave=wave,
         wave_par=wave_par,
         plan_sec=plan_sec,
