@@ -19,6 +19,7 @@ from scipy.optimize import least_squares
 
 from dvpp.core import layout as L
 from dvpp.core.loads import accelerations
+from dvpp.core.steady import steady_residual
 from dvpp.simulation.state import lock_values, readable_states, state_from_attitude
 
 KN = 1852.0 / 3600.0
@@ -130,6 +131,10 @@ class SteadyProblem:
         self.capsize = float(built.boat.limits.capsize_heel)
         self.pitchpole = float(built.boat.limits.pitchpole_trim)
         self.fixed = {}
+        self._ctrl = self.base.copy()  # work arrays of residual()
+        self._x = np.zeros(L.N_STATE)
+        self._out = np.zeros(7)
+        self.points_b = np.ascontiguousarray(built.main_hull_points_b, dtype=float)
 
     def unpack(self, u):
         """(state (12), controls, dict of the named values) of the unknown vector ``u``."""
@@ -148,15 +153,29 @@ class SteadyProblem:
         return x, ctrl, vals
 
     def residual(self, u):
-        x, ctrl, _ = self.unpack(u)
-        # a locked surge / sway holds the candidate's own velocity (no drift correction)
-        self.scr.lock_value[:] = lock_values(x, self.model.locked)
-        accelerations(T_STEADY, x, ctrl, self.model, self.scr, False)
-        acc = self.scr.acc
-        r = np.concatenate([acc[:3] / self.g, acc[3:] * self.l_ref / self.g])
+        """Scaled residual of the unknowns ``u``: the constrained accelerations (a locked surge
+        or sway holds the candidate's own velocity, no drift correction) and, for a target
+        ride height, its miss / 10 m (one kernel call, dvpp.core.steady)."""
+        vals = dict(self.fixed)
+        vals.update(zip(self.names, u))
+        if self.adjust == "flat_for_boat_speed":
+            vals["boat_speed"] = self.target_speed
+        ctrl = self._ctrl
+        ctrl[:] = self.base
+        if "flat" in vals:
+            ctrl[self.flat_channels] = vals["flat"]
+        if "rudder" in vals:
+            ctrl[self.rudder_channels] = vals["rudder"]
+        b = self.built
+        out = self._out
+        steady_residual(T_STEADY, vals["boat_speed"], vals["leeway"], vals["heel"], vals["trim"],
+                        vals["z0"], b.scenario.heading, b.tack_sign, ctrl, self.model, self.scr,
+                        self.g, self.l_ref, self.points_b, self._x, out)
         if self.adjust == "flat_for_ride_height":
-            ride = readable_states(x, self.built.tack_sign, self.built.main_hull_points_b)
-            r = np.append(r, (ride["ride_height"] - self.target_ride) / 10.0)
+            r = out.copy()
+            r[6] = (out[6] - self.target_ride) / 10.0
+        else:
+            r = out[:6].copy()
         if not np.all(np.isfinite(r)):
             return np.full_like(r, 1e3)
         return r

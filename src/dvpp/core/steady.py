@@ -1,0 +1,65 @@
+"""The steady-state residual of the equilibrium solver in one kernel call (numba).
+
+dvpp.equilibrium.problem.SteadyProblem maps its unknowns (boat speed, leeway, CG height, heel,
+trim, flat, rudder) to a state and controls; this kernel does the rest of a residual
+evaluation: the state of steady straight-line motion (as
+dvpp.simulation.state.state_from_attitude), the constrained rates of the locked DOFs (as
+``lock_values``), the constrained body accelerations of the one loads function, scaled by g
+(and by the reference length for the angular ones), and the main hull's ride height (as
+``lowest_point_height``). The solver calls it several thousand times per trim; in Python the
+same steps cost about 20 times the loads themselves.
+"""
+
+import math
+
+from .frames import rotation_zyx
+from .jit import hot_kernel
+from .layout import N_STATE, PHI, PSI, THETA, U, Z0
+from .loads import accelerations
+from .rigid_body import constraint_row
+
+
+@hot_kernel
+def steady_residual(t, boat_speed, leeway, heel, trim, z0, heading, tack_sign, ctrl, model,
+                    scr, g, l_ref, points_b, x, out):
+    """Scaled residual of a steady state at time ``t`` [s] into ``out[:6]`` and its ride
+    height [m] into ``out[6]``; the state (N_STATE) is written into ``x``.
+
+    Speeds [m/s], angles [rad] (heel and leeway positive to leeward, ``tack_sign`` +1 wind
+    over port), z0 [m]; ``points_b`` (n, 3) the main hull's offsets points in Rb [m].
+    """
+    phi = tack_sign * heel
+    rotation_zyx(phi, trim, heading, scr.r_0b)
+    r = scr.r_0b
+    course = heading - tack_sign * leeway
+    v0x = boat_speed * math.cos(course)
+    v0y = boat_speed * math.sin(course)
+    for i in range(N_STATE):
+        x[i] = 0.0
+    x[Z0] = z0
+    x[PHI] = phi
+    x[THETA] = trim
+    x[PSI] = heading
+    for i in range(3):  # R_0b^T v_0
+        x[U + i] = r[0, i] * v0x + r[1, i] * v0y
+    locked = model.locked
+    for k in range(6):
+        scr.lock_value[k] = 0.0
+        if locked[k] != 0.0:
+            constraint_row(k, phi, trim, 0.0, 0.0, scr.ka, scr.ks, 0)
+            s = 0.0
+            for i in range(6):
+                s += scr.ka[0, i] * x[U + i]
+            scr.lock_value[k] = s
+    accelerations(t, x, ctrl, model, scr, False)
+    for i in range(3):
+        out[i] = scr.acc[i] / g
+        out[3 + i] = scr.acc[3 + i] * l_ref / g
+    sf, cf = math.sin(phi), math.cos(phi)
+    st, ct = math.sin(trim), math.cos(trim)
+    low = math.inf
+    for j in range(points_b.shape[0]):
+        zj = z0 - st * points_b[j, 0] + ct * sf * points_b[j, 1] + ct * cf * points_b[j, 2]
+        if zj < low:
+            low = zj
+    out[6] = low
