@@ -18,12 +18,14 @@ up" (this module gives 1.9 kN, 3.7 t, 5.5 m; 1 deg bow up wets 16.3 m).
 """
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from dvpp.config.schema import ScenarioConfig
-from dvpp.core.layout import B_BAUMGARTE, B_MASS, H_NPS, N_STATE, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, THETA, U, W, Z0
+from dvpp.core.layout import (B_BAUMGARTE, B_MASS, H_NPS, N_STATE, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z,
+                              THETA, U, W, X0, Z0)
 from dvpp.core.loads import accelerations, total_loads
 from dvpp.core.model import make_scratch
 from dvpp.core.planing import (N_PLANING_OUT, PL_A33, PL_A35, PL_A55, PL_FZ, PL_MA_TRANSOM,
@@ -207,3 +209,43 @@ def test_kernels_compile_without_reference_counting(kernel):
     flags = Flags()
     kernel.targetdescr.options.parse_as_flags(flags, kernel.targetoptions)
     assert flags.nrt is False
+
+
+def test_dry_hull_screening_in_an_irregular_sea_never_skips_a_wet_hull(ultime32):
+    """The screening of dvpp.core.planing_hull.certainly_dry is a bound (the surface's slope
+    is at most sum A k): over 300 states of ultime32 in the JONSWAP sea of scenarios/jonswap.yaml,
+    from clear of the water to touching down, hull_planing gives bit for bit what it gives with
+    the screening disabled (WP_SLOPE = inf), and the screening does skip the hulls that are
+    clear (so it can be checked at all)."""
+    from dvpp.core.planing_hull import certainly_dry
+    from dvpp.core.waves import WP_SLOPE
+    from dvpp.run import load_case
+
+    repo = Path(__file__).resolve().parents[2]
+    _, sc = load_case(repo / "boats" / "ultime32.yaml", repo / "scenarios" / "jonswap.yaml")
+    model = build_model(ultime32, sc).model
+    par_off = model.wave_par.copy()
+    par_off[WP_SLOPE] = math.inf
+    rng = np.random.default_rng(7)
+    n_skipped = n_wet = 0
+    for _ in range(300):
+        x, r = touchdown_state(model, immersion=rng.uniform(-3.0, 0.3),
+                               trim_deg=rng.uniform(-4.0, 2.0))
+        x[X0] = rng.uniform(-200.0, 200.0)
+        t = rng.uniform(20.0, 300.0)
+        for h in range(model.hull_par.shape[0]):
+            outs = []
+            for wave_par in (model.wave_par, par_off):
+                scr = make_scratch(model)
+                load, a = np.zeros(6), np.zeros((6, 6))
+                wet = hull_planing(h, x, r, model.hull_par, model.plan_sec, 1025.0, t,
+                                   model.wave, wave_par, scr.wave_cs, scr.plan_z[0],
+                                   scr.plan_z[1], scr.plan_work, scr.plan_out, load, a)
+                outs.append((wet, load, a))
+            assert outs[0][0] == outs[1][0]
+            np.testing.assert_array_equal(outs[0][1], outs[1][1])
+            np.testing.assert_array_equal(outs[0][2], outs[1][2])
+            n_wet += outs[0][0]
+            n_skipped += certainly_dry(h, x, r, model.plan_sec, int(model.hull_par[h, H_NPS]), t,
+                                       model.wave, model.wave_par, make_scratch(model).wave_cs)
+    assert n_wet > 20 and n_skipped > 100

@@ -27,17 +27,24 @@ is added to ``scr.hull_a`` and ``scr.hull_wet[0]`` is set. ``accelerations`` the
 ``model.minv``. A hull whose keel points are all above the surface (above the sum of the
 amplitudes in waves, above z = 0 in calm water) is skipped after one pass over its keel heights;
 in calm water the pass is not even made when the hydrostatic table says the hull is dry, so the
-flying path costs what it did.
+flying path costs what it did. In waves a hull within reach of the sum of the amplitudes is
+then screened (:func:`certainly_dry`: the elevation at one point per four sections and the
+surface's slope bound); only a hull that may be wet gets the exact pass over its sections.
 
 Simplifications are those of dvpp.core.planing (docs/models.md "Planing"); in addition the
 sections' zeta is taken vertically (the keel normal to first order in heel and trim), the ramp's
 time derivative is not in d eta/dt, and a hull going astern (u < 0) gets u = 0 (no 2D+t).
 """
 
+import math
+
 from .jit import hot_kernel
 from .layout import H_KW, H_NPS, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, X0, Y0, Z0
 from .planing import PL_A33, PL_A35, PL_A55, PL_FZ, PL_MY, planing_loads, section_immersion
-from .waves import WC_A, WC_OMEGA, WP_AMAX, WP_N, elevation, ramp_factor
+from .waves import (WC_A, WC_OMEGA, WP_AMAX, WP_N, WP_SLOPE, elevation, elevation_step,
+                    ramp_factor)
+
+STEP_TOL = 1e-9  # [m] two steps between screening points closer than this are the same step
 
 
 @hot_kernel(inline=True)
@@ -49,6 +56,52 @@ def surface_rate(wave, wave_par, t, cs):
     for j in range(n):
         s += wave[j, WC_A] * wave[j, WC_OMEGA] * cs[j, 1]
     return ramp_factor(t, wave_par) * s
+
+
+#: sections per window of the dry-hull screening (:func:`certainly_dry`)
+SCREEN_WINDOW = 4
+
+
+@hot_kernel(inline=True)
+def certainly_dry(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs):
+    """True if no keel point of hull ``h``'s ``n`` sections can be below the surface, by a
+    bound: the sections in windows of SCREEN_WINDOW, the elevation eta_m at one point per window
+    (the window's middle section moved to the first section's keel height, so that the points
+    are equally spaced and each costs a complex multiplication per component,
+    dvpp.core.waves.elevation_step), and a section at horizontal distance d from that point is
+    dry if its keel is above eta_m + S d, S = sum A k >= |grad eta| (WP_SLOPE). False means
+    "maybe wet": the exact pass over every section follows, so the screening never changes a
+    load, it only skips hulls that are clear of the sea (a foiler's in an irregular sea, whose
+    keel points are below the sum of the amplitudes but far above any actual crest)."""
+    slope = wave_par[WP_SLOPE]
+    e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
+    rz0 = plan_sec[h, 0, PS_Z]
+    ry = plan_sec[h, 0, PS_Y]
+    px_prev = py_prev = 0.0
+    step_x = step_y = math.nan
+    eta_m = 0.0
+    for k0 in range(0, n, SCREEN_WINDOW):
+        k1 = min(k0 + SCREEN_WINDOW, n)
+        km = (k0 + k1 - 1) // 2
+        rxm = plan_sec[h, km, PS_X]
+        px = x[X0] + r_0b[0, 0] * rxm + r_0b[0, 1] * ry + r_0b[0, 2] * rz0
+        py = x[Y0] + r_0b[1, 0] * rxm + r_0b[1, 1] * ry + r_0b[1, 2] * rz0
+        if k0 == 0:
+            eta_m = elevation(wave, wave_par, px, py, t, cs)
+        else:
+            dx, dy = px - px_prev, py - py_prev
+            same = abs(dx - step_x) < STEP_TOL and abs(dy - step_y) < STEP_TOL
+            eta_m = elevation_step(wave, wave_par, dx, dy, t, cs, same)
+            step_x, step_y = dx, dy
+        px_prev, py_prev = px, py
+        for k in range(k0, k1):
+            rx, rz = plan_sec[h, k, PS_X], plan_sec[h, k, PS_Z]
+            sx = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
+            sy = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
+            zk = x[Z0] + e0 * rx + e1 * ry + e2 * rz
+            if zk <= eta_m + slope * math.hypot(sx - px, sy - py) + STEP_TOL:
+                return False
+    return True
 
 
 @hot_kernel
@@ -70,6 +123,8 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
         if zk < lowest:
             lowest = zk
     if lowest >= z_wet:
+        return False
+    if waves and certainly_dry(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs):
         return False
     nu = x[U:U + 6]
     any_wet = False

@@ -5,7 +5,8 @@ amplitude A [m], circular frequency omega [rad/s], wave number k [rad/m], the un
 of propagation (cos alpha, sin alpha) in R0 (alpha from x0 towards y0, eq. 37), phase eps [rad]
 and e^{-2 k h} [-] (0 in deep water, h the depth [m]); and a parameter row ``wave_par``
 (``WP_*``): the depth h [m] (inf: deep water), the ramp-in time [s], the number of
-components and the sum of their amplitudes [m] (a bound on the elevation). Each component, with theta = k (x0 cos alpha + y0 sin alpha) - omega t + eps:
+components, the sum of their amplitudes [m] (a bound on the elevation) and the sum of A k
+(a bound on the slope of the surface). Each component, with theta = k (x0 cos alpha + y0 sin alpha) - omega t + eps:
 
 * elevation           eta   = A cos theta                                    (eq. 32)
 * horizontal velocity u_h   = A omega F_c(z) cos theta  (along (cos alpha, sin alpha))
@@ -54,7 +55,8 @@ WC_A, WC_OMEGA, WC_K, WC_CX, WC_CY, WC_EPS, WC_E2KH = 0, 1, 2, 3, 4, 5, 6
 N_WAVE_COL = 7
 WP_DEPTH, WP_RAMP, WP_N = 0, 1, 2
 WP_AMAX = 3  # sum of the amplitudes [m]: no point higher than this is ever wet
-N_WAVE_PAR = 4
+WP_SLOPE = 4  # sum of A k [-]: a bound on the surface's slope |grad eta| anywhere, any time
+N_WAVE_PAR = 5
 
 
 @njit(cache=True, error_model="numpy", inline="always")
