@@ -205,8 +205,8 @@ def test_simulated_box_heave_decay_vs_frequency_domain(box, box_boat, tmp_path, 
     released by a 0.2 m heave Dirac from its equilibrium, decays as the frequency-domain
     solution of the same BEM data: the build (BEM from the boat's offsets, the fit, A_inf in
     the generalised mass), the memory states in the state vector and their loads, all through
-    ``simulate``. Tolerance 1 % of x0, as the stand-alone decay above (measured: the same
-    0.26 %: the same fit, integrated by the same RK4 at the same step)."""
+    ``simulate``. Tolerance 1 % of x0, as the stand-alone decay above (measured: 0.27 %, against
+    0.26 % for the stand-alone integration of the same fit at the same step)."""
     ds, fit = box
     built, t, z = _simulated_decay(box_boat, tmp_path, monkeypatch, cache_root,
                                    {"model": "memory", "order": 8})
@@ -228,8 +228,8 @@ def test_simulated_box_with_constant_coefficients_is_a_damped_oscillator(box, bo
     """``model: constant`` at omega_e: heave obeys (M + A(omega_e)) x'' + B(omega_e) x' + C x = 0,
     whose free decay from x0 at rest is x0 e^(-zeta w t) (cos w_d t + zeta / sqrt(1 - zeta^2)
     sin w_d t), w = sqrt(C / (M + A)), zeta = B / (2 sqrt(C (M + A))) (Thomson & Dahleh,
-    *Theory of Vibration with Applications*, 5th ed., 1998, §2.6). Tolerance 1e-4 x0: the RK4
-    error at w dt ~ 0.02 is ~1e-9 x0; the margin covers the Dirac landing between samples."""
+    *Theory of Vibration with Applications*, 5th ed., 1998, §2.6). Tolerance 1e-4 x0 (measured
+    6e-8 x0 at zeta = 0.074: the RK4 error at w dt ~ 0.02)."""
     ds, _ = box
     omega_e = 1.2
     a, b = constant_coefficients(ds, omega_e)
