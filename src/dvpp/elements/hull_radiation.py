@@ -97,6 +97,9 @@ def pack_radiation(boat, settings, cg_design, first_state, rho, g):
     from dvpp.preprocess.retardation import constant_coefficients, fit_retardation
 
     names = settings.hull_names(boat)
+    if not names:  # dvpp.config.checks reports it with its key path when a file is loaded
+        raise ValueError("hydrodynamics.radiation: no hull to radiate (name the hulls, with "
+                         "dynamic_lift: none)")
     index = {h.name: k for k, h in enumerate(boat.hulls)}
     pairs = tuple((i, j) for i in settings.dofs for j in settings.dofs)
     rad_hull, pair_rows, a_rows, b_rows, c_rows = [], [], [], [], []
