@@ -147,7 +147,7 @@ def output_figures(built, eq, repeat):
     """The demo with its outputs written (issue 9): atomic set vs plain files, stop checks."""
     import shutil
 
-    from dvpp.run import write_outputs
+    from dvpp.run import summary, write_outputs
     from dvpp.simulation.results import write_csv, write_netcdf
     from dvpp.simulation.simulate import simulate
     from dvpp.viz.plots import write_plots
@@ -166,7 +166,9 @@ def output_figures(built, eq, repeat):
             write_netcdf(res.dataset, plain_dir / "timeseries.nc")
             write_csv(res.dataset, plain_dir / "timeseries.csv")
             write_plots(res.dataset, plain_dir)
-            (plain_dir / "summary.json").write_text("{}")
+            # the same summary.json, so that the ratio is the cost of atomicity alone
+            (plain_dir / "summary.json").write_text(json.dumps(summary(res), indent=2,
+                                                               allow_nan=False))
 
         def demo():
             write_outputs(simulate(built, equilibrium=eq, should_stop=lambda: False), target)
