@@ -44,6 +44,7 @@ import math
 
 from numba import njit
 
+from .frames import cross
 from .layout import (FK_AX, FK_AY, FK_AZ, FK_X, FK_Y, FK_Z, H_NFK, H_NST, HS_C0, HS_DX, HS_X,
                      HS_Y, HS_Z, HS_ZLO, HS_ZSTEP, N_HS_Z, X0, Y0, Z0)
 from .waves import WP_AMAX, elevation, elevation_step, pressure_head
@@ -133,7 +134,8 @@ def hull_pressure_loads(h, x, r_0b, hull_par, hull_fk, rho, g, t, wave, wave_par
         fx += sx
         fy += sy
         fz += sz
-        mx += cy * sz - cz * sy
-        my += cz * sx - cx * sz
-        mz += cx * sy - cy * sx
+        dmx, dmy, dmz = cross(cx, cy, cz, sx, sy, sz)
+        mx += dmx
+        my += dmy
+        mz += dmz
     return fx, fy, fz, mx, my, mz

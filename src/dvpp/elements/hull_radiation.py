@@ -41,7 +41,6 @@ class PackedRadiation:
     rad_damp: np.ndarray
     hull_rows: dict = field(default_factory=dict)  # hull index -> row in rad_hull
     state_names: list = field(default_factory=list)  # 'hull.i_j.k' per memory state
-    datasets: dict = field(default_factory=dict)  # hull name -> BEM Dataset
 
 
 def no_radiation():
@@ -56,17 +55,16 @@ def immersed_volume(stations, z_waterline):
     each station's area 2 int b dz below it (trapezoidal, the profile cut at the waterline),
     then the trapezoidal rule along x."""
     xs, areas = [], []
-    for st in stations:
-        z = np.asarray(st.z if hasattr(st, "z") else st[1], dtype=float)
-        hb = np.asarray(st.half_breadth if hasattr(st, "half_breadth") else st[2], dtype=float)
-        x = float(st.x if hasattr(st, "x") else st[0])
+    for x, z, hb in stations:  # Station (x, z, half_breadth) or a plain triple
+        z = np.asarray(z, dtype=float)
+        hb = np.asarray(hb, dtype=float)
         below = z < z_waterline
         zz, bb = z[below], hb[below]
         if zz.size and z_waterline < z[-1]:
             zz = np.append(zz, z_waterline)
             bb = np.append(bb, np.interp(z_waterline, z, hb))
         areas.append(2.0 * np.trapezoid(bb, zz) if zz.size > 1 else 0.0)
-        xs.append(x)
+        xs.append(float(x))
     return float(np.trapezoid(areas, xs))
 
 
@@ -103,14 +101,13 @@ def pack_radiation(boat, settings, cg_design, first_state, rho, g):
     index = {h.name: k for k, h in enumerate(boat.hulls)}
     pairs = tuple((i, j) for i in settings.dofs for j in settings.dofs)
     rad_hull, pair_rows, a_rows, b_rows, c_rows = [], [], [], [], []
-    masses, damps, state_names, datasets, hull_rows = [], [], [], {}, {}
+    masses, damps, state_names, hull_rows = [], [], [], {}
     state, row = first_state, 0
     for r, name in enumerate(names):
         hull = boat.hulls[index[name]]
         pos = np.asarray(hull.position, dtype=float)
         volume = immersed_volume(hull.stations, -pos[2])
         ds = hull_bem(hull, cg_design, settings, rho, g)
-        datasets[name] = ds
         hull_rows[index[name]] = r
         rad_hull.append([index[name], FADE_FRACTION * volume])
         if settings.model == "memory":
@@ -144,4 +141,4 @@ def pack_radiation(boat, settings, cg_design, first_state, rho, g):
         rad_c=np.concatenate(c_rows) if c_rows else np.zeros(0),
         rad_mass=np.ascontiguousarray(np.stack(masses)),
         rad_damp=np.ascontiguousarray(np.stack(damps)),
-        hull_rows=hull_rows, state_names=state_names, datasets=datasets)
+        hull_rows=hull_rows, state_names=state_names)
