@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 from numba.core.compiler import Flags
 
+from dvpp.core import appendage as core_appendage
 from dvpp.core import frames as core_frames
 from dvpp.core import integrate as core_integrate
 from dvpp.core import loads as core_loads
@@ -32,6 +33,7 @@ REPO = Path(__file__).resolve().parents[2]
 
 HOT_ENTRY_POINTS = [
     core_loads.total_loads, core_loads.accelerations, core_loads.state_derivative,
+    core_appendage.all_appendage_loads,
     core_loads.is_finite, core_integrate.record, core_integrate.integrate,
     core_integrate.rk4_step, core_integrate.apply_dirac, core_frames.effective_angles,
     core_frames.axis_angle_rotation, core_frames.angles_from_rotation,
@@ -102,3 +104,27 @@ def test_the_check_sees_the_stage_times(demo_displaced):
         core_loads.evaluate_controls(t, model.ctrl_t, model.ctrl_v, model.ctrl_n, scr.ctrl)
         core_loads.state_derivative(t, x, scr.ctrl, model, scr, dx)
     assert np.max(np.abs(dx_end - dx_start)) > 1e-4
+
+
+def test_loads_compiled_once_whatever_the_callers_flag(demo_displaced):
+    """Compiled callers pass ``want_diag`` (and ``record`` its row) through
+    dvpp.core.jit.runtime_value, so that numba does not compile ``total_loads`` once per
+    literal value (two to three minutes each on a cold start, docs/performance.md): after
+    calls with the literals True and False from compiled code, no signature of
+    ``total_loads`` holds a literal."""
+    from numba import njit, types
+
+    from dvpp.core.jit import HOT_KERNEL_OPTIONS
+
+    model, scr, x = demo_displaced
+
+    @njit(**dict(HOT_KERNEL_OPTIONS, cache=False))
+    def with_literal_flags(x, u, model, scr, dx):
+        core_loads.state_derivative(0.0, x, u, model, scr, dx)  # want_diag False inside
+        core_loads.accelerations(0.0, x, u, model, scr, True)
+
+    with_literal_flags(x, scr.ctrl, model, scr, np.zeros(N_STATE))
+    signatures = core_loads.total_loads.signatures
+    assert signatures
+    for sig in signatures:
+        assert not isinstance(sig[5], types.Literal), sig[5]

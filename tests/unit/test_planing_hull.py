@@ -249,3 +249,66 @@ def test_dry_hull_screening_in_an_irregular_sea_never_skips_a_wet_hull(ultime32)
             n_skipped += certainly_dry(h, x, r, model.plan_sec, int(model.hull_par[h, H_NPS]), t,
                                        model.wave, model.wave_par, make_scratch(model).wave_cs)
     assert n_wet > 20 and n_skipped > 100
+
+
+def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ultime32):
+    """In waves hull_planing evaluates the surface on the keel's chord line and moves eta and
+    d eta/dt to each keel point's horizontal position o by their gradients (module doc of
+    dvpp.core.planing_hull). Against the sea summed here with numpy at the keel points
+    themselves (theta = k (x cos a + y sin a) - omega t + eps, ramp 1), over 300 states of
+    ultime32 in the JONSWAP sea of scenarios/jonswap.yaml (heel up to 10 deg, trim -6 to 3 deg),
+    zeta and zeta_dot agree within Taylor's remainder of the first-order move,
+    1/2 sum(A k^2) |o|^2 and 1/2 sum(A omega k^2) |o|^2, plus 1e-10 of round-off (the phases
+    advance by 128 complex multiplications; measured up to 1.4e-12)."""
+    from dvpp.core.waves import WC_A, WC_CX, WC_CY, WC_EPS, WC_K, WC_OMEGA
+    from dvpp.run import load_case
+
+    repo = Path(__file__).resolve().parents[2]
+    _, sc = load_case(repo / "boats" / "ultime32.yaml", repo / "scenarios" / "jonswap.yaml")
+    model = build_model(ultime32, sc).model
+    wave = model.wave
+    amp, om, k = wave[:, WC_A], wave[:, WC_OMEGA], wave[:, WC_K]
+    curv_eta, curv_rate = 0.5 * np.sum(amp * k * k), 0.5 * np.sum(amp * om * k * k)
+    rng = np.random.default_rng(11)
+    n_checked = 0
+    worst = 0.0
+    for _ in range(300):
+        x, r = touchdown_state(model, immersion=rng.uniform(-0.5, 0.5),
+                               trim_deg=rng.uniform(-6.0, 3.0))
+        heel = math.radians(rng.uniform(-10.0, 10.0))
+        x[3] = heel
+        rotation_zyx(heel, x[THETA], 0.0, r)
+        x[X0] = rng.uniform(-200.0, 200.0)
+        x[W + 1] = rng.uniform(-0.2, 0.2)  # some roll and pitch rate
+        t = rng.uniform(20.0, 300.0)
+        for h in range(model.hull_par.shape[0]):
+            scr = make_scratch(model)
+            scr.plan_z[:] = np.nan
+            hull_planing(h, x, r, model.hull_par, model.plan_sec, 1025.0, t, model.wave,
+                         model.wave_par, scr.wave_cs, scr.plan_z[0], scr.plan_z[1],
+                         scr.plan_work, scr.plan_out, np.zeros(6), np.zeros((6, 6)))
+            n = int(model.hull_par[h, H_NPS])
+            if np.isnan(scr.plan_z[0, 0]):
+                continue  # out of reach or screened dry: no exact pass
+            sec = model.plan_sec[h, :n]
+            pts = (x[:3, None] + r @ np.stack([sec[:, PS_X], sec[:, PS_Y], sec[:, PS_Z]]))
+            theta = (k[:, None] * (pts[0] * wave[:, WC_CX, None] + pts[1] * wave[:, WC_CY, None])
+                     - om[:, None] * t + wave[:, WC_EPS, None])
+            eta = np.sum(amp[:, None] * np.cos(theta), axis=0)
+            eta_t = np.sum((amp * om)[:, None] * np.sin(theta), axis=0)
+            nu = x[U:U + 6]
+            vel = nu[:3, None] + np.cross(nu[3:], np.stack([sec[:, PS_X], sec[:, PS_Y],
+                                                           sec[:, PS_Z]]).T).T
+            zeta = eta - pts[2]
+            zeta_dot = eta_t - r[2] @ vel
+            rz_line = sec[0, PS_Z] + (sec[-1, PS_Z] - sec[0, PS_Z]) * (
+                (sec[:, PS_X] - sec[0, PS_X]) / (sec[-1, PS_X] - sec[0, PS_X]))
+            o2 = (sec[:, PS_Z] - rz_line) ** 2 * (r[0, 2] ** 2 + r[1, 2] ** 2)
+            err = np.abs(scr.plan_z[0, :n] - zeta)
+            assert np.all(err <= curv_eta * o2 + 1e-10)
+            assert np.all(np.abs(scr.plan_z[1, :n] - zeta_dot) <= curv_rate * o2 + 1e-10)
+            worst = max(worst, err.max())
+            n_checked += 1
+    assert n_checked > 100
+    print(f"worst zeta error {worst:.2e} m")
+    assert 0.0 < worst < 1e-3  # the documented "a few 1e-4 m" (module doc)

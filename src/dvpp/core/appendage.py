@@ -33,6 +33,8 @@ import math
 
 from numba import njit
 
+from .jit import hot_kernel
+
 from .frames import effective_angles
 from .internal import lag_corrections
 from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_DSY, A_DSZ, A_L1,
@@ -354,3 +356,20 @@ def lifting_line_appendage(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g
         diag[e, 0] = wet_area
         diag[e, 1] = aoa_area / wet_area if wet_area > 0.0 else 0.0
         diag[e, 4] = immersion(a, app_par, strips, sw)
+
+
+@hot_kernel
+def all_appendage_loads(x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work, geo,
+                        geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e0, t,
+                        wave, wave_par, cs, lag_par, strip_lag, lag_qs):
+    """:func:`appendage_loads` of every appendage (element ``e0 + a`` for appendage ``a``).
+
+    One compiled function, called (not inlined) from ``total_loads``: the appendage kernels,
+    the lifting line above all, were two thirds of the loads function's compile time, and
+    inlined into it they were compiled again in each of its copies (docs/performance.md,
+    "Cold compile"). One call per loads evaluation costs what passing its arrays costs.
+    """
+    for a in range(app_par.shape[0]):
+        appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work, geo,
+                        geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e0 + a, t,
+                        wave, wave_par, cs, lag_par, strip_lag, lag_qs)

@@ -14,7 +14,7 @@ along / across the heading.
 
 import math
 
-from .jit import hot_kernel
+from .jit import hot_kernel, runtime_value
 from .layout import (B_CAPSIZE, B_PITCHPOLE, PHI, PSI, ST_CAPSIZE, ST_NAN, ST_OK, ST_PITCHPOLE,
                      THETA, X0, Y0, Z0)
 from .loads import evaluate_controls, is_finite, state_derivative, total_loads
@@ -68,7 +68,7 @@ def rk4_step(t, dt, x, model, scr, k, k_sum, xt):
 def record(j, t, x, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag, rec_ctrl):
     """Store the state at time ``t`` and its loads, diagnostics and controls in row ``j``."""
     evaluate_controls(t, model.ctrl_t, model.ctrl_v, model.ctrl_n, scr.ctrl)
-    total_loads(t, x, scr.ctrl, model, scr, True, scr.tau)
+    total_loads(t, x, scr.ctrl, model, scr, runtime_value(True), scr.tau)
     rec_t[j] = t
     for i in range(x.shape[0]):
         rec_x[j, i] = x[i]
@@ -104,7 +104,8 @@ def integrate(x_init, t0, n_steps, dt, record_every, model, scr,
         next_dirac += 1  # applied by an earlier call (integration in chunks)
     capsize = model.body[B_CAPSIZE]
     pitchpole = model.body[B_PITCHPOLE]
-    record(0, t0, x, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag, rec_ctrl)
+    record(runtime_value(0), t0, x, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag,
+           rec_ctrl)
     j = 1
     status = ST_OK
     t = t0

@@ -21,7 +21,8 @@ inlining must be a hot kernel itself: numba reuses a compiled version by signatu
 ``njit`` callee first compiled from Python would keep its reference counts.
 """
 
-from numba import njit
+from numba import njit, types
+from numba.extending import intrinsic
 
 HOT_KERNEL_OPTIONS = {"cache": True, "error_model": "numpy", "_nrt": False}
 
@@ -34,3 +35,21 @@ def hot_kernel(fn=None, *, inline=False):
         return njit(**options)(f)
 
     return wrap(fn) if fn is not None else wrap
+
+
+@intrinsic
+def runtime_value(typingctx, value):
+    """``value`` typed as a plain run-time value, never as a literal.
+
+    numba types a constant argument (``total_loads(..., True, ...)``) as a literal
+    (``Literal[bool](True)``) and compiles the callee once per literal value. For
+    ``total_loads``, two to three minutes of compilation each, that made the cold start three
+    times longer (docs/performance.md); callers in compiled code pass their flags through
+    this, so that every caller shares one compiled version. The branch it keeps costs nothing
+    measurable."""
+    plain = types.unliteral(value)
+
+    def codegen(context, builder, signature, args):
+        return context.cast(builder, args[0], signature.args[0], plain)
+
+    return plain(value), codegen

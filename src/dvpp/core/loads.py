@@ -22,13 +22,13 @@ import math
 
 from numba import njit
 
-from .appendage import appendage_loads
+from .appendage import all_appendage_loads
 from .frames import euler_rates, rotation_zyx
 from .hull import hull_loads
 from .internal import internal_derivative, reset_lag_inputs
 from .interp import interp_row
 from .hull import VOLUME_EPS
-from .jit import hot_kernel
+from .jit import hot_kernel, runtime_value
 from .layout import (B_BAUMGARTE, B_G, B_MASS, B_NU_W, B_RHO_A, B_RHO_W, H_PLAN, H_PLO, H_PSTEP,
                      H_RAD, H_TLO, H_TSTEP, HT_VOL, N_STATE, PHI, PSI, THETA, U, W_ZREF)
 from .planing_hull import hull_planing, invert6
@@ -118,11 +118,10 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
     lag_par = model.lag_par
     if lag_par.shape[0] > 0:
         reset_lag_inputs(x, lag_par, scr.lag_qs)
-    for a in range(n_app):
-        appendage_loads(a, x, r_0b, app_par, strips, model.ll_s, model.ll_k, ctrl, rho_w, g,
+    all_appendage_loads(x, r_0b, app_par, strips, model.ll_s, model.ll_k, ctrl, rho_w, g,
                         scr.rot, scr.work, scr.strip_geo, scr.strip_ctrl, scr.strip_work,
-                        scr.strip_load, want_diag, tau, elem, diag, n_hull + a, t, wave,
-                        wave_par, wave_cs, lag_par, scr.strip_lag, scr.lag_qs)
+                        scr.strip_load, want_diag, tau, elem, diag, n_hull, t, wave, wave_par,
+                        wave_cs, lag_par, scr.strip_lag, scr.lag_qs)
     rho_a = body[B_RHO_A]
     sail_par = model.sail_par
     for s in range(sail_par.shape[0]):
@@ -145,7 +144,7 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
 @hot_kernel(inline=True)
 def accelerations(t, x, ctrl, model, scr, want_diag):
     """Loads into ``scr.tau`` and the constrained body accelerations nu_dot into ``scr.acc``."""
-    total_loads(t, x, ctrl, model, scr, want_diag, scr.tau)
+    total_loads(t, x, ctrl, model, scr, runtime_value(want_diag), scr.tau)
     body = model.body
     minv = model.minv
     if scr.hull_wet[0] != 0.0:  # a wet 2D+t or radiating hull: (M + A_hull(x))^-1

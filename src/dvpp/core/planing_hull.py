@@ -31,6 +31,16 @@ flying path costs what it did. In waves a hull within reach of the sum of the am
 then screened (:func:`certainly_dry`: the elevation at one point per four sections and the
 surface's slope bound); only a hull that may be wet gets the exact pass over its sections.
 
+In waves the surface is evaluated at the sections' points on the keel's chord line (the
+straight line through the bow and transom keel points, in Rb), which are equally spaced, so that
+each section costs one complex multiplication per component instead of a cos/sin pair
+(dvpp.core.waves.surface_step), and eta, d eta/dt are moved from there to the keel point's
+horizontal position, off * zb_h (off the keel's height above its chord line, zb_h the
+horizontal part of zb), by their gradients: exact to first order in the offset, the remainder
+at most 1/2 sum(A k^2) |off zb_h|^2 in eta and 1/2 sum(A omega k^2) |off zb_h|^2 in d eta/dt
+(a few 1e-4 m for ultime32's 0.6 m of rocker at 5 deg of trim in the JONSWAP sea of
+scenarios/jonswap.yaml; tested).
+
 Simplifications are those of dvpp.core.planing (docs/models.md "Planing"); in addition the
 sections' zeta is taken vertically (the keel normal to first order in heel and trim), the ramp's
 time derivative is not in d eta/dt, and a hull going astern (u < 0) gets u = 0 (no 2D+t).
@@ -41,21 +51,9 @@ import math
 from .jit import hot_kernel
 from .layout import H_KW, H_NPS, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, X0, Y0, Z0
 from .planing import PL_A33, PL_A35, PL_A55, PL_FZ, PL_MY, planing_loads, section_immersion
-from .waves import (WC_A, WC_OMEGA, WP_AMAX, WP_N, WP_SLOPE, elevation, elevation_step,
-                    ramp_factor)
+from .waves import WP_AMAX, WP_N, WP_SLOPE, elevation, elevation_step, surface_step
 
 STEP_TOL = 1e-9  # [m] two steps between screening points closer than this are the same step
-
-
-@hot_kernel(inline=True)
-def surface_rate(wave, wave_par, t, cs):
-    """d eta / dt [m/s] at the point whose phases :func:`dvpp.core.waves.elevation` left in
-    ``cs`` (sum of A omega sin(theta), times the ramp)."""
-    n = int(wave_par[WP_N])
-    s = 0.0
-    for j in range(n):
-        s += wave[j, WC_A] * wave[j, WC_OMEGA] * cs[j, 1]
-    return ramp_factor(t, wave_par) * s
 
 
 #: sections per window of the dry-hull screening (:func:`certainly_dry`)
@@ -128,15 +126,40 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
         return False
     nu = x[U:U + 6]
     any_wet = False
+    # in waves the surface is evaluated along the keel's chord line (bow to transom keel point,
+    # equally spaced: one complex multiplication per component and section) and moved to each
+    # keel point's horizontal position by its gradient (module doc)
+    rx0, rz0 = plan_sec[h, 0, PS_X], plan_sec[h, 0, PS_Z]
+    chord_slope = (plan_sec[h, n - 1, PS_Z] - rz0) / (plan_sec[h, n - 1, PS_X] - rx0)
+    zb_x, zb_y = r_0b[0, 2], r_0b[1, 2]  # earth-horizontal part of zb per metre along it
+    px = py = step_x = step_y = math.nan  # the point whose phases cs holds, the last step
     for k in range(n):
         rx, ry, rz = plan_sec[h, k, PS_X], plan_sec[h, k, PS_Y], plan_sec[h, k, PS_Z]
         eta = 0.0
         eta_dot = 0.0
         if waves:
-            eta = elevation(wave, wave_par, x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry
-                            + r_0b[0, 2] * rz, x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry
-                            + r_0b[1, 2] * rz, t, cs)
-            eta_dot = surface_rate(wave, wave_par, t, cs)
+            rz_line = rz0 + chord_slope * (rx - rx0)
+            lx = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz_line
+            ly = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz_line
+            if k == 0:
+                elevation(wave, wave_par, lx, ly, t, cs)
+                dx, dy = math.nan, 0.0
+                same = False
+            else:
+                dx, dy = lx - px, ly - py
+                same = abs(dx - step_x) < STEP_TOL and abs(dy - step_y) < STEP_TOL
+                if same:
+                    dx, dy = step_x, step_y
+            eta, eta_t, eta_x, eta_y, eta_tx, eta_ty = surface_step(wave, wave_par, dx, dy, t,
+                                                                    cs, same)
+            if k == 0:
+                px, py = lx, ly
+            else:
+                px, py = px + dx, py + dy
+                step_x, step_y = dx, dy
+            off = rz - rz_line  # the keel point is off * (zb_x, zb_y) from the line point
+            eta += (eta_x * zb_x + eta_y * zb_y) * off
+            eta_dot = eta_t + (eta_tx * zb_x + eta_ty * zb_y) * off
         zeta, zeta_dot = section_immersion(rx, ry, rz, e0, e1, e2, x[Z0], nu, eta, eta_dot)
         pz[k] = zeta
         pzd[k] = zeta_dot

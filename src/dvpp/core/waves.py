@@ -33,13 +33,15 @@ The kinematics are evaluated in two passes so that each component costs one cos/
 (:func:`sin_cos`, one polynomial evaluation for both) and one exp per point: :func:`elevation` stores cos theta and sin theta of every component in the
 scratch ``cs`` (n_comp, 4: phases, then the phasor of the last step) and :func:`kinematics`
 reuses them at the stretched height; along equally spaced points :func:`elevation_step`
-replaces the cos/sin pair by a complex multiplication.
+replaces the cos/sin pair by a complex multiplication, and :func:`surface_step` does the
+same while also summing the surface's time derivative and horizontal gradients.
 With no component (``wave_par[WP_N] == 0``) nothing is evaluated and callers keep the
 calm-water path bit for bit.
 """
 
 import math
 
+import numpy as np
 from numba import njit
 
 # fdlibm's two-part pi/2 (Cody-Waite reduction) and its sin / cos kernels on [-pi/4, pi/4]
@@ -65,19 +67,22 @@ def sin_cos(x):
     fdlibm's polynomial kernels. Within 2.3e-16 of libm's sin and cos for |x| up to 1e6 (tested),
     and about 4x faster than the two libm calls (no range-reduction branches, one reduction
     for both)."""
-    fn = math.floor(x * TWO_OVER_PI + 0.5)
+    fn = np.floor(x * TWO_OVER_PI + 0.5)  # np.floor stays in floating point (math.floor: int)
     r = (x - fn * PIO2_1) - fn * PIO2_1T
     z = r * r
     s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))))
     c = 1.0 - 0.5 * z + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))))
-    q = fn - 4.0 * math.floor(fn * 0.25)  # quadrant 0..3
-    if q == 0.0:
-        return s, c
-    if q == 1.0:
-        return c, -s
-    if q == 2.0:
-        return -s, -c
-    return -c, s
+    # quadrant q = 2 hi + odd (0..3): (s, c), (c, -s), (-s, -c), (-c, s), chosen by exact
+    # arithmetic instead of branches (a component's quadrant is random, so branches, even
+    # LLVM's for a conditional expression, are mispredicted half the time, docs/performance.md)
+    q = fn - 4.0 * np.floor(fn * 0.25)
+    hi = np.floor(q * 0.5)
+    odd = q - 2.0 * hi
+    even = 1.0 - odd
+    sin_part = odd * c + even * s  # exact: one product is the value, the other a zero
+    cos_part = odd * s + even * c
+    flip = hi - odd
+    return sin_part * (1.0 - 2.0 * hi), cos_part * (1.0 - 2.0 * flip * flip)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -139,6 +144,49 @@ def elevation_step(wave, wave_par, dx0, dy0, t, cs, same_step):
         cs[j, 1] = s
         eta += wave[j, WC_A] * c
     return ramp * eta
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def surface_step(wave, wave_par, dx0, dy0, t, cs, same_step):
+    """The surface and its horizontal gradients at the point (dx0, dy0) [m, R0] from the one
+    ``cs`` holds the phases of (as :func:`elevation_step`; ``same_step`` the same way), or, with
+    ``dx0`` NaN, at the point (dy0 unused) whose phases :func:`elevation` has just put in ``cs``.
+
+    Returns (eta, eta_t, eta_x, eta_y, eta_tx, eta_ty): the elevation eta [m], its time
+    derivative [m/s] at the fixed point, and the x0 and y0 derivatives of both [-, 1/s], so that
+    a caller can move the point by a small horizontal offset o [m] to first order,
+    eta(p + o) = eta + eta_x o_x + eta_y o_y + O(|grad grad eta| |o|^2) (dvpp.core.planing_hull).
+    """
+    n = int(wave_par[WP_N])
+    ramp = ramp_factor(t, wave_par)
+    advance = not math.isnan(dx0)
+    eta = eta_t = eta_x = eta_y = eta_tx = eta_ty = 0.0
+    for j in range(n):
+        if advance:
+            if not same_step:
+                dth = wave[j, WC_K] * (dx0 * wave[j, WC_CX] + dy0 * wave[j, WC_CY])
+                s_d, c_d = sin_cos(dth)
+                cs[j, 2] = c_d
+                cs[j, 3] = s_d
+            c0, s0 = cs[j, 0], cs[j, 1]
+            c = c0 * cs[j, 2] - s0 * cs[j, 3]
+            s = s0 * cs[j, 2] + c0 * cs[j, 3]
+            cs[j, 0] = c
+            cs[j, 1] = s
+        else:
+            c, s = cs[j, 0], cs[j, 1]
+        a = wave[j, WC_A]
+        a_om = a * wave[j, WC_OMEGA]
+        ak = a * wave[j, WC_K]
+        cx, cy = wave[j, WC_CX], wave[j, WC_CY]
+        eta += a * c
+        eta_t += a_om * s
+        eta_x -= ak * cx * s
+        eta_y -= ak * cy * s
+        eta_tx += a_om * wave[j, WC_K] * cx * c
+        eta_ty += a_om * wave[j, WC_K] * cy * c
+    return (ramp * eta, ramp * eta_t, ramp * eta_x, ramp * eta_y, ramp * eta_tx,
+            ramp * eta_ty)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
