@@ -213,21 +213,24 @@ def test_kernels_compile_without_reference_counting(kernel):
 
 def test_dry_hull_screening_in_an_irregular_sea_never_skips_a_wet_hull(ultime32):
     """The screening of dvpp.core.planing_hull.certainly_dry is a bound (the surface's slope
-    is at most sum A k): over 300 states of ultime32 in the JONSWAP sea of scenarios/jonswap.yaml,
-    from clear of the water to touching down, hull_planing gives bit for bit what it gives with
-    the screening disabled (WP_SLOPE = inf), and the screening does skip the hulls that are
-    clear (so it can be checked at all)."""
+    is at most sum A k, its curvature at most sum A k^2): over 300 states of ultime32 in the
+    JONSWAP sea of scenarios/jonswap.yaml, from clear of the water to touching down,
+    hull_planing gives bit for bit what it gives with the screening disabled (both bounds
+    1e300), and the screening does skip the hulls that are clear (so it can be checked at
+    all); the curvature bound skips more of them than the slope bound alone."""
     from dvpp.core.planing_hull import certainly_dry
-    from dvpp.core.waves import WP_SLOPE
+    from dvpp.core.waves import WP_CURV, WP_SLOPE
     from dvpp.run import load_case
 
     repo = Path(__file__).resolve().parents[2]
     _, sc = load_case(repo / "boats" / "ultime32.yaml", repo / "scenarios" / "jonswap.yaml")
     model = build_model(ultime32, sc).model
     par_off = model.wave_par.copy()
-    par_off[WP_SLOPE] = math.inf
+    par_off[WP_SLOPE] = par_off[WP_CURV] = 1e300
+    par_slope_only = model.wave_par.copy()
+    par_slope_only[WP_CURV] = 1e300
     rng = np.random.default_rng(7)
-    n_skipped = n_wet = 0
+    n_skipped = n_skipped_slope_only = n_wet = 0
     for _ in range(300):
         x, r = touchdown_state(model, immersion=rng.uniform(-3.0, 0.3),
                                trim_deg=rng.uniform(-4.0, 2.0))
@@ -246,9 +249,14 @@ def test_dry_hull_screening_in_an_irregular_sea_never_skips_a_wet_hull(ultime32)
             np.testing.assert_array_equal(outs[0][1], outs[1][1])
             np.testing.assert_array_equal(outs[0][2], outs[1][2])
             n_wet += outs[0][0]
-            n_skipped += certainly_dry(h, x, r, model.plan_sec, int(model.hull_par[h, H_NPS]), t,
-                                       model.wave, model.wave_par, make_scratch(model).wave_cs)
+            n = int(model.hull_par[h, H_NPS])
+            n_skipped += certainly_dry(h, x, r, model.plan_sec, n, t, model.wave,
+                                       model.wave_par, make_scratch(model).wave_cs)
+            n_skipped_slope_only += certainly_dry(h, x, r, model.plan_sec, n, t, model.wave,
+                                                  par_slope_only, make_scratch(model).wave_cs)
+    print(f"wet {n_wet}, skipped {n_skipped} (slope bound alone {n_skipped_slope_only})")
     assert n_wet > 20 and n_skipped > 100
+    assert n_skipped > n_skipped_slope_only
 
 
 def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ultime32):

@@ -76,7 +76,11 @@ def hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g, t, wave, wave_par, cs
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
     amax = wave_par[WP_AMAX]
     j_prev = -1  # last station whose phases are in cs (stations along x_b: dx only)
-    step = math.nan
+    # the step lengths whose phasors cs holds in its two slots: offsets rounded to the mm
+    # space their stations unevenly (ultime32's central hull: 1.3333 and 1.3334 m), so that
+    # a single slot would take a cos/sin pair per component at every other station
+    step = (math.nan, math.nan)
+    next_slot = 0
     for j in range(int(hull_par[h, H_NST])):
         rx, ry, rz = hull_st[h, j, HS_X], hull_st[h, j, HS_Y], hull_st[h, j, HS_Z]
         z_s = x[Z0] + e0 * rx + e1 * ry + e2 * rz
@@ -87,12 +91,18 @@ def hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g, t, wave, wave_par, cs
             x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
             y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
             eta = elevation(wave, wave_par, x0, y0, t, cs)
-            step = math.nan
         else:
             dx = rx - hull_st[h, j_prev, HS_X]
-            same = abs(dx - step) < STEP_TOL
-            eta = elevation_step(wave, wave_par, r_0b[0, 0] * dx, r_0b[1, 0] * dx, t, cs, same)
-            step = dx
+            if abs(dx - step[0]) < STEP_TOL:
+                slot, same = 0, True
+            elif abs(dx - step[1]) < STEP_TOL:
+                slot, same = 1, True
+            else:
+                slot, same = next_slot, False
+                step = (dx, step[1]) if slot == 0 else (step[0], dx)
+                next_slot = 1 - slot
+            eta = elevation_step(wave, wave_par, r_0b[0, 0] * dx, r_0b[1, 0] * dx, t, cs, same,
+                                 slot)
         j_prev = j
         dv = hull_st[h, j, HS_DX] * (section_area_below(hull_st, h, j, (eta - z_s) / c)
                                      - section_area_below(hull_st, h, j, -z_s / c))

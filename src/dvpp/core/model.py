@@ -84,7 +84,7 @@ Scratch = namedtuple(
         "x_stage",  # (n_states(model),) state at an RK4 stage
         "k",  # (n_states(model),) slope of the current RK4 stage
         "k_sum",  # (n_states(model),) weighted sum of the RK4 slopes
-        "wave_cs",  # (max(n_comp, 1), 4) cos, sin of each wave component's phase and step
+        "wave_cs",  # (max(n_comp, 1), 6) cos, sin of each wave component's phase and 2 steps
         # 2D+t dynamic lift (dvpp.core.planing_hull) and the wet hulls' added mass
         "plan_z",  # (2, n_sec) zeta [m], zeta_dot [m/s] of each section of the current hull
         "plan_work",  # (4, n_sec) planing_loads' work rows
@@ -157,7 +157,7 @@ def make_scratch(model):
         x_stage=np.zeros(n_x),
         k=np.zeros(n_x),
         k_sum=np.zeros(n_x),
-        wave_cs=np.zeros((max(model.wave.shape[0], 1), 4)),
+        wave_cs=np.zeros((max(model.wave.shape[0], 1), 6)),
         plan_z=np.zeros((2, max(model.plan_sec.shape[1], 2))),
         plan_work=np.zeros((4, max(model.plan_sec.shape[1], 2))),
         plan_out=np.zeros(N_PLANING_OUT),

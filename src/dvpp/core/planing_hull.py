@@ -51,7 +51,8 @@ import math
 from .jit import hot_kernel
 from .layout import H_KW, H_NPS, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, X0, Y0, Z0
 from .planing import PL_A33, PL_A35, PL_A55, PL_FZ, PL_MY, planing_loads, section_immersion
-from .waves import WP_AMAX, WP_N, WP_SLOPE, elevation, elevation_step, surface_step
+from .waves import (WP_AMAX, WP_CURV, WP_N, WP_SLOPE, elevation, elevation_slope_step,
+                    surface_step)
 
 STEP_TOL = 1e-9  # [m] two steps between screening points closer than this are the same step
 
@@ -63,21 +64,28 @@ SCREEN_WINDOW = 4
 @hot_kernel(inline=True)
 def certainly_dry(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs):
     """True if no keel point of hull ``h``'s ``n`` sections can be below the surface, by a
-    bound: the sections in windows of SCREEN_WINDOW, the elevation eta_m at one point per window
-    (the window's middle section moved to the first section's keel height, so that the points
-    are equally spaced and each costs a complex multiplication per component,
-    dvpp.core.waves.elevation_step), and a section at horizontal distance d from that point is
-    dry if its keel is above eta_m + S d, S = sum A k >= |grad eta| (WP_SLOPE). False means
-    "maybe wet": the exact pass over every section follows, so the screening never changes a
-    load, it only skips hulls that are clear of the sea (a foiler's in an irregular sea, whose
-    keel points are below the sum of the amplitudes but far above any actual crest)."""
+    bound: the sections in windows of SCREEN_WINDOW, the elevation eta_m and its gradient g at
+    one point per window (the window's middle section moved to the first section's keel
+    height, so that the points are equally spaced and each costs a complex multiplication per
+    component, dvpp.core.waves.elevation_slope_step), and a section at horizontal offset d
+    from that point is dry if its keel is above
+
+        eta_m + min(S |d|, g . d + C |d|^2 / 2),   S = sum A k (WP_SLOPE), C = sum A k^2 (WP_CURV),
+
+    both bounds on the surface (S >= |grad eta| and C >= the curvature of eta in any
+    direction, anywhere, any time; the second is the tighter one within 2 (S - |g|) / C of
+    the point). False means "maybe wet": the exact pass over every section follows, so the
+    screening never changes a load, it only skips hulls that are clear of the sea (a foiler's
+    in an irregular sea, whose keel points are below the sum of the amplitudes but above any
+    actual crest)."""
     slope = wave_par[WP_SLOPE]
+    half_curv = 0.5 * wave_par[WP_CURV]
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
     rz0 = plan_sec[h, 0, PS_Z]
     ry = plan_sec[h, 0, PS_Y]
     px_prev = py_prev = 0.0
     step_x = step_y = math.nan
-    eta_m = 0.0
+    eta_m = eta_x = eta_y = 0.0
     for k0 in range(0, n, SCREEN_WINDOW):
         k1 = min(k0 + SCREEN_WINDOW, n)
         km = (k0 + k1 - 1) // 2
@@ -85,19 +93,23 @@ def certainly_dry(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs):
         px = x[X0] + r_0b[0, 0] * rxm + r_0b[0, 1] * ry + r_0b[0, 2] * rz0
         py = x[Y0] + r_0b[1, 0] * rxm + r_0b[1, 1] * ry + r_0b[1, 2] * rz0
         if k0 == 0:
-            eta_m = elevation(wave, wave_par, px, py, t, cs)
+            elevation(wave, wave_par, px, py, t, cs)
+            eta_m, eta_x, eta_y = elevation_slope_step(wave, wave_par, math.nan, 0.0, t, cs,
+                                                      False)
         else:
             dx, dy = px - px_prev, py - py_prev
             same = abs(dx - step_x) < STEP_TOL and abs(dy - step_y) < STEP_TOL
-            eta_m = elevation_step(wave, wave_par, dx, dy, t, cs, same)
+            eta_m, eta_x, eta_y = elevation_slope_step(wave, wave_par, dx, dy, t, cs, same)
             step_x, step_y = dx, dy
         px_prev, py_prev = px, py
         for k in range(k0, k1):
             rx, rz = plan_sec[h, k, PS_X], plan_sec[h, k, PS_Z]
-            sx = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
-            sy = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
+            dsx = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz - px
+            dsy = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz - py
             zk = x[Z0] + e0 * rx + e1 * ry + e2 * rz
-            if zk <= eta_m + slope * math.hypot(sx - px, sy - py) + STEP_TOL:
+            d2 = dsx * dsx + dsy * dsy
+            rise = min(slope * math.sqrt(d2), eta_x * dsx + eta_y * dsy + half_curv * d2)
+            if zk <= eta_m + rise + STEP_TOL:
                 return False
     return True
 

@@ -5,8 +5,8 @@ amplitude A [m], circular frequency omega [rad/s], wave number k [rad/m], the un
 of propagation (cos alpha, sin alpha) in R0 (alpha from x0 towards y0, eq. 37), phase eps [rad]
 and e^{-2 k h} [-] (0 in deep water, h the depth [m]); and a parameter row ``wave_par``
 (``WP_*``): the depth h [m] (inf: deep water), the ramp-in time [s], the number of
-components, the sum of their amplitudes [m] (a bound on the elevation) and the sum of A k
-(a bound on the slope of the surface). Each component, with theta = k (x0 cos alpha + y0 sin alpha) - omega t + eps:
+components, the sum of their amplitudes [m] (a bound on the elevation), the sum of A k
+(a bound on the slope of the surface) and the sum of A k^2 (a bound on its curvature). Each component, with theta = k (x0 cos alpha + y0 sin alpha) - omega t + eps:
 
 * elevation           eta   = A cos theta                                    (eq. 32)
 * horizontal velocity u_h   = A omega F_c(z) cos theta  (along (cos alpha, sin alpha))
@@ -31,7 +31,7 @@ ramp's own time derivative is not added to the accelerations.
 
 The kinematics are evaluated in two passes so that each component costs one cos/sin pair
 (:func:`sin_cos`, one polynomial evaluation for both) and one exp per point: :func:`elevation` stores cos theta and sin theta of every component in the
-scratch ``cs`` (n_comp, 4: phases, then the phasor of the last step) and :func:`kinematics`
+scratch ``cs`` (n_comp, 6: phases, then the phasors of two steps) and :func:`kinematics`
 reuses them at the stretched height; along equally spaced points :func:`elevation_step`
 replaces the cos/sin pair by a complex multiplication, and :func:`surface_step` does the
 same while also summing the surface's time derivative and horizontal gradients.
@@ -58,7 +58,8 @@ N_WAVE_COL = 7
 WP_DEPTH, WP_RAMP, WP_N = 0, 1, 2
 WP_AMAX = 3  # sum of the amplitudes [m]: no point higher than this is ever wet
 WP_SLOPE = 4  # sum of A k [-]: a bound on the surface's slope |grad eta| anywhere, any time
-N_WAVE_PAR = 5
+WP_CURV = 5  # sum of A k^2 [1/m]: a bound on its curvature |u . (grad grad eta) u|, |u| = 1
+N_WAVE_PAR = 6
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -119,31 +120,63 @@ def elevation(wave, wave_par, x0, y0, t, cs):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def elevation_step(wave, wave_par, dx0, dy0, t, cs, same_step):
-    """eta [m] at the point (dx0, dy0) [m, R0] from the one ``cs`` holds the phases of.
+def advance_phase(wave, j, dx0, dy0, cs, same_step, slot):
+    """(cos theta, sin theta) of component ``j`` at the point (dx0, dy0) [m, R0] from the one
+    whose phases ``cs`` holds, stored back into cs[j, 0:2]: the phase is advanced by the step's
+    phasor e^{i k (dx0 cos alpha + dy0 sin alpha)}, computed into step slot ``slot`` (columns
+    2 + 2 slot, 3 + 2 slot; slots 0 and 1) unless ``same_step`` (the slot holds this step
+    already). Exact up to rounding (a few 1e-16 per step)."""
+    col_c = 2 + 2 * slot
+    col_s = col_c + 1
+    if not same_step:
+        dth = wave[j, WC_K] * (dx0 * wave[j, WC_CX] + dy0 * wave[j, WC_CY])
+        s_d, c_d = sin_cos(dth)
+        cs[j, col_c] = c_d
+        cs[j, col_s] = s_d
+    c0, s0 = cs[j, 0], cs[j, 1]
+    c = c0 * cs[j, col_c] - s0 * cs[j, col_s]
+    s = s0 * cs[j, col_c] + c0 * cs[j, col_s]
+    cs[j, 0] = c
+    cs[j, 1] = s
+    return c, s
 
-    The phases are advanced by complex multiplication: by the step's phasor
-    e^{i k (dx0 cos alpha + dy0 sin alpha)}, computed into cs[:, 2:4] unless ``same_step``
-    (the step is the one of the previous call: points equally spaced along a line, such as
-    the strips of one panel or the stations of one hull, cost one multiplication each instead
-    of a cos/sin pair). Exact up to rounding (a few 1e-16 per step).
-    """
+
+@njit(cache=True, error_model="numpy", inline="always")
+def elevation_step(wave, wave_par, dx0, dy0, t, cs, same_step, slot=0):
+    """eta [m] at the point (dx0, dy0) [m, R0] from the one ``cs`` holds the phases of, by
+    :func:`advance_phase`: points equally spaced along a line, such as the strips of one
+    panel or the stations of one hull, cost one complex multiplication per component instead
+    of a cos/sin pair."""
     n = int(wave_par[WP_N])
     ramp = ramp_factor(t, wave_par)
     eta = 0.0
     for j in range(n):
-        if not same_step:
-            dth = wave[j, WC_K] * (dx0 * wave[j, WC_CX] + dy0 * wave[j, WC_CY])
-            s_d, c_d = sin_cos(dth)
-            cs[j, 2] = c_d
-            cs[j, 3] = s_d
-        c0, s0 = cs[j, 0], cs[j, 1]
-        c = c0 * cs[j, 2] - s0 * cs[j, 3]
-        s = s0 * cs[j, 2] + c0 * cs[j, 3]
-        cs[j, 0] = c
-        cs[j, 1] = s
+        c, _ = advance_phase(wave, j, dx0, dy0, cs, same_step, slot)
         eta += wave[j, WC_A] * c
     return ramp * eta
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def elevation_slope_step(wave, wave_par, dx0, dy0, t, cs, same_step):
+    """(eta, eta_x, eta_y) [m, -, -]: :func:`elevation_step` (slot 0) and the surface's
+    horizontal gradient there, for bounds on the surface around the point
+    (dvpp.core.planing_hull.certainly_dry); with ``dx0`` NaN, at the point whose phases
+    :func:`elevation` has just put in ``cs``, as in :func:`surface_step`."""
+    n = int(wave_par[WP_N])
+    ramp = ramp_factor(t, wave_par)
+    advance = not math.isnan(dx0)
+    eta = eta_x = eta_y = 0.0
+    for j in range(n):
+        if advance:
+            c, s = advance_phase(wave, j, dx0, dy0, cs, same_step, 0)
+        else:
+            c, s = cs[j, 0], cs[j, 1]
+        a = wave[j, WC_A]
+        ak_s = a * wave[j, WC_K] * s
+        eta += a * c
+        eta_x -= ak_s * wave[j, WC_CX]
+        eta_y -= ak_s * wave[j, WC_CY]
+    return ramp * eta, ramp * eta_x, ramp * eta_y
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -163,16 +196,7 @@ def surface_step(wave, wave_par, dx0, dy0, t, cs, same_step):
     eta = eta_t = eta_x = eta_y = eta_tx = eta_ty = 0.0
     for j in range(n):
         if advance:
-            if not same_step:
-                dth = wave[j, WC_K] * (dx0 * wave[j, WC_CX] + dy0 * wave[j, WC_CY])
-                s_d, c_d = sin_cos(dth)
-                cs[j, 2] = c_d
-                cs[j, 3] = s_d
-            c0, s0 = cs[j, 0], cs[j, 1]
-            c = c0 * cs[j, 2] - s0 * cs[j, 3]
-            s = s0 * cs[j, 2] + c0 * cs[j, 3]
-            cs[j, 0] = c
-            cs[j, 1] = s
+            c, s = advance_phase(wave, j, dx0, dy0, cs, same_step, 0)
         else:
             c, s = cs[j, 0], cs[j, 1]
         a = wave[j, WC_A]

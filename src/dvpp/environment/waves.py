@@ -36,7 +36,8 @@ import math
 import numpy as np
 
 from dvpp.core.waves import (N_WAVE_COL, N_WAVE_PAR, WC_A, WC_CX, WC_CY, WC_E2KH, WC_EPS, WC_K,
-                             WC_OMEGA, WP_AMAX, WP_DEPTH, WP_N, WP_RAMP, WP_SLOPE)
+                             WC_OMEGA, WP_AMAX, WP_CURV, WP_DEPTH, WP_N, WP_RAMP,
+                             WP_SLOPE)
 
 ENERGY_TAIL = 1e-3  # fraction of the energy left out at each end of the discretised band [-]
 
@@ -169,6 +170,7 @@ def wave_parameters(wave, n, depth=math.inf, ramp=0.0):
     par[WP_N] = n
     par[WP_AMAX] = float(np.abs(wave[:n, WC_A]).sum()) if n else 0.0
     par[WP_SLOPE] = float(np.abs(wave[:n, WC_A] * wave[:n, WC_K]).sum()) if n else 0.0
+    par[WP_CURV] = float(np.abs(wave[:n, WC_A] * wave[:n, WC_K] ** 2).sum()) if n else 0.0
     return par
 
 
