@@ -212,13 +212,14 @@ def test_kernels_compile_without_reference_counting(kernel):
 
 
 def test_dry_hull_screening_in_an_irregular_sea_never_skips_a_wet_hull(ultime32):
-    """The screening of dvpp.core.planing_hull.certainly_dry is a bound (the surface's slope
+    """The screening of dvpp.core.planing_hull.screen_windows is a bound (the surface's slope
     is at most sum A k, its curvature at most sum A k^2): over 300 states of ultime32 in the
     JONSWAP sea of scenarios/jonswap.yaml, from clear of the water to touching down,
     hull_planing gives bit for bit what it gives with the screening disabled (both bounds
-    1e300), and the screening does skip the hulls that are clear (so it can be checked at
-    all); the curvature bound skips more of them than the slope bound alone."""
-    from dvpp.core.planing_hull import certainly_dry
+    1e300: every section exact), and the screening does skip the hulls that are clear and
+    the dry sections of the others (so it can be checked at all); the curvature bound skips
+    more hulls than the slope bound alone."""
+    from dvpp.core.planing_hull import screen_windows
     from dvpp.core.waves import WP_CURV, WP_SLOPE
     from dvpp.run import load_case
 
@@ -230,7 +231,7 @@ def test_dry_hull_screening_in_an_irregular_sea_never_skips_a_wet_hull(ultime32)
     par_slope_only = model.wave_par.copy()
     par_slope_only[WP_CURV] = 1e300
     rng = np.random.default_rng(7)
-    n_skipped = n_skipped_slope_only = n_wet = 0
+    n_skipped = n_skipped_slope_only = n_wet = n_sections_skipped = 0
     for _ in range(300):
         x, r = touchdown_state(model, immersion=rng.uniform(-3.0, 0.3),
                                trim_deg=rng.uniform(-4.0, 2.0))
@@ -250,13 +251,20 @@ def test_dry_hull_screening_in_an_irregular_sea_never_skips_a_wet_hull(ultime32)
             np.testing.assert_array_equal(outs[0][2], outs[1][2])
             n_wet += outs[0][0]
             n = int(model.hull_par[h, H_NPS])
-            n_skipped += certainly_dry(h, x, r, model.plan_sec, n, t, model.wave,
-                                       model.wave_par, make_scratch(model).wave_cs)
-            n_skipped_slope_only += certainly_dry(h, x, r, model.plan_sec, n, t, model.wave,
-                                                  par_slope_only, make_scratch(model).wave_cs)
-    print(f"wet {n_wet}, skipped {n_skipped} (slope bound alone {n_skipped_slope_only})")
+            exact = np.zeros(n)
+            n_maybe = screen_windows(h, x, r, model.plan_sec, n, t, model.wave, model.wave_par,
+                                     make_scratch(model).wave_cs, exact)
+            n_skipped += n_maybe == 0
+            if outs[0][0]:
+                n_sections_skipped += np.count_nonzero(exact == 0.0)
+            n_skipped_slope_only += screen_windows(h, x, r, model.plan_sec, n, t, model.wave,
+                                                   par_slope_only, make_scratch(model).wave_cs,
+                                                   exact) == 0
+    print(f"wet {n_wet}, skipped {n_skipped} (slope bound alone {n_skipped_slope_only}), "
+          f"dry sections skipped on wet hulls {n_sections_skipped}")
     assert n_wet > 20 and n_skipped > 100
     assert n_skipped > n_skipped_slope_only
+    assert n_sections_skipped > 20 * n_wet
 
 
 def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ultime32):
@@ -268,12 +276,14 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
     zeta and zeta_dot agree within Taylor's remainder of the first-order move,
     1/2 sum(A k^2) |o|^2 and 1/2 sum(A omega k^2) |o|^2, plus 1e-10 of round-off (the phases
     advance by 128 complex multiplications; measured up to 1.4e-12)."""
-    from dvpp.core.waves import WC_A, WC_CX, WC_CY, WC_EPS, WC_K, WC_OMEGA
+    from dvpp.core.waves import WC_A, WC_CX, WC_CY, WC_EPS, WC_K, WC_OMEGA, WP_CURV, WP_SLOPE
     from dvpp.run import load_case
 
     repo = Path(__file__).resolve().parents[2]
     _, sc = load_case(repo / "boats" / "ultime32.yaml", repo / "scenarios" / "jonswap.yaml")
     model = build_model(ultime32, sc).model
+    par_exact = model.wave_par.copy()  # the screening off: every section gets the exact pass
+    par_exact[WP_SLOPE] = par_exact[WP_CURV] = 1e300
     wave = model.wave
     amp, om, k = wave[:, WC_A], wave[:, WC_OMEGA], wave[:, WC_K]
     curv_eta, curv_rate = 0.5 * np.sum(amp * k * k), 0.5 * np.sum(amp * om * k * k)
@@ -293,11 +303,11 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
             scr = make_scratch(model)
             scr.plan_z[:] = np.nan
             hull_planing(h, x, r, model.hull_par, model.plan_sec, 1025.0, t, model.wave,
-                         model.wave_par, scr.wave_cs, scr.plan_z[0], scr.plan_z[1],
+                         par_exact, scr.wave_cs, scr.plan_z[0], scr.plan_z[1],
                          scr.plan_work, scr.plan_out, np.zeros(6), np.zeros((6, 6)))
             n = int(model.hull_par[h, H_NPS])
             if np.isnan(scr.plan_z[0, 0]):
-                continue  # out of reach or screened dry: no exact pass
+                continue  # out of reach of the sum of the amplitudes: no exact pass
             sec = model.plan_sec[h, :n]
             pts = (x[:3, None] + r @ np.stack([sec[:, PS_X], sec[:, PS_Y], sec[:, PS_Z]]))
             theta = (k[:, None] * (pts[0] * wave[:, WC_CX, None] + pts[1] * wave[:, WC_CY, None])

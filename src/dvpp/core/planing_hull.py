@@ -28,8 +28,11 @@ is added to ``scr.hull_a`` and ``scr.hull_wet[0]`` is set. ``accelerations`` the
 amplitudes in waves, above z = 0 in calm water) is skipped after one pass over its keel heights;
 in calm water the pass is not even made when the hydrostatic table says the hull is dry, so the
 flying path costs what it did. In waves a hull within reach of the sum of the amplitudes is
-then screened (:func:`certainly_dry`: the elevation at one point per four sections and the
-surface's slope bound); only a hull that may be wet gets the exact pass over its sections.
+then screened (:func:`screen_windows`: the elevation and its gradient at one point per four
+sections, and bounds on the surface's slope and curvature); a hull with no window that may be
+wet is skipped, and in the exact pass the sections proved dry and more than HALO sections from
+a window that may be wet only advance the wave phases (the loads are those of the full pass,
+bit for bit).
 
 In waves the surface is evaluated at the sections' points on the keel's chord line (the
 straight line through the bow and transom keel points, in Rb), which are equally spaced, so that
@@ -51,21 +54,32 @@ import math
 from .jit import hot_kernel
 from .layout import H_KW, H_NPS, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, X0, Y0, Z0
 from .planing import PL_A33, PL_A35, PL_A55, PL_FZ, PL_MY, planing_loads, section_immersion
-from .waves import (WP_AMAX, WP_CURV, WP_N, WP_SLOPE, elevation, elevation_slope_step,
-                    surface_step)
+from .waves import (WP_AMAX, WP_CURV, WP_N, WP_SLOPE, advance_phases, elevation,
+                    elevation_slope_step, surface_step)
 
 STEP_TOL = 1e-9  # [m] two steps between screening points closer than this are the same step
 
 
-#: sections per window of the dry-hull screening (:func:`certainly_dry`)
+#: sections per window of the dry-hull screening (:func:`screen_windows`)
 SCREEN_WINDOW = 4
 
 
+#: sections either side of a window that may be wet that still get the exact pass: a wet
+#: section's force reads the immersion two sections away (planing_loads' d/dx of V)
+HALO = 2
+#: the immersion [m] given to the sections the screening proved dry and far from any wet
+#: section: any value <= 0 gives the same loads (it enters no wet section's force)
+SCREENED_ZETA = -1.0
+
+
 @hot_kernel(inline=True)
-def certainly_dry(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs):
-    """True if no keel point of hull ``h``'s ``n`` sections can be below the surface, by a
-    bound: the sections in windows of SCREEN_WINDOW, the elevation eta_m and its gradient g at
-    one point per window (the window's middle section moved to the first section's keel
+def screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact):
+    """The number of windows of hull ``h``'s ``n`` sections that may be wet, and ``exact[k]``
+    (n,) nonzero for each section that needs the exact pass (2 in such a window, 1 within
+    HALO sections of one), 0 for the others.
+
+    The bound: the sections in windows of SCREEN_WINDOW, the elevation eta_m and its gradient
+    g at one point per window (the window's middle section moved to the first section's keel
     height, so that the points are equally spaced and each costs a complex multiplication per
     component, dvpp.core.waves.elevation_slope_step), and a section at horizontal offset d
     from that point is dry if its keel is above
@@ -74,10 +88,10 @@ def certainly_dry(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs):
 
     both bounds on the surface (S >= |grad eta| and C >= the curvature of eta in any
     direction, anywhere, any time; the second is the tighter one within 2 (S - |g|) / C of
-    the point). False means "maybe wet": the exact pass over every section follows, so the
-    screening never changes a load, it only skips hulls that are clear of the sea (a foiler's
-    in an irregular sea, whose keel points are below the sum of the amplitudes but above any
-    actual crest)."""
+    the point). A window is "maybe wet" if one of its sections is not proved dry. The
+    screening never changes a load (tested bit for bit), it only skips what is clear of the
+    sea: a foiler's hulls in an irregular sea, whose keel points are below the sum of the
+    amplitudes but above any actual crest, and the dry part of a hull touching down."""
     slope = wave_par[WP_SLOPE]
     half_curv = 0.5 * wave_par[WP_CURV]
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
@@ -86,6 +100,7 @@ def certainly_dry(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs):
     px_prev = py_prev = 0.0
     step_x = step_y = math.nan
     eta_m = eta_x = eta_y = 0.0
+    n_maybe = 0
     for k0 in range(0, n, SCREEN_WINDOW):
         k1 = min(k0 + SCREEN_WINDOW, n)
         km = (k0 + k1 - 1) // 2
@@ -102,6 +117,7 @@ def certainly_dry(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs):
             eta_m, eta_x, eta_y = elevation_slope_step(wave, wave_par, dx, dy, t, cs, same)
             step_x, step_y = dx, dy
         px_prev, py_prev = px, py
+        maybe = False
         for k in range(k0, k1):
             rx, rz = plan_sec[h, k, PS_X], plan_sec[h, k, PS_Z]
             dsx = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz - px
@@ -110,8 +126,19 @@ def certainly_dry(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs):
             d2 = dsx * dsx + dsy * dsy
             rise = min(slope * math.sqrt(d2), eta_x * dsx + eta_y * dsy + half_curv * d2)
             if zk <= eta_m + rise + STEP_TOL:
-                return False
-    return True
+                maybe = True
+                break
+        for k in range(k0, k1):
+            exact[k] = 2.0 if maybe else 0.0
+        if maybe:
+            n_maybe += 1
+    for k in range(n):  # the halo
+        if exact[k] == 0.0:
+            for j in range(max(k - HALO, 0), min(k + HALO + 1, n)):
+                if exact[j] == 2.0:
+                    exact[k] = 1.0
+                    break
+    return n_maybe
 
 
 @hot_kernel
@@ -134,7 +161,8 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
             lowest = zk
     if lowest >= z_wet:
         return False
-    if waves and certainly_dry(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs):
+    exact = work[3]  # the screening's flags per section, until planing_loads overwrites it
+    if waves and screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact) == 0:
         return False
     nu = x[U:U + 6]
     any_wet = False
@@ -162,13 +190,20 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
                 same = abs(dx - step_x) < STEP_TOL and abs(dy - step_y) < STEP_TOL
                 if same:
                     dx, dy = step_x, step_y
-            eta, eta_t, eta_x, eta_y, eta_tx, eta_ty = surface_step(wave, wave_par, dx, dy, t,
-                                                                    cs, same)
             if k == 0:
                 px, py = lx, ly
             else:
                 px, py = px + dx, py + dy
                 step_x, step_y = dx, dy
+            if exact[k] == 0.0:
+                # proved dry and far from any wet section: the phases only walk on, by the
+                # same multiplications, so the exact sections get the same values
+                advance_phases(wave, wave_par, dx, dy, cs, same)
+                pz[k] = SCREENED_ZETA
+                pzd[k] = 0.0
+                continue
+            eta, eta_t, eta_x, eta_y, eta_tx, eta_ty = surface_step(wave, wave_par, dx, dy, t,
+                                                                    cs, same)
             off = rz - rz_line  # the keel point is off * (zb_x, zb_y) from the line point
             eta += (eta_x * zb_x + eta_y * zb_y) * off
             eta_dot = eta_t + (eta_tx * zb_x + eta_ty * zb_y) * off

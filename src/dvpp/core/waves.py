@@ -142,6 +142,17 @@ def advance_phase(wave, j, dx0, dy0, cs, same_step, slot):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def advance_phases(wave, wave_par, dx0, dy0, cs, same_step):
+    """:func:`advance_phase` for every component, summing nothing (nothing with ``dx0`` NaN):
+    a walk along equally spaced points passes a point whose surface is not needed with the
+    same multiplications, so the later points get the values of the full walk."""
+    if math.isnan(dx0):
+        return
+    for j in range(int(wave_par[WP_N])):
+        advance_phase(wave, j, dx0, dy0, cs, same_step, 0)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def elevation_step(wave, wave_par, dx0, dy0, t, cs, same_step, slot=0):
     """eta [m] at the point (dx0, dy0) [m, R0] from the one ``cs`` holds the phases of, by
     :func:`advance_phase`: points equally spaced along a line, such as the strips of one
@@ -160,7 +171,7 @@ def elevation_step(wave, wave_par, dx0, dy0, t, cs, same_step, slot=0):
 def elevation_slope_step(wave, wave_par, dx0, dy0, t, cs, same_step):
     """(eta, eta_x, eta_y) [m, -, -]: :func:`elevation_step` (slot 0) and the surface's
     horizontal gradient there, for bounds on the surface around the point
-    (dvpp.core.planing_hull.certainly_dry); with ``dx0`` NaN, at the point whose phases
+    (dvpp.core.planing_hull.screen_windows); with ``dx0`` NaN, at the point whose phases
     :func:`elevation` has just put in ``cs``, as in :func:`surface_step`."""
     n = int(wave_par[WP_N])
     ramp = ramp_factor(t, wave_par)
