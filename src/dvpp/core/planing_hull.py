@@ -183,16 +183,14 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
             ly = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz_line
             if k == 0:
                 elevation(wave, wave_par, lx, ly, t, cs)
-                dx, dy = math.nan, 0.0
+                dx, dy = math.nan, 0.0  # the phases are there: no step
                 same = False
+                px, py = lx, ly
             else:
                 dx, dy = lx - px, ly - py
                 same = abs(dx - step_x) < STEP_TOL and abs(dy - step_y) < STEP_TOL
                 if same:
                     dx, dy = step_x, step_y
-            if k == 0:
-                px, py = lx, ly
-            else:
                 px, py = px + dx, py + dy
                 step_x, step_y = dx, dy
             if exact[k] == 0.0:

@@ -142,6 +142,16 @@ def advance_phase(wave, j, dx0, dy0, cs, same_step, slot):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def phase_at(wave, j, dx0, dy0, cs, same_step, advance):
+    """(cos theta, sin theta) of component ``j``: advanced by :func:`advance_phase` (slot 0)
+    if ``advance``, else as ``cs`` holds them (the point :func:`elevation` has just
+    evaluated)."""
+    if advance:
+        return advance_phase(wave, j, dx0, dy0, cs, same_step, 0)
+    return cs[j, 0], cs[j, 1]
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def advance_phases(wave, wave_par, dx0, dy0, cs, same_step):
     """:func:`advance_phase` for every component, summing nothing (nothing with ``dx0`` NaN):
     a walk along equally spaced points passes a point whose surface is not needed with the
@@ -178,10 +188,7 @@ def elevation_slope_step(wave, wave_par, dx0, dy0, t, cs, same_step):
     advance = not math.isnan(dx0)
     eta = eta_x = eta_y = 0.0
     for j in range(n):
-        if advance:
-            c, s = advance_phase(wave, j, dx0, dy0, cs, same_step, 0)
-        else:
-            c, s = cs[j, 0], cs[j, 1]
+        c, s = phase_at(wave, j, dx0, dy0, cs, same_step, advance)
         a = wave[j, WC_A]
         ak_s = a * wave[j, WC_K] * s
         eta += a * c
@@ -206,10 +213,7 @@ def surface_step(wave, wave_par, dx0, dy0, t, cs, same_step):
     advance = not math.isnan(dx0)
     eta = eta_t = eta_x = eta_y = eta_tx = eta_ty = 0.0
     for j in range(n):
-        if advance:
-            c, s = advance_phase(wave, j, dx0, dy0, cs, same_step, 0)
-        else:
-            c, s = cs[j, 0], cs[j, 1]
+        c, s = phase_at(wave, j, dx0, dy0, cs, same_step, advance)
         a = wave[j, WC_A]
         a_om = a * wave[j, WC_OMEGA]
         ak = a * wave[j, WC_K]
