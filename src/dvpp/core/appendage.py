@@ -33,10 +33,9 @@ import math
 
 from numba import njit
 
-from .jit import hot_kernel
-
 from .frames import effective_angles
 from .internal import lag_corrections
+from .jit import hot_kernel
 from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_DSY, A_DSZ, A_L1,
                      A_MODEL, A_NSTRIP, A_PX, A_PY, A_PZ, A_RAX, A_RAY, A_RAZ, A_REF, A_SPRAY,
                      A_STALL, A_STALL_W, A_STRIP0, LD_ALPHA, LD_CCN, LD_GAMMA, LD_WET,

@@ -43,8 +43,8 @@ def runtime_value(typingctx, value):
 
     numba types a constant argument (``total_loads(..., True, ...)``) as a literal
     (``Literal[bool](True)``) and compiles the callee once per literal value. For
-    ``total_loads``, two to three minutes of compilation each, that made the cold start three
-    times longer (docs/performance.md); callers in compiled code pass their flags through
+    ``total_loads``, two to three minutes of compilation each, that doubled the cold start
+    (docs/performance.md, "Cold compile"); callers in compiled code pass their flags through
     this, so that every caller shares one compiled version. The branch it keeps costs nothing
     measurable."""
     plain = types.unliteral(value)
