@@ -66,8 +66,8 @@ N_WAVE_PAR = 6
 def sin_cos(x):
     """(sin x, cos x) [-] of a phase x [rad]: Cody-Waite reduction to [-pi/4, pi/4] and
     fdlibm's polynomial kernels. Within 2.3e-16 of libm's sin and cos for |x| up to 1e6 (tested),
-    and about 4x faster than the two libm calls (no range-reduction branches, one reduction
-    for both)."""
+    and 2.7x faster than the two libm calls (9.7 against 26 ns here: one reduction for both,
+    no branches, docs/performance.md)."""
     fn = np.floor(x * TWO_OVER_PI + 0.5)  # np.floor stays in floating point (math.floor: int)
     r = (x - fn * PIO2_1) - fn * PIO2_1T
     z = r * r
