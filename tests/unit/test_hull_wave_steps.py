@@ -5,8 +5,9 @@ with two step phasors, because offsets rounded to the millimetre space stations 
 (ultime32's central hull: 1.3333 and 1.3334 m). Checked against the same slices summed with
 each station's elevation evaluated directly (dvpp.core.waves.elevation, a cos/sin pair per
 component), over 200 states of ultime32 in the JONSWAP sea of scenarios/jonswap.yaml: the same
-load to round-off (1e-9 of rho g V_station-scale forces; the steps are exact up to a few 1e-16
-each).
+load to round-off (within 1e-9 of the weight of a cubic metre of water, 20 times that for the
+moments; the steps are exact up to a few 1e-16 each). A step phasor used from the wrong slot
+would put whole stations out of phase, far beyond that.
 """
 
 import math
