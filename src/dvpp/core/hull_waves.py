@@ -47,9 +47,7 @@ from numba import njit
 from .frames import cross
 from .layout import (FK_AX, FK_AY, FK_AZ, FK_X, FK_Y, FK_Z, H_NFK, H_NST, HS_C0, HS_DX, HS_X,
                      HS_Y, HS_Z, HS_ZLO, HS_ZSTEP, N_HS_Z, X0, Y0, Z0)
-from .waves import WP_AMAX, elevation, elevation_step, pressure_head
-
-STEP_TOL = 1e-9  # [m] two steps between stations closer than this are the same step
+from .waves import STEP_TOL, WP_AMAX, elevation, elevation_step, pressure_head
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -41,7 +41,7 @@ Model = namedtuple(
         "hull_st",  # (n_hull, n_st, N_HS) added-volume Froude-Krylov stations (hull_waves)
         "hull_fk",  # (n_hull, n_panel, N_FK) pressure Froude-Krylov panels (hull_waves)
         "wave",  # (max(n_comp, 1), N_WAVE_COL) sea components (dvpp.core.waves)
-        "wave_par",  # (N_WAVE_PAR,) depth, ramp, components, sum of amplitudes, of A k
+        "wave_par",  # (N_WAVE_PAR,) depth, ramp, components, sums of A, A k, A k^2 (WP_*)
         # 2D+t dynamic lift (dvpp.core.planing_hull)
         "plan_sec",  # (n_hull, n_sec, N_PS) 2D+t sections, bow to transom (layout.PS_*)
         "gmass",  # (6, 6) the generalised mass M_rb + A whose inverse is minv [SI]

@@ -54,10 +54,8 @@ import math
 from .jit import hot_kernel
 from .layout import H_KW, H_NPS, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, X0, Y0, Z0
 from .planing import PL_A33, PL_A35, PL_A55, PL_FZ, PL_MY, planing_loads, section_immersion
-from .waves import (WP_AMAX, WP_CURV, WP_N, WP_SLOPE, advance_phases, elevation,
+from .waves import (STEP_TOL, WP_AMAX, WP_CURV, WP_N, WP_SLOPE, advance_phases, elevation,
                     elevation_slope_step, surface_step)
-
-STEP_TOL = 1e-9  # [m] two steps between screening points closer than this are the same step
 
 
 #: sections per window of the dry-hull screening (:func:`screen_windows`)

@@ -60,6 +60,8 @@ WP_AMAX = 3  # sum of the amplitudes [m]: no point higher than this is ever wet
 WP_SLOPE = 4  # sum of A k [-]: a bound on the surface's slope |grad eta| anywhere, any time
 WP_CURV = 5  # sum of A k^2 [1/m]: a bound on its curvature |u . (grad grad eta) u|, |u| = 1
 N_WAVE_PAR = 6
+#: [m] two steps between points closer than this are the same step (their phasor is reused)
+STEP_TOL = 1e-9
 
 
 @njit(cache=True, error_model="numpy", inline="always")

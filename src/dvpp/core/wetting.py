@@ -18,9 +18,7 @@ import math
 from numba import njit
 
 from .layout import (P, Q, R, S_ALONG, S_CHORD, S_DS, S_THICK, U, V, W, X0, Y0, Z0)
-from .waves import WP_AMAX, WP_N, elevation, elevation_step, kinematics
-
-STEP_TOL = 1e-9  # [m] two steps between strips closer than this are the same step
+from .waves import STEP_TOL, WP_AMAX, WP_N, elevation, elevation_step, kinematics
 
 
 @njit(cache=True, error_model="numpy", inline="always")
