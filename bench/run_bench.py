@@ -38,10 +38,17 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
                       LocalCluster start-up + worker warm-up (reported apart from the cases)
   sim_300s_regular_wave_wall_s, sim_300s_irregular_100_components_wall_s
                       300 s of the demo boat from the same trim in scenarios/head_seas.yaml
-                      (one component) and scenarios/jonswap.yaml (100 components, directional)
+                      (one component) and scenarios/jonswap.yaml (100 components, directional;
+                      Hs 2 m: the boat comes off its foils within a minute)
+  sim_300s_irregular_100_components_flying_wall_s
+                      the same sea at Hs 1 m, in which the boat flies the 300 s (the case of a
+                      foiler in a seaway: hulls clear of the water, proved dry by the probes)
+  *_us_per_eval       those runs' wall time per loads evaluation (4 per RK4 step)
   loads_eval_us_irregular_100, wave_cost_ns_per_component_point
-                      one loads evaluation in that sea (after the ramp-in) and its extra cost
-                      per wave component per evaluated point (wet strips and hull stations)
+                      one full loads evaluation in the Hs 2 m sea at the trim (after the ramp-in;
+                      the probes emptied before each, so every element is evaluated) and its
+                      extra cost per wave component per evaluated point (wet strips and hull
+                      stations)
   study_case_{validate,build,trim,responses,total}_median_s, study_failed_case_ids
                       per-case medians of each phase and the failed cases, 2-worker run
 Shared machines are noisy: compare ratios measured in one run.
@@ -213,19 +220,32 @@ def wave_figures(boat, eq, repeat):
     @njit(**dict(HOT_KERNEL_OPTIONS, cache=False))
     def loop_loads(n, t, x, u, m, scr):
         for _ in range(n):
+            # empty probes (dvpp.core.waves): the same state again would be proved dry for free
+            scr.strip_probe[:, 0] = np.nan
+            scr.fk_probe[:, 0] = np.nan
+            scr.plan_probe[:, 0] = np.nan
             total_loads(t, x, u, m, scr, False, scr.tau)
 
     out = {}
-    for key, name in (("sim_300s_regular_wave_wall_s", "head_seas.yaml"),
-                      ("sim_300s_irregular_100_components_wall_s", "jonswap.yaml")):
+    for key, name, height in (
+            ("sim_300s_regular_wave_wall_s", "head_seas.yaml", None),
+            ("sim_300s_irregular_100_components_wall_s", "jonswap.yaml", None),
+            ("sim_300s_irregular_100_components_flying_wall_s", "jonswap.yaml", 1.0)):
         _, sc = load_case(BOAT, ROOT / "scenarios" / name)
-        sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(
-            update={"duration": 300.0})})
+        update = {"simulation": sc.simulation.model_copy(update={"duration": 300.0})}
+        if height is not None:
+            update["waves"] = sc.waves.model_copy(update={"height": height})
+        sc = sc.model_copy(update=update)
         built = build_model(boat, sc)
         res = simulate(built, equilibrium=eq)  # warm
         walls = [simulate(built, equilibrium=eq).wall_time for _ in range(max(repeat // 3, 1))]
         out[key] = statistics.median(walls)
         out[key.replace("_wall_s", "_status")] = res.status
+        n_evals = 4 * round(300.0 / sc.simulation.dt)
+        out[key.replace("_wall_s", "_us_per_eval")] = 1e6 * out[key] / n_evals
+        if height is not None:
+            out[key.replace("_wall_s", "_min_ride_height_m")] = float(
+                res.dataset.ride_height.values.min())
     _, sc = load_case(BOAT, ROOT / "scenarios" / "jonswap.yaml")
     built = build_model(boat, sc)
     calm = calm_copy(built)
@@ -433,10 +453,21 @@ def main():
     parser.add_argument("--repeat", type=int, default=9)
     parser.add_argument("--only-study", action="store_true",
                         help="run only the 100-case study benchmark (and merge it into --out)")
+    parser.add_argument("--only-waves", action="store_true",
+                        help="run only the runs in waves (from the demo's trim; merged into --out)")
     args = parser.parse_args()
-    if args.only_study:
+    if args.only_study or args.only_waves:
         old = json.loads(Path(args.out).read_text()) if Path(args.out).exists() else {}
-        old.update(study_figures())
+        if args.only_study:
+            old.update(study_figures())
+        else:
+            from dvpp.run import load_case
+            from dvpp.simulation.model import build_model
+            from dvpp.simulation.simulate import simulate
+
+            boat, scenario = load_case(BOAT, SCENARIO)
+            old.update(wave_figures(boat, simulate(build_model(boat, scenario)).equilibrium,
+                                    args.repeat))
         Path(args.out).parent.mkdir(parents=True, exist_ok=True)
         Path(args.out).write_text(json.dumps(old, indent=2))
         print(json.dumps(old, indent=2))

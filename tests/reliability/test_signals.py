@@ -115,13 +115,15 @@ def test_signal_during_start_up(previous, scenarios, tmp_path, sig):
 
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["INT", "TERM"])
 def test_signal_during_integration_keeps_the_states(previous, scenarios, tmp_path, sig):
-    """Signal 6 to 9 s after the output directory was prepared, well into a 40000 s run: the
-    run stops, what was computed is written with status 'interrupted', and the process ends
-    soon after (the chunk in progress, then the files)."""
+    """Signal 10 to 14 s after the output directory was prepared, well into a 40000 s run
+    (about 50 s of integration): the run stops, what was computed is written with status
+    'interrupted', and the process ends soon after (the chunk in progress, then the files).
+    The directory is prepared before the trim and the loading of the compiled kernels, which
+    took more than 6 s on a loaded two-core machine (a signal then finds no integration)."""
     out = _fresh_out(previous, tmp_path)
     proc = start_cli("simulate", BOAT, "--scenario", scenarios["long"], "--out", out)
     assert _wait_for(lambda: _temp_dirs(out), proc)
-    delay = RNG.uniform(6.0, 9.0)
+    delay = RNG.uniform(10.0, 14.0)
     time.sleep(delay)
     proc.send_signal(sig)
     t_signal = time.monotonic()

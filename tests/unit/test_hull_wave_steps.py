@@ -19,7 +19,7 @@ from dvpp.core.frames import rotation_zyx
 from dvpp.core.hull_waves import hull_wave_loads, section_area_below
 from dvpp.core.layout import (H_NST, HS_DX, HS_X, HS_Y, HS_Z, HS_ZLO, N_STATE, PHI, THETA,
                               X0, Y0, Z0)
-from dvpp.core.waves import WP_AMAX, elevation
+from dvpp.core.waves import N_PROBE_COL, WP_AMAX, elevation
 from dvpp.run import load_case
 from dvpp.simulation.model import build_model
 
@@ -68,8 +68,9 @@ def test_stepped_phases_give_the_directly_evaluated_froude_krylov_load(ultime32)
         t = rng.uniform(20.0, 300.0)
         rotation_zyx(x[PHI], x[THETA], 0.0, r)
         for h in range(model.hull_par.shape[0]):
+            probe = np.full((model.hull_st.shape[1], N_PROBE_COL), np.nan)  # empty: no proof
             got = np.array(hull_wave_loads(h, x, r, model.hull_par, model.hull_st, RHO, G, t,
-                                           model.wave, model.wave_par, cs))
+                                           model.wave, model.wave_par, cs, probe, 0))
             want = direct_loads(h, x, r, t, model)
             scale = RHO * G * 1.0  # a cubic metre of displaced water
             np.testing.assert_allclose(got[:3], want[:3], rtol=0.0, atol=1e-9 * scale)

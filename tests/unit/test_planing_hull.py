@@ -84,7 +84,7 @@ def central(model, scr, x, r):
     a = np.zeros((6, 6))
     wet = hull_planing(0, x, r, model.hull_par, model.plan_sec, 1025.0, 0.0, model.wave,
                        model.wave_par, scr.wave_cs, scr.plan_z[0], scr.plan_z[1],
-                       scr.plan_work, scr.plan_out, load, a)
+                       scr.plan_work, scr.plan_out, load, a, scr.plan_probe)
     return wet, load, a
 
 
@@ -244,7 +244,8 @@ def test_dry_hull_screening_in_an_irregular_sea_never_skips_a_wet_hull(ultime32)
                 load, a = np.zeros(6), np.zeros((6, 6))
                 wet = hull_planing(h, x, r, model.hull_par, model.plan_sec, 1025.0, t,
                                    model.wave, wave_par, scr.wave_cs, scr.plan_z[0],
-                                   scr.plan_z[1], scr.plan_work, scr.plan_out, load, a)
+                                   scr.plan_z[1], scr.plan_work, scr.plan_out, load, a,
+                                   scr.plan_probe)
                 outs.append((wet, load, a))
             assert outs[0][0] == outs[1][0]
             np.testing.assert_array_equal(outs[0][1], outs[1][1])
@@ -252,14 +253,15 @@ def test_dry_hull_screening_in_an_irregular_sea_never_skips_a_wet_hull(ultime32)
             n_wet += outs[0][0]
             n = int(model.hull_par[h, H_NPS])
             exact = np.zeros(n)
+            probe = make_scratch(model).plan_probe
             n_maybe = screen_windows(h, x, r, model.plan_sec, n, t, model.wave, model.wave_par,
-                                     make_scratch(model).wave_cs, exact)
+                                     make_scratch(model).wave_cs, exact, probe, 0)
             n_skipped += n_maybe == 0
             if outs[0][0]:
                 n_sections_skipped += np.count_nonzero(exact == 0.0)
             n_skipped_slope_only += screen_windows(h, x, r, model.plan_sec, n, t, model.wave,
                                                    par_slope_only, make_scratch(model).wave_cs,
-                                                   exact) == 0
+                                                   exact, probe, 0) == 0
     print(f"wet {n_wet}, skipped {n_skipped} (slope bound alone {n_skipped_slope_only}), "
           f"dry sections skipped on wet hulls {n_sections_skipped}")
     assert n_wet > 20 and n_skipped > 100
@@ -304,7 +306,8 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
             scr.plan_z[:] = np.nan
             hull_planing(h, x, r, model.hull_par, model.plan_sec, 1025.0, t, model.wave,
                          par_exact, scr.wave_cs, scr.plan_z[0], scr.plan_z[1],
-                         scr.plan_work, scr.plan_out, np.zeros(6), np.zeros((6, 6)))
+                         scr.plan_work, scr.plan_out, np.zeros(6), np.zeros((6, 6)),
+                         scr.plan_probe)
             n = int(model.hull_par[h, H_NPS])
             if np.isnan(scr.plan_z[0, 0]):
                 continue  # out of reach of the sum of the amplitudes: no exact pass

@@ -10,6 +10,7 @@ import numpy as np
 from dvpp.core.hull import hull_loads
 from dvpp.core.layout import N_HS
 from dvpp.environment.waves import calm_sea
+from dvpp.core.waves import N_PROBE_COL
 from dvpp.core.layout import (H_FORM, H_LWL, H_NRR, H_OX, H_OZ, H_PLO, H_PSTEP, H_TLO,
                               H_TSTEP, H_ZLO, H_ZSTEP, HT_DEPTH, HT_MX, HT_MY, HT_MZ, HT_VOL,
                               HT_WET, N_FK, N_HT, N_HULL_PAR, N_STATE, R, U, V, W, Z0)
@@ -47,7 +48,7 @@ def run_hull(par, tab, fn, rr, x, nu=NU):
     hull_loads(0, x, np.eye(3), par, tab, fn, rr, RHO, G, nu, np.zeros(N_HT), np.zeros(3),
                np.zeros(3), True, tau, elem, diag, 0, np.zeros((1, 1, N_HS)),
                np.zeros((1, 0, N_FK)), 0.0, wave,
-               wave_par, np.zeros((1, 2)))
+               wave_par, np.zeros((1, 2)), np.zeros((1, N_PROBE_COL)))
     np.testing.assert_array_equal(tau, elem[0])
     return elem[0], diag[0]
 

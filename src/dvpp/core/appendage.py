@@ -44,8 +44,8 @@ from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_D
                      S_CY, S_CZ, S_DS, S_KI, S_NX, S_NY, S_NZ, S_SLOPE, S_SX, S_SY, S_SZ,
                      S_THICK, S_X, S_Y, S_Z)
 from .lifting_line import lifting_line_forces
-from .wetting import (chained_elevation, has_waves, section_flow, water_motion_b,
-                      wave_inertia_force, wetted_part)
+from .wetting import (chained_elevation, has_waves, section_flow, strips_proved_dry,
+                      water_motion_b, wave_inertia_force, wetted_part)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -134,12 +134,14 @@ def reference_angles(vx, vy, vz, cx, cy, cz, nx, ny, nz, work, diag, e):
 @njit(cache=True, error_model="numpy", inline="always")
 def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work, geo,
                     geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e, t, wave,
-                    wave_par, cs, lag_par, strip_lag, lag_qs):
+                    wave_par, cs, lag_par, strip_lag, lag_qs, probe):
     """Add the loads of appendage ``a`` (Rb, about CG) to ``tau`` and write them to ``elem[e]``.
 
     At time ``t`` [s] in the sea ``wave``, ``wave_par`` (dvpp.core.waves; ``cs`` its phase
     scratch): each strip's immersion below the local surface and the orbital velocity in its
-    flow (eq. 60-62), and the wave inertia force of dvpp.core.wetting.wave_inertia_force.
+    flow (eq. 60-62), and the wave inertia force of dvpp.core.wetting.wave_inertia_force;
+    ``probe`` (one row per strip) the strips' probes: when they prove every strip dry
+    (dvpp.core.wetting.strips_proved_dry) the sea is not evaluated.
 
     ``rot``, ``work`` (3x3), ``geo`` and ``geo_ctrl`` (see :func:`place_strips`) and
     ``strip_work`` (dvpp.core.lifting_line) are scratch arrays; ``ll_s``, ``ll_k`` the
@@ -168,7 +170,7 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
     if app_par[a, A_MODEL] == MODEL_LIFTING_LINE:
         lifting_line_appendage(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work,
                                geo, geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag,
-                               e, t, wave, wave_par, cs, lag_par, strip_lag, lag_qs)
+                               e, t, wave, wave_par, cs, lag_par, strip_lag, lag_qs, probe)
         return
     i_ext = int(app_par[a, A_CEXT])
     extension = ctrl[i_ext] if i_ext >= 0 else 1.0
@@ -185,18 +187,23 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
     fx_t = fy_t = fz_t = mx_t = my_t = mz_t = 0.0
     i_ref = int(app_par[a, A_REF])
     waves = has_waves(wave_par)
+    n_strip = int(app_par[a, A_NSTRIP])
+    clear = waves and strips_proved_dry(s0, n_strip, x, r_0b, geo, strips, t, wave_par, probe)
     depth_max = 0.0
     chain = (-1, 0.0, 0.0, 0.0, 0.0)
     sw = strip_work
     lagging = lag_par.shape[0] > 0
     # pass 1: wetting, flow and quasi-steady angle of every strip (sw[6, i] = 0: no load)
-    for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
+    for i in range(s0, s0 + n_strip):
         sw[6, i] = 0.0
         if lagging:
             strip_lag[i, LS_WEIGHT] = 0.0
+        if clear:
+            continue  # proved dry
         eta = 0.0
         if waves:
-            eta, chain = chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain)
+            eta, chain = chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain,
+                                           probe)
         wet, rx, ry, rz, outside, frac, piercing, z_rel = wetted_part(
             i, x, geo, strips, e0, e1, e2, retracted, l_first, eta)
         if not wet:
@@ -313,7 +320,7 @@ def immersion(a, app_par, strips, sw):
 @njit(cache=True, error_model="numpy", inline="always")
 def lifting_line_appendage(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work, geo,
                            geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e, t,
-                           wave, wave_par, cs, lag_par, strip_lag, lag_qs):
+                           wave, wave_par, cs, lag_par, strip_lag, lag_qs, probe):
     """The coupled lifting-line loads of appendage ``a`` (dvpp.core.lifting_line), summed."""
     i_ext = int(app_par[a, A_CEXT])
     extension = ctrl[i_ext] if i_ext >= 0 else 1.0
@@ -322,7 +329,7 @@ def lifting_line_appendage(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g
     place_strips(a, app_par, strips, ctrl, rot, geo, geo_ctrl)
     lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, strip_work,
                         retracted, l_first, want_diag, strip_load, t, wave, wave_par, cs,
-                        lag_par, strip_lag, lag_qs)
+                        lag_par, strip_lag, lag_qs, probe)
     sw = strip_work
     fx_t = fy_t = fz_t = mx_t = my_t = mz_t = 0.0
     wet_area = 0.0
@@ -360,7 +367,7 @@ def lifting_line_appendage(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g
 @hot_kernel
 def all_appendage_loads(x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work, geo,
                         geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e0, t,
-                        wave, wave_par, cs, lag_par, strip_lag, lag_qs):
+                        wave, wave_par, cs, lag_par, strip_lag, lag_qs, probe):
     """:func:`appendage_loads` of every appendage (element ``e0 + a`` for appendage ``a``).
 
     One compiled function, called (not inlined) from ``total_loads``: the appendage kernels,
@@ -371,4 +378,4 @@ def all_appendage_loads(x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot,
     for a in range(app_par.shape[0]):
         appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work, geo,
                         geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e0 + a, t,
-                        wave, wave_par, cs, lag_par, strip_lag, lag_qs)
+                        wave, wave_par, cs, lag_par, strip_lag, lag_qs, probe)

@@ -40,16 +40,18 @@ VOLUME_EPS = 1e-9  # [m^3] below this a hull is considered clear of the water
 
 @njit(cache=True, error_model="numpy", inline="always")
 def hull_loads(h, x, r_0b, hull_par, hull_tab, hull_rr_fn, hull_rr, rho, g, nu, hyd, lo, step,
-               want_diag, tau, elem, diag, e, hull_st, hull_fk, t, wave, wave_par, cs):
+               want_diag, tau, elem, diag, e, hull_st, hull_fk, t, wave, wave_par, cs, fk_probe):
     """Add the loads of hull ``h`` (Rb, about CG) to ``tau`` and write them to ``elem[e]``.
 
     Loads in [N, N m]. ``hyd`` float64[n_out], ``lo``/``step`` float64[3] are scratch arrays.
     ``diag[e]`` receives volume [m^3], wetted area [m^2], immersion depth [m] and Froude
     number [-] (and in waves the elevation [m] at the table origin). ``hull_st`` and
     ``hull_fk`` are the added-volume table and the pressure panels of the Froude-Krylov load
-    (dvpp.core.hull_waves; ``hull_par[h, H_FKM]`` selects the method), ``t`` [s] the time, ``wave``, ``wave_par``
-    the sea and ``cs`` its phase scratch (dvpp.core.waves). Arrays are passed one by one and indexed by row (no Model tuple, no row views),
-    so that the signature says what the kernel reads (docs/performance.md).
+    (dvpp.core.hull_waves; ``hull_par[h, H_FKM]`` selects the method), ``t`` [s] the time,
+    ``wave``, ``wave_par`` the sea and ``cs`` its phase scratch (dvpp.core.waves),
+    ``fk_probe`` the added-volume stations' probes (hull ``h``'s from row h * n_st). Arrays
+    are passed one by one and indexed by row (no Model tuple, no row views), so that the
+    signature says what the kernel reads (docs/performance.md).
     """
     ox, oy, oz = hull_par[h, H_OX], hull_par[h, H_OY], hull_par[h, H_OZ]  # table origin, Rb
     for k in range(6):
@@ -70,7 +72,8 @@ def hull_loads(h, x, r_0b, hull_par, hull_tab, hull_rr_fn, hull_rr, rho, g, nu, 
                                                                g, t, wave, wave_par, cs)
         else:
             fkx, fky, fkz, fkl, fkm, fkn = hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g,
-                                                           t, wave, wave_par, cs)
+                                                           t, wave, wave_par, cs, fk_probe,
+                                                           h * hull_st.shape[1])
         elem[e, 0], elem[e, 1], elem[e, 2] = fkx, fky, fkz
         elem[e, 3], elem[e, 4], elem[e, 5] = fkl, fkm, fkn
         if want_diag:

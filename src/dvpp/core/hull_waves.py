@@ -38,6 +38,10 @@ whole or not at all) cancels and the calm-water buoyancy stays the hydrostatic t
 out as in the added-volume method: diffraction (the hull's disturbance of the wave) and the
 pressure's second-order terms. A panel above the highest crest (WP_AMAX) is skipped, so a
 flying hull costs one height per panel.
+
+In the added-volume method a hull whose stations the probes of its last evaluation prove dry
+(dvpp.core.waves, "Probes") costs one bound per station and no evaluation of the sea; the
+pressure integration evaluates every panel below the highest crest at every call.
 """
 
 import math
@@ -47,7 +51,8 @@ from numba import njit
 from .frames import cross
 from .layout import (FK_AX, FK_AY, FK_AZ, FK_X, FK_Y, FK_Z, H_NFK, H_NST, HS_C0, HS_DX, HS_X,
                      HS_Y, HS_Z, HS_ZLO, HS_ZSTEP, N_HS_Z, X0, Y0, Z0)
-from .waves import STEP_TOL, WP_AMAX, elevation, elevation_step, pressure_head
+from .waves import (STEP_TOL, WP_AMAX, elevation, elevation_step, pressure_head, probe_store,
+                    surface_upper_bound)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -64,13 +69,40 @@ def section_area_below(hull_st, h, j, z):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g, t, wave, wave_par, cs):
+def stations_proved_dry(h, x, r_0b, hull_par, hull_st, t, wave_par, probe, row0):
+    """True if every station of hull ``h`` has its keel above the calm surface and above any
+    crest (the sum of the amplitudes) or the bound its ``probe`` row (``row0`` + station) gives now
+    (dvpp.core.waves, "Probes"): every slice's added volume is then zero, and the hull needs no
+    evaluation of the sea."""
+    c = r_0b[2, 2]
+    e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
+    amax = wave_par[WP_AMAX]
+    for j in range(int(hull_par[h, H_NST])):
+        rx, ry, rz = hull_st[h, j, HS_X], hull_st[h, j, HS_Y], hull_st[h, j, HS_Z]
+        z_keel = x[Z0] + e0 * rx + e1 * ry + e2 * rz + hull_st[h, j, HS_ZLO] * c
+        if z_keel >= amax:
+            continue
+        if z_keel < 0.0:
+            return False
+        x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
+        y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
+        if z_keel < surface_upper_bound(probe, row0 + j, wave_par, x0, y0, t):
+            return False
+    return True
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g, t, wave, wave_par, cs, probe, row0):
     """(fx, fy, fz, mx, my, mz): the added-volume Froude-Krylov load [N, N m] of hull ``h`` in
-    Rb about the CG at time ``t`` [s] (module doc)."""
+    Rb about the CG at time ``t`` [s] (module doc); ``probe`` rows ``row0`` + station the hull's
+    probes: when they prove every station dry (:func:`stations_proved_dry`) the load is zero
+    without evaluating the sea, else each station's elevation refreshes its row."""
     fx = fy = fz = mx = my = mz = 0.0
     c = r_0b[2, 2]
     if c < 0.1:
         return fx, fy, fz, mx, my, mz  # beyond 84 deg of heel or trim: not defined
+    if stations_proved_dry(h, x, r_0b, hull_par, hull_st, t, wave_par, probe, row0):
+        return fx, fy, fz, mx, my, mz
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
     amax = wave_par[WP_AMAX]
     j_prev = -1  # last station whose phases are in cs (stations along x_b: dx only)
@@ -85,9 +117,9 @@ def hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g, t, wave, wave_par, cs
         if z_s + hull_st[h, j, HS_ZLO] * c >= amax:
             j_prev = -1
             continue  # the station's keel is above any crest
+        x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
+        y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
         if j_prev < 0:
-            x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
-            y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
             eta = elevation(wave, wave_par, x0, y0, t, cs)
         else:
             dx = rx - hull_st[h, j_prev, HS_X]
@@ -101,6 +133,7 @@ def hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g, t, wave, wave_par, cs
                 next_slot = 1 - slot
             eta = elevation_step(wave, wave_par, r_0b[0, 0] * dx, r_0b[1, 0] * dx, t, cs, same,
                                  slot)
+        probe_store(probe, row0 + j, wave_par, x0, y0, t, eta)
         j_prev = j
         dv = hull_st[h, j, HS_DX] * (section_area_below(hull_st, h, j, (eta - z_s) / c)
                                      - section_area_below(hull_st, h, j, -z_s / c))

@@ -55,8 +55,8 @@ from .layout import (A_A0, A_CD0, A_CD2, A_CREF, A_FS, A_NSNODE, A_NSTRIP, A_SPR
                      LD_CCN, LD_GAMMA, LD_WET, LS_ALPHA, LS_DALPHA, LS_SPEED, LS_WEIGHT, N_LL_K,
                      S_ALONG, S_AREA, S_CHORD, S_DS, S_THICK, U, V, W, Z0)
 from .internal import lag_corrections
-from .wetting import (chained_elevation, has_waves, section_flow, water_motion_b,
-                      wave_inertia_force, wetted_part)
+from .wetting import (chained_elevation, has_waves, section_flow, strips_proved_dry,
+                      water_motion_b, wave_inertia_force, wetted_part)
 
 F_LO = 0.5  # chord Froude number below which the free surface is a rigid wall [-]
 F_HI = 3.0  # chord Froude number above which it is a negative image [-]
@@ -107,7 +107,7 @@ def tip_surface_factor(k_app, depth, chord, speed, g, horizontal):
 @njit(cache=True, error_model="numpy", inline="always")
 def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw, retracted,
                         l_first, want_diag, strip_load, t, wave, wave_par, cs, lag_par,
-                        strip_lag, lag_qs):
+                        strip_lag, lag_qs, probe):
     """Per-strip loads of appendage ``a`` (module doc) into ``sw`` (scr.strip_work).
 
     ``geo`` is the controlled strip geometry (dvpp.core.appendage.place_strips). On return,
@@ -120,7 +120,9 @@ def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw
     strip's lowest wet point below the local surface [m]. In waves (time ``t`` [s], sea
     ``wave``, ``wave_par``, phase scratch ``cs``) the surface crossing of the first panel is
     taken under the local surface at its first strip, each strip's wetting under its own
-    local surface, and the orbital velocity enters V (eq. 60-62). ``ll_k[a]`` is the appendage's table
+    local surface, and the orbital velocity enters V (eq. 60-62); ``probe`` holds the strips'
+    probes (an appendage they prove dry is not evaluated in the sea,
+    dvpp.core.wetting.strips_proved_dry). ``ll_k[a]`` is the appendage's table
     (dvpp.preprocess.lifting_line.circulation_table) with each matrix transposed, flattened in
     C order.
 
@@ -136,11 +138,14 @@ def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw
     mode = int(app_par[a, A_FS])
     c_ref = app_par[a, A_CREF]
     waves = has_waves(wave_par)
+    # every strip proved dry by its probe: no load, and nothing below reads the surface
+    clear = waves and strips_proved_dry(s0, n, x, r_0b, geo, strips, t, wave_par, probe)
     chain = (-1, 0.0, 0.0, 0.0, 0.0)
     # 1. start of the wetted part along the first panel
     z_c = x[Z0] + e0 * geo[s0, 0] + e1 * geo[s0, 1] + e2 * geo[s0, 2]
-    if waves:
-        eta0, chain = chained_elevation(s0, x, r_0b, geo, strips, t, wave, wave_par, cs, chain)
+    if waves and not clear:
+        eta0, chain = chained_elevation(s0, x, r_0b, geo, strips, t, wave, wave_par, cs, chain,
+                                        probe)
         z_c -= eta0
     dz_ds = e0 * geo[s0, 9] + e1 * geo[s0, 10] + e2 * geo[s0, 11]
     along0 = strips[s0, S_ALONG]
@@ -159,9 +164,12 @@ def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw
         sw[15, i] = 0.0
         sw[6, i] = 0.0  # wet area: 0 marks a dry strip
         sw[12, i] = 0.0  # lattice input
+        if clear:
+            continue
         eta = 0.0
         if waves:
-            eta, chain = chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain)
+            eta, chain = chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain,
+                                           probe)
         wet, rx, ry, rz, outside, frac, piercing, z_mid = wetted_part(
             i, x, geo, strips, e0, e1, e2, retracted, l_first, eta)
         if not wet:

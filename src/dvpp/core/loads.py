@@ -13,6 +13,10 @@ f(t, x, u): the integrator evaluates the scheduled controls at each stage time a
 in (``evaluate_controls``); the equilibrium solver and the linearisation pass their own. Nothing
 is written into the model arrays. The constrained rates of locked DOFs are ``scr.lock_value``.
 
+The loads are a function of (t, x, u) alone. The one state the scratch carries from call to
+call, the probes of the sea (dvpp.core.waves, "Probes"), only lets an element proved dry skip
+its evaluation; it never changes a load (tested bit for bit against fresh scratch).
+
 All entry points are hot kernels (dvpp.core.jit: no reference counting). ``total_loads`` is one
 compiled function; ``accelerations`` and ``state_derivative`` are inlined into their callers,
 so that the time loop makes one call per derivative (docs/performance.md).
@@ -90,7 +94,7 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
     for h in range(n_hull):
         hull_loads(h, x, r_0b, hull_par, hull_tab, model.hull_rr_fn, model.hull_rr, rho_w, g, nu,
                    scr.hyd, scr.lo, scr.step, want_diag, tau, elem, diag, h, model.hull_st,
-                   model.hull_fk, t, wave, wave_par, wave_cs)
+                   model.hull_fk, t, wave, wave_par, wave_cs, scr.fk_probe)
         r = int(hull_par[h, H_RAD]) - 1  # BEM radiation (dvpp.core.radiation)
         if r >= 0:
             rl = scr.rad_load
@@ -106,7 +110,7 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
             pl = scr.plan_load
             if hull_planing(h, x, r_0b, hull_par, model.plan_sec, rho_w, t, wave, wave_par,
                             wave_cs, scr.plan_z[0], scr.plan_z[1], scr.plan_work, scr.plan_out,
-                            pl, hull_a):
+                            pl, hull_a, scr.plan_probe):
                 scr.hull_wet[0] = 1.0
                 for k in range(6):
                     tau[k] += pl[k]
@@ -121,7 +125,7 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
     all_appendage_loads(x, r_0b, app_par, strips, model.ll_s, model.ll_k, ctrl, rho_w, g,
                         scr.rot, scr.work, scr.strip_geo, scr.strip_ctrl, scr.strip_work,
                         scr.strip_load, want_diag, tau, elem, diag, n_hull, t, wave, wave_par,
-                        wave_cs, lag_par, scr.strip_lag, scr.lag_qs)
+                        wave_cs, lag_par, scr.strip_lag, scr.lag_qs, scr.strip_probe)
     rho_a = body[B_RHO_A]
     sail_par = model.sail_par
     for s in range(sail_par.shape[0]):

@@ -32,7 +32,9 @@ then screened (:func:`screen_windows`: the elevation and its gradient at one poi
 sections, and bounds on the surface's slope and curvature); a hull with no window that may be
 wet is skipped, and in the exact pass the sections proved dry and more than HALO sections from
 a window that may be wet only advance the wave phases (the loads are those of the full pass,
-bit for bit).
+bit for bit). Before all that, the probes the last screening left (one per window) may prove
+the whole hull dry without evaluating the sea (:func:`proved_dry`, dvpp.core.waves "Probes"):
+a flying hull is screened once per tens of evaluations.
 
 In waves the surface is evaluated at the sections' points on the keel's chord line (the
 straight line through the bow and transom keel points, in Rb), which are equally spaced, so that
@@ -51,11 +53,14 @@ time derivative is not in d eta/dt, and a hull going astern (u < 0) gets u = 0 (
 
 import math
 
+from numba import njit
+
 from .jit import hot_kernel
 from .layout import H_KW, H_NPS, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, X0, Y0, Z0
 from .planing import PL_A33, PL_A35, PL_A55, PL_FZ, PL_MY, planing_loads, section_immersion
 from .waves import (STEP_TOL, WP_AMAX, WP_CURV, WP_N, WP_SLOPE, advance_phases, elevation,
-                    elevation_slope_step, surface_step)
+                    elevation_slope_step, probe_store, ramp_factor, surface_step,
+                    surface_upper_bound)
 
 
 #: sections per window of the dry-hull screening (:func:`screen_windows`)
@@ -70,8 +75,54 @@ HALO = 2
 SCREENED_ZETA = -1.0
 
 
+@njit(cache=True, inline="always")
+def n_windows(n_sections):
+    """Number of screening windows (and probes, :func:`proved_dry`) of a hull's sections."""
+    return -(-n_sections // SCREEN_WINDOW)
+
+
 @hot_kernel(inline=True)
-def screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact):
+def proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0):
+    """True if the probes of hull ``h``'s screening windows (``probe`` rows ``row0`` + window,
+    as :func:`screen_windows` last left them) prove every section dry now, so that the hull
+    needs no evaluation of the sea at all (dvpp.core.waves, "Probes").
+
+    Per window: the bound B at the window's point now (dvpp.core.waves.surface_upper_bound),
+    plus S(t) sum(A k) rho (rho the largest distance from that point to a section of the window,
+    a rigid distance taken in Rb), plus 1/2 sum(A k^2) |o|^2, the most by which the chord-line
+    surface the exact pass uses can exceed the true one (module doc); each section's keel must
+    be above that."""
+    e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
+    rx0, rz0 = plan_sec[h, 0, PS_X], plan_sec[h, 0, PS_Z]
+    chord_slope = (plan_sec[h, n - 1, PS_Z] - rz0) / (plan_sec[h, n - 1, PS_X] - rx0)
+    zb_h2 = r_0b[0, 2] * r_0b[0, 2] + r_0b[1, 2] * r_0b[1, 2]
+    ramped_slope = ramp_factor(t, wave_par) * wave_par[WP_SLOPE]
+    half_curv = 0.5 * wave_par[WP_CURV]
+    ry = plan_sec[h, 0, PS_Y]
+    for w in range(n_windows(n)):
+        k0 = w * SCREEN_WINDOW
+        k1 = min(k0 + SCREEN_WINDOW, n)
+        rxm = plan_sec[h, (k0 + k1 - 1) // 2, PS_X]
+        px = x[X0] + r_0b[0, 0] * rxm + r_0b[0, 1] * ry + r_0b[0, 2] * rz0
+        py = x[Y0] + r_0b[1, 0] * rxm + r_0b[1, 1] * ry + r_0b[1, 2] * rz0
+        z_low = math.inf
+        rho2 = 0.0
+        off2 = 0.0
+        for k in range(k0, k1):
+            rx, rz = plan_sec[h, k, PS_X], plan_sec[h, k, PS_Z]
+            z_low = min(z_low, x[Z0] + e0 * rx + e1 * ry + e2 * rz)
+            rho2 = max(rho2, (rx - rxm) * (rx - rxm) + (rz - rz0) * (rz - rz0))
+            off = rz - rz0 - chord_slope * (rx - rx0)
+            off2 = max(off2, off * off)
+        top = (surface_upper_bound(probe, row0 + w, wave_par, px, py, t)
+               + ramped_slope * math.sqrt(rho2) + half_curv * off2 * zb_h2)
+        if z_low <= top + STEP_TOL:
+            return False
+    return True
+
+
+@hot_kernel(inline=True)
+def screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, probe, row0):
     """The number of windows of hull ``h``'s ``n`` sections that may be wet, and ``exact[k]``
     (n,) nonzero for each section that needs the exact pass (2 in such a window, 1 within
     HALO sections of one), 0 for the others.
@@ -86,14 +137,21 @@ def screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact):
 
     both bounds on the surface (S >= |grad eta| and C >= the curvature of eta in any
     direction, anywhere, any time; the second is the tighter one within 2 (S - |g|) / C of
-    the point). A window is "maybe wet" if one of its sections is not proved dry. The
+    the point), plus 1/2 C |o|^2, the most by which the chord-line surface the exact pass uses
+    exceeds the true one at a keel point (o: its offset from the chord line, module doc). A
+    window is "maybe wet" if one of its sections is not proved dry. The
     screening never changes a load (tested bit for bit), it only skips what is clear of the
     sea: a foiler's hulls in an irregular sea, whose keel points are below the sum of the
-    amplitudes but above any actual crest, and the dry part of a hull touching down."""
+    amplitudes but above any actual crest, and the dry part of a hull touching down.
+
+    Each window's point and elevation go to its ``probe`` row, ``row0`` + window
+    (:func:`proved_dry`)."""
     slope = wave_par[WP_SLOPE]
     half_curv = 0.5 * wave_par[WP_CURV]
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
-    rz0 = plan_sec[h, 0, PS_Z]
+    rx0, rz0 = plan_sec[h, 0, PS_X], plan_sec[h, 0, PS_Z]
+    chord_slope = (plan_sec[h, n - 1, PS_Z] - rz0) / (plan_sec[h, n - 1, PS_X] - rx0)
+    zb_h2 = r_0b[0, 2] * r_0b[0, 2] + r_0b[1, 2] * r_0b[1, 2]
     ry = plan_sec[h, 0, PS_Y]
     px_prev = py_prev = 0.0
     step_x = step_y = math.nan
@@ -115,6 +173,7 @@ def screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact):
             eta_m, eta_x, eta_y = elevation_slope_step(wave, wave_par, dx, dy, t, cs, same)
             step_x, step_y = dx, dy
         px_prev, py_prev = px, py
+        probe_store(probe, row0 + k0 // SCREEN_WINDOW, wave_par, px, py, t, eta_m)
         maybe = False
         for k in range(k0, k1):
             rx, rz = plan_sec[h, k, PS_X], plan_sec[h, k, PS_Z]
@@ -123,7 +182,8 @@ def screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact):
             zk = x[Z0] + e0 * rx + e1 * ry + e2 * rz
             d2 = dsx * dsx + dsy * dsy
             rise = min(slope * math.sqrt(d2), eta_x * dsx + eta_y * dsy + half_curv * d2)
-            if zk <= eta_m + rise + STEP_TOL:
+            off = rz - rz0 - chord_slope * (rx - rx0)
+            if zk <= eta_m + rise + half_curv * off * off * zb_h2 + STEP_TOL:
                 maybe = True
                 break
         for k in range(k0, k1):
@@ -141,12 +201,14 @@ def screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact):
 
 @hot_kernel
 def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz, pzd, work, out,
-                 load, a_pl):
+                 load, a_pl, probe):
     """2D+t dynamic lift of hull ``h``: True if a section is wet, then ``load`` (6) [N, N m]
     (Rb about the CG) and the added mass added into ``a_pl`` (6, 6) [kg, kg m, kg m^2].
 
     ``pz``, ``pzd`` (n_sec,) (zeta, zeta_dot per section), ``work`` (4, n_sec) and ``out``
-    (N_PLANING_OUT,) are scratch; ``cs`` the waves' phase scratch.
+    (N_PLANING_OUT,) are scratch; ``cs`` the waves' phase scratch, ``probe`` the hulls' probes
+    (dvpp.core.waves.N_PROBE_COL columns; hull ``h``'s windows from row h * :func:`n_windows`
+    of the longest hull, :func:`proved_dry`).
     """
     n = int(hull_par[h, H_NPS])
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
@@ -159,8 +221,12 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
             lowest = zk
     if lowest >= z_wet:
         return False
+    row0 = h * n_windows(plan_sec.shape[1])
+    if waves and proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0):
+        return False
     exact = work[3]  # the screening's flags per section, until planing_loads overwrites it
-    if waves and screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact) == 0:
+    if waves and screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact,
+                                probe, row0) == 0:
         return False
     nu = x[U:U + 6]
     any_wet = False

@@ -6,7 +6,10 @@ of propagation (cos alpha, sin alpha) in R0 (alpha from x0 towards y0, eq. 37), 
 and e^{-2 k h} [-] (0 in deep water, h the depth [m]); and a parameter row ``wave_par``
 (``WP_*``): the depth h [m] (inf: deep water), the ramp-in time [s], the number of
 components, the sum of their amplitudes [m] (a bound on the elevation), the sum of A k
-(a bound on the slope of the surface) and the sum of A k^2 (a bound on its curvature). Each component, with theta = k (x0 cos alpha + y0 sin alpha) - omega t + eps:
+(a bound on the slope of the surface), the sum of A k^2 (a bound on its curvature), the sum of
+A omega (a bound on its rate at a fixed point) and a fingerprint of the components (so that a
+probe of one sea is never read in another). Each component, with
+theta = k (x0 cos alpha + y0 sin alpha) - omega t + eps:
 
 * elevation           eta   = A cos theta                                    (eq. 32)
 * horizontal velocity u_h   = A omega F_c(z) cos theta  (along (cos alpha, sin alpha))
@@ -37,6 +40,22 @@ replaces the cos/sin pair by a complex multiplication, and :func:`surface_step` 
 same while also summing the surface's time derivative and horizontal gradients.
 With no component (``wave_par[WP_N] == 0``) nothing is evaluated and callers keep the
 calm-water path bit for bit.
+
+**Probes: proving a point dry without evaluating the sea.** A probe row (``PR_*``) keeps the
+last exact elevation of one point of an element: the sea's fingerprint, the time t1 [s], the
+horizontal position (x1, y1) [m, R0] and the elevation without the ramp eta1 [m]. At any later
+(or earlier) (x, y, t) of the same sea, each component's phase has moved by
+|k (d . c_alpha) - omega (t - t1)| <= k |d| + omega |t - t1| (d the horizontal displacement),
+so that
+
+    eta(x, y, t) <= S(t) (eta1 + sum(A k) |d| + sum(A omega) |t - t1|)       (ramp S(t) >= 0)
+
+(:func:`surface_upper_bound`). A point whose height is above that is dry whatever the sea did
+in between: an element all of whose points are proved dry this way needs no evaluation at all,
+and the next evaluation that cannot prove it refreshes its probes (:func:`probe_store`). For a
+foiler's hulls in flight the bound holds for tens of evaluations after each refresh (the
+points move 0.2 m per 0.01 s step at 42 kn, and the bound grows by about 0.2 m per step in
+the 100-component sea of scenarios/jonswap.yaml); no load changes, only work is skipped.
 """
 
 import math
@@ -59,7 +78,9 @@ WP_DEPTH, WP_RAMP, WP_N = 0, 1, 2
 WP_AMAX = 3  # sum of the amplitudes [m]: no point higher than this is ever wet
 WP_SLOPE = 4  # sum of A k [-]: a bound on the surface's slope |grad eta| anywhere, any time
 WP_CURV = 5  # sum of A k^2 [1/m]: a bound on its curvature |u . (grad grad eta) u|, |u| = 1
-N_WAVE_PAR = 6
+WP_RATE = 6  # sum of A omega [m/s]: a bound on |d eta / dt| at a fixed point
+WP_SEA = 7  # the sea's fingerprint [-] (a 48-bit hash of the component rows): see probes
+N_WAVE_PAR = 8
 #: [m] two steps between points closer than this are the same step (their phasor is reused)
 STEP_TOL = 1e-9
 
@@ -100,6 +121,39 @@ def ramp_factor(t, wave_par):
     if s >= 1.0:
         return 1.0
     return s * s * (3.0 - 2.0 * s)
+
+
+PR_SEA, PR_T, PR_X, PR_Y, PR_ETA = 0, 1, 2, 3, 4
+N_PROBE_COL = 5
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def probe_store(probe, i, wave_par, x0, y0, t, eta):
+    """Keep in probe row ``i`` the elevation ``eta`` [m] (ramped, as the kernels return it) just
+    evaluated at (x0, y0) [m, R0] and time t [s]; at a time when the ramp is 0 the row is
+    emptied (the field without the ramp is not known from eta = 0)."""
+    ramp = ramp_factor(t, wave_par)
+    if ramp > 0.0:
+        probe[i, PR_SEA] = wave_par[WP_SEA]
+        probe[i, PR_T] = t
+        probe[i, PR_X] = x0
+        probe[i, PR_Y] = y0
+        probe[i, PR_ETA] = eta / ramp
+    else:
+        probe[i, PR_SEA] = math.nan
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def surface_upper_bound(probe, i, wave_par, x0, y0, t):
+    """An upper bound [m] of the elevation at (x0, y0) [m, R0] and time t [s] from probe row
+    ``i`` (module doc, "Probes"); +inf when the row holds nothing of this sea."""
+    if probe[i, PR_SEA] != wave_par[WP_SEA]:  # NaN (empty) compares unequal too
+        return math.inf
+    dx = x0 - probe[i, PR_X]
+    dy = y0 - probe[i, PR_Y]
+    reach = (wave_par[WP_SLOPE] * math.sqrt(dx * dx + dy * dy)
+             + wave_par[WP_RATE] * abs(t - probe[i, PR_T]))
+    return ramp_factor(t, wave_par) * (probe[i, PR_ETA] + reach)
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -18,11 +18,33 @@ import math
 from numba import njit
 
 from .layout import (P, Q, R, S_ALONG, S_CHORD, S_DS, S_THICK, U, V, W, X0, Y0, Z0)
-from .waves import STEP_TOL, WP_AMAX, WP_N, elevation, elevation_step, kinematics
+from .waves import (STEP_TOL, WP_AMAX, WP_N, elevation, elevation_step, kinematics, probe_store,
+                    surface_upper_bound)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain):
+def strips_proved_dry(s0, n, x, r_0b, geo, strips, t, wave_par, probe):
+    """True if each of the ``n`` strips from ``s0`` (one appendage, placed in ``geo``) has its
+    lowest end above any crest (the sum of the amplitudes) or above the bound its ``probe`` row
+    gives now (dvpp.core.waves, "Probes"): :func:`wetted_part` would find every strip dry, so
+    the appendage needs no evaluation of the sea."""
+    e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
+    amax = wave_par[WP_AMAX]
+    for i in range(s0, s0 + n):
+        rx, ry, rz = geo[i, 0], geo[i, 1], geo[i, 2]
+        half = abs(0.5 * strips[i, S_DS] * (e0 * geo[i, 9] + e1 * geo[i, 10] + e2 * geo[i, 11]))
+        z_low = x[Z0] + e0 * rx + e1 * ry + e2 * rz - half
+        if z_low >= amax:
+            continue
+        x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
+        y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
+        if z_low <= surface_upper_bound(probe, i, wave_par, x0, y0, t) + STEP_TOL:
+            return False
+    return True
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain, probe):
     """(eta, chain'): the surface elevation eta [m] above the centre of strip ``i`` (earth
     horizontal position), along the strips of one appendage, reusing the phases of the
     previous strip (dvpp.core.waves.elevation_step) when the strips are equally spaced.
@@ -30,7 +52,8 @@ def chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain):
     0 when the strip cannot reach the water, whatever the waves (its lowest end above the
     sum of the amplitudes): the strip is then dry in :func:`wetted_part` without evaluating
     the sea. ``chain`` = (i_prev, eta_prev, sx, sy, sz): the last strip evaluated (-1:
-    none, the phases in ``cs`` are not usable), its elevation and the last step [m, Rb]."""
+    none, the phases in ``cs`` are not usable), its elevation and the last step [m, Rb]. Each
+    elevation evaluated goes to the strip's ``probe`` row (:func:`strips_proved_dry`)."""
     i_prev, eta_prev, sx, sy, sz = chain
     rx, ry, rz = geo[i, 0], geo[i, 1], geo[i, 2]
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
@@ -40,16 +63,18 @@ def chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain):
         return 0.0, (-1, 0.0, 0.0, 0.0, 0.0)  # out of reach: the phases are not advanced
     if i_prev == i:
         return eta_prev, chain
+    x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
+    y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
     if i_prev < 0:
-        x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
-        y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
         eta = elevation(wave, wave_par, x0, y0, t, cs)
+        probe_store(probe, i, wave_par, x0, y0, t, eta)
         return eta, (i, eta, math.nan, 0.0, 0.0)
     dx, dy, dz = rx - geo[i_prev, 0], ry - geo[i_prev, 1], rz - geo[i_prev, 2]
     same = abs(dx - sx) < STEP_TOL and abs(dy - sy) < STEP_TOL and abs(dz - sz) < STEP_TOL
     dx0 = r_0b[0, 0] * dx + r_0b[0, 1] * dy + r_0b[0, 2] * dz
     dy0 = r_0b[1, 0] * dx + r_0b[1, 1] * dy + r_0b[1, 2] * dz
     eta = elevation_step(wave, wave_par, dx0, dy0, t, cs, same)
+    probe_store(probe, i, wave_par, x0, y0, t, eta)
     if same:
         return eta, (i, eta, sx, sy, sz)
     return eta, (i, eta, dx, dy, dz)

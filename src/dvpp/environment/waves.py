@@ -31,13 +31,14 @@ port, docs/conventions.md) relative to the boat's initial heading psi: the waves
 towards alpha = psi + mu in R0.
 """
 
+import hashlib
 import math
 
 import numpy as np
 
 from dvpp.core.waves import (N_WAVE_COL, N_WAVE_PAR, WC_A, WC_CX, WC_CY, WC_E2KH, WC_EPS, WC_K,
-                             WC_OMEGA, WP_AMAX, WP_CURV, WP_DEPTH, WP_N, WP_RAMP,
-                             WP_SLOPE)
+                             WC_OMEGA, WP_AMAX, WP_CURV, WP_DEPTH, WP_N, WP_RAMP, WP_RATE,
+                             WP_SEA, WP_SLOPE)
 
 ENERGY_TAIL = 1e-3  # fraction of the energy left out at each end of the discretised band [-]
 
@@ -171,7 +172,17 @@ def wave_parameters(wave, n, depth=math.inf, ramp=0.0):
     par[WP_AMAX] = float(np.abs(wave[:n, WC_A]).sum()) if n else 0.0
     par[WP_SLOPE] = float(np.abs(wave[:n, WC_A] * wave[:n, WC_K]).sum()) if n else 0.0
     par[WP_CURV] = float(np.abs(wave[:n, WC_A] * wave[:n, WC_K] ** 2).sum()) if n else 0.0
+    par[WP_RATE] = float(np.abs(wave[:n, WC_A] * wave[:n, WC_OMEGA]).sum()) if n else 0.0
+    par[WP_SEA] = sea_fingerprint(wave[:n], depth)
     return par
+
+
+def sea_fingerprint(rows, depth):
+    """A 48-bit hash [-] (an exact float) of the component rows and the depth: the probes of
+    dvpp.core.waves, kept in a scratch that outlives one sea, are read only in their own."""
+    digest = hashlib.blake2b(np.ascontiguousarray(rows, dtype=float).tobytes()
+                             + np.float64(depth).tobytes(), digest_size=6).digest()
+    return float(int.from_bytes(digest, "little"))
 
 
 def calm_sea():
