@@ -17,6 +17,7 @@ import math
 
 from numba import njit
 
+from .jit import hot_kernel
 from .layout import (P, Q, R, S_ALONG, S_CHORD, S_DS, S_THICK, U, V, W, X0, Y0, Z0)
 from .waves import (STEP_TOL, WP_AMAX, WP_N, elevation, elevation_step, kinematics, probe_store,
                     surface_upper_bound)
@@ -43,7 +44,7 @@ def strips_proved_dry(s0, n, x, r_0b, geo, strips, t, wave_par, probe):
     return True
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel
 def chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain, probe):
     """(eta, chain'): the surface elevation eta [m] above the centre of strip ``i`` (earth
     horizontal position), along the strips of one appendage, reusing the phases of the
@@ -53,7 +54,10 @@ def chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain, pro
     sum of the amplitudes): the strip is then dry in :func:`wetted_part` without evaluating
     the sea. ``chain`` = (i_prev, eta_prev, sx, sy, sz): the last strip evaluated (-1:
     none, the phases in ``cs`` are not usable), its elevation and the last step [m, Rb]. Each
-    elevation evaluated goes to the strip's ``probe`` row (:func:`strips_proved_dry`)."""
+    elevation evaluated goes to the strip's ``probe`` row (:func:`strips_proved_dry`).
+
+    Called, not inlined (as :func:`water_motion_b`): the appendage kernels call it from three
+    places, and inlined it was compiled in each (docs/performance.md, "Cold compile")."""
     i_prev, eta_prev, sx, sy, sz = chain
     rx, ry, rz = geo[i, 0], geo[i, 1], geo[i, 2]
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
@@ -80,7 +84,7 @@ def chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain, pro
     return eta, (i, eta, dx, dy, dz)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel
 def water_motion_b(x, r_0b, rx, ry, rz, eta, t, wave, wave_par, cs):
     """(u, v, w, ax, ay, az) [m/s, m/s^2] of the water in Rb at the point r [m, Rb] below the
     local surface eta [m]; ``cs`` as left by :func:`chained_elevation` for that strip."""
