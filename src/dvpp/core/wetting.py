@@ -57,7 +57,8 @@ def chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain, pro
     elevation evaluated goes to the strip's ``probe`` row (:func:`strips_proved_dry`).
 
     Called, not inlined (as :func:`water_motion_b`): the appendage kernels call it from three
-    places, and inlined it was compiled in each (docs/performance.md, "Cold compile")."""
+    places, and inlined it was compiled in each (docs/performance.md, "Waves: probes prove the
+    dry elements dry", compile time)."""
     i_prev, eta_prev, sx, sy, sz = chain
     rx, ry, rz = geo[i, 0], geo[i, 1], geo[i, 2]
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
