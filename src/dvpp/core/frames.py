@@ -21,6 +21,7 @@ import numpy as np
 from numba import njit
 
 from .jit import hot_kernel
+from .layout import X0, Y0
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -137,6 +138,14 @@ def effective_angles(vx, vy, vz, work):
     axis_angle_rotation(ux / norm_u, uy / norm_u, uz / norm_u, alpha, work)
     phi, theta, psi = angles_from_rotation(work)
     return kappa, psi, theta, phi
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def earth_xy(x, r_0b, rx, ry, rz):
+    """(x0, y0) [m, R0]: the earth horizontal position of the body point r = (rx, ry, rz)
+    [m, Rb from the CG], for the state ``x`` (CG position in x[X0], x[Y0]) and R_0b."""
+    return (x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz,
+            x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz)
 
 
 @njit(cache=True, error_model="numpy", inline="always")

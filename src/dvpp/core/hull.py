@@ -28,11 +28,12 @@ import math
 
 from numba import njit
 
+from .frames import earth_xy
 from .hull_waves import hull_pressure_loads, hull_wave_loads
 from .interp import interp_row, trilinear_row
 from .layout import (FKM_PRESSURE, H_FKM, H_FORM, H_LWL, H_NRR, H_OX, H_OY, H_OZ, H_PLO,
                      H_PSTEP, H_TLO, H_TSTEP, H_ZLO, H_ZSTEP, HT_DEPTH, HT_MX, HT_MY, HT_MZ, HT_VOL, HT_WET, PHI, THETA,
-                     U, V, W, P, Q, R, X0, Y0, Z0)
+                     U, V, W, P, Q, R, Z0)
 from .waves import WP_N, elevation
 
 VOLUME_EPS = 1e-9  # [m^3] below this a hull is considered clear of the water
@@ -77,10 +78,8 @@ def hull_loads(h, x, r_0b, hull_par, hull_tab, hull_rr_fn, hull_rr, rho, g, nu, 
         elem[e, 0], elem[e, 1], elem[e, 2] = fkx, fky, fkz
         elem[e, 3], elem[e, 4], elem[e, 5] = fkl, fkm, fkn
         if want_diag:
-            diag[e, 4] = elevation(wave, wave_par,
-                                   x[X0] + r_0b[0, 0] * ox + r_0b[0, 1] * oy + r_0b[0, 2] * oz,
-                                   x[Y0] + r_0b[1, 0] * ox + r_0b[1, 1] * oy + r_0b[1, 2] * oz,
-                                   t, cs)
+            x0, y0 = earth_xy(x, r_0b, ox, oy, oz)
+            diag[e, 4] = elevation(wave, wave_par, x0, y0, t, cs)
         if vol < VOLUME_EPS:
             for k in range(6):
                 tau[k] += elem[e, k]

@@ -48,9 +48,9 @@ import math
 
 from numba import njit
 
-from .frames import cross
+from .frames import cross, earth_xy
 from .layout import (FK_AX, FK_AY, FK_AZ, FK_X, FK_Y, FK_Z, H_NFK, H_NST, HS_C0, HS_DX, HS_X,
-                     HS_Y, HS_Z, HS_ZLO, HS_ZSTEP, N_HS_Z, X0, Y0, Z0)
+                     HS_Y, HS_Z, HS_ZLO, HS_ZSTEP, N_HS_Z, Z0)
 from .waves import (STEP_TOL, WP_AMAX, elevation, elevation_step, pressure_head, probe_store,
                     surface_upper_bound)
 
@@ -84,9 +84,8 @@ def stations_proved_dry(h, x, r_0b, hull_par, hull_st, t, wave_par, probe, row0)
             continue
         if z_keel < 0.0:
             return False
-        x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
-        y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
-        if z_keel < surface_upper_bound(probe, row0 + j, wave_par, x0, y0, t):
+        x0, y0 = earth_xy(x, r_0b, rx, ry, rz)
+        if z_keel <= surface_upper_bound(probe, row0 + j, wave_par, x0, y0, t) + STEP_TOL:
             return False
     return True
 
@@ -117,8 +116,7 @@ def hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g, t, wave, wave_par, cs
         if z_s + hull_st[h, j, HS_ZLO] * c >= amax:
             j_prev = -1
             continue  # the station's keel is above any crest
-        x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
-        y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
+        x0, y0 = earth_xy(x, r_0b, rx, ry, rz)
         if j_prev < 0:
             eta = elevation(wave, wave_par, x0, y0, t, cs)
         else:
@@ -160,8 +158,7 @@ def hull_pressure_loads(h, x, r_0b, hull_par, hull_fk, rho, g, t, wave, wave_par
         z0 = x[Z0] + r_0b[2, 0] * cx + r_0b[2, 1] * cy + r_0b[2, 2] * cz
         if z0 >= amax and z0 >= 0.0:
             continue  # above any crest and above the calm surface
-        x0 = x[X0] + r_0b[0, 0] * cx + r_0b[0, 1] * cy + r_0b[0, 2] * cz
-        y0 = x[Y0] + r_0b[1, 0] * cx + r_0b[1, 1] * cy + r_0b[1, 2] * cz
+        x0, y0 = earth_xy(x, r_0b, cx, cy, cz)
         eta = elevation(wave, wave_par, x0, y0, t, cs)
         dp = 0.0  # (p - p_0) / (rho g) [m]
         if z0 < eta:

@@ -55,8 +55,9 @@ import math
 
 from numba import njit
 
+from .frames import earth_xy
 from .jit import hot_kernel
-from .layout import H_KW, H_NPS, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, X0, Y0, Z0
+from .layout import H_KW, H_NPS, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, Z0
 from .planing import PL_A33, PL_A35, PL_A55, PL_FZ, PL_MY, planing_loads, section_immersion
 from .waves import (STEP_TOL, WP_AMAX, WP_CURV, WP_N, WP_SLOPE, advance_phases, elevation,
                     elevation_slope_step, probe_store, ramp_factor, surface_step,
@@ -103,8 +104,7 @@ def proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0):
         k0 = w * SCREEN_WINDOW
         k1 = min(k0 + SCREEN_WINDOW, n)
         rxm = plan_sec[h, (k0 + k1 - 1) // 2, PS_X]
-        px = x[X0] + r_0b[0, 0] * rxm + r_0b[0, 1] * ry + r_0b[0, 2] * rz0
-        py = x[Y0] + r_0b[1, 0] * rxm + r_0b[1, 1] * ry + r_0b[1, 2] * rz0
+        px, py = earth_xy(x, r_0b, rxm, ry, rz0)
         z_low = math.inf
         rho2 = 0.0
         off2 = 0.0
@@ -161,8 +161,7 @@ def screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, probe,
         k1 = min(k0 + SCREEN_WINDOW, n)
         km = (k0 + k1 - 1) // 2
         rxm = plan_sec[h, km, PS_X]
-        px = x[X0] + r_0b[0, 0] * rxm + r_0b[0, 1] * ry + r_0b[0, 2] * rz0
-        py = x[Y0] + r_0b[1, 0] * rxm + r_0b[1, 1] * ry + r_0b[1, 2] * rz0
+        px, py = earth_xy(x, r_0b, rxm, ry, rz0)
         if k0 == 0:
             elevation(wave, wave_par, px, py, t, cs)
             eta_m, eta_x, eta_y = elevation_slope_step(wave, wave_par, math.nan, 0.0, t, cs,
@@ -177,8 +176,8 @@ def screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, probe,
         maybe = False
         for k in range(k0, k1):
             rx, rz = plan_sec[h, k, PS_X], plan_sec[h, k, PS_Z]
-            dsx = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz - px
-            dsy = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz - py
+            dsx, dsy = earth_xy(x, r_0b, rx, ry, rz)
+            dsx, dsy = dsx - px, dsy - py
             zk = x[Z0] + e0 * rx + e1 * ry + e2 * rz
             d2 = dsx * dsx + dsy * dsy
             rise = min(slope * math.sqrt(d2), eta_x * dsx + eta_y * dsy + half_curv * d2)
@@ -243,8 +242,7 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
         eta_dot = 0.0
         if waves:
             rz_line = rz0 + chord_slope * (rx - rx0)
-            lx = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz_line
-            ly = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz_line
+            lx, ly = earth_xy(x, r_0b, rx, ry, rz_line)
             if k == 0:
                 elevation(wave, wave_par, lx, ly, t, cs)
                 dx, dy = math.nan, 0.0  # the phases are there: no step

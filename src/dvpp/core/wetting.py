@@ -17,8 +17,9 @@ import math
 
 from numba import njit
 
+from .frames import earth_xy
 from .jit import hot_kernel
-from .layout import (P, Q, R, S_ALONG, S_CHORD, S_DS, S_THICK, U, V, W, X0, Y0, Z0)
+from .layout import (P, Q, R, S_ALONG, S_CHORD, S_DS, S_THICK, U, V, W, Z0)
 from .waves import (STEP_TOL, WP_AMAX, WP_N, elevation, elevation_step, kinematics, probe_store,
                     surface_upper_bound)
 
@@ -37,8 +38,7 @@ def strips_proved_dry(s0, n, x, r_0b, geo, strips, t, wave_par, probe):
         z_low = x[Z0] + e0 * rx + e1 * ry + e2 * rz - half
         if z_low >= amax:
             continue
-        x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
-        y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
+        x0, y0 = earth_xy(x, r_0b, rx, ry, rz)
         if z_low <= surface_upper_bound(probe, i, wave_par, x0, y0, t) + STEP_TOL:
             return False
     return True
@@ -68,8 +68,7 @@ def chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain, pro
         return 0.0, (-1, 0.0, 0.0, 0.0, 0.0)  # out of reach: the phases are not advanced
     if i_prev == i:
         return eta_prev, chain
-    x0 = x[X0] + r_0b[0, 0] * rx + r_0b[0, 1] * ry + r_0b[0, 2] * rz
-    y0 = x[Y0] + r_0b[1, 0] * rx + r_0b[1, 1] * ry + r_0b[1, 2] * rz
+    x0, y0 = earth_xy(x, r_0b, rx, ry, rz)
     if i_prev < 0:
         eta = elevation(wave, wave_par, x0, y0, t, cs)
         probe_store(probe, i, wave_par, x0, y0, t, eta)
