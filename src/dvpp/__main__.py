@@ -17,9 +17,7 @@ def main():
 
         cli_main()
     except interrupt.Interrupted as exc:
-        print(f"{exc}: interrupted before any result was computed; nothing was written",
-              file=sys.stderr)
-        return exc.exit_code
+        interrupt.exit_before_any_result(exc)
     return 0
 
 

@@ -545,10 +545,9 @@ def main():
 
 def interrupted_at_start(exc):
     """One line and exit code 128 + signal for a signal before any result exists."""
-    print(f"{exc}: interrupted before any result was computed; nothing was written",
-          file=sys.stderr)
-    sys.exit(exc.exit_code)
+    from dvpp import interrupt
 
+    interrupt.exit_before_any_result(exc)
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -82,6 +82,25 @@ def _handler(signum, frame):
             pass
 
 
+def exit_before_any_result(exc):
+    """End the process after :class:`Interrupted` reached the command line (``raise`` mode):
+    one line on stderr and exit code 128 + signal number.
+
+    ``os._exit`` after flushing, not ``sys.exit``: nothing is left to save (the output set's
+    temporary directory was removed as the exception went up), and the interpreter's own
+    shutdown, seconds with numba, xarray and dask loaded, begins by restoring the default
+    signal handlers, so that a second signal during it killed the process by that signal
+    instead of exiting at once with the documented code."""
+    try:
+        sys.stderr.write(f"{exc}: interrupted before any result was computed; nothing was "
+                         f"written\n")
+        sys.stderr.flush()
+        sys.stdout.flush()
+    except Exception:  # noqa: BLE001 (stderr may be closed; exiting anyway)
+        pass
+    os._exit(exc.exit_code)
+
+
 _previous = {}
 
 

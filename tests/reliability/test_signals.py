@@ -153,25 +153,33 @@ def test_signal_during_each_file_write(previous, scenarios, tmp_path, name):
     assert result == "completed"
 
 
-@pytest.mark.parametrize("phase", ["integration", "timeseries.nc"])
+@pytest.mark.parametrize("phase", ["start-up", "integration", "timeseries.nc"])
 def test_second_signal_exits_at_once_leaving_the_previous_set(previous, scenarios, tmp_path,
                                                               phase):
+    """Two SIGINTs: while the trim is being prepared (the first one ends the start-up, the
+    second may find the process exiting), during the integration, and while a file is
+    written."""
     out = _fresh_out(previous, tmp_path)
     scenario = scenarios["long"] if phase == "integration" else scenarios["demo"]
     proc = start_cli("simulate", BOAT, "--scenario", scenario, "--out", out)
-    if phase == "integration":
+    if phase == "start-up":
         assert _wait_for(lambda: _temp_dirs(out), proc)
-        time.sleep(RNG.uniform(6.0, 8.0))
+    elif phase == "integration":
+        assert _wait_for(lambda: _temp_dirs(out), proc)
+        # into the integration, as in test_signal_during_integration_keeps_the_states
+        time.sleep(RNG.uniform(10.0, 14.0))
     else:
         assert _wait_for(lambda: any((d / phase).exists() for d in _temp_dirs(out)), proc)
     proc.send_signal(signal.SIGINT)
     # apart by more than a chunk (CHUNK_WALL_S): two signals that arrive while the numba
     # kernel runs reach Python's handler as one, as a human's double Ctrl-C would not
-    time.sleep(0.5 if phase == "integration" else 0.05)
+    time.sleep({"start-up": 0.2, "integration": 0.5}.get(phase, 0.05))
     proc.send_signal(signal.SIGINT)
     t_signal = time.monotonic()
     result = _outcome(proc, out, previous, signal.SIGINT, f"double SIGINT, {phase}")
-    assert time.monotonic() - t_signal < 3.0  # at once: no set is finished after the second
+    # at once: no set is finished after the second; at start-up Python runs the handler only
+    # when the C call in progress returns (numba loading a cached kernel: seconds when loaded)
+    assert time.monotonic() - t_signal < (10.0 if phase == "start-up" else 3.0)
     assert result in ("previous", "interrupted", "completed")
 
 
