@@ -201,6 +201,14 @@ class SteadyProblem:
         lifting line's root-node switch): trf can stall on such a step with a finite residual
         while an equilibrium lies next to it, which dogbox's rectangular trust region reaches.
         Both runs are deterministic functions of the start.
+
+        A run whose best residual has not halved over its last ``STALL_ITERATIONS`` iterations
+        is stopped (:class:`_StallStop`): it has settled on a local minimum of the residual's
+        norm with no equilibrium there. On ultime32's TWS x TWA grid (tests/validation/
+        test_equilibrium_grid.py) every run that reached ``RESIDUAL_TOL`` did so within 25
+        iterations and none would have been stopped, while the stalled runs went on for
+        hundreds of iterations, 97 % of the solver's work (docs/performance.md, "Equilibrium
+        solver: stalled starts").
         """
         self.fixed = {n: start[n] for n in ("boat_speed", "leeway", "z0", "heel", "trim")}
         u0 = np.array([start[n] for n in self.names])
@@ -211,7 +219,7 @@ class SteadyProblem:
         for method, max_nfev in SOLVER_METHODS:
             sol = least_squares(self.residual, u0, bounds=(lo, hi), x_scale=scale,
                                 method=method, xtol=1e-14, ftol=1e-14, gtol=1e-14,
-                                max_nfev=max_nfev)
+                                max_nfev=max_nfev, callback=_StallStop())
             n_eval += sol.nfev
             err = float(np.max(np.abs(sol.fun))) if sol.fun.size else 0.0
             if best is None or err < best[0]:
@@ -246,6 +254,26 @@ class SteadyProblem:
             rudder_angle=float(vals.get("rudder", np.nan)),
             reef=float(np.min(ctrl[reef_channels])) if reef_channels else float("nan"),
             evaluations=n_eval, element_loads=scr.elem.copy(), element_diag=scr.diag.copy())
+
+
+#: A least-squares run stops when its best max |scaled residual| has not fallen below
+#: ``STALL_FACTOR`` times its value this many iterations earlier (:meth:`SteadyProblem.solve`).
+STALL_ITERATIONS = 15
+STALL_FACTOR = 0.5
+
+
+class _StallStop:
+    """least_squares callback: StopIteration once the run has stalled (see STALL_ITERATIONS)."""
+
+    def __init__(self):
+        self.best = []  # best max |residual| so far, per iteration
+
+    def __call__(self, intermediate_result):
+        err = float(np.max(np.abs(intermediate_result.fun)))
+        self.best.append(min(err, self.best[-1]) if self.best else err)
+        if (len(self.best) > STALL_ITERATIONS
+                and self.best[-1] > STALL_FACTOR * self.best[-1 - STALL_ITERATIONS]):
+            raise StopIteration
 
 
 #: The least-squares methods tried in turn from one start, with their evaluation budgets
