@@ -19,7 +19,7 @@ from dvpp.core.frames import rotation_zyx
 from dvpp.core.hull_waves import hull_wave_loads, section_area_below
 from dvpp.core.layout import (H_NST, HS_DX, HS_X, HS_Y, HS_Z, HS_ZLO, N_STATE, PHI, THETA,
                               X0, Y0, Z0)
-from dvpp.core.waves import N_PROBE_COL, WP_AMAX, elevation
+from dvpp.core.waves import N_PROBE_COL, WP_AMAX, elevation, phase_scratch
 from dvpp.run import load_case
 from dvpp.simulation.model import build_model
 
@@ -31,7 +31,7 @@ def direct_loads(h, x, r, t, model):
     """The kernel's sum with every station's elevation from its own cos/sin pairs."""
     st = model.hull_st
     wave, wave_par = model.wave, model.wave_par
-    cs = np.zeros((wave.shape[0], 6))
+    cs = phase_scratch(wave)
     c = r[2, 2]
     e = r[2]
     f_tot = np.zeros(3)
@@ -55,7 +55,7 @@ def direct_loads(h, x, r, t, model):
 def test_stepped_phases_give_the_directly_evaluated_froude_krylov_load(ultime32):
     _, sc = load_case(REPO / "boats" / "ultime32.yaml", REPO / "scenarios" / "jonswap.yaml")
     model = build_model(ultime32, sc).model
-    cs = np.zeros((model.wave.shape[0], 6))
+    cs = phase_scratch(model.wave)
     rng = np.random.default_rng(3)
     r = np.zeros((3, 3))
     n_loaded = 0

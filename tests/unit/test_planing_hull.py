@@ -287,7 +287,7 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
     par_exact = model.wave_par.copy()  # the screening off: every section gets the exact pass
     par_exact[WP_SLOPE] = par_exact[WP_CURV] = 1e300
     wave = model.wave
-    amp, om, k = wave[:, WC_A], wave[:, WC_OMEGA], wave[:, WC_K]
+    amp, om, k = wave[WC_A], wave[WC_OMEGA], wave[WC_K]
     curv_eta, curv_rate = 0.5 * np.sum(amp * k * k), 0.5 * np.sum(amp * om * k * k)
     rng = np.random.default_rng(11)
     n_checked = 0
@@ -313,8 +313,8 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
                 continue  # out of reach of the sum of the amplitudes: no exact pass
             sec = model.plan_sec[h, :n]
             pts = (x[:3, None] + r @ np.stack([sec[:, PS_X], sec[:, PS_Y], sec[:, PS_Z]]))
-            theta = (k[:, None] * (pts[0] * wave[:, WC_CX, None] + pts[1] * wave[:, WC_CY, None])
-                     - om[:, None] * t + wave[:, WC_EPS, None])
+            theta = (k[:, None] * (pts[0] * wave[WC_CX, :, None] + pts[1] * wave[WC_CY, :, None])
+                     - om[:, None] * t + wave[WC_EPS, :, None])
             eta = np.sum(amp[:, None] * np.cos(theta), axis=0)
             eta_t = np.sum((amp * om)[:, None] * np.sin(theta), axis=0)
             nu = x[U:U + 6]

@@ -38,9 +38,9 @@ def jonswap_case(ultime32, **waves):
 
 def numpy_elevation(wave, wave_par, x0, y0, t):
     """eta [m] summed component by component with numpy's cos (independent of the kernels)."""
-    theta = (wave[:, WC_K] * (x0 * wave[:, WC_CX] + y0 * wave[:, WC_CY])
-             - wave[:, WC_OMEGA] * t + wave[:, WC_EPS])
-    return ramp_factor(t, wave_par) * float(np.sum(wave[:, WC_A] * np.cos(theta)))
+    theta = (wave[WC_K] * (x0 * wave[WC_CX] + y0 * wave[WC_CY])
+             - wave[WC_OMEGA] * t + wave[WC_EPS])
+    return ramp_factor(t, wave_par) * float(np.sum(wave[WC_A] * np.cos(theta)))
 
 
 def test_the_probe_bound_holds_for_any_move_and_time_step(ultime32):

@@ -27,9 +27,9 @@ def test_regular_in_si_and_height_alias():
     assert (w.amplitude, w.period, w.direction, w.depth) == (1.0, 10.0, math.pi, None)
     wave, par = build_sea(w, heading=math.radians(30.0))
     assert par[WP_N] == 1 and par[WP_AMAX] == 1.0
-    assert wave[0, WC_OMEGA] == pytest.approx(2 * math.pi / 10.0)
+    assert wave[WC_OMEGA, 0] == pytest.approx(2 * math.pi / 10.0)
     # propagation towards psi + mu = 210 deg
-    assert math.atan2(wave[0, WC_CY], wave[0, WC_CX]) == pytest.approx(math.radians(-150.0))
+    assert math.atan2(wave[WC_CY, 0], wave[WC_CX, 0]) == pytest.approx(math.radians(-150.0))
 
 
 def test_jonswap_seed_and_count():
@@ -38,9 +38,9 @@ def test_jonswap_seed_and_count():
     a, pa = build_sea(_scenario(spec).waves, 0.0)
     b, _ = build_sea(_scenario(spec).waves, 0.0)
     c, _ = build_sea(_scenario(dict(spec, seed=5)).waves, 0.0)
-    assert a.shape[0] == 80 and pa[WP_N] == 80
+    assert a.shape[1] == 80 and pa[WP_N] == 80
     assert np.array_equal(a, b) and not np.array_equal(a, c)
-    assert 4.0 * math.sqrt(0.5 * np.sum(a[:, WC_A] ** 2)) == pytest.approx(2.0, rel=0.01)
+    assert 4.0 * math.sqrt(0.5 * np.sum(a[WC_A] ** 2)) == pytest.approx(2.0, rel=0.01)
 
 
 def test_table_spectrum():
@@ -49,8 +49,8 @@ def test_table_spectrum():
                       "density": ["0 m^2 s", "1.2 m^2 s", "0.4 m^2 s", "0 m^2 s"]}}
     wave, _ = build_sea(_scenario(spec).waves, 0.0)
     m0 = 0.5 * 0.3 * 1.2 + 0.5 * 0.3 * (1.2 + 0.4) + 0.5 * 0.6 * 0.4  # trapezoids
-    assert 0.5 * np.sum(wave[:, WC_A] ** 2) == pytest.approx(m0, rel=1e-3)  # energy kept
-    assert wave[:, WC_OMEGA].min() > 0.3 and wave[:, WC_OMEGA].max() < 1.5
+    assert 0.5 * np.sum(wave[WC_A] ** 2) == pytest.approx(m0, rel=1e-3)  # energy kept
+    assert wave[WC_OMEGA].min() > 0.3 and wave[WC_OMEGA].max() < 1.5
 
 
 @pytest.mark.parametrize("waves, line", [

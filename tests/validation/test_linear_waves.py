@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from dvpp.core.waves import N_WAVE_COL, elevation_series, sea_at
+from dvpp.core.waves import N_WAVE_COL, WC_OMEGA, elevation_series, phase_scratch, sea_at
 from dvpp.environment.waves import (discretise, group_velocity, jonswap_spectrum,
                                     pack_components, pm_spectrum, spectral_moment,
                                     spreading_directions, wave_number, wave_parameters)
@@ -63,7 +63,7 @@ def test_kinematics_below_surface_closed_form(depth):
     x_along = (0.5 * math.pi) / k
     x0, y0 = x_along * math.cos(alpha), x_along * math.sin(alpha)
     wave, par = _one(amp, omega, alpha, 0.0, depth)
-    cs = np.zeros((1, 2))
+    cs = phase_scratch(wave)
     out = np.zeros(8)
     for z in (-0.5, -2.0, -4.0):
         sea_at(wave, par, x0, y0, z, 0.0, cs, out)
@@ -89,7 +89,7 @@ def test_kinematics_at_the_surface_and_wheeler():
     p_D / (rho g) = A (so that the total pressure -rho g z + p_D vanishes at the surface)."""
     amp, omega = 1.0, 0.628319
     wave, par = _one(amp, omega, 0.0, 0.0)
-    cs = np.zeros((1, 2))
+    cs = phase_scratch(wave)
     out = np.zeros(8)
     sea_at(wave, par, 0.0, 0.0, amp, 0.0, cs, out)  # crest at x = 0, t = 0
     assert out[0] == pytest.approx(amp)
@@ -104,7 +104,7 @@ def test_kinematics_at_the_surface_and_wheeler():
 def test_velocity_is_gradient_of_elevation_in_time():
     """Kinematic consistency: d eta / dt = w at the (stretched) surface, by finite difference."""
     wave, par = _one(0.3, 1.2, 0.7, 0.4, 12.0)
-    cs = np.zeros((1, 2))
+    cs = phase_scratch(wave)
     out = np.zeros(8)
     x0, y0, t, h = 3.0, -2.0, 1.7, 1e-5
     etas = np.zeros(2)
@@ -168,13 +168,13 @@ def test_realised_hs_and_seed():
         return wave, wave_parameters(wave, 100)
 
     wave, par = sea(7)
-    assert wave.shape == (100, N_WAVE_COL)
+    assert wave.shape == (N_WAVE_COL, 100)
     times = np.arange(0.0, 3 * 3600.0, 0.5)
     eta = np.zeros_like(times)
-    elevation_series(wave, par, 10.0, 5.0, times, np.zeros((100, 2)), eta)
+    elevation_series(wave, par, 10.0, 5.0, times, phase_scratch(wave), eta)
     assert 4.0 * eta.std() == pytest.approx(hs, rel=0.03)
     # frequencies irregular: no two spacings equal (no repetition period)
-    d = np.diff(np.sort(wave[:, 1]))
+    d = np.diff(np.sort(wave[WC_OMEGA]))
     assert np.unique(np.round(d, 12)).size == d.size
     wave2, _ = sea(7)
     assert np.array_equal(wave, wave2)
@@ -208,8 +208,8 @@ def test_elevation_step_matches_direct_evaluation():
     wave = pack_components(rng.uniform(0.01, 0.1, n), omega, rng.uniform(-3, 3, n),
                            rng.uniform(0, 6.3, n), 30.0)
     par = wave_parameters(wave, n, 30.0, 0.0)
-    cs = np.zeros((n, 4))
-    ref = np.zeros((n, 4))
+    cs = phase_scratch(wave)
+    ref = phase_scratch(wave)
     t = 12.3
     pts = [(1.0, 2.0), (1.6, 2.4), (2.2, 2.8), (2.8, 3.2), (3.0, 5.0), (3.2, 7.0), (3.4, 9.0)]
     elevation(wave, par, *pts[0], t, cs)
@@ -219,7 +219,7 @@ def test_elevation_step_matches_direct_evaluation():
         eta = elevation_step(wave, par, xb - xa, yb - ya, t, cs, d == step)
         step = d
         assert eta == pytest.approx(elevation(wave, par, xb, yb, t, ref), abs=1e-12)
-        np.testing.assert_allclose(cs[:, :2], ref[:, :2], atol=1e-12)
+        np.testing.assert_allclose(cs[:2], ref[:2], atol=1e-12)
 
 
 def test_sin_cos_against_libm():
@@ -243,3 +243,27 @@ def test_sin_cos_against_libm():
     # the quadrant boundaries
     edges = np.array([j * math.pi / 4 for j in range(-40, 41)])
     assert worst(np.concatenate([edges, np.nextafter(edges, 10), np.nextafter(edges, -10)])) < 3e-16
+
+
+def test_exp_nonpositive_against_libm():
+    """The kernel's polynomial e^x (the depth factors e^{k z}) within one ulp of libm's exp on
+    [-700, 0], and held at e^-708 below (a factor of 3e-308 weighs nothing in a sum)."""
+    from numba import njit
+
+    from dvpp.core.waves import EXP_FLOOR, exp_nonpositive
+
+    @njit
+    def worst_ulps(xs):
+        e = 0.0
+        for x in xs:
+            ref = math.exp(x)
+            e = max(e, abs(exp_nonpositive(x) - ref) / (np.spacing(ref)))
+        return e
+
+    rng = np.random.default_rng(4)
+    for lim in (1.0, 40.0, 700.0):
+        assert worst_ulps(-rng.uniform(0.0, lim, 200000)) <= 1.0
+    # the reduction's boundaries (x = -(n + 1/2) ln 2) and 0
+    edges = -np.arange(0, 60) * math.log(2.0) - 0.5 * math.log(2.0)
+    assert worst_ulps(np.concatenate([[0.0, -0.0], edges, np.nextafter(edges, 0.0)])) <= 1.0
+    assert abs(exp_nonpositive(-1000.0) - math.exp(EXP_FLOOR)) <= np.spacing(math.exp(EXP_FLOOR))

@@ -27,9 +27,12 @@ from numba.extending import intrinsic
 HOT_KERNEL_OPTIONS = {"cache": True, "error_model": "numpy", "_nrt": False}
 
 
-def hot_kernel(fn=None, *, inline=False):
-    """Decorator: ``njit`` with :data:`HOT_KERNEL_OPTIONS` (``inline=True`` inlines it)."""
-    options = dict(HOT_KERNEL_OPTIONS, inline="always" if inline else "never")
+def hot_kernel(fn=None, *, inline=False, fastmath=False):
+    """Decorator: ``njit`` with :data:`HOT_KERNEL_OPTIONS` (``inline=True`` inlines it;
+    ``fastmath``, numba's option, a set of LLVM fast-math flags, for loops whose sums may be
+    reassociated: dvpp.core.waves, "Component loops")."""
+    options = dict(HOT_KERNEL_OPTIONS, inline="always" if inline else "never",
+                   fastmath=fastmath)
 
     def wrap(f):
         return njit(**options)(f)

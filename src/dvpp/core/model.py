@@ -40,7 +40,7 @@ Model = namedtuple(
         "dirac",  # (n_dirac, 3) time [s], DOF index, displacement [m or rad]
         "hull_st",  # (n_hull, n_st, N_HS) added-volume Froude-Krylov stations (hull_waves)
         "hull_fk",  # (n_hull, n_panel, N_FK) pressure Froude-Krylov panels (hull_waves)
-        "wave",  # (max(n_comp, 1), N_WAVE_COL) sea components (dvpp.core.waves)
+        "wave",  # (N_WAVE_COL, max(n_comp, 1)) sea components, one column each (dvpp.core.waves)
         "wave_par",  # (N_WAVE_PAR,) depth, ramp, components, sums of A, A k, A k^2 (WP_*)
         # 2D+t dynamic lift (dvpp.core.planing_hull)
         "plan_sec",  # (n_hull, n_sec, N_PS) 2D+t sections, bow to transom (layout.PS_*)
@@ -84,7 +84,7 @@ Scratch = namedtuple(
         "x_stage",  # (n_states(model),) state at an RK4 stage
         "k",  # (n_states(model),) slope of the current RK4 stage
         "k_sum",  # (n_states(model),) weighted sum of the RK4 slopes
-        "wave_cs",  # (max(n_comp, 1), 6) cos, sin of each wave component's phase and 2 steps
+        "wave_cs",  # (6, max(n_comp, 1)) cos, sin of each wave component's phase and 2 steps
         # the probes of the sea (dvpp.core.waves, "Probes"; N_PROBE_COL columns, empty: NaN)
         "strip_probe",  # (n_strip, .) one per appendage strip
         "fk_probe",  # (n_hull * n_st, .) one per added-volume station, hull h's from h * n_st
@@ -133,7 +133,7 @@ def make_scratch(model):
     from .layout import N_DIAG, N_STRIP_LAG, N_STRIP_LOAD, N_STRIP_WORK
     from .planing import N_PLANING_OUT
     from .planing_hull import n_windows
-    from .waves import N_PROBE_COL
+    from .waves import N_PROBE_COL, phase_scratch
 
     n_x = n_states(model)
 
@@ -163,7 +163,7 @@ def make_scratch(model):
         x_stage=np.zeros(n_x),
         k=np.zeros(n_x),
         k_sum=np.zeros(n_x),
-        wave_cs=np.zeros((max(model.wave.shape[0], 1), 6)),
+        wave_cs=phase_scratch(model.wave),
         strip_probe=np.full((max(model.strip.shape[0], 1), N_PROBE_COL), np.nan),
         fk_probe=np.full((max(model.hull_st.shape[0] * model.hull_st.shape[1], 1), N_PROBE_COL),
                          np.nan),

@@ -1,6 +1,7 @@
 """The environment kernel: linear (Airy) waves at any point and time (numba; thesis §II.2).
 
-The sea is a packed array ``wave`` of components, one row each (columns ``WC_*`` below):
+The sea is a packed array ``wave`` (N_WAVE_COL, n_comp) of components, one column each
+(rows ``WC_*`` below, so that a loop over the components reads contiguous memory):
 amplitude A [m], circular frequency omega [rad/s], wave number k [rad/m], the unit direction
 of propagation (cos alpha, sin alpha) in R0 (alpha from x0 towards y0, eq. 37), phase eps [rad]
 and e^{-2 k h} [-] (0 in deep water, h the depth [m]); and a parameter row ``wave_par``
@@ -33,13 +34,24 @@ t_ramp = 0), so that a boat trimmed in calm water sails into the sea without a j
 ramp's own time derivative is not added to the accelerations.
 
 The kinematics are evaluated in two passes so that each component costs one cos/sin pair
-(:func:`sin_cos`, one polynomial evaluation for both) and one exp per point: :func:`elevation` stores cos theta and sin theta of every component in the
-scratch ``cs`` (n_comp, 6: phases, then the phasors of two steps) and :func:`kinematics`
-reuses them at the stretched height; along equally spaced points :func:`elevation_step`
-replaces the cos/sin pair by a complex multiplication, and :func:`surface_step` does the
-same while also summing the surface's time derivative and horizontal gradients.
-With no component (``wave_par[WP_N] == 0``) nothing is evaluated and callers keep the
-calm-water path bit for bit.
+(:func:`sin_cos`, one polynomial evaluation for both) and one exp per point:
+:func:`elevation` stores cos theta and sin theta of every component in the scratch ``cs``
+(6, n_comp: the phases, then the phasors of two steps; :func:`phase_scratch`) and
+:func:`kinematics` reuses them at the stretched height; along equally spaced points
+:func:`elevation_step` replaces the cos/sin pair by a complex multiplication, and
+:func:`surface_step` does the same while also summing the surface's time derivative and
+horizontal gradients. With no component (``wave_par[WP_N] == 0``) nothing is evaluated and
+callers keep the calm-water path bit for bit.
+
+**Component loops.** Every loop over the components is a kernel of its own (``_phases``,
+``_advance``, ``_kinematic_sums``, ...) compiled with the LLVM fast-math flags ``reassoc`` and
+``contract`` (:data:`COMPONENT_FASTMATH`), on the structure-of-arrays table above: LLVM then
+evaluates four components per AVX2 instruction, keeping partial sums per lane. The two
+functions of a component, :func:`sin_cos` and :func:`exp_nonpositive`, are branch-free
+polynomials compiled on their own without those flags (their argument reductions must not be
+reassociated) and inlined by LLVM into the loops. So the sums differ from a sequential sum by
+rounding only (a few 1e-16 relative), the same on every call for the same arguments, and the
+loops are about 2-5 times faster (docs/performance.md, "Waves: component loops in SIMD").
 
 **Probes: proving a point dry without evaluating the sea.** A probe row (``PR_*``) keeps the
 last exact elevation of one point of an element: the sea's fingerprint, the time t1 [s], the
@@ -61,7 +73,10 @@ the 100-component sea of scenarios/jonswap.yaml); no load changes, only work is 
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, types
+from numba.extending import intrinsic
+
+from .jit import hot_kernel
 
 # fdlibm's two-part pi/2 (Cody-Waite reduction) and its sin / cos kernels on [-pi/4, pi/4]
 TWO_OVER_PI = 0.63661977236758134308
@@ -85,12 +100,13 @@ N_WAVE_PAR = 8
 STEP_TOL = 1e-9
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel
 def sin_cos(x):
     """(sin x, cos x) [-] of a phase x [rad]: Cody-Waite reduction to [-pi/4, pi/4] and
     fdlibm's polynomial kernels. Within 2.3e-16 of libm's sin and cos for |x| up to 1e6 (tested),
     and 2.7x faster than the two libm calls (9.7 against 26 ns here: one reduction for both,
-    no branches, docs/performance.md)."""
+    no branches, docs/performance.md). Compiled on its own without fast-math flags (see
+    "Component loops"), so that no reassociation touches the two-part reduction."""
     fn = np.floor(x * TWO_OVER_PI + 0.5)  # np.floor stays in floating point (math.floor: int)
     r = (x - fn * PIO2_1) - fn * PIO2_1T
     z = r * r
@@ -107,6 +123,56 @@ def sin_cos(x):
     cos_part = odd * s + even * c
     flip = hi - odd
     return sin_part * (1.0 - 2.0 * hi), cos_part * (1.0 - 2.0 * flip * flip)
+
+
+@intrinsic
+def _float_from_bits(typingctx, bits):
+    """The float64 whose IEEE-754 bit pattern is the int64 ``bits`` (an LLVM bitcast)."""
+    if bits != types.int64:
+        return None
+
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], context.get_value_type(types.float64))
+
+    return types.float64(types.int64), codegen
+
+
+LOG2_E = 1.4426950408889634
+LN2_HI, LN2_LO = 6.93147180369123816490e-01, 1.90821492927058770002e-10  # fdlibm's ln 2
+#: 1 / n! for n = 2..13: the Taylor polynomial of e^r on |r| <= ln 2 / 2 (remainder < 1e-16)
+E2, E3, E4, E5, E6 = 1 / 2, 1 / 6, 1 / 24, 1 / 120, 1 / 720
+E7, E8, E9, E10 = 1 / 5040, 1 / 40320, 1 / 362880, 1 / 3628800
+E11, E12, E13 = 1 / 39916800, 1 / 479001600, 1 / 6227020800
+#: [-] below this e^x is taken as e^EXP_FLOOR (3e-308, the smallest normal double's order)
+EXP_FLOOR = -708.0
+
+
+@hot_kernel
+def exp_nonpositive(x):
+    """e^x [-] for x <= 0 (the depth factors e^{k z}, z <= 0): Cody-Waite reduction
+    x = n ln 2 + r, the Taylor polynomial of e^r to degree 13, and 2^n put in the exponent
+    bits. Within 1 ulp of libm's exp on [-700, 0] (tested) and, unlike the libm call,
+    vectorised by LLVM inside the component loops (4 components per instruction with AVX2,
+    docs/performance.md). Below EXP_FLOOR it returns e^EXP_FLOOR, 3e-308 instead of the
+    subnormals or 0: a depth factor that small weighs nothing in any sum. Compiled without
+    fast-math flags, as :func:`sin_cos`."""
+    x = max(x, EXP_FLOOR)
+    fn = np.floor(x * LOG2_E + 0.5)
+    r = (x - fn * LN2_HI) - fn * LN2_LO
+    p = E12 + r * E13
+    p = E11 + r * p
+    p = E10 + r * p
+    p = E9 + r * p
+    p = E8 + r * p
+    p = E7 + r * p
+    p = E6 + r * p
+    p = E5 + r * p
+    p = E4 + r * p
+    p = E3 + r * p
+    p = E2 + r * p
+    p = 1.0 + r * p
+    p = 1.0 + r * p
+    return p * _float_from_bits((np.int64(fn) + 1023) << 52)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -156,81 +222,186 @@ def surface_upper_bound(probe, i, wave_par, x0, y0, t):
     return ramp_factor(t, wave_par) * (probe[i, PR_ETA] + reach)
 
 
+#: LLVM fast-math flags of the component loops: ``reassoc`` lets a sum over the components be
+#: split into partial sums (SIMD lanes), ``contract`` fuses a multiply and an add; no flag that
+#: assumes away NaN or inf, so a NaN state still reaches the events (module doc).
+COMPONENT_FASTMATH = {"reassoc", "contract"}
+component_loop = hot_kernel(fastmath=COMPONENT_FASTMATH)
+
+
+@component_loop
+def _phases(wave, n, x0, y0, t, cs):
+    """cos, sin of each component's phase at (x0, y0, t) into cs rows 0, 1; returns sum A cos."""
+    amp, om, k, cx, cy, eps = (wave[WC_A], wave[WC_OMEGA], wave[WC_K], wave[WC_CX],
+                               wave[WC_CY], wave[WC_EPS])
+    c_row, s_row = cs[0], cs[1]
+    eta = 0.0
+    for j in range(n):
+        s, c = sin_cos(k[j] * (x0 * cx[j] + y0 * cy[j]) - om[j] * t + eps[j])
+        c_row[j] = c
+        s_row[j] = s
+        eta += amp[j] * c
+    return eta
+
+
+@component_loop
+def _step_phasors(wave, n, dx0, dy0, cs, slot):
+    """The phasor e^{i k (dx0 cos alpha + dy0 sin alpha)} of each component's step into step
+    slot ``slot`` (cs rows 2 + 2 slot, 3 + 2 slot)."""
+    k, cx, cy = wave[WC_K], wave[WC_CX], wave[WC_CY]
+    c_row, s_row = cs[2 + 2 * slot], cs[3 + 2 * slot]
+    for j in range(n):
+        s, c = sin_cos(k[j] * (dx0 * cx[j] + dy0 * cy[j]))
+        c_row[j] = c
+        s_row[j] = s
+
+
+@component_loop
+def _advance(wave, n, cs, slot):
+    """Multiply each component's phasor (cs rows 0, 1) by its step (slot ``slot``); returns
+    sum A cos of the advanced phases."""
+    amp = wave[WC_A]
+    c_row, s_row = cs[0], cs[1]
+    dc_row, ds_row = cs[2 + 2 * slot], cs[3 + 2 * slot]
+    eta = 0.0
+    for j in range(n):
+        c0, s0 = c_row[j], s_row[j]
+        c = c0 * dc_row[j] - s0 * ds_row[j]
+        s = s0 * dc_row[j] + c0 * ds_row[j]
+        c_row[j] = c
+        s_row[j] = s
+        eta += amp[j] * c
+    return eta
+
+
+@component_loop
+def _slope_sums(wave, n, cs):
+    """(sum A cos, sum -A k c_x sin, sum -A k c_y sin) at the phases in cs rows 0, 1."""
+    amp, k, cx, cy = wave[WC_A], wave[WC_K], wave[WC_CX], wave[WC_CY]
+    c_row, s_row = cs[0], cs[1]
+    eta = eta_x = eta_y = 0.0
+    for j in range(n):
+        ak_s = amp[j] * k[j] * s_row[j]
+        eta += amp[j] * c_row[j]
+        eta_x -= ak_s * cx[j]
+        eta_y -= ak_s * cy[j]
+    return eta, eta_x, eta_y
+
+
+@component_loop
+def _surface_sums(wave, n, cs):
+    """(eta, eta_t, eta_x, eta_y, eta_tx, eta_ty) without the ramp at the phases in cs rows 0, 1
+    (:func:`surface_step`)."""
+    amp, om, k, cx, cy = wave[WC_A], wave[WC_OMEGA], wave[WC_K], wave[WC_CX], wave[WC_CY]
+    c_row, s_row = cs[0], cs[1]
+    eta = eta_t = eta_x = eta_y = eta_tx = eta_ty = 0.0
+    for j in range(n):
+        c, s = c_row[j], s_row[j]
+        a_om = amp[j] * om[j]
+        ak = amp[j] * k[j]
+        eta += amp[j] * c
+        eta_t += a_om * s
+        eta_x -= ak * cx[j] * s
+        eta_y -= ak * cy[j] * s
+        eta_tx += a_om * k[j] * cx[j] * c
+        eta_ty += a_om * k[j] * cy[j] * c
+    return eta, eta_t, eta_x, eta_y, eta_tx, eta_ty
+
+
+@component_loop
+def _kinematic_sums(wave, n, zs, finite_depth, cs):
+    """(u, v, w, ax, ay, az, p_d / (rho g)) without the ramp at the stretched height zs [m]
+    and the phases in cs rows 0, 1 (:func:`kinematics`)."""
+    amp, om, k, cx, cy, e2kh = (wave[WC_A], wave[WC_OMEGA], wave[WC_K], wave[WC_CX],
+                                wave[WC_CY], wave[WC_E2KH])
+    c_row, s_row = cs[0], cs[1]
+    u = v = w = ax = ay = az = pd = 0.0
+    if finite_depth:
+        for j in range(n):
+            ez = exp_nonpositive(k[j] * zs)
+            em = e2kh[j] / ez  # e^{-k (z + 2h)}
+            fc = (ez + em) / (1.0 - e2kh[j])
+            fs = (ez - em) / (1.0 - e2kh[j])
+            fp = (ez + em) / (1.0 + e2kh[j])
+            c, s = c_row[j], s_row[j]
+            a_om = amp[j] * om[j]
+            uh = a_om * fc * c
+            duh = a_om * om[j] * fc * s
+            u += uh * cx[j]
+            v += uh * cy[j]
+            w += a_om * fs * s
+            ax += duh * cx[j]
+            ay += duh * cy[j]
+            az -= a_om * om[j] * fs * c
+            pd += amp[j] * fp * c
+    else:
+        for j in range(n):
+            ez = exp_nonpositive(k[j] * zs)
+            c, s = c_row[j], s_row[j]
+            a_om_ez = amp[j] * om[j] * ez
+            uh = a_om_ez * c
+            duh = a_om_ez * om[j] * s
+            u += uh * cx[j]
+            v += uh * cy[j]
+            w += a_om_ez * s
+            ax += duh * cx[j]
+            ay += duh * cy[j]
+            az -= a_om_ez * om[j] * c
+            pd += amp[j] * ez * c
+    return u, v, w, ax, ay, az, pd
+
+
+@component_loop
+def _pressure_sum(wave, n, zs, finite_depth, cs):
+    """p_D / (rho g) [m] without the ramp at the stretched height zs [m] (:func:`pressure_head`)."""
+    amp, k, e2kh, c_row = wave[WC_A], wave[WC_K], wave[WC_E2KH], cs[0]
+    pd = 0.0
+    if finite_depth:
+        for j in range(n):
+            ez = exp_nonpositive(k[j] * zs)
+            pd += amp[j] * (ez + e2kh[j] / ez) / (1.0 + e2kh[j]) * c_row[j]
+    else:
+        for j in range(n):
+            pd += amp[j] * exp_nonpositive(k[j] * zs) * c_row[j]
+    return pd
+
+
 @njit(cache=True, error_model="numpy", inline="always")
 def elevation(wave, wave_par, x0, y0, t, cs):
     """Surface elevation eta [m] at (x0, y0) [m, R0] and time t [s]; cos/sin of each
-    component's phase into ``cs`` (n_comp, 2) for :func:`kinematics`."""
+    component's phase into ``cs`` rows 0 and 1 for :func:`kinematics`."""
     n = int(wave_par[WP_N])
     if n == 0:
         return 0.0
-    ramp = ramp_factor(t, wave_par)
-    eta = 0.0
-    for j in range(n):
-        theta = (wave[j, WC_K] * (x0 * wave[j, WC_CX] + y0 * wave[j, WC_CY])
-                 - wave[j, WC_OMEGA] * t + wave[j, WC_EPS])
-        s, c = sin_cos(theta)
-        cs[j, 0] = c
-        cs[j, 1] = s
-        eta += wave[j, WC_A] * c
-    return ramp * eta
-
-
-@njit(cache=True, error_model="numpy", inline="always")
-def advance_phase(wave, j, dx0, dy0, cs, same_step, slot):
-    """(cos theta, sin theta) of component ``j`` at the point (dx0, dy0) [m, R0] from the one
-    whose phases ``cs`` holds, stored back into cs[j, 0:2]: the phase is advanced by the step's
-    phasor e^{i k (dx0 cos alpha + dy0 sin alpha)}, computed into step slot ``slot`` (columns
-    2 + 2 slot, 3 + 2 slot; slots 0 and 1) unless ``same_step`` (the slot holds this step
-    already). Exact up to rounding (a few 1e-16 per step)."""
-    col_c = 2 + 2 * slot
-    col_s = col_c + 1
-    if not same_step:
-        dth = wave[j, WC_K] * (dx0 * wave[j, WC_CX] + dy0 * wave[j, WC_CY])
-        s_d, c_d = sin_cos(dth)
-        cs[j, col_c] = c_d
-        cs[j, col_s] = s_d
-    c0, s0 = cs[j, 0], cs[j, 1]
-    c = c0 * cs[j, col_c] - s0 * cs[j, col_s]
-    s = s0 * cs[j, col_c] + c0 * cs[j, col_s]
-    cs[j, 0] = c
-    cs[j, 1] = s
-    return c, s
-
-
-@njit(cache=True, error_model="numpy", inline="always")
-def phase_at(wave, j, dx0, dy0, cs, same_step, advance):
-    """(cos theta, sin theta) of component ``j``: advanced by :func:`advance_phase` (slot 0)
-    if ``advance``, else as ``cs`` holds them (the point :func:`elevation` has just
-    evaluated)."""
-    if advance:
-        return advance_phase(wave, j, dx0, dy0, cs, same_step, 0)
-    return cs[j, 0], cs[j, 1]
+    return ramp_factor(t, wave_par) * _phases(wave, n, x0, y0, t, cs)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
 def advance_phases(wave, wave_par, dx0, dy0, cs, same_step):
-    """:func:`advance_phase` for every component, summing nothing (nothing with ``dx0`` NaN):
-    a walk along equally spaced points passes a point whose surface is not needed with the
-    same multiplications, so the later points get the values of the full walk."""
+    """Advance every component's phase (cs rows 0, 1) to the point (dx0, dy0) [m, R0] from the
+    one whose phases ``cs`` holds, by the step's phasor (computed into step slot 0 unless
+    ``same_step``: the slot holds this step already); exact up to rounding (a few 1e-16 per
+    step). Nothing with ``dx0`` NaN: a walk along equally spaced points passes a point whose
+    surface is not needed with the same multiplications, so the later points get the values of
+    the full walk."""
     if math.isnan(dx0):
         return
-    for j in range(int(wave_par[WP_N])):
-        advance_phase(wave, j, dx0, dy0, cs, same_step, 0)
+    n = int(wave_par[WP_N])
+    if not same_step:
+        _step_phasors(wave, n, dx0, dy0, cs, 0)
+    _advance(wave, n, cs, 0)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
 def elevation_step(wave, wave_par, dx0, dy0, t, cs, same_step, slot=0):
-    """eta [m] at the point (dx0, dy0) [m, R0] from the one ``cs`` holds the phases of, by
-    :func:`advance_phase`: points equally spaced along a line, such as the strips of one
-    panel or the stations of one hull, cost one complex multiplication per component instead
-    of a cos/sin pair."""
+    """eta [m] at the point (dx0, dy0) [m, R0] from the one ``cs`` holds the phases of, as
+    :func:`advance_phases` with step slot ``slot`` (0 or 1): points equally spaced along a line,
+    such as the strips of one panel or the stations of one hull, cost one complex
+    multiplication per component instead of a cos/sin pair."""
     n = int(wave_par[WP_N])
-    ramp = ramp_factor(t, wave_par)
-    eta = 0.0
-    for j in range(n):
-        c, _ = advance_phase(wave, j, dx0, dy0, cs, same_step, slot)
-        eta += wave[j, WC_A] * c
-    return ramp * eta
+    if not same_step:
+        _step_phasors(wave, n, dx0, dy0, cs, slot)
+    return ramp_factor(t, wave_par) * _advance(wave, n, cs, slot)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -240,16 +411,9 @@ def elevation_slope_step(wave, wave_par, dx0, dy0, t, cs, same_step):
     (dvpp.core.planing_hull.screen_windows); with ``dx0`` NaN, at the point whose phases
     :func:`elevation` has just put in ``cs``, as in :func:`surface_step`."""
     n = int(wave_par[WP_N])
+    advance_phases(wave, wave_par, dx0, dy0, cs, same_step)
+    eta, eta_x, eta_y = _slope_sums(wave, n, cs)
     ramp = ramp_factor(t, wave_par)
-    advance = not math.isnan(dx0)
-    eta = eta_x = eta_y = 0.0
-    for j in range(n):
-        c, s = phase_at(wave, j, dx0, dy0, cs, same_step, advance)
-        a = wave[j, WC_A]
-        ak_s = a * wave[j, WC_K] * s
-        eta += a * c
-        eta_x -= ak_s * wave[j, WC_CX]
-        eta_y -= ak_s * wave[j, WC_CY]
     return ramp * eta, ramp * eta_x, ramp * eta_y
 
 
@@ -265,21 +429,9 @@ def surface_step(wave, wave_par, dx0, dy0, t, cs, same_step):
     eta(p + o) = eta + eta_x o_x + eta_y o_y + O(|grad grad eta| |o|^2) (dvpp.core.planing_hull).
     """
     n = int(wave_par[WP_N])
+    advance_phases(wave, wave_par, dx0, dy0, cs, same_step)
+    eta, eta_t, eta_x, eta_y, eta_tx, eta_ty = _surface_sums(wave, n, cs)
     ramp = ramp_factor(t, wave_par)
-    advance = not math.isnan(dx0)
-    eta = eta_t = eta_x = eta_y = eta_tx = eta_ty = 0.0
-    for j in range(n):
-        c, s = phase_at(wave, j, dx0, dy0, cs, same_step, advance)
-        a = wave[j, WC_A]
-        a_om = a * wave[j, WC_OMEGA]
-        ak = a * wave[j, WC_K]
-        cx, cy = wave[j, WC_CX], wave[j, WC_CY]
-        eta += a * c
-        eta_t += a_om * s
-        eta_x -= ak * cx * s
-        eta_y -= ak * cy * s
-        eta_tx += a_om * wave[j, WC_K] * cx * c
-        eta_ty += a_om * wave[j, WC_K] * cy * c
     return (ramp * eta, ramp * eta_t, ramp * eta_x, ramp * eta_y, ramp * eta_tx,
             ramp * eta_ty)
 
@@ -307,31 +459,8 @@ def kinematics(wave, wave_par, z0, eta, t, cs):
         return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
     depth = wave_par[WP_DEPTH]
     zs = stretched_height(z0, eta, depth)
+    u, v, w, ax, ay, az, pd = _kinematic_sums(wave, n, zs, not math.isinf(depth), cs)
     ramp = ramp_factor(t, wave_par)
-    u = v = w = ax = ay = az = pd = 0.0
-    for j in range(n):
-        k = wave[j, WC_K]
-        a = wave[j, WC_A]
-        om = wave[j, WC_OMEGA]
-        ez = math.exp(k * zs)
-        e2kh = wave[j, WC_E2KH]
-        if e2kh > 0.0:
-            em = e2kh / ez  # e^{-k (z + 2h)}
-            fc = (ez + em) / (1.0 - e2kh)
-            fs = (ez - em) / (1.0 - e2kh)
-            fp = (ez + em) / (1.0 + e2kh)
-        else:
-            fc = fs = fp = ez
-        c, s = cs[j, 0], cs[j, 1]
-        uh = a * om * fc * c
-        duh = a * om * om * fc * s
-        u += uh * wave[j, WC_CX]
-        v += uh * wave[j, WC_CY]
-        w += a * om * fs * s
-        ax += duh * wave[j, WC_CX]
-        ay += duh * wave[j, WC_CY]
-        az -= a * om * om * fs * c
-        pd += a * fp * c
     return ramp * u, ramp * v, ramp * w, ramp * ax, ramp * ay, ramp * az, ramp * pd
 
 
@@ -342,14 +471,15 @@ def pressure_head(wave, wave_par, z0, eta, t, cs):
     n = int(wave_par[WP_N])
     if n == 0:
         return 0.0
-    zs = stretched_height(z0, eta, wave_par[WP_DEPTH])
-    pd = 0.0
-    for j in range(n):
-        ez = math.exp(wave[j, WC_K] * zs)
-        e2kh = wave[j, WC_E2KH]
-        fp = (ez + e2kh / ez) / (1.0 + e2kh) if e2kh > 0.0 else ez
-        pd += wave[j, WC_A] * fp * cs[j, 0]
-    return ramp_factor(t, wave_par) * pd
+    depth = wave_par[WP_DEPTH]
+    zs = stretched_height(z0, eta, depth)
+    return ramp_factor(t, wave_par) * _pressure_sum(wave, n, zs, not math.isinf(depth), cs)
+
+
+def phase_scratch(wave):
+    """The phase scratch ``cs`` (6, n_comp) the kernels take with the component table ``wave``
+    (N_WAVE_COL, n_comp): rows 0, 1 the cos and sin of each phase, rows 2-5 two step phasors."""
+    return np.zeros((6, max(wave.shape[1], 1)))
 
 
 @njit(cache=True)

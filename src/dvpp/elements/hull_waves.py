@@ -146,12 +146,12 @@ def pressure_loads(centres_b, areas_b, x, t, wave, wave_par, rho=1025.0, g=9.81)
     """
     from dvpp.core.frames import rotation_zyx
     from dvpp.core.layout import PHI, PSI, THETA, X0, Y0, Z0
-    from dvpp.core.waves import sea_at
+    from dvpp.core.waves import phase_scratch, sea_at
 
     r = np.zeros((3, 3))
     rotation_zyx(x[PHI], x[THETA], x[PSI], r)
     p0 = centres_b @ r.T + np.array([x[X0], x[Y0], x[Z0]])
-    cs = np.zeros((max(wave.shape[0], 1), 4))
+    cs = phase_scratch(wave)
     out = np.zeros(8)
     f = np.zeros(3)
     m = np.zeros(3)

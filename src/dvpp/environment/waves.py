@@ -147,33 +147,34 @@ def spreading_directions(s, n, rng, n_grid=2001):
 
 
 def pack_components(amp, omega, alpha, eps, depth=math.inf, g=9.81):
-    """The kernel's (n, N_WAVE_COL) component array from amplitudes [m], frequencies
-    [rad/s], propagation directions alpha [rad, R0] and phases [rad]."""
+    """The kernel's (N_WAVE_COL, n) component array (one column per component) from
+    amplitudes [m], frequencies [rad/s], propagation directions alpha [rad, R0] and phases
+    [rad]."""
     n = len(amp)
-    wave = np.zeros((n, N_WAVE_COL))
+    wave = np.zeros((N_WAVE_COL, n))
     for j in range(n):
         k = wave_number(omega[j], depth, g)
-        wave[j, WC_A] = amp[j]
-        wave[j, WC_OMEGA] = omega[j]
-        wave[j, WC_K] = k
-        wave[j, WC_CX] = math.cos(alpha[j])
-        wave[j, WC_CY] = math.sin(alpha[j])
-        wave[j, WC_EPS] = eps[j]
-        wave[j, WC_E2KH] = 0.0 if math.isinf(depth) else math.exp(-2.0 * k * depth)
+        wave[WC_A, j] = amp[j]
+        wave[WC_OMEGA, j] = omega[j]
+        wave[WC_K, j] = k
+        wave[WC_CX, j] = math.cos(alpha[j])
+        wave[WC_CY, j] = math.sin(alpha[j])
+        wave[WC_EPS, j] = eps[j]
+        wave[WC_E2KH, j] = 0.0 if math.isinf(depth) else math.exp(-2.0 * k * depth)
     return wave
 
 
 def wave_parameters(wave, n, depth=math.inf, ramp=0.0):
-    """The kernel's (N_WAVE_PAR,) parameter row for the first ``n`` rows of ``wave``."""
+    """The kernel's (N_WAVE_PAR,) parameter row for the first ``n`` columns of ``wave``."""
     par = np.zeros(N_WAVE_PAR)
     par[WP_DEPTH] = depth
     par[WP_RAMP] = ramp
     par[WP_N] = n
-    par[WP_AMAX] = float(np.abs(wave[:n, WC_A]).sum()) if n else 0.0
-    par[WP_SLOPE] = float(np.abs(wave[:n, WC_A] * wave[:n, WC_K]).sum()) if n else 0.0
-    par[WP_CURV] = float(np.abs(wave[:n, WC_A] * wave[:n, WC_K] ** 2).sum()) if n else 0.0
-    par[WP_RATE] = float(np.abs(wave[:n, WC_A] * wave[:n, WC_OMEGA]).sum()) if n else 0.0
-    par[WP_SEA] = sea_fingerprint(wave[:n], depth)
+    par[WP_AMAX] = float(np.abs(wave[WC_A, :n]).sum()) if n else 0.0
+    par[WP_SLOPE] = float(np.abs(wave[WC_A, :n] * wave[WC_K, :n]).sum()) if n else 0.0
+    par[WP_CURV] = float(np.abs(wave[WC_A, :n] * wave[WC_K, :n] ** 2).sum()) if n else 0.0
+    par[WP_RATE] = float(np.abs(wave[WC_A, :n] * wave[WC_OMEGA, :n]).sum()) if n else 0.0
+    par[WP_SEA] = sea_fingerprint(wave[:, :n].T, depth)
     return par
 
 
@@ -187,7 +188,7 @@ def sea_fingerprint(rows, depth):
 
 def calm_sea():
     """(wave, wave_par) of calm water: no component."""
-    wave = np.zeros((1, N_WAVE_COL))
+    wave = np.zeros((N_WAVE_COL, 1))
     return wave, wave_parameters(wave, 0)
 
 

@@ -13,7 +13,7 @@ import xarray as xr
 
 import dvpp
 from dvpp.core import layout as L
-from dvpp.core.waves import WP_N, sea_at
+from dvpp.core.waves import WP_N, phase_scratch, sea_at
 from dvpp.simulation.state import readable_states
 
 STATES = [
@@ -72,7 +72,7 @@ def wave_elevation_at_cg(model, t, x):
     out = np.zeros(len(t))
     if model.wave_par[WP_N] == 0.0:
         return out
-    cs = np.zeros((model.wave.shape[0], 2))
+    cs = phase_scratch(model.wave)
     sea = np.zeros(8)
     for i in range(len(t)):
         sea_at(model.wave, model.wave_par, x[i, L.X0], x[i, L.Y0], 0.0, t[i], cs, sea)
