@@ -43,10 +43,13 @@ The kinematics are evaluated in two passes so that each component costs one cos/
 horizontal gradients. With no component (``wave_par[WP_N] == 0``) nothing is evaluated and
 callers keep the calm-water path bit for bit.
 
-**Component loops.** Every loop over the components is a kernel of its own (``_phases``,
-``_advance``, ``_kinematic_sums``, ...) compiled with the LLVM fast-math flags ``reassoc`` and
-``contract`` (:data:`COMPONENT_FASTMATH`), on the structure-of-arrays table above: LLVM then
-evaluates four components per AVX2 instruction, keeping partial sums per lane. The two
+**Component loops.** Every loop over the components is written once (``_phases_loop``,
+``_advance_loop``, ``_kinematic_sums_loop``, ...) and, for seas of at least
+:data:`SIMD_MIN_COMPONENTS` components, called as a kernel of its own (``_phases``, ...)
+compiled with the LLVM fast-math flags ``reassoc`` and ``contract``
+(:data:`COMPONENT_FASTMATH`), on the structure-of-arrays table above: LLVM then evaluates four
+components per AVX2 instruction, keeping partial sums per lane; smaller seas (a regular wave)
+run the same loop inlined into the caller, without the flags. The two
 functions of a component, :func:`sin_cos` and :func:`exp_nonpositive`, are branch-free
 polynomials compiled on their own without those flags (their argument reductions must not be
 reassociated) and inlined by LLVM into the loops. So the sums differ from a sequential sum by
@@ -227,10 +230,14 @@ def surface_upper_bound(probe, i, wave_par, x0, y0, t):
 #: assumes away NaN or inf, so a NaN state still reaches the events (module doc).
 COMPONENT_FASTMATH = {"reassoc", "contract"}
 component_loop = hot_kernel(fastmath=COMPONENT_FASTMATH)
+#: Seas of fewer components are summed by the same loops inlined into the caller, without the
+#: flags: a call costs more than SIMD saves on a few components (a regular wave's run was 30 %
+#: slower through the called loops, docs/performance.md).
+SIMD_MIN_COMPONENTS = 8
 
 
-@component_loop
-def _phases(wave, n, x0, y0, t, cs):
+@njit(cache=True, error_model="numpy", inline="always")
+def _phases_loop(wave, n, x0, y0, t, cs):
     """cos, sin of each component's phase at (x0, y0, t) into cs rows 0, 1; returns sum A cos."""
     amp, om, k, cx, cy, eps = (wave[WC_A], wave[WC_OMEGA], wave[WC_K], wave[WC_CX],
                                wave[WC_CY], wave[WC_EPS])
@@ -245,7 +252,13 @@ def _phases(wave, n, x0, y0, t, cs):
 
 
 @component_loop
-def _step_phasors(wave, n, dx0, dy0, cs, slot):
+def _phases(wave, n, x0, y0, t, cs):
+    """:func:`_phases_loop` compiled with COMPONENT_FASTMATH (SIMD)."""
+    return _phases_loop(wave, n, x0, y0, t, cs)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _step_phasors_loop(wave, n, dx0, dy0, cs, slot):
     """The phasor e^{i k (dx0 cos alpha + dy0 sin alpha)} of each component's step into step
     slot ``slot`` (cs rows 2 + 2 slot, 3 + 2 slot)."""
     k, cx, cy = wave[WC_K], wave[WC_CX], wave[WC_CY]
@@ -257,7 +270,13 @@ def _step_phasors(wave, n, dx0, dy0, cs, slot):
 
 
 @component_loop
-def _advance(wave, n, cs, slot):
+def _step_phasors(wave, n, dx0, dy0, cs, slot):
+    """:func:`_step_phasors_loop` compiled with COMPONENT_FASTMATH (SIMD)."""
+    return _step_phasors_loop(wave, n, dx0, dy0, cs, slot)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _advance_loop(wave, n, cs, slot):
     """Multiply each component's phasor (cs rows 0, 1) by its step (slot ``slot``); returns
     sum A cos of the advanced phases."""
     amp = wave[WC_A]
@@ -275,7 +294,13 @@ def _advance(wave, n, cs, slot):
 
 
 @component_loop
-def _slope_sums(wave, n, cs):
+def _advance(wave, n, cs, slot):
+    """:func:`_advance_loop` compiled with COMPONENT_FASTMATH (SIMD)."""
+    return _advance_loop(wave, n, cs, slot)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _slope_sums_loop(wave, n, cs):
     """(sum A cos, sum -A k c_x sin, sum -A k c_y sin) at the phases in cs rows 0, 1."""
     amp, k, cx, cy = wave[WC_A], wave[WC_K], wave[WC_CX], wave[WC_CY]
     c_row, s_row = cs[0], cs[1]
@@ -289,7 +314,13 @@ def _slope_sums(wave, n, cs):
 
 
 @component_loop
-def _surface_sums(wave, n, cs):
+def _slope_sums(wave, n, cs):
+    """:func:`_slope_sums_loop` compiled with COMPONENT_FASTMATH (SIMD)."""
+    return _slope_sums_loop(wave, n, cs)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _surface_sums_loop(wave, n, cs):
     """(eta, eta_t, eta_x, eta_y, eta_tx, eta_ty) without the ramp at the phases in cs rows 0, 1
     (:func:`surface_step`)."""
     amp, om, k, cx, cy = wave[WC_A], wave[WC_OMEGA], wave[WC_K], wave[WC_CX], wave[WC_CY]
@@ -309,7 +340,13 @@ def _surface_sums(wave, n, cs):
 
 
 @component_loop
-def _kinematic_sums(wave, n, zs, finite_depth, cs):
+def _surface_sums(wave, n, cs):
+    """:func:`_surface_sums_loop` compiled with COMPONENT_FASTMATH (SIMD)."""
+    return _surface_sums_loop(wave, n, cs)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _kinematic_sums_loop(wave, n, zs, finite_depth, cs):
     """(u, v, w, ax, ay, az, p_d / (rho g)) without the ramp at the stretched height zs [m]
     and the phases in cs rows 0, 1 (:func:`kinematics`)."""
     amp, om, k, cx, cy, e2kh = (wave[WC_A], wave[WC_OMEGA], wave[WC_K], wave[WC_CX],
@@ -352,7 +389,13 @@ def _kinematic_sums(wave, n, zs, finite_depth, cs):
 
 
 @component_loop
-def _pressure_sum(wave, n, zs, finite_depth, cs):
+def _kinematic_sums(wave, n, zs, finite_depth, cs):
+    """:func:`_kinematic_sums_loop` compiled with COMPONENT_FASTMATH (SIMD)."""
+    return _kinematic_sums_loop(wave, n, zs, finite_depth, cs)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _pressure_sum_loop(wave, n, zs, finite_depth, cs):
     """p_D / (rho g) [m] without the ramp at the stretched height zs [m] (:func:`pressure_head`)."""
     amp, k, e2kh, c_row = wave[WC_A], wave[WC_K], wave[WC_E2KH], cs[0]
     pd = 0.0
@@ -366,6 +409,12 @@ def _pressure_sum(wave, n, zs, finite_depth, cs):
     return pd
 
 
+@component_loop
+def _pressure_sum(wave, n, zs, finite_depth, cs):
+    """:func:`_pressure_sum_loop` compiled with COMPONENT_FASTMATH (SIMD)."""
+    return _pressure_sum_loop(wave, n, zs, finite_depth, cs)
+
+
 @njit(cache=True, error_model="numpy", inline="always")
 def elevation(wave, wave_par, x0, y0, t, cs):
     """Surface elevation eta [m] at (x0, y0) [m, R0] and time t [s]; cos/sin of each
@@ -373,6 +422,8 @@ def elevation(wave, wave_par, x0, y0, t, cs):
     n = int(wave_par[WP_N])
     if n == 0:
         return 0.0
+    if n < SIMD_MIN_COMPONENTS:
+        return ramp_factor(t, wave_par) * _phases_loop(wave, n, x0, y0, t, cs)
     return ramp_factor(t, wave_par) * _phases(wave, n, x0, y0, t, cs)
 
 
@@ -387,6 +438,11 @@ def advance_phases(wave, wave_par, dx0, dy0, cs, same_step):
     if math.isnan(dx0):
         return
     n = int(wave_par[WP_N])
+    if n < SIMD_MIN_COMPONENTS:
+        if not same_step:
+            _step_phasors_loop(wave, n, dx0, dy0, cs, 0)
+        _advance_loop(wave, n, cs, 0)
+        return
     if not same_step:
         _step_phasors(wave, n, dx0, dy0, cs, 0)
     _advance(wave, n, cs, 0)
@@ -399,6 +455,10 @@ def elevation_step(wave, wave_par, dx0, dy0, t, cs, same_step, slot=0):
     such as the strips of one panel or the stations of one hull, cost one complex
     multiplication per component instead of a cos/sin pair."""
     n = int(wave_par[WP_N])
+    if n < SIMD_MIN_COMPONENTS:
+        if not same_step:
+            _step_phasors_loop(wave, n, dx0, dy0, cs, slot)
+        return ramp_factor(t, wave_par) * _advance_loop(wave, n, cs, slot)
     if not same_step:
         _step_phasors(wave, n, dx0, dy0, cs, slot)
     return ramp_factor(t, wave_par) * _advance(wave, n, cs, slot)
@@ -412,7 +472,10 @@ def elevation_slope_step(wave, wave_par, dx0, dy0, t, cs, same_step):
     :func:`elevation` has just put in ``cs``, as in :func:`surface_step`."""
     n = int(wave_par[WP_N])
     advance_phases(wave, wave_par, dx0, dy0, cs, same_step)
-    eta, eta_x, eta_y = _slope_sums(wave, n, cs)
+    if n < SIMD_MIN_COMPONENTS:
+        eta, eta_x, eta_y = _slope_sums_loop(wave, n, cs)
+    else:
+        eta, eta_x, eta_y = _slope_sums(wave, n, cs)
     ramp = ramp_factor(t, wave_par)
     return ramp * eta, ramp * eta_x, ramp * eta_y
 
@@ -430,7 +493,10 @@ def surface_step(wave, wave_par, dx0, dy0, t, cs, same_step):
     """
     n = int(wave_par[WP_N])
     advance_phases(wave, wave_par, dx0, dy0, cs, same_step)
-    eta, eta_t, eta_x, eta_y, eta_tx, eta_ty = _surface_sums(wave, n, cs)
+    if n < SIMD_MIN_COMPONENTS:
+        eta, eta_t, eta_x, eta_y, eta_tx, eta_ty = _surface_sums_loop(wave, n, cs)
+    else:
+        eta, eta_t, eta_x, eta_y, eta_tx, eta_ty = _surface_sums(wave, n, cs)
     ramp = ramp_factor(t, wave_par)
     return (ramp * eta, ramp * eta_t, ramp * eta_x, ramp * eta_y, ramp * eta_tx,
             ramp * eta_ty)
@@ -459,7 +525,11 @@ def kinematics(wave, wave_par, z0, eta, t, cs):
         return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
     depth = wave_par[WP_DEPTH]
     zs = stretched_height(z0, eta, depth)
-    u, v, w, ax, ay, az, pd = _kinematic_sums(wave, n, zs, not math.isinf(depth), cs)
+    finite = not math.isinf(depth)
+    if n < SIMD_MIN_COMPONENTS:
+        u, v, w, ax, ay, az, pd = _kinematic_sums_loop(wave, n, zs, finite, cs)
+    else:
+        u, v, w, ax, ay, az, pd = _kinematic_sums(wave, n, zs, finite, cs)
     ramp = ramp_factor(t, wave_par)
     return ramp * u, ramp * v, ramp * w, ramp * ax, ramp * ay, ramp * az, ramp * pd
 
@@ -473,7 +543,10 @@ def pressure_head(wave, wave_par, z0, eta, t, cs):
         return 0.0
     depth = wave_par[WP_DEPTH]
     zs = stretched_height(z0, eta, depth)
-    return ramp_factor(t, wave_par) * _pressure_sum(wave, n, zs, not math.isinf(depth), cs)
+    finite = not math.isinf(depth)
+    if n < SIMD_MIN_COMPONENTS:
+        return ramp_factor(t, wave_par) * _pressure_sum_loop(wave, n, zs, finite, cs)
+    return ramp_factor(t, wave_par) * _pressure_sum(wave, n, zs, finite, cs)
 
 
 def phase_scratch(wave):
