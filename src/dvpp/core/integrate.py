@@ -106,7 +106,7 @@ def integrate(x_init, t0, n_steps, dt, record_every, model, scr,
     pitchpole = model.body[B_PITCHPOLE]
     record(runtime_value(0), t0, x, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag,
            rec_ctrl)
-    j = 1
+    j = runtime_value(1)  # a literal 1 would compile a second ``record`` for Literal[int](1)
     status = ST_OK
     t = t0
     for step in range(n_steps):
