@@ -267,3 +267,30 @@ def test_exp_nonpositive_against_libm():
     edges = -np.arange(0, 60) * math.log(2.0) - 0.5 * math.log(2.0)
     assert worst_ulps(np.concatenate([[0.0, -0.0], edges, np.nextafter(edges, 0.0)])) <= 1.0
     assert abs(exp_nonpositive(-1000.0) - math.exp(EXP_FLOOR)) <= np.spacing(math.exp(EXP_FLOOR))
+
+
+@pytest.mark.parametrize("depth", [math.inf, 25.0])
+def test_simd_and_inlined_component_loops_agree(depth):
+    """A sea of 7 components runs the inlined loops, the same 7 plus one of zero amplitude the
+    SIMD kernels (dvpp.core.waves, SIMD_MIN_COMPONENTS = 8): the elevation, kinematics and
+    pressure agree to round-off. The phases here reach 1e4 rad, and the SIMD kernels form them
+    with fused multiply-adds: they differ by about an ulp of the phase (2e-12 rad), hence
+    1e-11 of the sums of magnitudes."""
+    from dvpp.core.waves import SIMD_MIN_COMPONENTS
+
+    rng = np.random.default_rng(9)
+    n = SIMD_MIN_COMPONENTS - 1
+    amp, omega = rng.uniform(0.1, 0.6, n), rng.uniform(0.4, 2.0, n)
+    alpha, eps = rng.uniform(-3.0, 3.0, n), rng.uniform(0.0, 6.3, n)
+    small = pack_components(amp, omega, alpha, eps, depth, G)
+    large = pack_components(np.append(amp, 0.0), np.append(omega, 1.0), np.append(alpha, 0.0),
+                            np.append(eps, 0.0), depth, G)
+    par_s, par_l = wave_parameters(small, n, depth), wave_parameters(large, n + 1, depth)
+    out_s, out_l = np.zeros(8), np.zeros(8)
+    scale = np.array([1.0] + [2.0 * 9.81] * 6 + [1.0]) * amp.sum()  # |eta|, |u|, |a| bounds
+    for _ in range(200):
+        x0, y0 = rng.uniform(-3000.0, 3000.0, 2)
+        z0, t = rng.uniform(-6.0, 0.5), rng.uniform(0.0, 3000.0)
+        sea_at(small, par_s, x0, y0, z0, t, phase_scratch(small), out_s)
+        sea_at(large, par_l, x0, y0, z0, t, phase_scratch(large), out_l)
+        assert np.all(np.abs(out_s - out_l) <= 1e-11 * scale), (out_s, out_l)

@@ -231,8 +231,8 @@ def surface_upper_bound(probe, i, wave_par, x0, y0, t):
 COMPONENT_FASTMATH = {"reassoc", "contract"}
 component_loop = hot_kernel(fastmath=COMPONENT_FASTMATH)
 #: Seas of fewer components are summed by the same loops inlined into the caller, without the
-#: flags: a call costs more than SIMD saves on a few components (a regular wave's run was 30 %
-#: slower through the called loops, docs/performance.md).
+#: flags: a call costs more than SIMD saves on a few components (one component: a point's
+#: elevation, kinematics and step 223 ns through the calls, 107 ns inlined, docs/performance.md).
 SIMD_MIN_COMPONENTS = 8
 
 
