@@ -72,3 +72,37 @@ def test_every_state_is_classified_and_assessed(ultime32):
     slowest = min(states, key=lambda s: s.quantities["boat_speed"])
     assert "central" in slowest.hulls_in_water and slowest.branch != "flying"
     assert all(math.isfinite(s.foil_borne_fraction) for s in states)
+
+
+def test_a_stalled_least_squares_run_is_stopped_and_a_converging_one_is_not():
+    """dvpp.equilibrium.problem._StallStop: with scipy's least_squares on Rosenbrock's residuals
+    (a root at (1, 1), 20-odd trf iterations from (-1.2, 1)) the run converges as without it;
+    fed a residual history, it stops (StopIteration) exactly when the best residual has not
+    halved over STALL_ITERATIONS iterations, and never while it keeps halving."""
+    from types import SimpleNamespace
+
+    from scipy.optimize import least_squares
+
+    from dvpp.equilibrium.problem import STALL_ITERATIONS, _StallStop
+
+    def rosenbrock(u):
+        return np.array([10.0 * (u[1] - u[0] ** 2), 1.0 - u[0]])
+
+    sol = least_squares(rosenbrock, [-1.2, 1.0], xtol=1e-14, ftol=1e-14, gtol=1e-14,
+                        callback=_StallStop())
+    assert sol.status > 0 and np.allclose(sol.x, [1.0, 1.0], atol=1e-10)
+
+    def feed(history):
+        stop = _StallStop()
+        for i, err in enumerate(history):
+            try:
+                stop(SimpleNamespace(fun=np.array([err, -0.5 * err])))
+            except StopIteration:
+                return i
+        return None
+
+    assert feed([0.3] * 100) == STALL_ITERATIONS  # a flat residual: stopped
+    assert feed([0.3 * 0.96 ** i for i in range(100)]) is not None  # 0.96^15 = 0.54: too slow
+    assert feed([0.3 * 0.9 ** i for i in range(100)]) is None  # halves within 7 steps
+    # a plateau shorter than STALL_ITERATIONS, then convergence: not stopped
+    assert feed([0.3] * (STALL_ITERATIONS - 1) + [0.3 * 0.5 ** i for i in range(30)]) is None

@@ -204,11 +204,12 @@ class SteadyProblem:
 
         A run whose best residual has not halved over its last ``STALL_ITERATIONS`` iterations
         is stopped (:class:`_StallStop`): it has settled on a local minimum of the residual's
-        norm with no equilibrium there. On ultime32's TWS x TWA grid (tests/validation/
-        test_equilibrium_grid.py) every run that reached ``RESIDUAL_TOL`` did so within 25
-        iterations and none would have been stopped, while the stalled runs went on for
-        hundreds of iterations, 97 % of the solver's work (docs/performance.md, "Equilibrium
-        solver: stalled starts").
+        norm with no equilibrium there. On ultime32 (histories of 112 converging runs at 12
+        and 30 kn) every run that reached ``RESIDUAL_TOL`` did so within 25 iterations, while
+        the stalled runs went on for hundreds, 97 % of the solver's work; over the whole
+        TWS x TWA grid of tests/validation/test_equilibrium_grid.py the chosen states are the
+        same, bit for bit, with and without the rule (docs/performance.md, "Equilibrium
+        solver: stalled starts stopped").
         """
         self.fixed = {n: start[n] for n in ("boat_speed", "leeway", "z0", "heel", "trim")}
         u0 = np.array([start[n] for n in self.names])
