@@ -540,14 +540,7 @@ def main():
     try:
         app(prog_name="dvpp")
     except interrupt.Interrupted as exc:
-        interrupted_at_start(exc)
-
-
-def interrupted_at_start(exc):
-    """One line and exit code 128 + signal for a signal before any result exists."""
-    from dvpp import interrupt
-
-    interrupt.exit_before_any_result(exc)
+        interrupt.exit_before_any_result(exc)
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -52,9 +52,10 @@ components per AVX2 instruction, keeping partial sums per lane; smaller seas (a 
 run the same loop inlined into the caller, without the flags. The two
 functions of a component, :func:`sin_cos` and :func:`exp_nonpositive`, are branch-free
 polynomials compiled on their own without those flags (their argument reductions must not be
-reassociated) and inlined by LLVM into the loops. So the sums differ from a sequential sum by
-rounding only (a few 1e-16 relative), the same on every call for the same arguments, and the
-loops are about 2-5 times faster (docs/performance.md, "Waves: component loops in SIMD").
+reassociated) and inlined by LLVM into the loops. So the values differ from the sequential
+loops' by rounding only, the same on every call for the same arguments: the partial sums by
+a few 1e-16 relative, and each phase, formed with fused multiply-adds, by about an ulp of
+itself (2e-12 rad at 1e4 rad, tested). The loops are about 2-5 times faster (docs/performance.md, "Waves: component loops in SIMD").
 
 **Probes: proving a point dry without evaluating the sea.** A probe row (``PR_*``) keeps the
 last exact elevation of one point of an element: the sea's fingerprint, the time t1 [s], the
