@@ -51,8 +51,9 @@ compiled with the LLVM fast-math flags ``reassoc`` and ``contract``
 components per AVX2 instruction, keeping partial sums per lane; smaller seas (a regular wave)
 run the same loop inlined into the caller, without the flags. The two
 functions of a component, :func:`sin_cos` and :func:`exp_nonpositive`, are branch-free
-polynomials compiled on their own without those flags (their argument reductions must not be
-reassociated) and inlined by LLVM into the loops. So the values differ from the sequential
+polynomials compiled on their own with fused multiply-adds but without reassociation
+(:data:`FUNCTION_FASTMATH`: their two-part argument reductions must not be reassociated) and
+inlined by LLVM into the loops. So the values differ from the sequential
 loops' by rounding only, the same on every call for the same arguments: the partial sums by
 a few 1e-16 relative, and each phase, formed with fused multiply-adds, by about an ulp of
 itself (2e-12 rad at 1e4 rad, tested). The loops are about 2-5 times faster (docs/performance.md, "Waves: component loops in SIMD").
@@ -91,6 +92,11 @@ S4, S5, S6 = 2.75573137070700676789e-06, -2.50507602534068634195e-08, 1.58969099
 C1, C2, C3 = 4.16666666666666019037e-02, -1.38888888888741095749e-03, 2.48015872894767294178e-05
 C4, C5, C6 = -2.75573143513906633035e-07, 2.08757232129817482790e-09, -1.13596475577881948265e-11
 
+#: LLVM fast-math flags of :func:`sin_cos` and :func:`exp_nonpositive`: fused multiply-adds
+#: only (each a*b + c rounded once), never reassociation, which would undo the two-part
+#: argument reductions
+FUNCTION_FASTMATH = {"contract"}
+
 WC_A, WC_OMEGA, WC_K, WC_CX, WC_CY, WC_EPS, WC_E2KH = 0, 1, 2, 3, 4, 5, 6
 N_WAVE_COL = 7
 WP_DEPTH, WP_RAMP, WP_N = 0, 1, 2
@@ -104,13 +110,14 @@ N_WAVE_PAR = 8
 STEP_TOL = 1e-9
 
 
-@hot_kernel
+@hot_kernel(fastmath=FUNCTION_FASTMATH)
 def sin_cos(x):
     """(sin x, cos x) [-] of a phase x [rad]: Cody-Waite reduction to [-pi/4, pi/4] and
     fdlibm's polynomial kernels. Within 2.3e-16 of libm's sin and cos for |x| up to 1e6 (tested),
     and 2.7x faster than the two libm calls (9.7 against 26 ns here: one reduction for both,
-    no branches, docs/performance.md). Compiled on its own without fast-math flags (see
-    "Component loops"), so that no reassociation touches the two-part reduction."""
+    no branches, docs/performance.md). Compiled on its own with fused multiply-adds only
+    (FUNCTION_FASTMATH, see "Component loops"), so that no reassociation touches the two-part
+    reduction."""
     fn = np.floor(x * TWO_OVER_PI + 0.5)  # np.floor stays in floating point (math.floor: int)
     r = (x - fn * PIO2_1) - fn * PIO2_1T
     z = r * r
@@ -141,6 +148,18 @@ def _float_from_bits(typingctx, bits):
     return types.float64(types.int64), codegen
 
 
+@intrinsic
+def _bits_from_float(typingctx, value):
+    """The int64 bit pattern of the float64 ``value`` (an LLVM bitcast)."""
+    if value != types.float64:
+        return None
+
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], context.get_value_type(types.int64))
+
+    return types.int64(types.float64), codegen
+
+
 LOG2_E = 1.4426950408889634
 LN2_HI, LN2_LO = 6.93147180369123816490e-01, 1.90821492927058770002e-10  # fdlibm's ln 2
 #: 1 / n! for n = 2..13: the Taylor polynomial of e^r on |r| <= ln 2 / 2 (remainder < 1e-16)
@@ -149,19 +168,27 @@ E7, E8, E9, E10 = 1 / 5040, 1 / 40320, 1 / 362880, 1 / 3628800
 E11, E12, E13 = 1 / 39916800, 1 / 479001600, 1 / 6227020800
 #: [-] below this e^x is taken as e^EXP_FLOOR (3e-308, the smallest normal double's order)
 EXP_FLOOR = -708.0
+#: 1.5 * 2^52: y + SHIFTER rounds y to the nearest integer n (|y| < 2^51), which then sits in
+#: the low bits of the sum's bit pattern, bits(SHIFTER) + n
+SHIFTER = 6755399441055744.0
+SHIFTER_BITS = 0x4338000000000000
 
 
-@hot_kernel
+@hot_kernel(fastmath=FUNCTION_FASTMATH)
 def exp_nonpositive(x):
     """e^x [-] for x <= 0 (the depth factors e^{k z}, z <= 0): Cody-Waite reduction
     x = n ln 2 + r, the Taylor polynomial of e^r to degree 13, and 2^n put in the exponent
     bits. Within 1 ulp of libm's exp on [-700, 0] (tested) and, unlike the libm call,
     vectorised by LLVM inside the component loops (4 components per instruction with AVX2,
     docs/performance.md). Below EXP_FLOOR it returns e^EXP_FLOOR, 3e-308 instead of the
-    subnormals or 0: a depth factor that small weighs nothing in any sum. Compiled without
-    fast-math flags, as :func:`sin_cos`."""
+    subnormals or 0: a depth factor that small weighs nothing in any sum. Compiled with
+    fused multiply-adds only, as :func:`sin_cos`."""
     x = max(x, EXP_FLOOR)
-    fn = np.floor(x * LOG2_E + 0.5)
+    # n = round(x / ln 2) by the shifter, not by a float -> int conversion: AVX2 has no
+    # vector one, and the four scalar conversions and shuffles per vector it took were about
+    # a tenth of the kinematics loop's time (docs/performance.md)
+    shifted = x * LOG2_E + SHIFTER
+    fn = shifted - SHIFTER
     r = (x - fn * LN2_HI) - fn * LN2_LO
     p = E12 + r * E13
     p = E11 + r * p
@@ -176,7 +203,7 @@ def exp_nonpositive(x):
     p = E2 + r * p
     p = 1.0 + r * p
     p = 1.0 + r * p
-    return p * _float_from_bits((np.int64(fn) + 1023) << 52)
+    return p * _float_from_bits((_bits_from_float(shifted) - SHIFTER_BITS + 1023) << 52)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
