@@ -219,7 +219,7 @@ def test_dry_hull_screening_in_an_irregular_sea_never_skips_a_wet_hull(ultime32)
     1e300: every section exact), and the screening does skip the hulls that are clear and
     the dry sections of the others (so it can be checked at all); the curvature bound skips
     more hulls than the slope bound alone."""
-    from dvpp.core.planing_hull import screen_windows
+    from dvpp.core.planing_hull import node_stride, screen_windows
     from dvpp.core.waves import WP_CURV, WP_SLOPE
     from dvpp.run import load_case
 
@@ -254,14 +254,15 @@ def test_dry_hull_screening_in_an_irregular_sea_never_skips_a_wet_hull(ultime32)
             n = int(model.hull_par[h, H_NPS])
             exact = np.zeros(n)
             probe = make_scratch(model).plan_probe
+            margin = node_stride(h, model.plan_sec, n, model.wave_par)[1]
             n_maybe = screen_windows(h, x, r, model.plan_sec, n, t, model.wave, model.wave_par,
-                                     make_scratch(model).wave_cs, exact, probe, 0)
+                                     make_scratch(model).wave_cs, exact, probe, 0, margin)
             n_skipped += n_maybe == 0
             if outs[0][0]:
                 n_sections_skipped += np.count_nonzero(exact == 0.0)
             n_skipped_slope_only += screen_windows(h, x, r, model.plan_sec, n, t, model.wave,
                                                    par_slope_only, make_scratch(model).wave_cs,
-                                                   exact, probe, 0) == 0
+                                                   exact, probe, 0, margin) == 0
     print(f"wet {n_wet}, skipped {n_skipped} (slope bound alone {n_skipped_slope_only}), "
           f"dry sections skipped on wet hulls {n_sections_skipped}")
     assert n_wet > 20 and n_skipped > 100
@@ -270,14 +271,17 @@ def test_dry_hull_screening_in_an_irregular_sea_never_skips_a_wet_hull(ultime32)
 
 
 def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ultime32):
-    """In waves hull_planing evaluates the surface on the keel's chord line and moves eta and
-    d eta/dt to each keel point's horizontal position o by their gradients (module doc of
+    """In waves hull_planing evaluates the surface on the keel's chord line, at nodes every
+    node_stride sections with cubic Hermite interpolation between them, and moves eta and
+    d eta/dt to each keel point's horizontal position o by their slopes (module doc of
     dvpp.core.planing_hull). Against the sea summed here with numpy at the keel points
     themselves (theta = k (x cos a + y sin a) - omega t + eps, ramp 1), over 300 states of
     ultime32 in the JONSWAP sea of scenarios/jonswap.yaml (heel up to 10 deg, trim -6 to 3 deg),
     zeta and zeta_dot agree within Taylor's remainder of the first-order move,
-    1/2 sum(A k^2) |o|^2 and 1/2 sum(A omega k^2) |o|^2, plus 1e-10 of round-off (the phases
-    advance by 128 complex multiplications; measured up to 1.4e-12)."""
+    1/2 sum(A k^2) |o|^2 and 1/2 sum(A omega k^2) |o|^2, plus the interpolation's bounds
+    (node_stride: Hermite's remainder, (s ds)^4 / 384 times the fourth derivatives' bounds),
+    plus 1e-10 of round-off (the phases advance by up to 128 complex multiplications)."""
+    from dvpp.core.planing_hull import node_stride
     from dvpp.core.waves import WC_A, WC_CX, WC_CY, WC_EPS, WC_K, WC_OMEGA, WP_CURV, WP_SLOPE
     from dvpp.run import load_case
 
@@ -325,11 +329,103 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
             rz_line = sec[0, PS_Z] + (sec[-1, PS_Z] - sec[0, PS_Z]) * (
                 (sec[:, PS_X] - sec[0, PS_X]) / (sec[-1, PS_X] - sec[0, PS_X]))
             o2 = (sec[:, PS_Z] - rz_line) ** 2 * (r[0, 2] ** 2 + r[1, 2] ** 2)
+            stride, eta_bound, rate_bound = node_stride(h, model.plan_sec, n, model.wave_par)
+            assert stride == 4  # 1 m between nodes in this sea (test_node_stride)
             err = np.abs(scr.plan_z[0, :n] - zeta)
-            assert np.all(err <= curv_eta * o2 + 1e-10)
-            assert np.all(np.abs(scr.plan_z[1, :n] - zeta_dot) <= curv_rate * o2 + 1e-10)
+            assert np.all(err <= curv_eta * o2 + eta_bound + 1e-10)
+            assert np.all(np.abs(scr.plan_z[1, :n] - zeta_dot)
+                          <= curv_rate * o2 + rate_bound + 1e-10)
             worst = max(worst, err.max())
             n_checked += 1
     assert n_checked > 100
     print(f"worst zeta error {worst:.2e} m")
     assert 0.0 < worst < 1e-3  # the documented "a few 1e-4 m" (module doc)
+
+
+def test_node_stride_interpolation_against_every_section_summed(ultime32):
+    """dvpp.core.planing_hull.node_stride and keel_surface: the sea summed at nodes every
+    s sections and interpolated (cubic Hermite) between them, against the same pass with
+    every section a node (s = 1, forced by an infinite sum(A k^4)), with the screening off in
+    both, over 300 states of ultime32 in the JONSWAP sea of scenarios/jonswap.yaml.
+
+    - The stride and its bounds are Hermite's remainder (h^4 / 384 max |f''''|, e.g.
+      de Boor, A Practical Guide to Splines, 2001, ch. II) with the fourth derivatives bounded
+      by the sea's sums, recomputed here with numpy: s = 4 (1 m between nodes) in this sea,
+      8 (the most) in the long regular wave of scenarios/head_seas.yaml, 1 in a sea 10^4
+      times steeper in k^4.
+    - zeta and zeta_dot differ by at most those bounds (0.8 mm and 2.8 mm/s here), by
+      round-off at the nodes, and by something at the sections between them (the
+      interpolation is really used)."""
+    from dvpp.core.planing_hull import MAX_NODE_STRIDE, NODE_TOL_ETA, node_stride
+    from dvpp.core.waves import (WC_A, WC_K, WC_OMEGA, WP_CURV, WP_K4, WP_K5, WP_SLOPE)
+    from dvpp.run import load_case
+
+    repo = Path(__file__).resolve().parents[2]
+    _, sc = load_case(repo / "boats" / "ultime32.yaml", repo / "scenarios" / "jonswap.yaml")
+    model = build_model(ultime32, sc).model
+    wave = model.wave
+    amp, k, om = wave[WC_A], wave[WC_K], wave[WC_OMEGA]
+    bounds = {}
+    for h in range(model.hull_par.shape[0]):
+        n = int(model.hull_par[h, H_NPS])
+        sec = model.plan_sec[h, :n]
+        line = sec[0, PS_Z] + (sec[-1, PS_Z] - sec[0, PS_Z]) * (
+            (sec[:, PS_X] - sec[0, PS_X]) / (sec[-1, PS_X] - sec[0, PS_X]))
+        off_max = np.abs(sec[:, PS_Z] - line).max()
+        ds = math.hypot(sec[-1, PS_X] - sec[0, PS_X], sec[-1, PS_Z] - sec[0, PS_Z]) / (n - 1)
+        length4 = (4 * ds) ** 4 / 384.0
+        expected = (length4 * np.sum(amp * (k ** 4 + off_max * k ** 5)),
+                    length4 * np.sum(amp * om * (k ** 4 + off_max * k ** 5)))
+        stride, eta_bound, rate_bound = node_stride(h, model.plan_sec, n, model.wave_par)
+        assert stride == 4
+        np.testing.assert_allclose((eta_bound, rate_bound), expected, rtol=1e-12)
+        assert eta_bound <= NODE_TOL_ETA
+        steep = model.wave_par.copy()
+        steep[WP_K4] *= 1e4
+        assert node_stride(h, model.plan_sec, n, steep) == (1, 0.0, 0.0)
+        bounds[h] = (eta_bound, rate_bound)
+    _, head = load_case(repo / "boats" / "ultime32.yaml", repo / "scenarios" / "head_seas.yaml")
+    head_model = build_model(ultime32, head).model
+    n0 = int(head_model.hull_par[0, H_NPS])
+    assert node_stride(0, head_model.plan_sec, n0, head_model.wave_par)[0] == MAX_NODE_STRIDE
+
+    par_nodes = model.wave_par.copy()  # the screening off: every section gets the exact pass
+    par_nodes[WP_SLOPE] = par_nodes[WP_CURV] = 1e300
+    par_every = par_nodes.copy()
+    par_every[WP_K4] = par_every[WP_K5] = math.inf  # every section a node
+    rng = np.random.default_rng(5)
+    worst = np.zeros(2)
+    worst_node = 0.0
+    n_checked = 0
+    for _ in range(300):
+        x, r = touchdown_state(model, immersion=rng.uniform(-0.5, 0.5),
+                               trim_deg=rng.uniform(-6.0, 3.0))
+        heel = math.radians(rng.uniform(-10.0, 10.0))
+        x[3] = heel
+        rotation_zyx(heel, x[THETA], 0.0, r)
+        x[X0] = rng.uniform(-200.0, 200.0)
+        x[W + 1] = rng.uniform(-0.2, 0.2)
+        t = rng.uniform(20.0, 300.0)
+        for h in range(model.hull_par.shape[0]):
+            n = int(model.hull_par[h, H_NPS])
+            z = []
+            for par in (par_nodes, par_every):
+                scr = make_scratch(model)
+                scr.plan_z[:] = np.nan
+                hull_planing(h, x, r, model.hull_par, model.plan_sec, 1025.0, t, model.wave,
+                             par, scr.wave_cs, scr.plan_z[0], scr.plan_z[1], scr.plan_work,
+                             scr.plan_out, np.zeros(6), np.zeros((6, 6)), scr.plan_probe)
+                z.append(scr.plan_z[:, :n].copy())
+            if np.isnan(z[0][0, 0]):
+                continue  # out of reach of the sum of the amplitudes: no exact pass
+            diff = np.abs(z[0] - z[1])
+            assert np.all(diff[0] <= bounds[h][0] + 1e-10)
+            assert np.all(diff[1] <= bounds[h][1] + 1e-10)
+            nodes = np.r_[np.arange(0, n, 4), n - 1]
+            worst_node = max(worst_node, diff[:, nodes].max())
+            worst = np.maximum(worst, diff.max(axis=1))
+            n_checked += 1
+    print(f"worst zeta {worst[0]:.2e} m, zeta_dot {worst[1]:.2e} m/s, at nodes {worst_node:.1e}")
+    assert n_checked > 100
+    assert worst_node < 1e-10
+    assert worst[0] > 1e-6 and worst[1] > 1e-6

@@ -36,15 +36,22 @@ bit for bit). Before all that, the probes the last screening left (one per windo
 the whole hull dry without evaluating the sea (:func:`proved_dry`, dvpp.core.waves "Probes"):
 a flying hull is screened once per tens of evaluations.
 
-In waves the surface is evaluated at the sections' points on the keel's chord line (the
-straight line through the bow and transom keel points, in Rb), which are equally spaced, so that
-each section costs one complex multiplication per component instead of a cos/sin pair
-(dvpp.core.waves.surface_step), and eta, d eta/dt are moved from there to the keel point's
-horizontal position, off * zb_h (off the keel's height above its chord line, zb_h the
-horizontal part of zb), by their gradients: exact to first order in the offset, the remainder
-at most 1/2 sum(A k^2) |off zb_h|^2 in eta and 1/2 sum(A omega k^2) |off zb_h|^2 in d eta/dt
-(a few 1e-4 m for ultime32's 0.6 m of rocker at 5 deg of trim in the JONSWAP sea of
-scenarios/jonswap.yaml; tested).
+In waves the surface is evaluated on the keel's chord line (the straight line through the
+bow and transom keel points, in Rb) and moved from there to each keel point's horizontal
+position, off * zb_h (off the keel's height above its chord line, zb_h the horizontal part of
+zb), by its slope: exact to first order in the offset, the remainder at most
+1/2 sum(A k^2) |off zb_h|^2 in eta and 1/2 sum(A omega k^2) |off zb_h|^2 in d eta/dt. Along
+the line the sea is summed only at nodes every few sections (:func:`keel_surface`), equally
+spaced, so that a node costs one complex multiplication per component instead of a cos/sin
+pair (dvpp.core.waves.surface_node); between nodes eta, d eta/dt and their slopes along zb_h
+are cubic Hermite interpolants from their values and derivatives along the line at the two
+nodes. The stride (:func:`node_stride`) is the largest, up to 8 sections, whose bound on
+Hermite's remainder is within 1 mm on eta and 1 cm/s on d eta/dt; 4 sections (1 m) in the
+JONSWAP sea of scenarios/jonswap.yaml, whose shortest component is 4.9 m long, for a bound of
+0.8 mm and 2.8 mm/s. Both approximations together were at most 0.46 mm over 300 states of
+ultime32 in that sea (0.6 m of rocker, up to 10 deg of heel; tested), well inside the 2D+t
+model's own approximation of taking zeta vertically. The screening's bounds and the probes'
+proof carry both remainders, so they never skip a section the exact pass would find wet.
 
 Simplifications are those of dvpp.core.planing (docs/models.md "Planing"); in addition the
 sections' zeta is taken vertically (the keel normal to first order in heel and trim), the ramp's
@@ -59,9 +66,9 @@ from .frames import earth_xy
 from .jit import hot_kernel
 from .layout import H_KW, H_NPS, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, Z0
 from .planing import PL_A33, PL_A35, PL_A55, PL_FZ, PL_MY, planing_loads, section_immersion
-from .waves import (STEP_TOL, WP_AMAX, WP_CURV, WP_N, WP_SLOPE, advance_phases, elevation,
-                    elevation_slope_step, probe_store, ramp_factor, surface_step,
-                    surface_upper_bound)
+from .waves import (STEP_TOL, WP_AMAX, WP_CURV, WP_K4, WP_K5, WP_N, WP_RATE_K4, WP_RATE_K5,
+                    WP_SLOPE, advance_phases, elevation, elevation_slope_step, probe_store,
+                    ramp_factor, surface_node, surface_upper_bound)
 
 
 #: sections per window of the dry-hull screening (:func:`screen_windows`)
@@ -76,6 +83,51 @@ HALO = 2
 SCREENED_ZETA = -1.0
 
 
+#: the most sections between two nodes of the keel-line surface (:func:`node_stride`)
+MAX_NODE_STRIDE = 8
+#: [m] and [m/s]: the bounds the interpolated surface's error must stay within, on eta and
+#: on d eta/dt (:func:`node_stride`): 1 mm, and 1 cm/s against touch-down rates of order 1 m/s
+NODE_TOL_ETA = 1e-3
+NODE_TOL_RATE = 1e-2
+
+
+@hot_kernel(inline=True)
+def node_stride(h, plan_sec, n, wave_par):
+    """(stride, eta_bound, rate_bound): the number of sections between two nodes of hull
+    ``h``'s keel-line surface in this sea, and the bounds [m, m/s] on the error of its
+    interpolation at a keel point.
+
+    Between nodes a stride of s sections apart (s ds along the chord line, ds the sections'
+    spacing there), the surface eta and its rate are cubic Hermite interpolants from their
+    values and derivatives along the line at both nodes, and so are the slopes that move them
+    off the line to the keel (module doc). Hermite's remainder is at most (s ds)^4 / 384 times
+    the fourth derivative along the line: sum(A k^4) for eta, sum(A k^5) for its slope (times
+    the keel's largest offset from its chord line, off_max, as |zb_h| <= 1), and the same
+    with A omega for the rate. The stride is the largest, up to MAX_NODE_STRIDE, whose bounds
+    are within NODE_TOL_ETA and NODE_TOL_RATE; it depends on the sea and the hull's geometry
+    only (not on the state), so the loads stay smooth in the state."""
+    rx0, rz0 = plan_sec[h, 0, PS_X], plan_sec[h, 0, PS_Z]
+    dx_line = plan_sec[h, n - 1, PS_X] - rx0
+    dz_line = plan_sec[h, n - 1, PS_Z] - rz0
+    ds = math.sqrt(dx_line * dx_line + dz_line * dz_line) / (n - 1)
+    off_max = 0.0
+    for k in range(n):
+        off = plan_sec[h, k, PS_Z] - rz0 - dz_line / dx_line * (plan_sec[h, k, PS_X] - rx0)
+        off_max = max(off_max, abs(off))
+    per_eta = (wave_par[WP_K4] + off_max * wave_par[WP_K5]) / 384.0  # [1/m^3] per (s ds)^4
+    per_rate = (wave_par[WP_RATE_K4] + off_max * wave_par[WP_RATE_K5]) / 384.0
+    stride = MAX_NODE_STRIDE
+    while stride > 1:
+        length4 = (stride * ds) ** 4
+        if per_eta * length4 <= NODE_TOL_ETA and per_rate * length4 <= NODE_TOL_RATE:
+            break
+        stride -= 1
+    length4 = (stride * ds) ** 4
+    if stride == 1:
+        return 1, 0.0, 0.0  # every section is a node: nothing is interpolated
+    return stride, per_eta * length4, per_rate * length4
+
+
 @njit(cache=True, inline="always")
 def n_windows(n_sections):
     """Number of screening windows (and probes, :func:`proved_dry`) of a hull's sections."""
@@ -83,7 +135,7 @@ def n_windows(n_sections):
 
 
 @hot_kernel(inline=True)
-def proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0):
+def proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0, margin):
     """True if the probes of hull ``h``'s screening windows (``probe`` rows ``row0`` + window,
     as :func:`screen_windows` last left them) prove every section dry now, so that the hull
     needs no evaluation of the sea at all (dvpp.core.waves, "Probes").
@@ -91,8 +143,9 @@ def proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0):
     Per window: the bound B at the window's point now (dvpp.core.waves.surface_upper_bound),
     plus S(t) sum(A k) rho (rho the largest distance from that point to a section of the window,
     a rigid distance taken in Rb), plus 1/2 sum(A k^2) |o|^2, the most by which the chord-line
-    surface the exact pass uses can exceed the true one (module doc); each section's keel must
-    be above that."""
+    surface the exact pass uses can exceed the true one (module doc), plus ``margin`` [m], the
+    most by which its interpolation between nodes can exceed that (:func:`node_stride`); each
+    section's keel must be above that."""
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
     rx0, rz0 = plan_sec[h, 0, PS_X], plan_sec[h, 0, PS_Z]
     chord_slope = (plan_sec[h, n - 1, PS_Z] - rz0) / (plan_sec[h, n - 1, PS_X] - rx0)
@@ -115,14 +168,15 @@ def proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0):
             off = rz - rz0 - chord_slope * (rx - rx0)
             off2 = max(off2, off * off)
         top = (surface_upper_bound(probe, row0 + w, wave_par, px, py, t)
-               + ramped_slope * math.sqrt(rho2) + half_curv * off2 * zb_h2)
+               + ramped_slope * math.sqrt(rho2) + half_curv * off2 * zb_h2 + margin)
         if z_low <= top + STEP_TOL:
             return False
     return True
 
 
 @hot_kernel(inline=True)
-def screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, probe, row0):
+def screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, probe, row0,
+                   margin):
     """The number of windows of hull ``h``'s ``n`` sections that may be wet, and ``exact[k]``
     (n,) nonzero for each section that needs the exact pass (2 in such a window, 1 within
     HALO sections of one), 0 for the others.
@@ -138,8 +192,10 @@ def screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, probe,
     both bounds on the surface (S >= |grad eta| and C >= the curvature of eta in any
     direction, anywhere, any time; the second is the tighter one within 2 (S - |g|) / C of
     the point), plus 1/2 C |o|^2, the most by which the chord-line surface the exact pass uses
-    exceeds the true one at a keel point (o: its offset from the chord line, module doc). A
-    window is "maybe wet" if one of its sections is not proved dry. The
+    exceeds the true one at a keel point (o: its offset from the chord line, module doc), plus
+    ``margin`` [m], the most by which the interpolation between the exact pass's nodes
+    exceeds that (:func:`node_stride`). A window is "maybe wet" if one of its sections is not
+    proved dry. The
     screening never changes a load (tested bit for bit), it only skips what is clear of the
     sea: a foiler's hulls in an irregular sea, whose keel points are below the sum of the
     amplitudes but above any actual crest, and the dry part of a hull touching down.
@@ -182,7 +238,7 @@ def screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, probe,
             d2 = dsx * dsx + dsy * dsy
             rise = min(slope * math.sqrt(d2), eta_x * dsx + eta_y * dsy + half_curv * d2)
             off = rz - rz0 - chord_slope * (rx - rx0)
-            if zk <= eta_m + rise + half_curv * off * off * zb_h2 + STEP_TOL:
+            if zk <= eta_m + rise + half_curv * off * off * zb_h2 + margin + STEP_TOL:
                 maybe = True
                 break
         for k in range(k0, k1):
@@ -196,6 +252,85 @@ def screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, probe,
                     exact[k] = 1.0
                     break
     return n_maybe
+
+
+@hot_kernel(inline=True)
+def keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, stride, eta_out,
+                 rate_out):
+    """eta [m] and d eta/dt [m/s] at the keel point of every section of hull ``h`` that
+    needs the exact pass (``exact[k]`` nonzero) into ``eta_out[k]``, ``rate_out[k]``.
+
+    The sea is summed at nodes every ``stride`` sections (and at the last section) on the
+    keel's chord line: equally spaced, so that a node costs one complex multiplication per
+    component (dvpp.core.waves.surface_node); a node whose two intervals hold no section
+    that needs it only advances the phases. Between nodes, at u = (k - a) / (b - a) of the
+    interval [a, b], eta, eta_t and the slopes along zb_h (the horizontal part of zb) are
+    cubic Hermite interpolants, and the keel point, off * zb_h from its line point, gets
+    eta + off (zb_h . grad eta) and the same for the rate (module doc; error bounds in
+    :func:`node_stride`). With ``stride`` 1 every section is a node, summed exactly."""
+    rx0, rz0 = plan_sec[h, 0, PS_X], plan_sec[h, 0, PS_Z]
+    chord_slope = (plan_sec[h, n - 1, PS_Z] - rz0) / (plan_sec[h, n - 1, PS_X] - rx0)
+    ry = plan_sec[h, 0, PS_Y]
+    zb_x, zb_y = r_0b[0, 2], r_0b[1, 2]  # earth-horizontal part of zb per metre along it
+    px, py = earth_xy(x, r_0b, rx0, ry, rz0)
+    # one section's step along the line (the sections are equally spaced), for the derivatives
+    qx, qy = earth_xy(x, r_0b, plan_sec[h, n - 1, PS_X], ry, plan_sec[h, n - 1, PS_Z])
+    dx, dy = (qx - px) / (n - 1), (qy - py) / (n - 1)
+    elevation(wave, wave_par, px, py, t, cs)
+    nan = math.nan
+    step_x = step_y = nan  # the last node step, whose phasor is in the scratch
+    have_a = False  # node a's values below are those of its phases
+    eta_a = rate_a = eta_da = rate_da = g_a = gr_a = g_da = gr_da = 0.0
+    a = 0
+    while a < n - 1:
+        b = min(a + stride, n - 1)
+        need = False
+        for k in range(a, b + 1):
+            if exact[k] != 0.0:
+                need = True
+                break
+        rxb = plan_sec[h, b, PS_X]
+        bx, by = earth_xy(x, r_0b, rxb, ry, rz0 + chord_slope * (rxb - rx0))
+        sx, sy = bx - px, by - py
+        same = abs(sx - step_x) < STEP_TOL and abs(sy - step_y) < STEP_TOL
+        if same:
+            sx, sy = step_x, step_y
+        px, py = px + sx, py + sy
+        step_x, step_y = sx, sy
+        if not need:
+            advance_phases(wave, wave_par, sx, sy, cs, same)
+            have_a = False
+            a = b
+            continue
+        if not have_a:  # node a's sums at the phases it holds (no step)
+            (eta_a, rate_a, eta_da, rate_da, g_a, gr_a, g_da,
+             gr_da) = surface_node(wave, wave_par, nan, 0.0, t, cs, False, dx, dy, zb_x, zb_y)
+        (eta_b, rate_b, eta_db, rate_db, g_b, gr_b, g_db,
+         gr_db) = surface_node(wave, wave_par, sx, sy, t, cs, same, dx, dy, zb_x, zb_y)
+        m = float(b - a)  # derivatives per unit of u: m sections of (dx, dy)
+        last = b + 1 if b == n - 1 else b
+        for k in range(a, last):
+            if exact[k] == 0.0:
+                continue
+            u = (k - a) / m
+            u2 = u * u
+            u3 = u2 * u
+            h00 = 2.0 * u3 - 3.0 * u2 + 1.0
+            h10 = (u3 - 2.0 * u2 + u) * m
+            h01 = 3.0 * u2 - 2.0 * u3
+            h11 = (u3 - u2) * m
+            eta = h00 * eta_a + h10 * eta_da + h01 * eta_b + h11 * eta_db
+            rate = h00 * rate_a + h10 * rate_da + h01 * rate_b + h11 * rate_db
+            slope = h00 * g_a + h10 * g_da + h01 * g_b + h11 * g_db
+            slope_rate = h00 * gr_a + h10 * gr_da + h01 * gr_b + h11 * gr_db
+            rx = plan_sec[h, k, PS_X]
+            off = plan_sec[h, k, PS_Z] - (rz0 + chord_slope * (rx - rx0))
+            eta_out[k] = eta + slope * off
+            rate_out[k] = rate + slope_rate * off
+        eta_a, rate_a, eta_da, rate_da = eta_b, rate_b, eta_db, rate_db
+        g_a, gr_a, g_da, gr_da = g_b, gr_b, g_db, gr_db
+        have_a = True
+        a = b
 
 
 @hot_kernel
@@ -221,52 +356,30 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
     if lowest >= z_wet:
         return False
     row0 = h * n_windows(plan_sec.shape[1])
-    if waves and proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0):
-        return False
+    stride, margin = 1, 0.0
+    if waves:
+        stride, margin, _ = node_stride(h, plan_sec, n, wave_par)
+        if proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0, margin):
+            return False
     exact = work[3]  # the screening's flags per section, until planing_loads overwrites it
-    if waves and screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact,
-                                probe, row0) == 0:
-        return False
+    if waves:
+        if screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, probe, row0,
+                          margin) == 0:
+            return False
+        keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, stride, pz, pzd)
     nu = x[U:U + 6]
     any_wet = False
-    # in waves the surface is evaluated along the keel's chord line (bow to transom keel point,
-    # equally spaced: one complex multiplication per component and section) and moved to each
-    # keel point's horizontal position by its gradient (module doc)
-    rx0, rz0 = plan_sec[h, 0, PS_X], plan_sec[h, 0, PS_Z]
-    chord_slope = (plan_sec[h, n - 1, PS_Z] - rz0) / (plan_sec[h, n - 1, PS_X] - rx0)
-    zb_x, zb_y = r_0b[0, 2], r_0b[1, 2]  # earth-horizontal part of zb per metre along it
-    px = py = step_x = step_y = math.nan  # the point whose phases cs holds, the last step
     for k in range(n):
         rx, ry, rz = plan_sec[h, k, PS_X], plan_sec[h, k, PS_Y], plan_sec[h, k, PS_Z]
         eta = 0.0
         eta_dot = 0.0
         if waves:
-            rz_line = rz0 + chord_slope * (rx - rx0)
-            lx, ly = earth_xy(x, r_0b, rx, ry, rz_line)
-            if k == 0:
-                elevation(wave, wave_par, lx, ly, t, cs)
-                dx, dy = math.nan, 0.0  # the phases are there: no step
-                same = False
-                px, py = lx, ly
-            else:
-                dx, dy = lx - px, ly - py
-                same = abs(dx - step_x) < STEP_TOL and abs(dy - step_y) < STEP_TOL
-                if same:
-                    dx, dy = step_x, step_y
-                px, py = px + dx, py + dy
-                step_x, step_y = dx, dy
             if exact[k] == 0.0:
-                # proved dry and far from any wet section: the phases only walk on, by the
-                # same multiplications, so the exact sections get the same values
-                advance_phases(wave, wave_par, dx, dy, cs, same)
+                # proved dry and far from any wet section
                 pz[k] = SCREENED_ZETA
                 pzd[k] = 0.0
                 continue
-            eta, eta_t, eta_x, eta_y, eta_tx, eta_ty = surface_step(wave, wave_par, dx, dy, t,
-                                                                    cs, same)
-            off = rz - rz_line  # the keel point is off * (zb_x, zb_y) from the line point
-            eta += (eta_x * zb_x + eta_y * zb_y) * off
-            eta_dot = eta_t + (eta_tx * zb_x + eta_ty * zb_y) * off
+            eta, eta_dot = pz[k], pzd[k]  # keel_surface's
         zeta, zeta_dot = section_immersion(rx, ry, rz, e0, e1, e2, x[Z0], nu, eta, eta_dot)
         pz[k] = zeta
         pzd[k] = zeta_dot

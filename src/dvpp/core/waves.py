@@ -8,8 +8,10 @@ and e^{-2 k h} [-] (0 in deep water, h the depth [m]); and a parameter row ``wav
 (``WP_*``): the depth h [m] (inf: deep water), the ramp-in time [s], the number of
 components, the sum of their amplitudes [m] (a bound on the elevation), the sum of A k
 (a bound on the slope of the surface), the sum of A k^2 (a bound on its curvature), the sum of
-A omega (a bound on its rate at a fixed point) and a fingerprint of the components (so that a
-probe of one sea is never read in another). Each component, with
+A omega (a bound on its rate at a fixed point), a fingerprint of the components (so that a
+probe of one sea is never read in another) and the sums of A k^4, A k^5, A omega k^4 and
+A omega k^5 (bounds on fourth derivatives along a line, for the error of an interpolation
+between points: :func:`surface_node`). Each component, with
 theta = k (x0 cos alpha + y0 sin alpha) - omega t + eps:
 
 * elevation           eta   = A cos theta                                    (eq. 32)
@@ -39,8 +41,8 @@ The kinematics are evaluated in two passes so that each component costs one cos/
 (6, n_comp: the phases, then the phasors of two steps; :func:`phase_scratch`) and
 :func:`kinematics` reuses them at the stretched height; along equally spaced points
 :func:`elevation_step` replaces the cos/sin pair by a complex multiplication, and
-:func:`surface_step` does the same while also summing the surface's time derivative and
-horizontal gradients. With no component (``wave_par[WP_N] == 0``) nothing is evaluated and
+:func:`surface_node` does the same while also summing the surface's time derivative and its
+derivatives along the line, for an interpolation between such points. With no component (``wave_par[WP_N] == 0``) nothing is evaluated and
 callers keep the calm-water path bit for bit.
 
 **Component loops.** Every loop over the components is written once (``_phases_loop``,
@@ -105,7 +107,11 @@ WP_SLOPE = 4  # sum of A k [-]: a bound on the surface's slope |grad eta| anywhe
 WP_CURV = 5  # sum of A k^2 [1/m]: a bound on its curvature |u . (grad grad eta) u|, |u| = 1
 WP_RATE = 6  # sum of A omega [m/s]: a bound on |d eta / dt| at a fixed point
 WP_SEA = 7  # the sea's fingerprint [-] (a 48-bit hash of the component rows): see probes
-N_WAVE_PAR = 8
+# sums of A k^4, A k^5 [1/m^3, 1/m^4] and A omega k^4, A omega k^5 [1/(s m^3), 1/(s m^4)]:
+# bounds on the fourth derivatives of the surface and of its gradient along any horizontal
+# line, for the error of interpolating them between points (dvpp.core.planing_hull)
+WP_K4, WP_K5, WP_RATE_K4, WP_RATE_K5 = 8, 9, 10, 11
+N_WAVE_PAR = 12
 #: [m] two steps between points closer than this are the same step (their phasor is reused)
 STEP_TOL = 1e-9
 
@@ -348,29 +354,34 @@ def _slope_sums(wave, n, cs):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _surface_sums_loop(wave, n, cs):
-    """(eta, eta_t, eta_x, eta_y, eta_tx, eta_ty) without the ramp at the phases in cs rows 0, 1
-    (:func:`surface_step`)."""
+def _node_sums_loop(wave, n, cs, dx0, dy0, zx, zy):
+    """The surface, its rate and their derivatives at the phases in cs rows 0, 1, without the
+    ramp (:func:`surface_node`): (eta, eta_t, d.grad eta, d.grad eta_t, z.grad eta,
+    z.grad eta_t, d.grad(z.grad eta), d.grad(z.grad eta_t)) for the horizontal vectors
+    d = (dx0, dy0) and z = (zx, zy)."""
     amp, om, k, cx, cy = wave[WC_A], wave[WC_OMEGA], wave[WC_K], wave[WC_CX], wave[WC_CY]
     c_row, s_row = cs[0], cs[1]
-    eta = eta_t = eta_x = eta_y = eta_tx = eta_ty = 0.0
+    eta = eta_t = eta_d = eta_td = g = g_t = g_d = g_td = 0.0
     for j in range(n):
         c, s = c_row[j], s_row[j]
         a_om = amp[j] * om[j]
-        ak = amp[j] * k[j]
+        kd = k[j] * (cx[j] * dx0 + cy[j] * dy0)
+        kz = k[j] * (cx[j] * zx + cy[j] * zy)
         eta += amp[j] * c
         eta_t += a_om * s
-        eta_x -= ak * cx[j] * s
-        eta_y -= ak * cy[j] * s
-        eta_tx += a_om * k[j] * cx[j] * c
-        eta_ty += a_om * k[j] * cy[j] * c
-    return eta, eta_t, eta_x, eta_y, eta_tx, eta_ty
+        eta_d -= amp[j] * kd * s
+        eta_td += a_om * kd * c
+        g -= amp[j] * kz * s
+        g_t += a_om * kz * c
+        g_d -= amp[j] * kz * kd * c
+        g_td -= a_om * kz * kd * s
+    return eta, eta_t, eta_d, eta_td, g, g_t, g_d, g_td
 
 
 @component_loop
-def _surface_sums(wave, n, cs):
-    """:func:`_surface_sums_loop` compiled with COMPONENT_FASTMATH (SIMD)."""
-    return _surface_sums_loop(wave, n, cs)
+def _node_sums(wave, n, cs, dx0, dy0, zx, zy):
+    """:func:`_node_sums_loop` compiled with COMPONENT_FASTMATH (SIMD)."""
+    return _node_sums_loop(wave, n, cs, dx0, dy0, zx, zy)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -497,7 +508,7 @@ def elevation_slope_step(wave, wave_par, dx0, dy0, t, cs, same_step):
     """(eta, eta_x, eta_y) [m, -, -]: :func:`elevation_step` (slot 0) and the surface's
     horizontal gradient there, for bounds on the surface around the point
     (dvpp.core.planing_hull.screen_windows); with ``dx0`` NaN, at the point whose phases
-    :func:`elevation` has just put in ``cs``, as in :func:`surface_step`."""
+    :func:`elevation` has just put in ``cs``, as in :func:`surface_node`."""
     n = int(wave_par[WP_N])
     advance_phases(wave, wave_par, dx0, dy0, cs, same_step)
     if n < SIMD_MIN_COMPONENTS:
@@ -509,25 +520,23 @@ def elevation_slope_step(wave, wave_par, dx0, dy0, t, cs, same_step):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def surface_step(wave, wave_par, dx0, dy0, t, cs, same_step):
-    """The surface and its horizontal gradients at the point (dx0, dy0) [m, R0] from the one
-    ``cs`` holds the phases of (as :func:`elevation_step`; ``same_step`` the same way), or, with
-    ``dx0`` NaN, at the point (dy0 unused) whose phases :func:`elevation` has just put in ``cs``.
-
-    Returns (eta, eta_t, eta_x, eta_y, eta_tx, eta_ty): the elevation eta [m], its time
-    derivative [m/s] at the fixed point, and the x0 and y0 derivatives of both [-, 1/s], so that
-    a caller can move the point by a small horizontal offset o [m] to first order,
-    eta(p + o) = eta + eta_x o_x + eta_y o_y + O(|grad grad eta| |o|^2) (dvpp.core.planing_hull).
-    """
+def surface_node(wave, wave_par, step_x, step_y, t, cs, same_step, dx0, dy0, zx, zy):
+    """A node of an interpolation of the surface along a horizontal line: at the point
+    (step_x, step_y) [m, R0] from the one ``cs`` holds the phases of (as
+    :func:`elevation_step`; ``step_x`` NaN: at that point), the elevation eta [m] and its rate
+    eta_t [m/s] at the fixed point, their derivatives along d = (dx0, dy0) [m] (d . grad, [m]
+    and [m/s]), the slope along z = (zx, zy) [-] (z . grad eta, z . grad eta_t) and its
+    derivative along d: eight values, for a cubic Hermite interpolation of eta, eta_t and the
+    slopes between nodes d apart per unit of the parameter (dvpp.core.planing_hull)."""
     n = int(wave_par[WP_N])
-    advance_phases(wave, wave_par, dx0, dy0, cs, same_step)
+    advance_phases(wave, wave_par, step_x, step_y, cs, same_step)
     if n < SIMD_MIN_COMPONENTS:
-        eta, eta_t, eta_x, eta_y, eta_tx, eta_ty = _surface_sums_loop(wave, n, cs)
+        sums = _node_sums_loop(wave, n, cs, dx0, dy0, zx, zy)
     else:
-        eta, eta_t, eta_x, eta_y, eta_tx, eta_ty = _surface_sums(wave, n, cs)
+        sums = _node_sums(wave, n, cs, dx0, dy0, zx, zy)
     ramp = ramp_factor(t, wave_par)
-    return (ramp * eta, ramp * eta_t, ramp * eta_x, ramp * eta_y, ramp * eta_tx,
-            ramp * eta_ty)
+    return (ramp * sums[0], ramp * sums[1], ramp * sums[2], ramp * sums[3], ramp * sums[4],
+            ramp * sums[5], ramp * sums[6], ramp * sums[7])
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -38,7 +38,7 @@ import numpy as np
 
 from dvpp.core.waves import (N_WAVE_COL, N_WAVE_PAR, WC_A, WC_CX, WC_CY, WC_E2KH, WC_EPS, WC_K,
                              WC_OMEGA, WP_AMAX, WP_CURV, WP_DEPTH, WP_N, WP_RAMP, WP_RATE,
-                             WP_SEA, WP_SLOPE)
+                             WP_K4, WP_K5, WP_RATE_K4, WP_RATE_K5, WP_SEA, WP_SLOPE)
 
 ENERGY_TAIL = 1e-3  # fraction of the energy left out at each end of the discretised band [-]
 
@@ -174,6 +174,11 @@ def wave_parameters(wave, n, depth=math.inf, ramp=0.0):
     par[WP_SLOPE] = float(np.abs(wave[WC_A, :n] * wave[WC_K, :n]).sum()) if n else 0.0
     par[WP_CURV] = float(np.abs(wave[WC_A, :n] * wave[WC_K, :n] ** 2).sum()) if n else 0.0
     par[WP_RATE] = float(np.abs(wave[WC_A, :n] * wave[WC_OMEGA, :n]).sum()) if n else 0.0
+    amp, k, om = np.abs(wave[WC_A, :n]), wave[WC_K, :n], wave[WC_OMEGA, :n]
+    par[WP_K4] = float(np.sum(amp * k ** 4))
+    par[WP_K5] = float(np.sum(amp * k ** 5))
+    par[WP_RATE_K4] = float(np.sum(amp * om * k ** 4))
+    par[WP_RATE_K5] = float(np.sum(amp * om * k ** 5))
     par[WP_SEA] = sea_fingerprint(wave[:, :n].T, depth)
     return par
 
