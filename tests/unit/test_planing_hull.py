@@ -270,6 +270,20 @@ def test_dry_hull_screening_in_an_irregular_sea_never_skips_a_wet_hull(ultime32)
     assert n_sections_skipped > 20 * n_wet
 
 
+def touching_state_in_waves(model, rng):
+    """(x, r_0b, t): a random state of ultime32 near the surface (immersion -0.5 to 0.5 m,
+    trim -6 to 3 deg, heel up to 10 deg, some roll and pitch rate, anywhere within 200 m
+    along x0) at a random time after the ramp-in of scenarios/jonswap.yaml."""
+    x, r = touchdown_state(model, immersion=rng.uniform(-0.5, 0.5),
+                           trim_deg=rng.uniform(-6.0, 3.0))
+    heel = math.radians(rng.uniform(-10.0, 10.0))
+    x[3] = heel
+    rotation_zyx(heel, x[THETA], 0.0, r)
+    x[X0] = rng.uniform(-200.0, 200.0)
+    x[W + 1] = rng.uniform(-0.2, 0.2)
+    return x, r, rng.uniform(20.0, 300.0)
+
+
 def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ultime32):
     """In waves hull_planing evaluates the surface on the keel's chord line, at nodes every
     node_stride sections with cubic Hermite interpolation between them, and moves eta and
@@ -297,14 +311,7 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
     n_checked = 0
     worst = 0.0
     for _ in range(300):
-        x, r = touchdown_state(model, immersion=rng.uniform(-0.5, 0.5),
-                               trim_deg=rng.uniform(-6.0, 3.0))
-        heel = math.radians(rng.uniform(-10.0, 10.0))
-        x[3] = heel
-        rotation_zyx(heel, x[THETA], 0.0, r)
-        x[X0] = rng.uniform(-200.0, 200.0)
-        x[W + 1] = rng.uniform(-0.2, 0.2)  # some roll and pitch rate
-        t = rng.uniform(20.0, 300.0)
+        x, r, t = touching_state_in_waves(model, rng)
         for h in range(model.hull_par.shape[0]):
             scr = make_scratch(model)
             scr.plan_z[:] = np.nan
@@ -398,14 +405,7 @@ def test_node_stride_interpolation_against_every_section_summed(ultime32):
     worst_node = 0.0
     n_checked = 0
     for _ in range(300):
-        x, r = touchdown_state(model, immersion=rng.uniform(-0.5, 0.5),
-                               trim_deg=rng.uniform(-6.0, 3.0))
-        heel = math.radians(rng.uniform(-10.0, 10.0))
-        x[3] = heel
-        rotation_zyx(heel, x[THETA], 0.0, r)
-        x[X0] = rng.uniform(-200.0, 200.0)
-        x[W + 1] = rng.uniform(-0.2, 0.2)
-        t = rng.uniform(20.0, 300.0)
+        x, r, t = touching_state_in_waves(model, rng)
         for h in range(model.hull_par.shape[0]):
             n = int(model.hull_par[h, H_NPS])
             z = []
