@@ -254,7 +254,7 @@ def test_dry_hull_screening_in_an_irregular_sea_never_skips_a_wet_hull(ultime32)
             n = int(model.hull_par[h, H_NPS])
             exact = np.zeros(n)
             probe = make_scratch(model).plan_probe
-            margin = node_stride(h, model.plan_sec, n, model.wave_par)[1]
+            margin = node_stride(h, model.hull_par, model.wave_par)[1]
             n_maybe = screen_windows(h, x, r, model.plan_sec, n, t, model.wave, model.wave_par,
                                      make_scratch(model).wave_cs, exact, probe, 0, margin)
             n_skipped += n_maybe == 0
@@ -336,7 +336,7 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
             rz_line = sec[0, PS_Z] + (sec[-1, PS_Z] - sec[0, PS_Z]) * (
                 (sec[:, PS_X] - sec[0, PS_X]) / (sec[-1, PS_X] - sec[0, PS_X]))
             o2 = (sec[:, PS_Z] - rz_line) ** 2 * (r[0, 2] ** 2 + r[1, 2] ** 2)
-            stride, eta_bound, rate_bound = node_stride(h, model.plan_sec, n, model.wave_par)
+            stride, eta_bound, rate_bound = node_stride(h, model.hull_par, model.wave_par)
             assert stride == 4  # 1 m between nodes in this sea (test_node_stride)
             err = np.abs(scr.plan_z[0, :n] - zeta)
             assert np.all(err <= curv_eta * o2 + eta_bound + 1e-10)
@@ -383,18 +383,17 @@ def test_node_stride_interpolation_against_every_section_summed(ultime32):
         length4 = (4 * ds) ** 4 / 384.0
         expected = (length4 * np.sum(amp * (k ** 4 + off_max * k ** 5)),
                     length4 * np.sum(amp * om * (k ** 4 + off_max * k ** 5)))
-        stride, eta_bound, rate_bound = node_stride(h, model.plan_sec, n, model.wave_par)
+        stride, eta_bound, rate_bound = node_stride(h, model.hull_par, model.wave_par)
         assert stride == 4
         np.testing.assert_allclose((eta_bound, rate_bound), expected, rtol=1e-12)
         assert eta_bound <= NODE_TOL_ETA
         steep = model.wave_par.copy()
         steep[WP_K4] *= 1e4
-        assert node_stride(h, model.plan_sec, n, steep) == (1, 0.0, 0.0)
+        assert node_stride(h, model.hull_par, steep) == (1, 0.0, 0.0)
         bounds[h] = (eta_bound, rate_bound)
     _, head = load_case(repo / "boats" / "ultime32.yaml", repo / "scenarios" / "head_seas.yaml")
     head_model = build_model(ultime32, head).model
-    n0 = int(head_model.hull_par[0, H_NPS])
-    assert node_stride(0, head_model.plan_sec, n0, head_model.wave_par)[0] == MAX_NODE_STRIDE
+    assert node_stride(0, head_model.hull_par, head_model.wave_par)[0] == MAX_NODE_STRIDE
 
     par_nodes = model.wave_par.copy()  # the screening off: every section gets the exact pass
     par_nodes[WP_SLOPE] = par_nodes[WP_CURV] = 1e300

@@ -66,7 +66,9 @@ H_NPS = 15  # number of its 2D+t sections (model.plan_sec)
 H_RAD = 16  # 1 + its row in model.rad_hull if the hull radiates (dvpp.core.radiation), else 0
 H_FKM = 17  # Froude-Krylov method in waves: FKM_ADDED_VOLUME or FKM_PRESSURE
 H_NFK = 18  # number of its pressure panels (model.hull_fk)
-N_HULL_PAR = 19
+H_PDS = 19  # spacing [m] of its 2D+t sections along their keel's chord line (Rb)
+H_POFF = 20  # the keel's largest offset [m] from that chord line (Rb z)
+N_HULL_PAR = 21
 # 2D+t sections of each hull, bow to transom: model.plan_sec[h, k, PS_*]
 PS_X, PS_Y, PS_Z = 0, 1, 2  # keel point (the section's lowest offset) in Rb [m]
 PS_DZ = 3  # immersion step of the half-breadth table [m]

@@ -64,7 +64,7 @@ from numba import njit
 
 from .frames import earth_xy
 from .jit import hot_kernel
-from .layout import H_KW, H_NPS, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, Z0
+from .layout import H_KW, H_NPS, H_PDS, H_POFF, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, Z0
 from .planing import PL_A33, PL_A35, PL_A55, PL_FZ, PL_MY, planing_loads, section_immersion
 from .waves import (STEP_TOL, WP_AMAX, WP_CURV, WP_K4, WP_K5, WP_N, WP_RATE_K4, WP_RATE_K5,
                     WP_SLOPE, advance_phases, elevation, elevation_slope_step, probe_store,
@@ -92,40 +92,31 @@ NODE_TOL_RATE = 1e-2
 
 
 @hot_kernel(inline=True)
-def node_stride(h, plan_sec, n, wave_par):
+def node_stride(h, hull_par, wave_par):
     """(stride, eta_bound, rate_bound): the number of sections between two nodes of hull
     ``h``'s keel-line surface in this sea, and the bounds [m, m/s] on the error of its
     interpolation at a keel point.
 
     Between nodes a stride of s sections apart (s ds along the chord line, ds the sections'
-    spacing there), the surface eta and its rate are cubic Hermite interpolants from their
-    values and derivatives along the line at both nodes, and so are the slopes that move them
-    off the line to the keel (module doc). Hermite's remainder is at most (s ds)^4 / 384 times
-    the fourth derivative along the line: sum(A k^4) for eta, sum(A k^5) for its slope (times
-    the keel's largest offset from its chord line, off_max, as |zb_h| <= 1), and the same
-    with A omega for the rate. The stride is the largest, up to MAX_NODE_STRIDE, whose bounds
-    are within NODE_TOL_ETA and NODE_TOL_RATE; it depends on the sea and the hull's geometry
-    only (not on the state), so the loads stay smooth in the state."""
-    rx0, rz0 = plan_sec[h, 0, PS_X], plan_sec[h, 0, PS_Z]
-    dx_line = plan_sec[h, n - 1, PS_X] - rx0
-    dz_line = plan_sec[h, n - 1, PS_Z] - rz0
-    ds = math.sqrt(dx_line * dx_line + dz_line * dz_line) / (n - 1)
-    off_max = 0.0
-    for k in range(n):
-        off = plan_sec[h, k, PS_Z] - rz0 - dz_line / dx_line * (plan_sec[h, k, PS_X] - rx0)
-        off_max = max(off_max, abs(off))
+    spacing there, hull_par H_PDS), the surface eta and its rate are cubic Hermite
+    interpolants from their values and derivatives along the line at both nodes, and so are
+    the slopes that move them off the line to the keel (module doc). Hermite's remainder is at
+    most (s ds)^4 / 384 times the fourth derivative along the line: sum(A k^4) for eta,
+    sum(A k^5) for its slope (times the keel's largest offset from its chord line, H_POFF, as
+    |zb_h| <= 1), and the same with A omega for the rate. The stride is the largest, up to
+    MAX_NODE_STRIDE, whose bounds are within NODE_TOL_ETA and NODE_TOL_RATE; it depends on the
+    sea and the hull's geometry only (not on the state), so the loads stay smooth in the
+    state."""
+    ds, off_max = hull_par[h, H_PDS], hull_par[h, H_POFF]
     per_eta = (wave_par[WP_K4] + off_max * wave_par[WP_K5]) / 384.0  # [1/m^3] per (s ds)^4
     per_rate = (wave_par[WP_RATE_K4] + off_max * wave_par[WP_RATE_K5]) / 384.0
     stride = MAX_NODE_STRIDE
     while stride > 1:
         length4 = (stride * ds) ** 4
         if per_eta * length4 <= NODE_TOL_ETA and per_rate * length4 <= NODE_TOL_RATE:
-            break
+            return stride, per_eta * length4, per_rate * length4
         stride -= 1
-    length4 = (stride * ds) ** 4
-    if stride == 1:
-        return 1, 0.0, 0.0  # every section is a node: nothing is interpolated
-    return stride, per_eta * length4, per_rate * length4
+    return 1, 0.0, 0.0  # every section is a node: nothing is interpolated
 
 
 @njit(cache=True, inline="always")
@@ -358,7 +349,7 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
     row0 = h * n_windows(plan_sec.shape[1])
     stride, margin = 1, 0.0
     if waves:
-        stride, margin, _ = node_stride(h, plan_sec, n, wave_par)
+        stride, margin, _ = node_stride(h, hull_par, wave_par)
         if proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0, margin):
             return False
     exact = work[3]  # the screening's flags per section, until planing_loads overwrites it

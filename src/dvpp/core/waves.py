@@ -142,28 +142,26 @@ def sin_cos(x):
     return sin_part * (1.0 - 2.0 * hi), cos_part * (1.0 - 2.0 * flip * flip)
 
 
-@intrinsic
-def _float_from_bits(typingctx, bits):
-    """The float64 whose IEEE-754 bit pattern is the int64 ``bits`` (an LLVM bitcast)."""
-    if bits != types.int64:
-        return None
+def _bitcast(source, target):
+    """An intrinsic reinterpreting a ``source`` value's 64 bits as a ``target`` (an LLVM
+    bitcast, no conversion)."""
 
-    def codegen(context, builder, signature, args):
-        return builder.bitcast(args[0], context.get_value_type(types.float64))
+    @intrinsic
+    def cast(typingctx, value):
+        if value != source:
+            return None
 
-    return types.float64(types.int64), codegen
+        def codegen(context, builder, signature, args):
+            return builder.bitcast(args[0], context.get_value_type(target))
+
+        return target(source), codegen
+
+    return cast
 
 
-@intrinsic
-def _bits_from_float(typingctx, value):
-    """The int64 bit pattern of the float64 ``value`` (an LLVM bitcast)."""
-    if value != types.float64:
-        return None
-
-    def codegen(context, builder, signature, args):
-        return builder.bitcast(args[0], context.get_value_type(types.int64))
-
-    return types.int64(types.float64), codegen
+#: the float64 whose IEEE-754 bit pattern is an int64, and the int64 pattern of a float64
+_float_from_bits = _bitcast(types.int64, types.float64)
+_bits_from_float = _bitcast(types.float64, types.int64)
 
 
 LOG2_E = 1.4426950408889634

@@ -44,8 +44,9 @@ def pack_planing_sections(hull, cg_design, spacing=SECTION_SPACING):
 
 
 def pack_planing(hulls, cg_design, hull_rows):
-    """The (n_hull, n_sec, N_PS) table of every hull; sets each row's H_PLAN, H_KW, H_NPS."""
-    from dvpp.core.layout import H_KW, H_NPS, H_PLAN
+    """The (n_hull, n_sec, N_PS) table of every hull; sets each row's H_PLAN, H_KW, H_NPS and
+    the keel's chord-line geometry H_PDS, H_POFF (dvpp.core.planing_hull.node_stride)."""
+    from dvpp.core.layout import H_KW, H_NPS, H_PDS, H_PLAN, H_POFF
 
     tabs = [pack_planing_sections(h, cg_design) for h in hulls]
     n_sec = max(t.shape[0] for t in tabs)
@@ -55,4 +56,8 @@ def pack_planing(hulls, cg_design, hull_rows):
         hull_rows[i][H_PLAN] = 1.0 if h.dynamic_lift == "planing" else 0.0
         hull_rows[i][H_KW] = PILE_UP[h.pile_up]
         hull_rows[i][H_NPS] = t.shape[0]
+        x, z = t[:, PS_X], t[:, PS_Z]
+        chord_z = z[0] + (z[-1] - z[0]) * (x - x[0]) / (x[-1] - x[0])
+        hull_rows[i][H_PDS] = math.hypot(x[-1] - x[0], z[-1] - z[0]) / (t.shape[0] - 1)
+        hull_rows[i][H_POFF] = float(np.abs(z - chord_z).max())
     return out
