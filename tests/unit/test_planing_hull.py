@@ -211,63 +211,53 @@ def test_kernels_compile_without_reference_counting(kernel):
     assert flags.nrt is False
 
 
-def test_dry_hull_screening_in_an_irregular_sea_never_skips_a_wet_hull(ultime32):
-    """The screening of dvpp.core.planing_hull.screen_windows is a bound (the surface's slope
-    is at most sum A k, its curvature at most sum A k^2): over 300 states of ultime32 in the
-    JONSWAP sea of scenarios/jonswap.yaml, from clear of the water to touching down,
-    hull_planing gives bit for bit what it gives with the screening disabled (both bounds
-    1e300: every section exact), and the screening does skip the hulls that are clear and
-    the dry sections of the others (so it can be checked at all); the curvature bound skips
-    more hulls than the slope bound alone."""
-    from dvpp.core.planing_hull import node_stride, screen_windows
-    from dvpp.core.waves import WP_CURV, WP_SLOPE
+def test_hull_probes_never_prove_a_wet_hull_dry(ultime32):
+    """dvpp.core.planing_hull.proved_dry is a proof (the surface moves at most sum A k per
+    metre and sum A omega per second from a probe, dvpp.core.waves "Probes"): over 300 states
+    of ultime32 in the JONSWAP sea of scenarios/jonswap.yaml, from clear of the water to
+    touching down, each hull is evaluated once (which leaves probes at its keel-line nodes)
+    and then at a state up to 0.2 m higher or lower, up to 0.5 m further along x0 and up to
+    0.05 s later. With those probes hull_planing gives bit for bit what it gives with none
+    (every hull within reach evaluated), and the probes do prove hulls dry and leave wet ones
+    to the evaluation (so the check can fail both ways)."""
+    from dvpp.core.waves import PR_T
     from dvpp.run import load_case
 
     repo = Path(__file__).resolve().parents[2]
     _, sc = load_case(repo / "boats" / "ultime32.yaml", repo / "scenarios" / "jonswap.yaml")
     model = build_model(ultime32, sc).model
-    par_off = model.wave_par.copy()
-    par_off[WP_SLOPE] = par_off[WP_CURV] = 1e300
-    par_slope_only = model.wave_par.copy()
-    par_slope_only[WP_CURV] = 1e300
+
+    def planing(h, x, r, t, scr, load, a):
+        return hull_planing(h, x, r, model.hull_par, model.plan_sec, 1025.0, t, model.wave,
+                            model.wave_par, scr.wave_cs, scr.plan_z[0], scr.plan_z[1],
+                            scr.plan_work, scr.plan_out, load, a, scr.plan_probe)
+
     rng = np.random.default_rng(7)
-    n_skipped = n_skipped_slope_only = n_wet = n_sections_skipped = 0
+    n_proved = n_wet = 0
     for _ in range(300):
         x, r = touchdown_state(model, immersion=rng.uniform(-3.0, 0.3),
                                trim_deg=rng.uniform(-4.0, 2.0))
         x[X0] = rng.uniform(-200.0, 200.0)
         t = rng.uniform(20.0, 300.0)
+        moved = x.copy()
+        moved[Z0] += rng.uniform(-0.2, 0.2)
+        moved[X0] += rng.uniform(0.0, 0.5)
+        t_moved = t + rng.uniform(0.0, 0.05)
         for h in range(model.hull_par.shape[0]):
+            kept = make_scratch(model)
+            planing(h, x, r, t, kept, np.zeros(6), np.zeros((6, 6)))
+            probed = np.any(kept.plan_probe[:, PR_T] == t)  # the hull was within reach
             outs = []
-            for wave_par in (model.wave_par, par_off):
-                scr = make_scratch(model)
+            for scr in (kept, make_scratch(model)):
                 load, a = np.zeros(6), np.zeros((6, 6))
-                wet = hull_planing(h, x, r, model.hull_par, model.plan_sec, 1025.0, t,
-                                   model.wave, wave_par, scr.wave_cs, scr.plan_z[0],
-                                   scr.plan_z[1], scr.plan_work, scr.plan_out, load, a,
-                                   scr.plan_probe)
-                outs.append((wet, load, a))
+                outs.append((planing(h, moved, r, t_moved, scr, load, a), load, a))
             assert outs[0][0] == outs[1][0]
             np.testing.assert_array_equal(outs[0][1], outs[1][1])
             np.testing.assert_array_equal(outs[0][2], outs[1][2])
             n_wet += outs[0][0]
-            n = int(model.hull_par[h, H_NPS])
-            exact = np.zeros(n)
-            probe = make_scratch(model).plan_probe
-            margin = node_stride(h, model.hull_par, model.wave_par)[1]
-            n_maybe = screen_windows(h, x, r, model.plan_sec, n, t, model.wave, model.wave_par,
-                                     make_scratch(model).wave_cs, exact, probe, 0, margin)
-            n_skipped += n_maybe == 0
-            if outs[0][0]:
-                n_sections_skipped += np.count_nonzero(exact == 0.0)
-            n_skipped_slope_only += screen_windows(h, x, r, model.plan_sec, n, t, model.wave,
-                                                   par_slope_only, make_scratch(model).wave_cs,
-                                                   exact, probe, 0, margin) == 0
-    print(f"wet {n_wet}, skipped {n_skipped} (slope bound alone {n_skipped_slope_only}), "
-          f"dry sections skipped on wet hulls {n_sections_skipped}")
-    assert n_wet > 20 and n_skipped > 100
-    assert n_skipped > n_skipped_slope_only
-    assert n_sections_skipped > 20 * n_wet
+            n_proved += probed and not np.any(kept.plan_probe[:, PR_T] == t_moved)
+    print(f"wet {n_wet}, proved dry on the probes {n_proved}")
+    assert n_wet > 20 and n_proved > 50
 
 
 def touching_state_in_waves(model, rng):
@@ -296,14 +286,12 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
     (node_stride: Hermite's remainder, (s ds)^4 / 384 times the fourth derivatives' bounds),
     plus 1e-10 of round-off (the phases advance by up to 128 complex multiplications)."""
     from dvpp.core.planing_hull import node_stride
-    from dvpp.core.waves import WC_A, WC_CX, WC_CY, WC_EPS, WC_K, WC_OMEGA, WP_CURV, WP_SLOPE
+    from dvpp.core.waves import WC_A, WC_CX, WC_CY, WC_EPS, WC_K, WC_OMEGA
     from dvpp.run import load_case
 
     repo = Path(__file__).resolve().parents[2]
     _, sc = load_case(repo / "boats" / "ultime32.yaml", repo / "scenarios" / "jonswap.yaml")
     model = build_model(ultime32, sc).model
-    par_exact = model.wave_par.copy()  # the screening off: every section gets the exact pass
-    par_exact[WP_SLOPE] = par_exact[WP_CURV] = 1e300
     wave = model.wave
     amp, om, k = wave[WC_A], wave[WC_OMEGA], wave[WC_K]
     curv_eta, curv_rate = 0.5 * np.sum(amp * k * k), 0.5 * np.sum(amp * om * k * k)
@@ -316,12 +304,12 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
             scr = make_scratch(model)
             scr.plan_z[:] = np.nan
             hull_planing(h, x, r, model.hull_par, model.plan_sec, 1025.0, t, model.wave,
-                         par_exact, scr.wave_cs, scr.plan_z[0], scr.plan_z[1],
+                         model.wave_par, scr.wave_cs, scr.plan_z[0], scr.plan_z[1],
                          scr.plan_work, scr.plan_out, np.zeros(6), np.zeros((6, 6)),
                          scr.plan_probe)
             n = int(model.hull_par[h, H_NPS])
             if np.isnan(scr.plan_z[0, 0]):
-                continue  # out of reach of the sum of the amplitudes: no exact pass
+                continue  # out of reach of the sum of the amplitudes: no pass at the nodes
             sec = model.plan_sec[h, :n]
             pts = (x[:3, None] + r @ np.stack([sec[:, PS_X], sec[:, PS_Y], sec[:, PS_Z]]))
             theta = (k[:, None] * (pts[0] * wave[WC_CX, :, None] + pts[1] * wave[WC_CY, :, None])
@@ -352,8 +340,7 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
 def test_node_stride_interpolation_against_every_section_summed(ultime32):
     """dvpp.core.planing_hull.node_stride and keel_surface: the sea summed at nodes every
     s sections and interpolated (cubic Hermite) between them, against the same pass with
-    every section a node (s = 1, forced by an infinite sum(A k^4)), with the screening off in
-    both, over 300 states of ultime32 in the JONSWAP sea of scenarios/jonswap.yaml.
+    every section a node (s = 1, forced by an infinite sum(A k^4)), over 300 states of ultime32 in the JONSWAP sea of scenarios/jonswap.yaml.
 
     - The stride and its bounds are Hermite's remainder (h^4 / 384 max |f''''|, e.g.
       de Boor, A Practical Guide to Splines, 2001, ch. II) with the fourth derivatives bounded
@@ -364,7 +351,7 @@ def test_node_stride_interpolation_against_every_section_summed(ultime32):
       round-off at the nodes, and by something at the sections between them (the
       interpolation is really used)."""
     from dvpp.core.planing_hull import MAX_NODE_STRIDE, NODE_TOL_ETA, node_stride
-    from dvpp.core.waves import (WC_A, WC_K, WC_OMEGA, WP_CURV, WP_K4, WP_K5, WP_SLOPE)
+    from dvpp.core.waves import WC_A, WC_K, WC_OMEGA, WP_K4, WP_K5
     from dvpp.run import load_case
 
     repo = Path(__file__).resolve().parents[2]
@@ -395,8 +382,7 @@ def test_node_stride_interpolation_against_every_section_summed(ultime32):
     head_model = build_model(ultime32, head).model
     assert node_stride(0, head_model.hull_par, head_model.wave_par)[0] == MAX_NODE_STRIDE
 
-    par_nodes = model.wave_par.copy()  # the screening off: every section gets the exact pass
-    par_nodes[WP_SLOPE] = par_nodes[WP_CURV] = 1e300
+    par_nodes = model.wave_par
     par_every = par_nodes.copy()
     par_every[WP_K4] = par_every[WP_K5] = math.inf  # every section a node
     rng = np.random.default_rng(5)
@@ -416,7 +402,7 @@ def test_node_stride_interpolation_against_every_section_summed(ultime32):
                              scr.plan_out, np.zeros(6), np.zeros((6, 6)), scr.plan_probe)
                 z.append(scr.plan_z[:, :n].copy())
             if np.isnan(z[0][0, 0]):
-                continue  # out of reach of the sum of the amplitudes: no exact pass
+                continue  # out of reach of the sum of the amplitudes: no pass at the nodes
             diff = np.abs(z[0] - z[1])
             assert np.all(diff[0] <= bounds[h][0] + 1e-10)
             assert np.all(diff[1] <= bounds[h][1] + 1e-10)

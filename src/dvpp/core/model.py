@@ -88,7 +88,7 @@ Scratch = namedtuple(
         # the probes of the sea (dvpp.core.waves, "Probes"; N_PROBE_COL columns, empty: NaN)
         "strip_probe",  # (n_strip, .) one per appendage strip
         "fk_probe",  # (n_hull * n_st, .) one per added-volume station, hull h's from h * n_st
-        "plan_probe",  # (n_hull * n_windows(n_sec), .) one per 2D+t screening window
+        "plan_probe",  # (n_hull * n_sec, .) one per 2D+t keel-line node, hull h's from h * n_sec
         # 2D+t dynamic lift (dvpp.core.planing_hull) and the wet hulls' added mass
         "plan_z",  # (2, n_sec) zeta [m], zeta_dot [m/s] of each section of the current hull
         "plan_work",  # (4, n_sec) planing_loads' work rows
@@ -132,7 +132,6 @@ def make_scratch(model):
     """Allocate the Scratch buffers matching ``model``."""
     from .layout import N_DIAG, N_STRIP_LAG, N_STRIP_LOAD, N_STRIP_WORK
     from .planing import N_PLANING_OUT
-    from .planing_hull import n_windows
     from .waves import N_PROBE_COL, phase_scratch
 
     n_x = n_states(model)
@@ -167,7 +166,7 @@ def make_scratch(model):
         strip_probe=np.full((max(model.strip.shape[0], 1), N_PROBE_COL), np.nan),
         fk_probe=np.full((max(model.hull_st.shape[0] * model.hull_st.shape[1], 1), N_PROBE_COL),
                          np.nan),
-        plan_probe=np.full((max(model.plan_sec.shape[0] * n_windows(model.plan_sec.shape[1]), 1),
+        plan_probe=np.full((max(model.plan_sec.shape[0] * model.plan_sec.shape[1], 1),
                             N_PROBE_COL), np.nan),
         plan_z=np.zeros((2, max(model.plan_sec.shape[1], 2))),
         plan_work=np.zeros((4, max(model.plan_sec.shape[1], 2))),

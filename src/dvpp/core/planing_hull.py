@@ -27,14 +27,11 @@ is added to ``scr.hull_a`` and ``scr.hull_wet[0]`` is set. ``accelerations`` the
 ``model.minv``. A hull whose keel points are all above the surface (above the sum of the
 amplitudes in waves, above z = 0 in calm water) is skipped after one pass over its keel heights;
 in calm water the pass is not even made when the hydrostatic table says the hull is dry, so the
-flying path costs what it did. In waves a hull within reach of the sum of the amplitudes is
-then screened (:func:`screen_windows`: the elevation and its gradient at one point per four
-sections, and bounds on the surface's slope and curvature); a hull with no window that may be
-wet is skipped, and in the exact pass the sections proved dry and more than HALO sections from
-a window that may be wet only advance the wave phases (the loads are those of the full pass,
-bit for bit). Before all that, the probes the last screening left (one per window) may prove
-the whole hull dry without evaluating the sea (:func:`proved_dry`, dvpp.core.waves "Probes"):
-a flying hull is screened once per tens of evaluations.
+flying path costs what it did. In waves a hull within reach of the sum of the amplitudes gets
+the surface at every section from nodes along its keel (:func:`keel_surface`, below), unless
+the probes its last pass left at those nodes prove the whole hull dry without evaluating the
+sea (:func:`proved_dry`, dvpp.core.waves "Probes"): a flying hull is evaluated once per tens
+of evaluations.
 
 In waves the surface is evaluated on the keel's chord line (the straight line through the
 bow and transom keel points, in Rb) and moved from there to each keel point's horizontal
@@ -50,8 +47,9 @@ Hermite's remainder is within 1 mm on eta and 1 cm/s on d eta/dt; 4 sections (1 
 JONSWAP sea of scenarios/jonswap.yaml, whose shortest component is 4.9 m long, for a bound of
 0.8 mm and 2.8 mm/s. Both approximations together were at most 0.46 mm over 300 states of
 ultime32 in that sea (0.6 m of rocker, up to 10 deg of heel; tested), well inside the 2D+t
-model's own approximation of taking zeta vertically. The screening's bounds and the probes'
-proof carry both remainders, so they never skip a section the exact pass would find wet.
+model's own approximation of taking zeta vertically. The probes' proof carries both
+remainders, so it never skips a hull the pass at the nodes would find wet (tested bit for
+bit).
 
 Simplifications are those of dvpp.core.planing (docs/models.md "Planing"); in addition the
 sections' zeta is taken vertically (the keel normal to first order in heel and trim), the ramp's
@@ -60,27 +58,13 @@ time derivative is not in d eta/dt, and a hull going astern (u < 0) gets u = 0 (
 
 import math
 
-from numba import njit
-
 from .frames import earth_xy
 from .jit import hot_kernel
 from .layout import H_KW, H_NPS, H_PDS, H_POFF, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, Z0
 from .planing import PL_A33, PL_A35, PL_A55, PL_FZ, PL_MY, planing_loads, section_immersion
 from .waves import (STEP_TOL, WP_AMAX, WP_CURV, WP_K4, WP_K5, WP_N, WP_RATE_K4, WP_RATE_K5,
-                    WP_SLOPE, advance_phases, elevation, elevation_slope_step, probe_store,
-                    ramp_factor, surface_node, surface_upper_bound)
-
-
-#: sections per window of the dry-hull screening (:func:`screen_windows`)
-SCREEN_WINDOW = 4
-
-
-#: sections either side of a window that may be wet that still get the exact pass: a wet
-#: section's force reads the immersion two sections away (planing_loads' d/dx of V)
-HALO = 2
-#: the immersion [m] given to the sections the screening proved dry and far from any wet
-#: section: any value <= 0 gives the same loads (it enters no wet section's force)
-SCREENED_ZETA = -1.0
+                    WP_SLOPE, elevation, probe_store, ramp_factor, surface_node,
+                    surface_upper_bound)
 
 
 #: the most sections between two nodes of the keel-line surface (:func:`node_stride`)
@@ -119,23 +103,19 @@ def node_stride(h, hull_par, wave_par):
     return 1, 0.0, 0.0  # every section is a node: nothing is interpolated
 
 
-@njit(cache=True, inline="always")
-def n_windows(n_sections):
-    """Number of screening windows (and probes, :func:`proved_dry`) of a hull's sections."""
-    return -(-n_sections // SCREEN_WINDOW)
-
-
 @hot_kernel(inline=True)
-def proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0, margin):
-    """True if the probes of hull ``h``'s screening windows (``probe`` rows ``row0`` + window,
-    as :func:`screen_windows` last left them) prove every section dry now, so that the hull
-    needs no evaluation of the sea at all (dvpp.core.waves, "Probes").
+def proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0, stride, margin):
+    """True if the probes of hull ``h``'s keel-line nodes (``probe`` rows ``row0`` + node, as
+    :func:`keel_surface` last left them) prove every section dry now, so that the hull needs
+    no evaluation of the sea at all (dvpp.core.waves, "Probes").
 
-    Per window: the bound B at the window's point now (dvpp.core.waves.surface_upper_bound),
-    plus S(t) sum(A k) rho (rho the largest distance from that point to a section of the window,
-    a rigid distance taken in Rb), plus 1/2 sum(A k^2) |o|^2, the most by which the chord-line
-    surface the exact pass uses can exceed the true one (module doc), plus ``margin`` [m], the
-    most by which its interpolation between nodes can exceed that (:func:`node_stride`); each
+    Each section is checked against its nearest node (the nodes every ``stride`` sections and
+    at the last one, on the keel's chord line): the bound B at the node's point now
+    (dvpp.core.waves.surface_upper_bound), plus S(t) sum(A k) rho (rho the largest distance
+    from the node's point to a keel point of its sections, a rigid distance taken in Rb), plus
+    1/2 sum(A k^2) |o|^2, the most by which the chord-line surface :func:`keel_surface` moves
+    to a keel point can exceed the true one there (module doc), plus ``margin`` [m], the most
+    by which its interpolation between nodes can exceed that (:func:`node_stride`); the
     section's keel must be above that."""
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
     rx0, rz0 = plan_sec[h, 0, PS_X], plan_sec[h, 0, PS_Z]
@@ -144,117 +124,43 @@ def proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0, margin):
     ramped_slope = ramp_factor(t, wave_par) * wave_par[WP_SLOPE]
     half_curv = 0.5 * wave_par[WP_CURV]
     ry = plan_sec[h, 0, PS_Y]
-    for w in range(n_windows(n)):
-        k0 = w * SCREEN_WINDOW
-        k1 = min(k0 + SCREEN_WINDOW, n)
-        rxm = plan_sec[h, (k0 + k1 - 1) // 2, PS_X]
-        px, py = earth_xy(x, r_0b, rxm, ry, rz0)
+    node = 0
+    lo = 0  # the first section nearest to the node
+    while lo < n:
+        kn = min(node * stride, n - 1)
+        k_next = min(kn + stride, n - 1)
+        hi = n - 1 if kn == n - 1 else (kn + k_next) // 2  # the last one nearest to it
+        rxn = plan_sec[h, kn, PS_X]
+        rzn = rz0 + chord_slope * (rxn - rx0)  # the node's point, on the chord line
+        px, py = earth_xy(x, r_0b, rxn, ry, rzn)
         z_low = math.inf
         rho2 = 0.0
         off2 = 0.0
-        for k in range(k0, k1):
+        for k in range(lo, hi + 1):
             rx, rz = plan_sec[h, k, PS_X], plan_sec[h, k, PS_Z]
             z_low = min(z_low, x[Z0] + e0 * rx + e1 * ry + e2 * rz)
-            rho2 = max(rho2, (rx - rxm) * (rx - rxm) + (rz - rz0) * (rz - rz0))
+            rho2 = max(rho2, (rx - rxn) * (rx - rxn) + (rz - rzn) * (rz - rzn))
             off = rz - rz0 - chord_slope * (rx - rx0)
             off2 = max(off2, off * off)
-        top = (surface_upper_bound(probe, row0 + w, wave_par, px, py, t)
+        top = (surface_upper_bound(probe, row0 + node, wave_par, px, py, t)
                + ramped_slope * math.sqrt(rho2) + half_curv * off2 * zb_h2 + margin)
         if z_low <= top + STEP_TOL:
             return False
+        node += 1
+        lo = hi + 1
     return True
 
 
 @hot_kernel(inline=True)
-def screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, probe, row0,
-                   margin):
-    """The number of windows of hull ``h``'s ``n`` sections that may be wet, and ``exact[k]``
-    (n,) nonzero for each section that needs the exact pass (2 in such a window, 1 within
-    HALO sections of one), 0 for the others.
-
-    The bound: the sections in windows of SCREEN_WINDOW, the elevation eta_m and its gradient
-    g at one point per window (the window's middle section moved to the first section's keel
-    height, so that the points are equally spaced and each costs a complex multiplication per
-    component, dvpp.core.waves.elevation_slope_step), and a section at horizontal offset d
-    from that point is dry if its keel is above
-
-        eta_m + min(S |d|, g . d + C |d|^2 / 2),   S = sum A k (WP_SLOPE), C = sum A k^2 (WP_CURV),
-
-    both bounds on the surface (S >= |grad eta| and C >= the curvature of eta in any
-    direction, anywhere, any time; the second is the tighter one within 2 (S - |g|) / C of
-    the point), plus 1/2 C |o|^2, the most by which the chord-line surface the exact pass uses
-    exceeds the true one at a keel point (o: its offset from the chord line, module doc), plus
-    ``margin`` [m], the most by which the interpolation between the exact pass's nodes
-    exceeds that (:func:`node_stride`). A window is "maybe wet" if one of its sections is not
-    proved dry. The
-    screening never changes a load (tested bit for bit), it only skips what is clear of the
-    sea: a foiler's hulls in an irregular sea, whose keel points are below the sum of the
-    amplitudes but above any actual crest, and the dry part of a hull touching down.
-
-    Each window's point and elevation go to its ``probe`` row, ``row0`` + window
-    (:func:`proved_dry`)."""
-    slope = wave_par[WP_SLOPE]
-    half_curv = 0.5 * wave_par[WP_CURV]
-    e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
-    rx0, rz0 = plan_sec[h, 0, PS_X], plan_sec[h, 0, PS_Z]
-    chord_slope = (plan_sec[h, n - 1, PS_Z] - rz0) / (plan_sec[h, n - 1, PS_X] - rx0)
-    zb_h2 = r_0b[0, 2] * r_0b[0, 2] + r_0b[1, 2] * r_0b[1, 2]
-    ry = plan_sec[h, 0, PS_Y]
-    px_prev = py_prev = 0.0
-    step_x = step_y = math.nan
-    eta_m = eta_x = eta_y = 0.0
-    n_maybe = 0
-    for k0 in range(0, n, SCREEN_WINDOW):
-        k1 = min(k0 + SCREEN_WINDOW, n)
-        km = (k0 + k1 - 1) // 2
-        rxm = plan_sec[h, km, PS_X]
-        px, py = earth_xy(x, r_0b, rxm, ry, rz0)
-        if k0 == 0:
-            elevation(wave, wave_par, px, py, t, cs)
-            eta_m, eta_x, eta_y = elevation_slope_step(wave, wave_par, math.nan, 0.0, t, cs,
-                                                      False)
-        else:
-            dx, dy = px - px_prev, py - py_prev
-            same = abs(dx - step_x) < STEP_TOL and abs(dy - step_y) < STEP_TOL
-            eta_m, eta_x, eta_y = elevation_slope_step(wave, wave_par, dx, dy, t, cs, same)
-            step_x, step_y = dx, dy
-        px_prev, py_prev = px, py
-        probe_store(probe, row0 + k0 // SCREEN_WINDOW, wave_par, px, py, t, eta_m)
-        maybe = False
-        for k in range(k0, k1):
-            rx, rz = plan_sec[h, k, PS_X], plan_sec[h, k, PS_Z]
-            dsx, dsy = earth_xy(x, r_0b, rx, ry, rz)
-            dsx, dsy = dsx - px, dsy - py
-            zk = x[Z0] + e0 * rx + e1 * ry + e2 * rz
-            d2 = dsx * dsx + dsy * dsy
-            rise = min(slope * math.sqrt(d2), eta_x * dsx + eta_y * dsy + half_curv * d2)
-            off = rz - rz0 - chord_slope * (rx - rx0)
-            if zk <= eta_m + rise + half_curv * off * off * zb_h2 + margin + STEP_TOL:
-                maybe = True
-                break
-        for k in range(k0, k1):
-            exact[k] = 2.0 if maybe else 0.0
-        if maybe:
-            n_maybe += 1
-    for k in range(n):  # the halo
-        if exact[k] == 0.0:
-            for j in range(max(k - HALO, 0), min(k + HALO + 1, n)):
-                if exact[j] == 2.0:
-                    exact[k] = 1.0
-                    break
-    return n_maybe
-
-
-@hot_kernel(inline=True)
-def keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, stride, eta_out,
-                 rate_out):
-    """eta [m] and d eta/dt [m/s] at the keel point of every section of hull ``h`` that
-    needs the exact pass (``exact[k]`` nonzero) into ``eta_out[k]``, ``rate_out[k]``.
+def keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, stride, eta_out, rate_out,
+                 probe, row0):
+    """eta [m] and d eta/dt [m/s] at the keel point of every section of hull ``h`` into
+    ``eta_out[k]``, ``rate_out[k]``; each node's elevation into its ``probe`` row, ``row0`` +
+    node (:func:`proved_dry`).
 
     The sea is summed at nodes every ``stride`` sections (and at the last section) on the
     keel's chord line: equally spaced, so that a node costs one complex multiplication per
-    component (dvpp.core.waves.surface_node); a node whose two intervals hold no section
-    that needs it only advances the phases. Between nodes, at u = (k - a) / (b - a) of the
+    component (dvpp.core.waves.surface_node). Between nodes, at u = (k - a) / (b - a) of the
     interval [a, b], eta, eta_t and the slopes along zb_h (the horizontal part of zb) are
     cubic Hermite interpolants, and the keel point, off * zb_h from its line point, gets
     eta + off (zb_h . grad eta) and the same for the rate (module doc; error bounds in
@@ -269,17 +175,14 @@ def keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, stride, 
     dx, dy = (qx - px) / (n - 1), (qy - py) / (n - 1)
     elevation(wave, wave_par, px, py, t, cs)
     nan = math.nan
+    (eta_a, rate_a, eta_da, rate_da, g_a, gr_a, g_da,
+     gr_da) = surface_node(wave, wave_par, nan, 0.0, t, cs, False, dx, dy, zb_x, zb_y)
+    probe_store(probe, row0, wave_par, px, py, t, eta_a)
     step_x = step_y = nan  # the last node step, whose phasor is in the scratch
-    have_a = False  # node a's values below are those of its phases
-    eta_a = rate_a = eta_da = rate_da = g_a = gr_a = g_da = gr_da = 0.0
+    node = 0
     a = 0
     while a < n - 1:
         b = min(a + stride, n - 1)
-        need = False
-        for k in range(a, b + 1):
-            if exact[k] != 0.0:
-                need = True
-                break
         rxb = plan_sec[h, b, PS_X]
         bx, by = earth_xy(x, r_0b, rxb, ry, rz0 + chord_slope * (rxb - rx0))
         sx, sy = bx - px, by - py
@@ -288,21 +191,13 @@ def keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, stride, 
             sx, sy = step_x, step_y
         px, py = px + sx, py + sy
         step_x, step_y = sx, sy
-        if not need:
-            advance_phases(wave, wave_par, sx, sy, cs, same)
-            have_a = False
-            a = b
-            continue
-        if not have_a:  # node a's sums at the phases it holds (no step)
-            (eta_a, rate_a, eta_da, rate_da, g_a, gr_a, g_da,
-             gr_da) = surface_node(wave, wave_par, nan, 0.0, t, cs, False, dx, dy, zb_x, zb_y)
         (eta_b, rate_b, eta_db, rate_db, g_b, gr_b, g_db,
          gr_db) = surface_node(wave, wave_par, sx, sy, t, cs, same, dx, dy, zb_x, zb_y)
+        node += 1
+        probe_store(probe, row0 + node, wave_par, px, py, t, eta_b)
         m = float(b - a)  # derivatives per unit of u: m sections of (dx, dy)
         last = b + 1 if b == n - 1 else b
         for k in range(a, last):
-            if exact[k] == 0.0:
-                continue
             u = (k - a) / m
             u2 = u * u
             u3 = u2 * u
@@ -320,7 +215,6 @@ def keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, stride, 
             rate_out[k] = rate + slope_rate * off
         eta_a, rate_a, eta_da, rate_da = eta_b, rate_b, eta_db, rate_db
         g_a, gr_a, g_da, gr_da = g_b, gr_b, g_db, gr_db
-        have_a = True
         a = b
 
 
@@ -332,8 +226,8 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
 
     ``pz``, ``pzd`` (n_sec,) (zeta, zeta_dot per section), ``work`` (4, n_sec) and ``out``
     (N_PLANING_OUT,) are scratch; ``cs`` the waves' phase scratch, ``probe`` the hulls' probes
-    (dvpp.core.waves.N_PROBE_COL columns; hull ``h``'s windows from row h * :func:`n_windows`
-    of the longest hull, :func:`proved_dry`).
+    (dvpp.core.waves.N_PROBE_COL columns; hull ``h``'s nodes from row h * the longest hull's
+    number of sections, :func:`proved_dry`).
     """
     n = int(hull_par[h, H_NPS])
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
@@ -346,31 +240,19 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
             lowest = zk
     if lowest >= z_wet:
         return False
-    row0 = h * n_windows(plan_sec.shape[1])
-    stride, margin = 1, 0.0
+    row0 = h * plan_sec.shape[1]  # one probe per node, at most one per section (stride 1)
     if waves:
         stride, margin, _ = node_stride(h, hull_par, wave_par)
-        if proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0, margin):
+        if proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0, stride, margin):
             return False
-    exact = work[3]  # the screening's flags per section, until planing_loads overwrites it
-    if waves:
-        if screen_windows(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, probe, row0,
-                          margin) == 0:
-            return False
-        keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, exact, stride, pz, pzd)
+        keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, stride, pz, pzd, probe,
+                     row0)
     nu = x[U:U + 6]
     any_wet = False
     for k in range(n):
         rx, ry, rz = plan_sec[h, k, PS_X], plan_sec[h, k, PS_Y], plan_sec[h, k, PS_Z]
-        eta = 0.0
-        eta_dot = 0.0
-        if waves:
-            if exact[k] == 0.0:
-                # proved dry and far from any wet section
-                pz[k] = SCREENED_ZETA
-                pzd[k] = 0.0
-                continue
-            eta, eta_dot = pz[k], pzd[k]  # keel_surface's
+        eta = pz[k] if waves else 0.0  # keel_surface's
+        eta_dot = pzd[k] if waves else 0.0
         zeta, zeta_dot = section_immersion(rx, ry, rz, e0, e1, e2, x[Z0], nu, eta, eta_dot)
         pz[k] = zeta
         pzd[k] = zeta_dot

@@ -332,26 +332,6 @@ def _advance(wave, n, cs, slot):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _slope_sums_loop(wave, n, cs):
-    """(sum A cos, sum -A k c_x sin, sum -A k c_y sin) at the phases in cs rows 0, 1."""
-    amp, k, cx, cy = wave[WC_A], wave[WC_K], wave[WC_CX], wave[WC_CY]
-    c_row, s_row = cs[0], cs[1]
-    eta = eta_x = eta_y = 0.0
-    for j in range(n):
-        ak_s = amp[j] * k[j] * s_row[j]
-        eta += amp[j] * c_row[j]
-        eta_x -= ak_s * cx[j]
-        eta_y -= ak_s * cy[j]
-    return eta, eta_x, eta_y
-
-
-@component_loop
-def _slope_sums(wave, n, cs):
-    """:func:`_slope_sums_loop` compiled with COMPONENT_FASTMATH (SIMD)."""
-    return _slope_sums_loop(wave, n, cs)
-
-
-@njit(cache=True, error_model="numpy", inline="always")
 def _node_sums_loop(wave, n, cs, dx0, dy0, zx, zy):
     """The surface, its rate and their derivatives at the phases in cs rows 0, 1, without the
     ramp (:func:`surface_node`): (eta, eta_t, d.grad eta, d.grad eta_t, z.grad eta,
@@ -499,22 +479,6 @@ def elevation_step(wave, wave_par, dx0, dy0, t, cs, same_step, slot=0):
     if not same_step:
         _step_phasors(wave, n, dx0, dy0, cs, slot)
     return ramp_factor(t, wave_par) * _advance(wave, n, cs, slot)
-
-
-@njit(cache=True, error_model="numpy", inline="always")
-def elevation_slope_step(wave, wave_par, dx0, dy0, t, cs, same_step):
-    """(eta, eta_x, eta_y) [m, -, -]: :func:`elevation_step` (slot 0) and the surface's
-    horizontal gradient there, for bounds on the surface around the point
-    (dvpp.core.planing_hull.screen_windows); with ``dx0`` NaN, at the point whose phases
-    :func:`elevation` has just put in ``cs``, as in :func:`surface_node`."""
-    n = int(wave_par[WP_N])
-    advance_phases(wave, wave_par, dx0, dy0, cs, same_step)
-    if n < SIMD_MIN_COMPONENTS:
-        eta, eta_x, eta_y = _slope_sums_loop(wave, n, cs)
-    else:
-        eta, eta_x, eta_y = _slope_sums(wave, n, cs)
-    ramp = ramp_factor(t, wave_par)
-    return ramp * eta, ramp * eta_x, ramp * eta_y
 
 
 @njit(cache=True, error_model="numpy", inline="always")
