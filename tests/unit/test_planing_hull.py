@@ -284,9 +284,11 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
     zeta and zeta_dot agree within Taylor's remainder of the first-order move,
     1/2 sum(A k^2) |o|^2 and 1/2 sum(A omega k^2) |o|^2, plus the interpolation's bounds
     (node_stride: Hermite's remainder, (s ds)^4 / 384 times the fourth derivatives' bounds),
-    plus 1e-10 of round-off (the phases advance by up to 128 complex multiplications)."""
+    plus 1e-10 of round-off (the phases advance by up to 128 complex multiplications).
+    A hull within reach that keel_surface proves dry from its nodes' values has, by the same
+    bounds, no section under the true surface."""
     from dvpp.core.planing_hull import node_stride
-    from dvpp.core.waves import WC_A, WC_CX, WC_CY, WC_EPS, WC_K, WC_OMEGA
+    from dvpp.core.waves import PR_T, WC_A, WC_CX, WC_CY, WC_EPS, WC_K, WC_OMEGA
     from dvpp.run import load_case
 
     repo = Path(__file__).resolve().parents[2]
@@ -296,7 +298,7 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
     amp, om, k = wave[WC_A], wave[WC_OMEGA], wave[WC_K]
     curv_eta, curv_rate = 0.5 * np.sum(amp * k * k), 0.5 * np.sum(amp * om * k * k)
     rng = np.random.default_rng(11)
-    n_checked = 0
+    n_checked = n_proved = 0
     worst = 0.0
     for _ in range(300):
         x, r, t = touching_state_in_waves(model, rng)
@@ -308,7 +310,7 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
                          scr.plan_work, scr.plan_out, np.zeros(6), np.zeros((6, 6)),
                          scr.plan_probe)
             n = int(model.hull_par[h, H_NPS])
-            if np.isnan(scr.plan_z[0, 0]):
+            if not np.any(scr.plan_probe[:, PR_T] == t):
                 continue  # out of reach of the sum of the amplitudes: no pass at the nodes
             sec = model.plan_sec[h, :n]
             pts = (x[:3, None] + r @ np.stack([sec[:, PS_X], sec[:, PS_Y], sec[:, PS_Z]]))
@@ -326,14 +328,18 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
             o2 = (sec[:, PS_Z] - rz_line) ** 2 * (r[0, 2] ** 2 + r[1, 2] ** 2)
             stride, eta_bound, rate_bound = node_stride(h, model.hull_par, model.wave_par)
             assert stride == 4  # 1 m between nodes in this sea (test_node_stride)
+            if np.isnan(scr.plan_z[0, 0]):  # proved dry from the nodes' values
+                assert np.all(zeta <= curv_eta * o2 + eta_bound + 1e-10)
+                n_proved += 1
+                continue
             err = np.abs(scr.plan_z[0, :n] - zeta)
             assert np.all(err <= curv_eta * o2 + eta_bound + 1e-10)
             assert np.all(np.abs(scr.plan_z[1, :n] - zeta_dot)
                           <= curv_rate * o2 + rate_bound + 1e-10)
             worst = max(worst, err.max())
             n_checked += 1
-    assert n_checked > 100
-    print(f"worst zeta error {worst:.2e} m")
+    print(f"worst zeta error {worst:.2e} m over {n_checked} hulls; {n_proved} proved dry")
+    assert n_checked > 100 and n_proved > 20
     assert 0.0 < worst < 1e-3  # the documented "a few 1e-4 m" (module doc)
 
 
@@ -401,8 +407,8 @@ def test_node_stride_interpolation_against_every_section_summed(ultime32):
                              par, scr.wave_cs, scr.plan_z[0], scr.plan_z[1], scr.plan_work,
                              scr.plan_out, np.zeros(6), np.zeros((6, 6)), scr.plan_probe)
                 z.append(scr.plan_z[:, :n].copy())
-            if np.isnan(z[0][0, 0]):
-                continue  # out of reach of the sum of the amplitudes: no pass at the nodes
+            if np.isnan(z[0][0, 0]) or np.isnan(z[1][0, 0]):
+                continue  # out of reach of the sum of the amplitudes, or proved dry at the nodes
             diff = np.abs(z[0] - z[1])
             assert np.all(diff[0] <= bounds[h][0] + 1e-10)
             assert np.all(diff[1] <= bounds[h][1] + 1e-10)

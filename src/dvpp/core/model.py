@@ -91,7 +91,7 @@ Scratch = namedtuple(
         "plan_probe",  # (n_hull * n_sec, .) one per 2D+t keel-line node, hull h's from h * n_sec
         # 2D+t dynamic lift (dvpp.core.planing_hull) and the wet hulls' added mass
         "plan_z",  # (2, n_sec) zeta [m], zeta_dot [m/s] of each section of the current hull
-        "plan_work",  # (4, n_sec) planing_loads' work rows
+        "plan_work",  # (N_PLAN_WORK, n_sec) planing_loads' work rows, then the keel nodes' sums
         "plan_out",  # (N_PLANING_OUT,) planing_loads' outputs
         "plan_load",  # (6,) a hull's 2D+t load in Rb about the CG [N, N m]
         "hull_a",  # (6, 6) the wet hulls' state-dependent added mass (2D+t, radiation) [SI]
@@ -132,6 +132,7 @@ def make_scratch(model):
     """Allocate the Scratch buffers matching ``model``."""
     from .layout import N_DIAG, N_STRIP_LAG, N_STRIP_LOAD, N_STRIP_WORK
     from .planing import N_PLANING_OUT
+    from .planing_hull import N_PLAN_WORK
     from .waves import N_PROBE_COL, phase_scratch
 
     n_x = n_states(model)
@@ -169,7 +170,7 @@ def make_scratch(model):
         plan_probe=np.full((max(model.plan_sec.shape[0] * model.plan_sec.shape[1], 1),
                             N_PROBE_COL), np.nan),
         plan_z=np.zeros((2, max(model.plan_sec.shape[1], 2))),
-        plan_work=np.zeros((4, max(model.plan_sec.shape[1], 2))),
+        plan_work=np.zeros((N_PLAN_WORK, max(model.plan_sec.shape[1], 2))),
         plan_out=np.zeros(N_PLANING_OUT),
         plan_load=np.zeros(6),
         hull_a=np.zeros((6, 6)),

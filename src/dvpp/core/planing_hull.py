@@ -31,7 +31,8 @@ flying path costs what it did. In waves a hull within reach of the sum of the am
 the surface at every section from nodes along its keel (:func:`keel_surface`, below), unless
 the probes its last pass left at those nodes prove the whole hull dry without evaluating the
 sea (:func:`proved_dry`, dvpp.core.waves "Probes"): a flying hull is evaluated once per tens
-of evaluations.
+of evaluations. A hull whose nodes' values bound the interpolated surface below every keel
+point stops after the nodes, before the sections. Neither proof changes a load.
 
 In waves the surface is evaluated on the keel's chord line (the straight line through the
 bow and transom keel points, in Rb) and moved from there to each keel point's horizontal
@@ -151,12 +152,21 @@ def proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0, stride, margin
     return True
 
 
+#: the first of the eight rows of ``hull_planing``'s ``work`` that hold the node sums of
+#: :func:`keel_surface` (rows 0-3 are planing_loads'), and the number of rows
+NODE_ROWS = 4
+N_PLAN_WORK = NODE_ROWS + 8
+#: the largest |h10(u)| = u (1 - u)^2 and |h11(u)| = u^2 (1 - u) of cubic Hermite on [0, 1]
+HERMITE_TANGENT_MAX = 4.0 / 27.0
+
+
 @hot_kernel(inline=True)
 def keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, stride, eta_out, rate_out,
-                 probe, row0):
+                 probe, row0, work):
     """eta [m] and d eta/dt [m/s] at the keel point of every section of hull ``h`` into
-    ``eta_out[k]``, ``rate_out[k]``; each node's elevation into its ``probe`` row, ``row0`` +
-    node (:func:`proved_dry`).
+    ``eta_out[k]``, ``rate_out[k]``, and True; or False, with nothing written there, if the
+    nodes' values prove every section dry. Each node's elevation goes to its ``probe`` row,
+    ``row0`` + node (:func:`proved_dry`); its eight sums to ``work`` rows NODE_ROWS on.
 
     The sea is summed at nodes every ``stride`` sections (and at the last section) on the
     keel's chord line: equally spaced, so that a node costs one complex multiplication per
@@ -164,10 +174,18 @@ def keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, stride, eta_out
     interval [a, b], eta, eta_t and the slopes along zb_h (the horizontal part of zb) are
     cubic Hermite interpolants, and the keel point, off * zb_h from its line point, gets
     eta + off (zb_h . grad eta) and the same for the rate (module doc; error bounds in
-    :func:`node_stride`). With ``stride`` 1 every section is a node, summed exactly."""
+    :func:`node_stride`). With ``stride`` 1 every section is a node, summed exactly.
+
+    The proof bounds the interpolants themselves, so it changes no load: on [0, 1] the
+    weights h00, h01 of the values are in [0, 1] and sum to 1, those of the derivatives are
+    at most 4/27 in magnitude, so in an interval eta <= max(eta_a, eta_b) + 4/27 (|eta'_a| +
+    |eta'_b|) and likewise |slope| (derivatives per unit of u). A section whose keel is above
+    that plus |off| times the slope's bound has zeta < 0 (dry) in the full pass."""
     rx0, rz0 = plan_sec[h, 0, PS_X], plan_sec[h, 0, PS_Z]
     chord_slope = (plan_sec[h, n - 1, PS_Z] - rz0) / (plan_sec[h, n - 1, PS_X] - rx0)
     ry = plan_sec[h, 0, PS_Y]
+    e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
+    z_side = x[Z0] + e1 * ry
     zb_x, zb_y = r_0b[0, 2], r_0b[1, 2]  # earth-horizontal part of zb per metre along it
     px, py = earth_xy(x, r_0b, rx0, ry, rz0)
     # one section's step along the line (the sections are equally spaced), for the derivatives
@@ -175,13 +193,15 @@ def keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, stride, eta_out
     dx, dy = (qx - px) / (n - 1), (qy - py) / (n - 1)
     elevation(wave, wave_par, px, py, t, cs)
     nan = math.nan
-    (eta_a, rate_a, eta_da, rate_da, g_a, gr_a, g_da,
-     gr_da) = surface_node(wave, wave_par, nan, 0.0, t, cs, False, dx, dy, zb_x, zb_y)
-    probe_store(probe, row0, wave_par, px, py, t, eta_a)
+    sums = surface_node(wave, wave_par, nan, 0.0, t, cs, False, dx, dy, zb_x, zb_y)
+    for r in range(8):
+        work[NODE_ROWS + r, 0] = sums[r]
+    probe_store(probe, row0, wave_par, px, py, t, sums[0])
     step_x = step_y = nan  # the last node step, whose phasor is in the scratch
+    maybe_wet = False
     node = 0
     a = 0
-    while a < n - 1:
+    while a < n - 1:  # the nodes, and the proof
         b = min(a + stride, n - 1)
         rxb = plan_sec[h, b, PS_X]
         bx, by = earth_xy(x, r_0b, rxb, ry, rz0 + chord_slope * (rxb - rx0))
@@ -191,11 +211,41 @@ def keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, stride, eta_out
             sx, sy = step_x, step_y
         px, py = px + sx, py + sy
         step_x, step_y = sx, sy
-        (eta_b, rate_b, eta_db, rate_db, g_b, gr_b, g_db,
-         gr_db) = surface_node(wave, wave_par, sx, sy, t, cs, same, dx, dy, zb_x, zb_y)
+        sums = surface_node(wave, wave_par, sx, sy, t, cs, same, dx, dy, zb_x, zb_y)
         node += 1
-        probe_store(probe, row0 + node, wave_par, px, py, t, eta_b)
+        for r in range(8):
+            work[NODE_ROWS + r, node] = sums[r]
+        probe_store(probe, row0 + node, wave_par, px, py, t, sums[0])
+        if not maybe_wet:
+            tan = HERMITE_TANGENT_MAX * float(b - a)
+            ea, eb = work[NODE_ROWS, node - 1], sums[0]
+            eta_top = max(ea, eb) + tan * (abs(work[NODE_ROWS + 2, node - 1]) + abs(sums[2]))
+            slope_top = (max(abs(work[NODE_ROWS + 4, node - 1]), abs(sums[4]))
+                         + tan * (abs(work[NODE_ROWS + 6, node - 1]) + abs(sums[6])))
+            for k in range(a, b + 1):
+                rx, rz = plan_sec[h, k, PS_X], plan_sec[h, k, PS_Z]
+                off = rz - (rz0 + chord_slope * (rx - rx0))
+                if z_side + e0 * rx + e2 * rz <= eta_top + slope_top * abs(off) + STEP_TOL:
+                    maybe_wet = True
+                    break
+        a = b
+    if not maybe_wet:
+        return False
+    a = 0
+    node = 0
+    while a < n - 1:  # the interpolation between nodes node and node + 1
+        b = min(a + stride, n - 1)
         m = float(b - a)  # derivatives per unit of u: m sections of (dx, dy)
+        # per node: eta, eta_t, their derivatives along d, then the same for the slope along zb_h
+        r0 = NODE_ROWS
+        eta_a, rate_a, eta_da, rate_da = (work[r0, node], work[r0 + 1, node],
+                                          work[r0 + 2, node], work[r0 + 3, node])
+        g_a, gr_a, g_da, gr_da = (work[r0 + 4, node], work[r0 + 5, node],
+                                  work[r0 + 6, node], work[r0 + 7, node])
+        eta_b, rate_b, eta_db, rate_db = (work[r0, node + 1], work[r0 + 1, node + 1],
+                                          work[r0 + 2, node + 1], work[r0 + 3, node + 1])
+        g_b, gr_b, g_db, gr_db = (work[r0 + 4, node + 1], work[r0 + 5, node + 1],
+                                  work[r0 + 6, node + 1], work[r0 + 7, node + 1])
         last = b + 1 if b == n - 1 else b
         for k in range(a, last):
             u = (k - a) / m
@@ -213,9 +263,9 @@ def keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, stride, eta_out
             off = plan_sec[h, k, PS_Z] - (rz0 + chord_slope * (rx - rx0))
             eta_out[k] = eta + slope * off
             rate_out[k] = rate + slope_rate * off
-        eta_a, rate_a, eta_da, rate_da = eta_b, rate_b, eta_db, rate_db
-        g_a, gr_a, g_da, gr_da = g_b, gr_b, g_db, gr_db
+        node += 1
         a = b
+    return True
 
 
 @hot_kernel
@@ -224,7 +274,7 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
     """2D+t dynamic lift of hull ``h``: True if a section is wet, then ``load`` (6) [N, N m]
     (Rb about the CG) and the added mass added into ``a_pl`` (6, 6) [kg, kg m, kg m^2].
 
-    ``pz``, ``pzd`` (n_sec,) (zeta, zeta_dot per section), ``work`` (4, n_sec) and ``out``
+    ``pz``, ``pzd`` (n_sec,) (zeta, zeta_dot per section), ``work`` (N_PLAN_WORK, n_sec) and ``out``
     (N_PLANING_OUT,) are scratch; ``cs`` the waves' phase scratch, ``probe`` the hulls' probes
     (dvpp.core.waves.N_PROBE_COL columns; hull ``h``'s nodes from row h * the longest hull's
     number of sections, :func:`proved_dry`).
@@ -245,8 +295,9 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
         stride, margin, _ = node_stride(h, hull_par, wave_par)
         if proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0, stride, margin):
             return False
-        keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, stride, pz, pzd, probe,
-                     row0)
+        if not keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, stride, pz, pzd,
+                            probe, row0, work):
+            return False
     nu = x[U:U + 6]
     any_wet = False
     for k in range(n):
@@ -262,7 +313,7 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
         return False
     u = x[U] if x[U] > 0.0 else 0.0
     planing_loads(plan_sec[h, :n, PS_X], pz[:n], pzd[:n], plan_sec[h, :n, PS_HB0:],
-                  plan_sec[h, :n, PS_DZ], hull_par[h, H_KW], rho, u, work[:, :n], out)
+                  plan_sec[h, :n, PS_DZ], hull_par[h, H_KW], rho, u, work[:NODE_ROWS, :n], out)
     ry = plan_sec[h, 0, PS_Y]
     fz = out[PL_FZ]
     load[0] = 0.0
