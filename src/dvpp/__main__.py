@@ -18,6 +18,11 @@ def main():
         cli_main()
     except interrupt.Interrupted as exc:
         interrupt.exit_before_any_result(exc)
+    except Exception as exc:
+        interrupted = interrupt.interruption_in(exc)
+        if interrupted is None:
+            raise
+        interrupt.exit_before_any_result(interrupted)
     return 0
 
 

@@ -541,6 +541,11 @@ def main():
         app(prog_name="dvpp")
     except interrupt.Interrupted as exc:
         interrupt.exit_before_any_result(exc)
+    except Exception as exc:  # a signal turned into an extension's ImportError
+        interrupted = interrupt.interruption_in(exc)
+        if interrupted is None:
+            raise
+        interrupt.exit_before_any_result(interrupted)
 
 if __name__ == "__main__":
     sys.exit(main())

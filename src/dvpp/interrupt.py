@@ -101,6 +101,20 @@ def exit_before_any_result(exc):
     os._exit(exc.exit_code)
 
 
+def interruption_in(exc):
+    """The :class:`Interrupted` behind the error ``exc``: ``exc`` itself or one in its chain of
+    causes and contexts, else None. A signal that arrives while a C extension initialises
+    (scipy's HiGHS wrapper, during the imports of start-up) comes out as that module's own
+    ``ImportError: initialization failed``, caused by the Interrupted the handler raised."""
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, Interrupted):
+            return exc
+        seen.add(id(exc))
+        exc = exc.__cause__ if exc.__cause__ is not None else exc.__context__
+    return None
+
+
 _previous = {}
 
 

@@ -51,3 +51,27 @@ def test_uninstall_restores_the_previous_handlers():
     interrupt.uninstall()
     assert {s: signal.getsignal(s) for s in before} == before
     assert not interrupt.installed() and not interrupt.stop_requested()
+
+
+def test_a_signal_inside_an_extensions_initialisation_is_still_the_interruption():
+    """A signal during the import of a C extension comes out as the extension's own error
+    (scipy's HiGHS wrapper: ImportError "initialization failed", caused by the Interrupted the
+    handler raised; seen once in test_signals' start-up case): interruption_in finds it
+    through causes and contexts, and finds nothing in an error no signal caused."""
+    sigint = interrupt.Interrupted(signal.SIGINT)
+    try:
+        try:
+            raise sigint
+        except interrupt.Interrupted as cause:
+            raise ImportError("initialization failed") from cause
+    except ImportError as exc:
+        assert interrupt.interruption_in(exc) is sigint
+    try:
+        try:
+            raise sigint
+        except interrupt.Interrupted:
+            raise RuntimeError("while handling it")  # noqa: B904 (a context, not a cause)
+    except RuntimeError as exc:
+        assert interrupt.interruption_in(exc) is sigint
+    assert interrupt.interruption_in(ImportError("no module named x")) is None
+    assert interrupt.interruption_in(sigint).exit_code == 130
