@@ -88,7 +88,8 @@ Scratch = namedtuple(
         # the probes of the sea (dvpp.core.waves, "Probes"; N_PROBE_COL columns, empty: NaN)
         "strip_probe",  # (n_strip, .) one per appendage strip
         "fk_probe",  # (n_hull * n_st, .) one per added-volume station, hull h's from h * n_st
-        "plan_probe",  # (n_hull * n_sec, .) one per 2D+t keel-line node, hull h's from h * n_sec
+        "plan_probe",  # (n_hull * n_sec, N_PLAN_PROBE_COL) one per 2D+t keel-line node, hull h's
+        # from h * n_sec, with the rigid geometry of the node's sections
         # 2D+t dynamic lift (dvpp.core.planing_hull) and the wet hulls' added mass
         "plan_z",  # (2, n_sec) zeta [m], zeta_dot [m/s] of each section of the current hull
         "plan_work",  # (N_PLAN_WORK, n_sec) planing_loads' work rows, then the keel nodes' sums
@@ -132,7 +133,7 @@ def make_scratch(model):
     """Allocate the Scratch buffers matching ``model``."""
     from .layout import N_DIAG, N_STRIP_LAG, N_STRIP_LOAD, N_STRIP_WORK
     from .planing import N_PLANING_OUT
-    from .planing_hull import N_PLAN_WORK
+    from .planing_hull import N_PLAN_PROBE_COL, N_PLAN_WORK
     from .waves import N_PROBE_COL, phase_scratch
 
     n_x = n_states(model)
@@ -168,7 +169,7 @@ def make_scratch(model):
         fk_probe=np.full((max(model.hull_st.shape[0] * model.hull_st.shape[1], 1), N_PROBE_COL),
                          np.nan),
         plan_probe=np.full((max(model.plan_sec.shape[0] * model.plan_sec.shape[1], 1),
-                            N_PROBE_COL), np.nan),
+                            N_PLAN_PROBE_COL), np.nan),
         plan_z=np.zeros((2, max(model.plan_sec.shape[1], 2))),
         plan_work=np.zeros((N_PLAN_WORK, max(model.plan_sec.shape[1], 2))),
         plan_out=np.zeros(N_PLANING_OUT),

@@ -63,7 +63,7 @@ from .frames import earth_xy
 from .jit import hot_kernel
 from .layout import H_KW, H_NPS, H_PDS, H_POFF, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, Z0
 from .planing import PL_A33, PL_A35, PL_A55, PL_FZ, PL_MY, planing_loads, section_immersion
-from .waves import (STEP_TOL, WP_AMAX, WP_CURV, WP_K4, WP_K5, WP_N, WP_RATE_K4, WP_RATE_K5,
+from .waves import (N_PROBE_COL, STEP_TOL, WP_AMAX, WP_CURV, WP_K4, WP_K5, WP_N, WP_RATE_K4, WP_RATE_K5,
                     WP_SLOPE, elevation, probe_store, ramp_factor, surface_node,
                     surface_upper_bound)
 
@@ -104,6 +104,48 @@ def node_stride(h, hull_par, wave_par):
     return 1, 0.0, 0.0  # every section is a node: nothing is interpolated
 
 
+#: columns of a hull's probe row after the probe's own (dvpp.core.waves PR_*): the rigid
+#: geometry of the sections nearest to its node (Rb, for the stride in PN_STRIDE; NaN until
+#: :func:`proved_dry` first needs it): the largest distance from the node's point to a keel
+#: point [m], the largest |rx - rx_node| [m], the smallest and largest keel offset from the
+#: chord line [m]
+PN_STRIDE, PN_RHO, PN_HALF, PN_OFF_LO, PN_OFF_HI = (N_PROBE_COL, N_PROBE_COL + 1,
+                                                     N_PROBE_COL + 2, N_PROBE_COL + 3,
+                                                     N_PROBE_COL + 4)
+N_PLAN_PROBE_COL = N_PROBE_COL + 5
+
+
+@hot_kernel(inline=True)
+def node_window(h, plan_sec, n, stride, node, row, probe):
+    """The sections nearest to node ``node`` of hull ``h`` (every ``stride`` sections and the
+    last one): (lo, hi, the node's section); their rigid geometry into ``probe`` row ``row``
+    (PN_* columns) unless it holds that of this stride already."""
+    kn = min(node * stride, n - 1)
+    k_prev = max(kn - stride, 0) if kn < n - 1 else ((n - 2) // stride) * stride
+    lo = 0 if kn == 0 else (k_prev + kn) // 2 + 1
+    hi = n - 1 if kn == n - 1 else (kn + min(kn + stride, n - 1)) // 2
+    if probe[row, PN_STRIDE] != stride:
+        rx0, rz0 = plan_sec[h, 0, PS_X], plan_sec[h, 0, PS_Z]
+        chord_slope = (plan_sec[h, n - 1, PS_Z] - rz0) / (plan_sec[h, n - 1, PS_X] - rx0)
+        rxn = plan_sec[h, kn, PS_X]
+        rzn = rz0 + chord_slope * (rxn - rx0)
+        rho2 = half = 0.0
+        off_lo = off_hi = plan_sec[h, lo, PS_Z] - (rz0 + chord_slope * (plan_sec[h, lo, PS_X] - rx0))
+        for k in range(lo, hi + 1):
+            rx, rz = plan_sec[h, k, PS_X], plan_sec[h, k, PS_Z]
+            rho2 = max(rho2, (rx - rxn) * (rx - rxn) + (rz - rzn) * (rz - rzn))
+            half = max(half, abs(rx - rxn))
+            off = rz - (rz0 + chord_slope * (rx - rx0))
+            off_lo = min(off_lo, off)
+            off_hi = max(off_hi, off)
+        probe[row, PN_RHO] = math.sqrt(rho2)
+        probe[row, PN_HALF] = half
+        probe[row, PN_OFF_LO] = off_lo
+        probe[row, PN_OFF_HI] = off_hi
+        probe[row, PN_STRIDE] = stride
+    return lo, hi, kn
+
+
 @hot_kernel(inline=True)
 def proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0, stride, margin):
     """True if the probes of hull ``h``'s keel-line nodes (``probe`` rows ``row0`` + node, as
@@ -117,38 +159,36 @@ def proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0, stride, margin
     1/2 sum(A k^2) |o|^2, the most by which the chord-line surface :func:`keel_surface` moves
     to a keel point can exceed the true one there (module doc), plus ``margin`` [m], the most
     by which its interpolation between nodes can exceed that (:func:`node_stride`); the
-    section's keel must be above that."""
+    lowest keel point of those sections must be above that. A keel point r_n + (a, b) in Rb
+    from the node's point r_n, with b = chord_slope a + off, is at height
+    z_n + (e0 + e2 chord_slope) a + e2 off (e the earth-z row of R_0b), so the lowest is at
+    least z_n - |e0 + e2 chord_slope| max|a| + min(e2 off) over the sections: a bound from
+    the window's rigid geometry (:func:`node_window`, kept in the probe row), without a loop
+    over the sections."""
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
     rx0, rz0 = plan_sec[h, 0, PS_X], plan_sec[h, 0, PS_Z]
     chord_slope = (plan_sec[h, n - 1, PS_Z] - rz0) / (plan_sec[h, n - 1, PS_X] - rx0)
+    tilt = abs(e0 + e2 * chord_slope)
     zb_h2 = r_0b[0, 2] * r_0b[0, 2] + r_0b[1, 2] * r_0b[1, 2]
     ramped_slope = ramp_factor(t, wave_par) * wave_par[WP_SLOPE]
     half_curv = 0.5 * wave_par[WP_CURV]
     ry = plan_sec[h, 0, PS_Y]
-    node = 0
-    lo = 0  # the first section nearest to the node
-    while lo < n:
-        kn = min(node * stride, n - 1)
-        k_next = min(kn + stride, n - 1)
-        hi = n - 1 if kn == n - 1 else (kn + k_next) // 2  # the last one nearest to it
+    z_side = x[Z0] + e1 * ry
+    n_nodes = -(-(n - 1) // stride) + 1
+    for node in range(n_nodes):
+        row = row0 + node
+        _, _, kn = node_window(h, plan_sec, n, stride, node, row, probe)
         rxn = plan_sec[h, kn, PS_X]
         rzn = rz0 + chord_slope * (rxn - rx0)  # the node's point, on the chord line
         px, py = earth_xy(x, r_0b, rxn, ry, rzn)
-        z_low = math.inf
-        rho2 = 0.0
-        off2 = 0.0
-        for k in range(lo, hi + 1):
-            rx, rz = plan_sec[h, k, PS_X], plan_sec[h, k, PS_Z]
-            z_low = min(z_low, x[Z0] + e0 * rx + e1 * ry + e2 * rz)
-            rho2 = max(rho2, (rx - rxn) * (rx - rxn) + (rz - rzn) * (rz - rzn))
-            off = rz - rz0 - chord_slope * (rx - rx0)
-            off2 = max(off2, off * off)
-        top = (surface_upper_bound(probe, row0 + node, wave_par, px, py, t)
-               + ramped_slope * math.sqrt(rho2) + half_curv * off2 * zb_h2 + margin)
+        off_lo, off_hi = probe[row, PN_OFF_LO], probe[row, PN_OFF_HI]
+        off2 = max(off_lo * off_lo, off_hi * off_hi)
+        z_low = (z_side + e0 * rxn + e2 * rzn - tilt * probe[row, PN_HALF]
+                 + min(e2 * off_lo, e2 * off_hi))
+        top = (surface_upper_bound(probe, row, wave_par, px, py, t)
+               + ramped_slope * probe[row, PN_RHO] + half_curv * off2 * zb_h2 + margin)
         if z_low <= top + STEP_TOL:
             return False
-        node += 1
-        lo = hi + 1
     return True
 
 
