@@ -56,9 +56,13 @@ def signal_name(signum):
     return NAMES.get(signum, f"signal {int(signum)}")
 
 
-def _hard_exit(signum):
+def _remove_temp_dirs():
     for path in list(_temp_dirs):
         shutil.rmtree(path, ignore_errors=True)
+
+
+def _hard_exit(signum):
+    _remove_temp_dirs()
     try:
         sys.stderr.write(f"{signal_name(signum)} again: stopped at once; temporary outputs "
                          f"removed, the output directory is unchanged\n")
@@ -90,7 +94,12 @@ def exit_before_any_result(exc):
     temporary directory was removed as the exception went up), and the interpreter's own
     shutdown, seconds with numba, xarray and dask loaded, begins by restoring the default
     signal handlers, so that a second signal during it killed the process by that signal
-    instead of exiting at once with the documented code."""
+    instead of exiting at once with the documented code.
+
+    A temporary output directory still registered is removed first: a signal that lands
+    after the output set created it but before its ``with`` block was entered (in its
+    constructor, or at the start of ``__enter__``) never reaches the set's own cleanup."""
+    _remove_temp_dirs()
     try:
         sys.stderr.write(f"{exc}: interrupted before any result was computed; nothing was "
                          f"written\n")

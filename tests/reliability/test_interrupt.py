@@ -75,3 +75,22 @@ def test_a_signal_inside_an_extensions_initialisation_is_still_the_interruption(
         assert interrupt.interruption_in(exc) is sigint
     assert interrupt.interruption_in(ImportError("no module named x")) is None
     assert interrupt.interruption_in(sigint).exit_code == 130
+
+
+def test_exit_before_any_result_removes_a_temporary_output_directory_left_registered(tmp_path):
+    """A signal between the output set's mkdtemp and its ``with`` block leaves the temporary
+    directory to exit_before_any_result (test_signals' fresh-target case left one once,
+    under load): the process exits 143 with one line, and the directory is gone."""
+    import subprocess
+    import sys
+
+    tmp = tmp_path / ".out.tmp-1-x"
+    tmp.mkdir()
+    code = ("import signal; from dvpp import interrupt; "
+            f"interrupt.register_temp_dir({str(tmp)!r}); "
+            "interrupt.exit_before_any_result(interrupt.Interrupted(signal.SIGTERM))")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=60)
+    assert proc.returncode == 143
+    assert "Traceback" not in proc.stderr and "interrupted" in proc.stderr
+    assert not tmp.exists()
