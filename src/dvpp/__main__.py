@@ -18,11 +18,9 @@ def main():
         cli_main()
     except interrupt.Interrupted as exc:
         interrupt.exit_before_any_result(exc)
-    except Exception as exc:
-        interrupted = interrupt.interruption_in(exc)
-        if interrupted is None:
-            raise
-        interrupt.exit_before_any_result(interrupted)
+    except Exception as exc:  # a signal turned into an extension's ImportError
+        interrupt.exit_if_caused_by_signal(exc)
+        raise
     return 0
 
 

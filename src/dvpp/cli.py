@@ -542,10 +542,8 @@ def main():
     except interrupt.Interrupted as exc:
         interrupt.exit_before_any_result(exc)
     except Exception as exc:  # a signal turned into an extension's ImportError
-        interrupted = interrupt.interruption_in(exc)
-        if interrupted is None:
-            raise
-        interrupt.exit_before_any_result(interrupted)
+        interrupt.exit_if_caused_by_signal(exc)
+        raise
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -124,6 +124,14 @@ def interruption_in(exc):
     return None
 
 
+def exit_if_caused_by_signal(exc):
+    """:func:`exit_before_any_result` if a signal is behind the error ``exc``
+    (:func:`interruption_in`); else return, for the caller to raise ``exc``."""
+    interrupted = interruption_in(exc)
+    if interrupted is not None:
+        exit_before_any_result(interrupted)
+
+
 _previous = {}
 
 

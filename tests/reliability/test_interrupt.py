@@ -74,6 +74,7 @@ def test_a_signal_inside_an_extensions_initialisation_is_still_the_interruption(
     except RuntimeError as exc:
         assert interrupt.interruption_in(exc) is sigint
     assert interrupt.interruption_in(ImportError("no module named x")) is None
+    assert interrupt.exit_if_caused_by_signal(ImportError("no module named x")) is None
     assert interrupt.interruption_in(sigint).exit_code == 130
 
 

@@ -63,8 +63,8 @@ from .frames import earth_xy
 from .jit import hot_kernel
 from .layout import H_KW, H_NPS, H_PDS, H_POFF, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, Z0
 from .planing import PL_A33, PL_A35, PL_A55, PL_FZ, PL_MY, planing_loads, section_immersion
-from .waves import (N_PROBE_COL, STEP_TOL, WP_AMAX, WP_CURV, WP_K4, WP_K5, WP_N, WP_RATE_K4, WP_RATE_K5,
-                    WP_SLOPE, elevation, probe_store, ramp_factor, surface_node,
+from .waves import (N_PROBE_COL, STEP_TOL, WP_AMAX, WP_CURV, WP_K4, WP_K5, WP_N, WP_RATE_K4,
+                    WP_RATE_K5, WP_SLOPE, elevation, probe_store, ramp_factor, surface_node,
                     surface_upper_bound)
 
 
@@ -117,14 +117,15 @@ N_PLAN_PROBE_COL = N_PROBE_COL + 5
 
 @hot_kernel(inline=True)
 def node_window(h, plan_sec, n, stride, node, row, probe):
-    """The sections nearest to node ``node`` of hull ``h`` (every ``stride`` sections and the
-    last one): (lo, hi, the node's section); their rigid geometry into ``probe`` row ``row``
-    (PN_* columns) unless it holds that of this stride already."""
+    """The section of node ``node`` of hull ``h`` (every ``stride`` sections and the last one);
+    the rigid geometry of the sections nearest to it into ``probe`` row ``row`` (PN_* columns)
+    unless the row holds that of this stride already (a scratch serves one model, so its
+    hulls' geometry does not change)."""
     kn = min(node * stride, n - 1)
-    k_prev = max(kn - stride, 0) if kn < n - 1 else ((n - 2) // stride) * stride
-    lo = 0 if kn == 0 else (k_prev + kn) // 2 + 1
-    hi = n - 1 if kn == n - 1 else (kn + min(kn + stride, n - 1)) // 2
     if probe[row, PN_STRIDE] != stride:
+        k_prev = max(kn - stride, 0) if kn < n - 1 else ((n - 2) // stride) * stride
+        lo = 0 if kn == 0 else (k_prev + kn) // 2 + 1
+        hi = n - 1 if kn == n - 1 else (kn + min(kn + stride, n - 1)) // 2
         rx0, rz0 = plan_sec[h, 0, PS_X], plan_sec[h, 0, PS_Z]
         chord_slope = (plan_sec[h, n - 1, PS_Z] - rz0) / (plan_sec[h, n - 1, PS_X] - rx0)
         rxn = plan_sec[h, kn, PS_X]
@@ -143,7 +144,7 @@ def node_window(h, plan_sec, n, stride, node, row, probe):
         probe[row, PN_OFF_LO] = off_lo
         probe[row, PN_OFF_HI] = off_hi
         probe[row, PN_STRIDE] = stride
-    return lo, hi, kn
+    return kn
 
 
 @hot_kernel(inline=True)
@@ -177,7 +178,7 @@ def proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0, stride, margin
     n_nodes = -(-(n - 1) // stride) + 1
     for node in range(n_nodes):
         row = row0 + node
-        _, _, kn = node_window(h, plan_sec, n, stride, node, row, probe)
+        kn = node_window(h, plan_sec, n, stride, node, row, probe)
         rxn = plan_sec[h, kn, PS_X]
         rzn = rz0 + chord_slope * (rxn - rx0)  # the node's point, on the chord line
         px, py = earth_xy(x, r_0b, rxn, ry, rzn)
@@ -316,8 +317,8 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
 
     ``pz``, ``pzd`` (n_sec,) (zeta, zeta_dot per section), ``work`` (N_PLAN_WORK, n_sec) and ``out``
     (N_PLANING_OUT,) are scratch; ``cs`` the waves' phase scratch, ``probe`` the hulls' probes
-    (dvpp.core.waves.N_PROBE_COL columns; hull ``h``'s nodes from row h * the longest hull's
-    number of sections, :func:`proved_dry`).
+    (N_PLAN_PROBE_COL columns: dvpp.core.waves' PR_* then the PN_* geometry; hull ``h``'s
+    nodes from row h * the longest hull's number of sections, :func:`proved_dry`).
     """
     n = int(hull_par[h, H_NPS])
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
