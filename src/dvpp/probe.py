@@ -103,11 +103,11 @@ def probe_scenario(tack):
 
 def appendage_index(built, element):
     """Index of appendage ``element`` in the model's appendage block (ProbeError if none)."""
-    names = [n for n, k in zip(built.element_names, built.element_kinds) if k == "appendage"]
+    names = built.elements.names_with_role("lifting")
     if element not in names:
         listed = f"the appendages of {built.boat.name} are: {', '.join(names) or '(none)'}"
-        if element in built.element_names:
-            kind = built.element_kinds[built.element_names.index(element)]
+        if element in built.elements.names:
+            kind = built.elements.kind_of(element)
             raise ProbeError(f"{element!r} is a {kind}, the probe takes an appendage; {listed}")
         raise ProbeError(f"unknown element {element!r}; {listed}")
     return names.index(element)

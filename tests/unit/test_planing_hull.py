@@ -27,7 +27,7 @@ from dvpp.config.schema import ScenarioConfig
 from dvpp.core.layout import (B_BAUMGARTE, B_MASS, H_NPS, N_STATE, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z,
                               THETA, U, W, X0, Z0)
 from dvpp.core.loads import accelerations, total_loads
-from dvpp.core.model import make_scratch
+from dvpp.core.model import SeaData, make_scratch
 from dvpp.core.planing import (N_PLANING_OUT, PL_A33, PL_A35, PL_A55, PL_FZ, PL_MA_TRANSOM,
                                PL_MY, PL_WET_LENGTH, WAGNER_PILE_UP, planing_loads)
 from dvpp.core.planing_hull import hull_planing, invert6
@@ -72,6 +72,11 @@ def touchdown_state(model, immersion=0.1, trim_deg=-3.0, speed=30.0 * KN):
     return x, r
 
 
+def sea_of(scr, wave_par):
+    """The kernels' sea group (dvpp.core.model.SeaData) of the scratch ``scr``."""
+    return SeaData(wave_par, scr.wave_cs, scr.strip_probe, scr.fk_probe, scr.plan_probe)
+
+
 def keel_heights(model, r, z0):
     """Earth heights [m] of the central hull's keel points for the rotation ``r``."""
     n = int(model.hull_par[0, H_NPS])
@@ -83,8 +88,8 @@ def central(model, scr, x, r):
     load = np.zeros(6)
     a = np.zeros((6, 6))
     wet = hull_planing(0, x, r, model.hull_par, model.plan_sec, 1025.0, 0.0, model.wave,
-                       model.wave_par, scr.wave_cs, scr.plan_z[0], scr.plan_z[1],
-                       scr.plan_work, scr.plan_out, load, a, scr.plan_probe)
+                       sea_of(scr, model.wave_par), scr.plan_z[0], scr.plan_z[1],
+                       scr.plan_work, scr.plan_out, load, a)
     return wet, load, a
 
 
@@ -229,8 +234,8 @@ def test_hull_probes_never_prove_a_wet_hull_dry(ultime32):
 
     def planing(h, x, r, t, scr, load, a):
         return hull_planing(h, x, r, model.hull_par, model.plan_sec, 1025.0, t, model.wave,
-                            model.wave_par, scr.wave_cs, scr.plan_z[0], scr.plan_z[1],
-                            scr.plan_work, scr.plan_out, load, a, scr.plan_probe)
+                            sea_of(scr, model.wave_par), scr.plan_z[0], scr.plan_z[1],
+                            scr.plan_work, scr.plan_out, load, a)
 
     rng = np.random.default_rng(7)
     n_proved = n_wet = 0
@@ -306,9 +311,8 @@ def test_keel_surface_from_the_chord_line_is_the_keel_points_to_second_order(ult
             scr = make_scratch(model)
             scr.plan_z[:] = np.nan
             hull_planing(h, x, r, model.hull_par, model.plan_sec, 1025.0, t, model.wave,
-                         model.wave_par, scr.wave_cs, scr.plan_z[0], scr.plan_z[1],
-                         scr.plan_work, scr.plan_out, np.zeros(6), np.zeros((6, 6)),
-                         scr.plan_probe)
+                         sea_of(scr, model.wave_par), scr.plan_z[0], scr.plan_z[1],
+                         scr.plan_work, scr.plan_out, np.zeros(6), np.zeros((6, 6)))
             n = int(model.hull_par[h, H_NPS])
             if not np.any(scr.plan_probe[:, PR_T] == t):
                 continue  # out of reach of the sum of the amplitudes: no pass at the nodes
@@ -404,8 +408,8 @@ def test_node_stride_interpolation_against_every_section_summed(ultime32):
                 scr = make_scratch(model)
                 scr.plan_z[:] = np.nan
                 hull_planing(h, x, r, model.hull_par, model.plan_sec, 1025.0, t, model.wave,
-                             par, scr.wave_cs, scr.plan_z[0], scr.plan_z[1], scr.plan_work,
-                             scr.plan_out, np.zeros(6), np.zeros((6, 6)), scr.plan_probe)
+                             sea_of(scr, par), scr.plan_z[0], scr.plan_z[1], scr.plan_work,
+                             scr.plan_out, np.zeros(6), np.zeros((6, 6)))
                 z.append(scr.plan_z[:, :n].copy())
             if np.isnan(z[0][0, 0]) or np.isnan(z[1][0, 0]):
                 continue  # out of reach of the sum of the amplitudes, or proved dry at the nodes

@@ -8,7 +8,8 @@ are then seen alone (test_hull_ittc1957_residuary.py, test_hull_jones_munk.py).
 import numpy as np
 
 from dvpp.core.hull import hull_loads
-from dvpp.core.layout import N_HS
+from dvpp.core.layout import N_DIAG, N_HS
+from dvpp.core.model import HullData, HullWork, SeaData
 from dvpp.environment.waves import calm_sea
 from dvpp.core.waves import N_PROBE_COL
 from dvpp.core.layout import (H_FORM, H_LWL, H_NRR, H_OX, H_OZ, H_PLO, H_PSTEP, H_TLO,
@@ -42,13 +43,19 @@ def one_cell_hull(form=0.1, depth=0.0, origin=(0.0, 0.0, 0.0), rr=RR_W, moments=
 
 
 def run_hull(par, tab, fn, rr, x, nu=NU):
-    """Loads (6) in Rb about the CG and diagnostics (4) of the hull, level attitude."""
-    tau, elem, diag = np.zeros(6), np.zeros((1, 6)), np.zeros((1, 4))
-    wave, wave_par = calm_sea()  # calm water: no added-volume stations are read
-    hull_loads(0, x, np.eye(3), par, tab, fn, rr, RHO, G, nu, np.zeros(N_HT), np.zeros(3),
-               np.zeros(3), True, tau, elem, diag, 0, np.zeros((1, 1, N_HS)),
-               np.zeros((1, 0, N_FK)), 0.0, wave,
-               wave_par, np.zeros((1, 2)), np.zeros((1, N_PROBE_COL)))
+    """Loads (6) in Rb about the CG and diagnostics (5) of the hull, level attitude."""
+    tau, elem, diag = np.zeros(6), np.zeros((1, 6)), np.zeros((1, N_DIAG))
+    wave, wave_par = calm_sea()  # calm water (wave None): no Froude-Krylov
+    hull = HullData(par, tab, fn, rr, np.zeros((1, 1, N_HS)), np.zeros((1, 0, N_FK)),
+                    np.zeros((1, 2, 4)), np.zeros((0, 2)), np.zeros((0, 6)), np.zeros(1),
+                    np.zeros((1, 6, 6)), np.zeros((1, 6, 6)))
+    hwork = HullWork(np.zeros(N_HT), np.zeros(3), np.zeros(3), np.zeros((2, 2)),
+                     np.zeros((1, 2)), np.zeros(1), np.zeros(6), np.zeros((6, 6)), np.zeros(1),
+                     np.zeros((1, 6)), np.zeros(6), np.zeros(1))
+    sea = SeaData(wave_par, np.zeros((6, 1)), np.zeros((1, N_PROBE_COL)),
+                  np.zeros((1, N_PROBE_COL)), np.zeros((1, N_PROBE_COL)))
+    hull_loads(0, x, np.eye(3), hull, hwork, RHO, G, nu, True, tau, elem, diag, 0, 0.0, wave,
+               sea)
     np.testing.assert_array_equal(tau, elem[0])
     return elem[0], diag[0]
 

@@ -357,6 +357,7 @@ def scenario_against_boat(boat: BoatConfig, scenario: ScenarioConfig, rep: Repor
             rep.error(f"settings.appendages.{name}.rudder_angle",
                       f"only allowed for kind 't_rudder', {name!r} is {apps[name].kind!r}")
     _radiation_against_boat(boat, scenario.hydrodynamics.radiation, rep)
+    _control_laws_against_boat(boat, scenario, sails, apps, rep)
     for i, pert in enumerate(scenario.perturbations):
         if not isinstance(pert, ControlPerturbation):
             continue
@@ -369,6 +370,36 @@ def scenario_against_boat(boat: BoatConfig, scenario: ScenarioConfig, rep: Repor
             what = f"sail {element.name!r}" if element.name in sails else f"{element.kind} {element.name!r}"
             rep.error(path, f"{what} has no control {pert.control!r} (allowed: {', '.join(element.controls)})")
     return rep
+
+
+def _control_laws_against_boat(boat: BoatConfig, scenario: ScenarioConfig, sails: dict,
+                               apps: dict, rep: Report) -> None:
+    """The ``control:`` laws: a known element and control, a free DOF sensed, gains given."""
+    from .control_schema import SENSORS
+
+    seen = set()
+    for i, law in enumerate(scenario.control):
+        path = f"control[{i}]"
+        if law.name in seen:
+            rep.error(f"{path}.name", f"{law.name!r} is used by two laws (names must be unique)")
+        seen.add(law.name)
+        element = sails.get(law.element) or apps.get(law.element)
+        if element is None:
+            rep.error(f"{path}.control", f"unknown element {law.element!r} (sails: "
+                                         f"{', '.join(sails)}; appendages: {', '.join(apps) or 'none'})")
+        elif law.control_name not in element.controls:
+            rep.error(f"{path}.control", f"{law.element!r} has no control {law.control_name!r} "
+                                         f"(allowed: {', '.join(element.controls)})")
+        dof = SENSORS[law.sensor][1]
+        if dof in scenario.dofs.locked:
+            rep.error(f"{path}.sensor", f"{law.sensor!r} measures the locked DOF {dof!r} "
+                                        f"(dofs.locked); a law on it would act on nothing")
+        if law.gain is None:
+            rep.error(f"{path}.gain", "required: a gain with units (e.g. '2 deg/m')")
+        if law.law == "pi" and law.integral_gain is None:
+            rep.error(f"{path}.integral_gain", "required by law 'pi' (e.g. '0.5 deg/m/s')")
+        if law.law == "proportional" and law.integral_gain is not None:
+            rep.error(f"{path}.integral_gain", "only for law 'pi'")
 
 
 def _radiation_against_boat(boat: BoatConfig, radiation, rep: Report) -> None:

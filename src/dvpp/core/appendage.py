@@ -1,8 +1,9 @@
 """Load kernel of an appendage cut into spanwise strips (thesis §II.4.1-4.2).
 
-Two models, chosen per appendage (``A_MODEL``): the coupled lifting line
-(dvpp.core.lifting_line, the default) and the independent-strip model below, kept unchanged
-as the fast reference and for closed-form checks.
+Two load models, chosen per appendage (``A_MODEL``; each its own compiled kernel, compiled
+only when a boat has an appendage on it): the coupled lifting line (dvpp.core.lifting_line,
+the default) and the independent-strip model below (:func:`strip_appendage_loads`), kept as
+the fast reference and for closed-form checks.
 
 Every strip carries a 2-D section of chord c and span ds at a point r (quarter chord) with
 chord direction x_e (aft), section normal z_e and span direction s, all in Rb. Controls move the
@@ -35,16 +36,20 @@ from numba import njit
 
 from .frames import effective_angles
 from .internal import lag_corrections
-from .jit import hot_kernel
+from .jit import hot_kernel, runtime_value
 from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_DSY, A_DSZ, A_L1,
                      A_MODEL, A_NSTRIP, A_PX, A_PY, A_PZ, A_RAX, A_RAY, A_RAZ, A_REF, A_SPRAY,
-                     A_STALL, A_STALL_W, A_STRIP0, LD_ALPHA, LD_CCN, LD_GAMMA, LD_WET,
-                     LS_ALPHA, LS_DALPHA, LS_SPEED, LS_WEIGHT,
-                     MODEL_LIFTING_LINE, N_STRIP_LOAD, S_AREA, S_CHORD, S_CX,
-                     S_CY, S_CZ, S_DS, S_KI, S_NX, S_NY, S_NZ, S_SLOPE, S_SX, S_SY, S_SZ,
-                     S_THICK, S_X, S_Y, S_Z)
+                     A_STALL, A_STALL_W, A_STRIP0, DG_APP_AOA, DG_APP_AOA_EFF,
+                     DG_APP_IMMERSION, DG_APP_SIDESLIP, DG_APP_WETTED_AREA, G_CX, G_CY, G_CZ,
+                     G_NX, G_NY, G_NZ, G_RX, G_SX, G_SY, G_SZ, LD_ALPHA, LD_CCN,
+                     LD_GAMMA, LD_WET, LS_ALPHA, LS_DALPHA, LS_SPEED, LS_WEIGHT,
+                     MODEL_LIFTING_LINE, N_DIAG, N_STRIP_LOAD, S_AREA, S_CHORD, S_CX, S_CY,
+                     S_CZ, S_DS, S_KI, S_NX, S_NY, S_NZ, S_SLOPE, S_SX, S_SY, S_SZ, S_THICK,
+                     S_X, S_Y, S_Z, SW_ALPHA, SW_AREA, SW_DEPTH, SW_FX, SW_FY, SW_FZ,
+                     SW_PIERCE, SW_RX, SW_RY, SW_RZ, SW_SPEED, SW_VC, SW_VN, SW_VX, SW_VY,
+                     SW_VZ, SW_WIX, SW_WIY, SW_WIZ)
 from .lifting_line import lifting_line_forces
-from .wetting import (chained_elevation, has_waves, section_flow, strips_proved_dry,
+from .wetting import (chained_elevation, section_coefficients, section_flow, strips_proved_dry,
                       water_motion_b, wave_inertia_force, wetted_part)
 
 
@@ -80,12 +85,13 @@ def control_rotation(app_par, a, ctrl, rot):
     rot[2, 2] = sr * r02 + cr * r22
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel
 def place_strips(a, app_par, strips, ctrl, rot, geo, geo_ctrl):
     """Controlled geometry of the strips of appendage ``a`` in Rb, cached in ``geo``.
 
-    ``geo[i]`` = (r (3) [m], x_e (3), z_e (3), span (3)) of strip i after the rudder angle, rake
-    and retraction; recomputed only when those controls differ from ``geo_ctrl[a]``.
+    ``geo[i]`` = (r (3) [m], x_e (3), z_e (3), span (3)) of strip i (layout.G_*) after the
+    rudder angle, rake and retraction; recomputed only when those controls differ from
+    ``geo_ctrl[a]``. Called, not inlined: it does its work once per control setting.
     """
     i_rud = int(app_par[a, A_CRUD])
     i_rake = int(app_par[a, A_CRAKE])
@@ -108,75 +114,79 @@ def place_strips(a, app_par, strips, ctrl, rot, geo, geo_ctrl):
     for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
         dx, dy, dz = strips[i, S_X] - px, strips[i, S_Y] - py, strips[i, S_Z] - pz
         for k in range(3):
-            geo[i, k] = ((px, py, pz)[k] + rot[k, 0] * dx + rot[k, 1] * dy + rot[k, 2] * dz
-                         + (tx, ty, tz)[k])
-            geo[i, 3 + k] = (rot[k, 0] * strips[i, S_CX] + rot[k, 1] * strips[i, S_CY]
-                             + rot[k, 2] * strips[i, S_CZ])
-            geo[i, 6 + k] = (rot[k, 0] * strips[i, S_NX] + rot[k, 1] * strips[i, S_NY]
-                             + rot[k, 2] * strips[i, S_NZ])
-            geo[i, 9 + k] = (rot[k, 0] * strips[i, S_SX] + rot[k, 1] * strips[i, S_SY]
-                             + rot[k, 2] * strips[i, S_SZ])
+            geo[i, G_RX + k] = ((px, py, pz)[k] + rot[k, 0] * dx + rot[k, 1] * dy
+                                + rot[k, 2] * dz + (tx, ty, tz)[k])
+            geo[i, G_CX + k] = (rot[k, 0] * strips[i, S_CX] + rot[k, 1] * strips[i, S_CY]
+                                + rot[k, 2] * strips[i, S_CZ])
+            geo[i, G_NX + k] = (rot[k, 0] * strips[i, S_NX] + rot[k, 1] * strips[i, S_NY]
+                                + rot[k, 2] * strips[i, S_NZ])
+            geo[i, G_SX + k] = (rot[k, 0] * strips[i, S_SX] + rot[k, 1] * strips[i, S_SY]
+                                + rot[k, 2] * strips[i, S_SZ])
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel
 def reference_angles(vx, vy, vz, cx, cy, cz, nx, ny, nz, work, diag, e):
     """Eq. 53-57 sideslip psi and angle of attack -theta [rad] of the water velocity v [m/s]
-    in the element axes (x_e chord c, y_e = z_e ^ x_e, z_e normal n), into diag[e, 2:4]."""
+    in the element axes (x_e chord c, y_e = z_e ^ x_e, z_e normal n), into diag[e] (layout
+    DG_APP_SIDESLIP, DG_APP_AOA_EFF). Called once per appendage and diagnostic evaluation."""
     sxe = vx * cx + vy * cy + vz * cz
     yx, yy, yz = ny * cz - nz * cy, nz * cx - nx * cz, nx * cy - ny * cx
     sye = vx * yx + vy * yy + vz * yz
     sze = vx * nx + vy * ny + vz * nz
     _, psi_e, theta_e, _ = effective_angles(sxe, sye, sze, work)
-    diag[e, 2] = psi_e
-    diag[e, 3] = -theta_e
+    diag[e, DG_APP_SIDESLIP] = psi_e
+    diag[e, DG_APP_AOA_EFF] = -theta_e
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work, geo,
-                    geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e, t, wave,
-                    wave_par, cs, lag_par, strip_lag, lag_qs, probe):
-    """Add the loads of appendage ``a`` (Rb, about CG) to ``tau`` and write them to ``elem[e]``.
-
-    At time ``t`` [s] in the sea ``wave``, ``wave_par`` (dvpp.core.waves; ``cs`` its phase
-    scratch): each strip's immersion below the local surface and the orbital velocity in its
-    flow (eq. 60-62), and the wave inertia force of dvpp.core.wetting.wave_inertia_force;
-    ``probe`` (one row per strip) the strips' probes: when they prove every strip dry
-    (dvpp.core.wetting.strips_proved_dry) the sea is not evaluated.
-
-    ``rot``, ``work`` (3x3), ``geo`` and ``geo_ctrl`` (see :func:`place_strips`) and
-    ``strip_work`` (dvpp.core.lifting_line) are scratch arrays; ``ll_s``, ``ll_k`` the
-    lifting-line tables (Model), ``g`` [m/s^2] gravity. ``diag[e]`` receives the wetted area
-    [m^2], the area-weighted angle of attack [rad] and, at the reference strip, the eq. 53-57
-    sideslip psi and angle of attack -theta [rad], and the immersion [m] (deepest wet point
-    below the local surface); ``strip_load`` (when ``want_diag``) the per-strip load shape
-    (layout.LD_*). ``lag_par``, ``strip_lag``, ``lag_qs``: the circulation lag of the panels
-    (dvpp.core.internal); with no row in ``lag_par`` the loads are the quasi-steady ones.
-
-    Strip model: a first pass finds every strip's wetting and flow (into ``strip_work``, rows
-    as in dvpp.core.lifting_line), the lag correction of each panel is formed from those angles,
-    and a second pass computes the coefficients and forces.
-    """
+def clear_outputs(a, app_par, want_diag, elem, diag, e, strip_load):
+    """Zero the loads of appendage ``a`` (element ``e``) and, with ``want_diag``, its
+    diagnostics and per-strip load shape."""
     for k in range(6):
         elem[e, k] = 0.0
-    s0 = int(app_par[a, A_STRIP0])
     if want_diag:
-        for k in range(5):
+        for k in range(N_DIAG):
             diag[e, k] = 0.0
+        s0 = int(app_par[a, A_STRIP0])
         for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
             for k in range(N_STRIP_LOAD):
                 strip_load[i, k] = 0.0
+
+
+@hot_kernel
+def strip_appendage_loads(a, x, r_0b, app, work, ctrl, rho, want_diag, tau, elem, diag, e, t,
+                          wave, sea):
+    """Add the loads of appendage ``a`` on the independent-strip model (module doc) to ``tau``
+    (Rb, about the CG) and write them to ``elem[e]``.
+
+    ``app`` (dvpp.core.model.AppendageData) holds the packed appendages, strips and lag table,
+    ``work`` (AppendageWork) the scratch arrays; ``wave`` is the sea's component table or None
+    in calm water (then none of the sea's code is compiled into this kernel) and ``sea``
+    (dvpp.core.model.SeaData) its parameters, phase scratch and the strips' probes. In waves:
+    each strip's immersion below the local surface and the orbital velocity in its flow
+    (eq. 60-62), and the wave inertia force of dvpp.core.wetting.wave_inertia_force; when the
+    probes prove every strip dry (dvpp.core.wetting.strips_proved_dry) the sea is not
+    evaluated. ``diag[e]`` (layout DG_APP_*) receives the wetted area [m^2], the area-weighted
+    angle of attack [rad], at the reference strip the eq. 53-57 sideslip psi and angle of attack
+    -theta [rad], and the immersion [m]; ``work.strip_load`` (when ``want_diag``) the per-strip
+    load shape (layout.LD_*). The circulation lag of the panels (dvpp.core.internal) applies
+    when ``app.lag_par`` has rows.
+
+    A first pass finds every strip's wetting and flow (into ``work.strip_work``, rows
+    layout.SW_*), the lag correction of each panel is formed from those angles, and a second
+    pass computes the coefficients and forces.
+    """
+    app_par, strips, lag_par = app.app_par, app.strip, app.lag_par
+    geo, sw, strip_lag, strip_load = work.geo, work.strip_work, work.strip_lag, work.strip_load
+    clear_outputs(a, app_par, want_diag, elem, diag, e, strip_load)
     if app_par[a, A_ACTIVE] == 0.0:
         return
-    if app_par[a, A_MODEL] == MODEL_LIFTING_LINE:
-        lifting_line_appendage(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work,
-                               geo, geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag,
-                               e, t, wave, wave_par, cs, lag_par, strip_lag, lag_qs, probe)
-        return
+    s0 = int(app_par[a, A_STRIP0])
     i_ext = int(app_par[a, A_CEXT])
     extension = ctrl[i_ext] if i_ext >= 0 else 1.0
     l_first = app_par[a, A_L1]
     retracted = (1.0 - extension) * l_first
-    place_strips(a, app_par, strips, ctrl, rot, geo, geo_ctrl)
+    place_strips(a, app_par, strips, ctrl, work.rot, geo, work.geo_ctrl)
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]  # earth-z row
     # the stall blend spans the stall angle -/+ its half-width
     stall_lo = app_par[a, A_STALL] - app_par[a, A_STALL_W]
@@ -186,24 +196,26 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
     aoa_area = 0.0
     fx_t = fy_t = fz_t = mx_t = my_t = mz_t = 0.0
     i_ref = int(app_par[a, A_REF])
-    waves = has_waves(wave_par)
+    waves = wave is not None
     n_strip = int(app_par[a, A_NSTRIP])
-    clear = waves and strips_proved_dry(s0, n_strip, x, r_0b, geo, strips, t, wave_par, probe)
+    clear = False
+    if waves:
+        clear = strips_proved_dry(s0, n_strip, x, r_0b, geo, strips, t, sea.wave_par,
+                                  sea.strip_probe)
     depth_max = 0.0
-    chain = (-1, 0.0, 0.0, 0.0, 0.0)
-    sw = strip_work
+    chain = (runtime_value(-1), 0.0, 0.0, 0.0, 0.0)  # -1: no strip evaluated yet
     lagging = lag_par.shape[0] > 0
-    # pass 1: wetting, flow and quasi-steady angle of every strip (sw[6, i] = 0: no load)
+    # pass 1: wetting, flow and quasi-steady angle of every strip (no load where SW_AREA = 0)
     for i in range(s0, s0 + n_strip):
-        sw[6, i] = 0.0
+        sw[SW_AREA, i] = 0.0
         if lagging:
             strip_lag[i, LS_WEIGHT] = 0.0
         if clear:
             continue  # proved dry
         eta = 0.0
         if waves:
-            eta, chain = chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain,
-                                           probe)
+            eta, chain = chained_elevation(i, x, r_0b, geo, strips, t, wave, sea.wave_par,
+                                           sea.cs, chain, sea.strip_probe)
         wet, rx, ry, rz, outside, frac, piercing, z_rel = wetted_part(
             i, x, geo, strips, e0, e1, e2, retracted, l_first, eta)
         if not wet:
@@ -211,60 +223,51 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
         wu = wv = ww = wax = way = waz = 0.0
         if waves:
             wu, wv, ww, wax, way, waz = water_motion_b(x, r_0b, rx, ry, rz, eta, t, wave,
-                                                       wave_par, cs)
+                                                       sea.wave_par, sea.cs)
         vx, vy, vz, vc, vn = section_flow(i, x, geo, rx, ry, rz, waves, wu, wv, ww)
         if want_diag:
-            half = abs(0.5 * strips[i, S_DS] * (e0 * geo[i, 9] + e1 * geo[i, 10]
-                                                + e2 * geo[i, 11]))
+            half = abs(0.5 * strips[i, S_DS] * (e0 * geo[i, G_SX] + e1 * geo[i, G_SY]
+                                                + e2 * geo[i, G_SZ]))
             depth_max = max(depth_max, half - z_rel)
         q2 = vc * vc + vn * vn
         if q2 < 1e-12:
             continue
-        sw[0, i], sw[1, i], sw[2, i] = rx, ry, rz
-        sw[6, i] = strips[i, S_AREA] * outside * frac
-        sw[7, i] = math.atan2(vn, vc)
-        sw[8, i], sw[9, i], sw[10, i] = vx, vy, vz
-        sw[11, i] = 1.0 if piercing else 0.0
-        sw[14, i] = math.sqrt(q2)
-        sw[16, i] = vc
-        sw[17, i] = vn
-        sw[18, i], sw[19, i], sw[20, i] = wax, way, waz
+        sw[SW_RX, i], sw[SW_RY, i], sw[SW_RZ, i] = rx, ry, rz
+        sw[SW_AREA, i] = strips[i, S_AREA] * outside * frac
+        sw[SW_ALPHA, i] = math.atan2(vn, vc)
+        sw[SW_VX, i], sw[SW_VY, i], sw[SW_VZ, i] = vx, vy, vz
+        sw[SW_PIERCE, i] = 1.0 if piercing else 0.0
+        sw[SW_SPEED, i] = math.sqrt(q2)
+        sw[SW_VC, i] = vc
+        sw[SW_VN, i] = vn
+        sw[SW_WIX, i], sw[SW_WIY, i], sw[SW_WIZ, i] = wax, way, waz
         if lagging:
-            strip_lag[i, LS_ALPHA] = sw[7, i]
-            strip_lag[i, LS_SPEED] = sw[14, i]
-            strip_lag[i, LS_WEIGHT] = strips[i, S_SLOPE] * sw[6, i] * q2
+            strip_lag[i, LS_ALPHA] = sw[SW_ALPHA, i]
+            strip_lag[i, LS_SPEED] = sw[SW_SPEED, i]
+            strip_lag[i, LS_WEIGHT] = strips[i, S_SLOPE] * sw[SW_AREA, i] * q2
     lagged = False
     if lagging:
-        lagged = lag_corrections(a, x, lag_par, strip_lag, lag_qs)
+        lagged = lag_corrections(a, x, lag_par, strip_lag, work.lag_qs)
     # pass 2: coefficients at the (lagged) circulatory angle, forces
-    for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
-        area = sw[6, i]
+    for i in range(s0, s0 + n_strip):
+        area = sw[SW_AREA, i]
         if area == 0.0:
             continue
-        rx, ry, rz = sw[0, i], sw[1, i], sw[2, i]
-        cx, cy, cz = geo[i, 3], geo[i, 4], geo[i, 5]
-        nx, ny, nz = geo[i, 6], geo[i, 7], geo[i, 8]
-        vc, vn = sw[16, i], sw[17, i]
-        alpha = sw[7, i]
+        rx, ry, rz = sw[SW_RX, i], sw[SW_RY, i], sw[SW_RZ, i]
+        cx, cy, cz = geo[i, G_CX], geo[i, G_CY], geo[i, G_CZ]
+        nx, ny, nz = geo[i, G_NX], geo[i, G_NY], geo[i, G_NZ]
+        vc, vn = sw[SW_VC, i], sw[SW_VN, i]
+        alpha = sw[SW_ALPHA, i]
         if lagged:
             alpha += strip_lag[i, LS_DALPHA]
-        abs_alpha = abs(alpha)
-        cl = strips[i, S_SLOPE] * alpha
-        cd = cd0 + cd2 * alpha * alpha
-        if abs_alpha > stall_lo:
-            # smoothstep blend towards flat-plate coefficients across the stall angle
-            ramp = (abs_alpha - stall_lo) * inv_width
-            sigma = 1.0 if ramp >= 1.0 else ramp * ramp * (3.0 - 2.0 * ramp)
-            sin_a = math.sin(alpha)
-            cl = cl * (1.0 - sigma) + sigma * 2.0 * sin_a * math.cos(alpha)
-            cd = cd0 + cd2 * alpha * alpha * (1.0 - sigma) + sigma * 2.0 * sin_a * sin_a
+        cl, cd = section_coefficients(alpha, strips[i, S_SLOPE], cd0, cd2, stall_lo, inv_width)
         cd += strips[i, S_KI] * cl * cl
-        speed = sw[14, i]
+        speed = sw[SW_SPEED, i]
         # 1/2 rho q^2 A (C_D d + C_L l) with d = (vc, vn)/speed and l = (-vn, vc)/speed
         k = 0.5 * rho * area * speed
         fc = k * (cd * vc - cl * vn)
         fn = k * (cd * vn + cl * vc)
-        if sw[11, i] != 0.0:
+        if sw[SW_PIERCE, i] != 0.0:
             thick = strips[i, S_THICK]
             k_spray = 0.5 * rho * speed * c_spray * thick * thick
             fc += k_spray * vc
@@ -273,8 +276,8 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
         fy = fc * cy + fn * ny
         fz = fc * cz + fn * nz
         if waves:
-            fix, fiy, fiz = wave_inertia_force(i, geo, strips, rho, area, sw[18, i], sw[19, i],
-                                               sw[20, i])
+            fix, fiy, fiz = wave_inertia_force(i, geo, strips, rho, area, sw[SW_WIX, i],
+                                               sw[SW_WIY, i], sw[SW_WIZ, i])
             fx += fix
             fy += fiy
             fz += fiz
@@ -293,55 +296,58 @@ def appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, 
             strip_load[i, LD_WET] = wet
             strip_load[i, LD_GAMMA] = 0.5 * strips[i, S_CHORD] * speed * cl * wet
             if i == i_ref:
-                reference_angles(sw[8, i], sw[9, i], sw[10, i], cx, cy, cz, nx, ny, nz, work,
-                                 diag, e)
+                reference_angles(sw[SW_VX, i], sw[SW_VY, i], sw[SW_VZ, i], cx, cy, cz, nx, ny,
+                                 nz, work.angle_work, diag, e)
     elem[e, 0], elem[e, 1], elem[e, 2] = fx_t, fy_t, fz_t
     elem[e, 3], elem[e, 4], elem[e, 5] = mx_t, my_t, mz_t
     for k in range(6):
         tau[k] += elem[e, k]
     if want_diag:
-        diag[e, 0] = wet_area
-        diag[e, 1] = aoa_area / wet_area if wet_area > 0.0 else 0.0
-        diag[e, 4] = depth_max
+        diag[e, DG_APP_WETTED_AREA] = wet_area
+        diag[e, DG_APP_AOA] = aoa_area / wet_area if wet_area > 0.0 else 0.0
+        diag[e, DG_APP_IMMERSION] = depth_max
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def immersion(a, app_par, strips, sw):
+def immersion(a, app_par, sw):
     """Depth [m] of the deepest wet point of appendage ``a`` below the local surface (0 if dry),
-    from the lifting-line work rows (sw[6] wet area, sw[21] lowest-point depth)."""
+    from the lifting-line work rows (SW_AREA wet area, SW_DEPTH lowest-point depth)."""
     s0 = int(app_par[a, A_STRIP0])
     d = 0.0
     for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
-        if sw[6, i] > 0.0 and sw[21, i] > d:
-            d = sw[21, i]
+        if sw[SW_AREA, i] > 0.0 and sw[SW_DEPTH, i] > d:
+            d = sw[SW_DEPTH, i]
     return d
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def lifting_line_appendage(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work, geo,
-                           geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e, t,
-                           wave, wave_par, cs, lag_par, strip_lag, lag_qs, probe):
-    """The coupled lifting-line loads of appendage ``a`` (dvpp.core.lifting_line), summed."""
+def lifting_line_appendage(a, x, r_0b, app, work, ctrl, rho, g, want_diag, tau, elem, diag, e,
+                           t, wave, sea):
+    """The coupled lifting-line loads of appendage ``a`` (dvpp.core.lifting_line), summed into
+    ``tau`` and ``elem[e]``; arguments as :func:`strip_appendage_loads`. The per-element body
+    of :func:`all_appendage_loads` (inlined there); the lattice itself is a called kernel."""
+    app_par, strips, geo, sw = app.app_par, app.strip, work.geo, work.strip_work
+    clear_outputs(a, app_par, want_diag, elem, diag, e, work.strip_load)
+    if app_par[a, A_ACTIVE] == 0.0:
+        return
     i_ext = int(app_par[a, A_CEXT])
     extension = ctrl[i_ext] if i_ext >= 0 else 1.0
     l_first = app_par[a, A_L1]
     retracted = (1.0 - extension) * l_first
-    place_strips(a, app_par, strips, ctrl, rot, geo, geo_ctrl)
-    lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, strip_work,
-                        retracted, l_first, want_diag, strip_load, t, wave, wave_par, cs,
-                        lag_par, strip_lag, lag_qs, probe)
-    sw = strip_work
+    place_strips(a, app_par, strips, ctrl, work.rot, geo, work.geo_ctrl)
+    lifting_line_forces(a, x, r_0b, app, work, rho, g, retracted, l_first, want_diag, t, wave,
+                        sea)
     fx_t = fy_t = fz_t = mx_t = my_t = mz_t = 0.0
     wet_area = 0.0
     aoa_area = 0.0
     i_ref = int(app_par[a, A_REF])
     s0 = int(app_par[a, A_STRIP0])
     for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
-        area = sw[6, i]
+        area = sw[SW_AREA, i]
         if area == 0.0:
             continue
-        rx, ry, rz = sw[0, i], sw[1, i], sw[2, i]
-        fx, fy, fz = sw[3, i], sw[4, i], sw[5, i]
+        rx, ry, rz = sw[SW_RX, i], sw[SW_RY, i], sw[SW_RZ, i]
+        fx, fy, fz = sw[SW_FX, i], sw[SW_FY, i], sw[SW_FZ, i]
         fx_t += fx
         fy_t += fy
         fz_t += fz
@@ -350,32 +356,37 @@ def lifting_line_appendage(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g
         mz_t += rx * fy - ry * fx
         if want_diag:
             wet_area += area
-            aoa_area += sw[7, i] * area
+            aoa_area += sw[SW_ALPHA, i] * area
             if i == i_ref:
-                reference_angles(sw[8, i], sw[9, i], sw[10, i], geo[i, 3], geo[i, 4], geo[i, 5],
-                                 geo[i, 6], geo[i, 7], geo[i, 8], work, diag, e)
+                reference_angles(sw[SW_VX, i], sw[SW_VY, i], sw[SW_VZ, i], geo[i, G_CX],
+                                 geo[i, G_CY], geo[i, G_CZ], geo[i, G_NX], geo[i, G_NY],
+                                 geo[i, G_NZ], work.angle_work, diag, e)
     elem[e, 0], elem[e, 1], elem[e, 2] = fx_t, fy_t, fz_t
     elem[e, 3], elem[e, 4], elem[e, 5] = mx_t, my_t, mz_t
     for k in range(6):
         tau[k] += elem[e, k]
     if want_diag:
-        diag[e, 0] = wet_area
-        diag[e, 1] = aoa_area / wet_area if wet_area > 0.0 else 0.0
-        diag[e, 4] = immersion(a, app_par, strips, sw)
+        diag[e, DG_APP_WETTED_AREA] = wet_area
+        diag[e, DG_APP_AOA] = aoa_area / wet_area if wet_area > 0.0 else 0.0
+        diag[e, DG_APP_IMMERSION] = immersion(a, app_par, sw)
 
 
 @hot_kernel
-def all_appendage_loads(x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work, geo,
-                        geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e0, t,
-                        wave, wave_par, cs, lag_par, strip_lag, lag_qs, probe):
-    """:func:`appendage_loads` of every appendage (element ``e0 + a`` for appendage ``a``).
+def all_appendage_loads(x, r_0b, app, work, ctrl, rho, g, want_diag, tau, elem, diag, e0, t,
+                        wave, sea, strip_model):
+    """The loads of every appendage (element ``e0 + a`` for appendage ``a``), in their order.
 
-    One compiled function, called (not inlined) from ``total_loads``: the appendage kernels,
-    the lifting line above all, were two thirds of the loads function's compile time, and
-    inlined into it they were compiled again in each of its copies (docs/performance.md,
-    "Cold compile"). One call per loads evaluation costs what passing its arrays costs.
+    One compiled function, called (not inlined) from ``total_loads``, with the lifting line's
+    per-element body inlined and the lattice and the strip model called. ``strip_model`` is
+    None when no appendage of the boat is on the strip model, and then the strip model's
+    kernel is not compiled into the build (numba prunes the branch on the None argument);
+    likewise the sea's code when ``wave`` is None.
     """
+    app_par = app.app_par
     for a in range(app_par.shape[0]):
-        appendage_loads(a, x, r_0b, app_par, strips, ll_s, ll_k, ctrl, rho, g, rot, work, geo,
-                        geo_ctrl, strip_work, strip_load, want_diag, tau, elem, diag, e0 + a, t,
-                        wave, wave_par, cs, lag_par, strip_lag, lag_qs, probe)
+        if strip_model is not None and app_par[a, A_MODEL] != MODEL_LIFTING_LINE:
+            strip_appendage_loads(a, x, r_0b, app, work, ctrl, rho, want_diag, tau, elem, diag,
+                                  e0 + a, t, wave, sea)
+        else:
+            lifting_line_appendage(a, x, r_0b, app, work, ctrl, rho, g, want_diag, tau, elem,
+                                   diag, e0 + a, t, wave, sea)

@@ -49,6 +49,7 @@ import math
 from numba import njit
 
 from .frames import cross, earth_xy
+from .jit import hot_kernel
 from .layout import (FK_AX, FK_AY, FK_AZ, FK_X, FK_Y, FK_Z, H_NFK, H_NST, HS_C0, HS_DX, HS_X,
                      HS_Y, HS_Z, HS_ZLO, HS_ZSTEP, N_HS_Z, Z0)
 from .waves import (STEP_TOL, WP_AMAX, elevation, elevation_step, pressure_head, probe_store,
@@ -90,7 +91,7 @@ def stations_proved_dry(h, x, r_0b, hull_par, hull_st, t, wave_par, probe, row0)
     return True
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel
 def hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g, t, wave, wave_par, cs, probe, row0):
     """(fx, fy, fz, mx, my, mz): the added-volume Froude-Krylov load [N, N m] of hull ``h`` in
     Rb about the CG at time ``t`` [s] (module doc); ``probe`` rows ``row0`` + station the hull's
@@ -146,7 +147,7 @@ def hull_wave_loads(h, x, r_0b, hull_par, hull_st, rho, g, t, wave, wave_par, cs
     return fx, fy, fz, mx, my, mz
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel
 def hull_pressure_loads(h, x, r_0b, hull_par, hull_fk, rho, g, t, wave, wave_par, cs):
     """(fx, fy, fz, mx, my, mz): the Froude-Krylov load [N, N m] of hull ``h`` by pressure
     integration over its panels, in Rb about the CG at time ``t`` [s] (module doc)."""

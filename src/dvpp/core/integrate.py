@@ -17,7 +17,8 @@ import math
 from .jit import hot_kernel, runtime_value
 from .layout import (B_CAPSIZE, B_PITCHPOLE, PHI, PSI, ST_CAPSIZE, ST_NAN, ST_OK, ST_PITCHPOLE,
                      THETA, X0, Y0, Z0)
-from .loads import evaluate_controls, is_finite, state_derivative, total_loads
+from .controllers import controls
+from .loads import is_finite, state_derivative, total_loads
 
 
 @hot_kernel(inline=True)
@@ -39,7 +40,8 @@ def apply_dirac(x, dof, amount):
 def rk4_step(t, dt, x, model, scr, k, k_sum, xt):
     """Advance ``x`` in place by one classical Runge-Kutta step of ``dt`` [s].
 
-    The scheduled controls are evaluated at each stage time into ``scr.ctrl``.
+    The controls are the controller element's (dvpp.core.controllers.controls) at each stage's
+    time and state, into ``scr.ctrl``.
 
     The four stages share one call site of the (inlined) state derivative: ``k`` holds the
     current stage's slope, ``k_sum`` the weighted sum k1 + 2 k2 + 2 k3 + k4 and ``xt`` the stage
@@ -51,7 +53,7 @@ def rk4_step(t, dt, x, model, scr, k, k_sum, xt):
         k_sum[i] = 0.0
     for stage in range(4):
         c = 0.0 if stage == 0 else (1.0 if stage == 3 else 0.5)  # stage time fraction
-        evaluate_controls(t + c * dt, model.ctrl_t, model.ctrl_v, model.ctrl_n, scr.ctrl)
+        controls(t + c * dt, xt, model, scr.ctrl)
         state_derivative(t + c * dt, xt, scr.ctrl, model, scr, k)
         weight = 1.0 if stage == 0 or stage == 3 else 2.0
         c_next = 1.0 if stage == 2 else 0.5
@@ -64,10 +66,12 @@ def rk4_step(t, dt, x, model, scr, k, k_sum, xt):
         x[i] += dt / 6.0 * k_sum[i]
 
 
-@hot_kernel
+@hot_kernel(inline=True)
 def record(j, t, x, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag, rec_ctrl):
-    """Store the state at time ``t`` and its loads, diagnostics and controls in row ``j``."""
-    evaluate_controls(t, model.ctrl_t, model.ctrl_v, model.ctrl_n, scr.ctrl)
+    """Store the state at time ``t`` and its loads, diagnostics and controls in row ``j``
+    (inlined into :func:`integrate`, so that ``total_loads`` is linked into one compiled
+    caller less)."""
+    controls(t, x, model, scr.ctrl)
     total_loads(t, x, scr.ctrl, model, scr, runtime_value(True), scr.tau)
     rec_t[j] = t
     for i in range(x.shape[0]):
@@ -83,9 +87,9 @@ def record(j, t, x, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag, rec_c
         rec_ctrl[j, c] = scr.ctrl[c]
 
 
-@hot_kernel
-def integrate(x_init, t0, n_steps, dt, record_every, model, scr,
-              rec_t, rec_x, rec_tau, rec_elem, rec_diag, rec_ctrl):
+@hot_kernel(inline=True)
+def integrate_steps(x_init, t0, n_steps, dt, record_every, model, scr,
+                    rec_t, rec_x, rec_tau, rec_elem, rec_diag, rec_ctrl):
     """Integrate ``n_steps`` RK4 steps of ``dt`` [s] from (t0, x_init).
 
     Row 0 of the records holds the initial state; then one row every ``record_every`` steps
@@ -128,7 +132,7 @@ def integrate(x_init, t0, n_steps, dt, record_every, model, scr,
                     rec_t[j] = t
                     for i in range(n):
                         rec_x[j, i] = x[i]
-                    evaluate_controls(t, model.ctrl_t, model.ctrl_v, model.ctrl_n, scr.ctrl)
+                    controls(t, x, model, scr.ctrl)
                 else:
                     record(j, t, x, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag,
                            rec_ctrl)
@@ -136,3 +140,13 @@ def integrate(x_init, t0, n_steps, dt, record_every, model, scr,
         if status != ST_OK:
             break
     return j, status, t
+
+
+def integrate(x_init, t0, n_steps, dt, record_every, model, scr, rec_t, rec_x, rec_tau, rec_elem,
+              rec_diag, rec_ctrl):
+    """:func:`integrate_steps` called from Python, through the one compiled entry point
+    (dvpp.core.entry); returns (rows written, status code, time reached [s])."""
+    from .entry import integrate_entry
+
+    return integrate_entry(x_init, t0, n_steps, dt, record_every, model, scr, rec_t, rec_x,
+                           rec_tau, rec_elem, rec_diag, rec_ctrl)

@@ -134,8 +134,31 @@ LD_ALPHA = 1  # effective angle of attack [rad]
 LD_WET = 2  # wetted fraction [-]
 LD_GAMMA = 3  # circulation Gamma [m^2/s]
 N_STRIP_LOAD = 4
-N_STRIP_WORK = 22  # columns of scr.strip_work (dvpp.core.lifting_line; 18-20 wave inertia
-# force [N, Rb], 21 depth of the lowest wet point below the local surface [m])
+# rows of scr.strip_work (one column per strip), written per evaluation by the appendage
+# kernels (dvpp.core.appendage strip model, dvpp.core.lifting_line)
+SW_RX, SW_RY, SW_RZ = 0, 1, 2  # load point: centre of the wet part [m, Rb]
+SW_FX, SW_FY, SW_FZ = 3, 4, 5  # strip force [N, Rb] (lifting line, at the end of its pass)
+SW_TIP = 3  # lifting line, before the forces: tip/surface lift factor [-]
+SW_GAMMA = 4  # lifting line, before the forces: circulation Gamma [m^2/s]
+SW_AREA = 6  # wet area [m^2] (0: dry, no load)
+SW_ALPHA = 7  # geometric angle of attack [rad]
+SW_VX, SW_VY, SW_VZ = 8, 9, 10  # relative water velocity at the load point [m/s, Rb]
+SW_PIERCE = 11  # 1 if the strip pierces the surface (it carries the spray drag)
+SW_VN_LATTICE = 12  # lifting line: lattice input vn* = q alpha [m/s]
+SW_LIFT_AREA = 13  # lifting line: lift area A_L [m^2]
+SW_SPEED = 14  # in-plane section speed q [m/s]
+SW_WASH = 15  # lifting line: wake normal wash at the bound vortex [m/s]
+SW_VC, SW_VN = 16, 17  # in-plane velocity components along x_e and z_e [m/s]
+SW_WIX, SW_WIY, SW_WIZ = 18, 19, 20  # wave inertia force [N, Rb]
+SW_DEPTH = 21  # depth of the strip's lowest wet point below the local surface [m]
+N_STRIP_WORK = 22
+# columns of scr.strip_geo (one row per strip): the controlled strip geometry in Rb
+# (dvpp.core.appendage.place_strips)
+G_RX, G_RY, G_RZ = 0, 1, 2  # quarter-chord centre [m]
+G_CX, G_CY, G_CZ = 3, 4, 5  # chord direction x_e (unit)
+G_NX, G_NY, G_NZ = 6, 7, 8  # section normal z_e (unit)
+G_SX, G_SY, G_SZ = 9, 10, 11  # span direction (unit)
+N_GEO = 12
 
 # --- sails and windage (one row each)
 SL_X, SL_Y, SL_Z = 0, 1, 2  # centre of effort at full hoist, Rb [m]
@@ -161,8 +184,16 @@ W_NTAB = 6  # number of points in the time table
 N_WIND_PAR = 7
 LAW_NONE, LAW_POWER, LAW_LOG = 0, 1, 2
 
-# --- per-element diagnostics (model.n_diag columns)
+# --- element kinds: rows of model.elem_span, in the order of dvpp.elements.registry.KINDS
+K_HULL, K_APPENDAGE, K_SAIL, K_WINDAGE = 0, 1, 2, 3
+ES_FIRST, ES_COUNT = 0, 1  # columns of model.elem_span
+
+# --- per-element diagnostics (scr.diag columns; their names and units are declared by the
+# element models in dvpp.elements.registry)
 N_DIAG = 5
+DG_HULL_VOLUME, DG_HULL_WETTED_AREA, DG_HULL_IMMERSION, DG_HULL_FROUDE, DG_HULL_ETA = range(5)
+DG_APP_WETTED_AREA, DG_APP_AOA, DG_APP_SIDESLIP, DG_APP_AOA_EFF, DG_APP_IMMERSION = range(5)
+DG_SAIL_AWA, DG_SAIL_AWS, DG_SAIL_CL, DG_SAIL_CD = range(4)
 # hull: volume [m^3], wetted area [m^2], immersion depth [m], Froude number [-]
 # appendage: wetted area [m^2], area-weighted angle of attack [rad],
 #            effective sideslip psi and angle of attack -theta at the reference strip [rad]
@@ -174,3 +205,16 @@ N_DIAG = 5
 # --- simulation status codes
 ST_OK, ST_NAN, ST_CAPSIZE, ST_PITCHPOLE = 0, 1, 2, 3
 STATUS_NAMES = ("completed", "nan", "capsize", "pitchpole")
+
+# --- controllers (dvpp.core.controllers): one row per control law in model.ctrl_law
+CL_KIND = 0  # LAW_PROPORTIONAL or LAW_PI
+CL_CHANNEL = 1  # control channel it drives (index in the control vector u)
+CL_SENSOR = 2  # state index (0..11) of the quantity it measures
+CL_SIGN = 3  # factor on that state (the tack's sign for heel, 1 otherwise) [-]
+CL_REF = 4  # reference value of the measured quantity [m, rad, m/s or rad/s]
+CL_KP = 5  # proportional gain [control unit per measured unit]
+CL_KI = 6  # integral gain [control unit per measured unit and second]
+CL_STATE = 7  # index of its integral state in x (-1: none)
+CL_LO, CL_HI = 8, 9  # range of the control it drives [rad or -]
+N_CL = 10
+LAW_PROPORTIONAL, LAW_PI = 0, 1

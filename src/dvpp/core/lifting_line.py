@@ -50,12 +50,17 @@ import math
 
 from numba import njit
 
-from .layout import (A_A0, A_CD0, A_CD2, A_CREF, A_FS, A_NSNODE, A_NSTRIP, A_SPRAY, A_STALL,
-                     A_STALL_W, A_STRIP0, FS_AUTO, FS_NEGATIVE, FS_NONE, FS_WALL, LD_ALPHA,
-                     LD_CCN, LD_GAMMA, LD_WET, LS_ALPHA, LS_DALPHA, LS_SPEED, LS_WEIGHT, N_LL_K,
-                     S_ALONG, S_AREA, S_CHORD, S_DS, S_THICK, U, V, W, Z0)
 from .internal import lag_corrections
-from .wetting import (chained_elevation, has_waves, section_flow, strips_proved_dry,
+from .jit import hot_kernel, runtime_value
+from .layout import (A_A0, A_CD0, A_CD2, A_CREF, A_FS, A_NSNODE, A_NSTRIP, A_SPRAY, A_STALL,
+                     A_STALL_W, A_STRIP0, FS_AUTO, FS_NEGATIVE, FS_NONE, FS_WALL, G_CX, G_CY,
+                     G_CZ, G_NX, G_NY, G_NZ, G_RX, G_RY, G_RZ, G_SX, G_SY, G_SZ, LD_ALPHA,
+                     LD_CCN, LD_GAMMA, LD_WET, LS_ALPHA, LS_DALPHA, LS_SPEED, LS_WEIGHT, N_LL_K,
+                     S_ALONG, S_AREA, S_CHORD, S_DS, S_THICK, SW_ALPHA, SW_AREA, SW_DEPTH,
+                     SW_FX, SW_FY, SW_FZ, SW_GAMMA, SW_LIFT_AREA, SW_PIERCE, SW_RX, SW_RY,
+                     SW_RZ, SW_SPEED, SW_TIP, SW_VC, SW_VN, SW_VN_LATTICE, SW_VX, SW_VY, SW_VZ,
+                     SW_WASH, SW_WIX, SW_WIY, SW_WIZ, U, V, W, Z0)
+from .wetting import (chained_elevation, section_coefficients, section_flow, strips_proved_dry,
                       water_motion_b, wave_inertia_force, wetted_part)
 
 F_LO = 0.5  # chord Froude number below which the free surface is a rigid wall [-]
@@ -104,50 +109,58 @@ def tip_surface_factor(k_app, depth, chord, speed, g, horizontal):
     return 1.0 + horizontal * ((1.0 - k_in * r) / (1.0 - k_loc * r) - 1.0)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw, retracted,
-                        l_first, want_diag, strip_load, t, wave, wave_par, cs, lag_par,
-                        strip_lag, lag_qs, probe):
-    """Per-strip loads of appendage ``a`` (module doc) into ``sw`` (scr.strip_work).
+@hot_kernel
+def lifting_line_forces(a, x, r_0b, app, work, rho, g, retracted, l_first, want_diag, t, wave,
+                        sea):
+    """Per-strip loads of appendage ``a`` (module doc) into ``work.strip_work`` (rows
+    layout.SW_*).
 
-    ``geo`` is the controlled strip geometry (dvpp.core.appendage.place_strips). On return,
-    for every strip i: sw[0:3, i] load point [m], sw[3:6, i] force [N] in Rb, sw[6, i] wet area
-    [m^2], sw[7, i] geometric angle of attack [rad], sw[8:11, i] relative water velocity [m/s];
-    a dry strip has sw[6, i] = 0 and zero force. Work rows: 3 tip factor, 4 Gamma, 11
-    piercing flag, 12 lattice input vn* [m/s], 13 lift area [m^2], 14 section speed q [m/s],
-    15 wake normal wash w [m/s], 16-17 in-plane velocity (V.x_e, V.z_e) [m/s], 18-20 the
-    wave inertia force [N, Rb] (dvpp.core.wetting.wave_inertia_force), 21 the depth of the
-    strip's lowest wet point below the local surface [m]. In waves (time ``t`` [s], sea
-    ``wave``, ``wave_par``, phase scratch ``cs``) the surface crossing of the first panel is
-    taken under the local surface at its first strip, each strip's wetting under its own
-    local surface, and the orbital velocity enters V (eq. 60-62); ``probe`` holds the strips'
-    probes (an appendage they prove dry is not evaluated in the sea,
-    dvpp.core.wetting.strips_proved_dry). ``ll_k[a]`` is the appendage's table
+    ``app`` (dvpp.core.model.AppendageData: app_par, strip, ll_s, ll_k, lag_par) and ``work``
+    (AppendageWork) as in dvpp.core.appendage; ``work.geo`` is the controlled strip geometry
+    (dvpp.core.appendage.place_strips). On return, for every strip i: SW_RX..SW_RZ the load
+    point [m], SW_FX..SW_FZ the force [N] in Rb, SW_AREA the wet area [m^2], SW_ALPHA the
+    geometric angle of attack [rad], SW_VX..SW_VZ the relative water velocity [m/s]; a dry
+    strip has SW_AREA = 0 and zero force. Work rows: SW_TIP tip factor, SW_GAMMA Gamma,
+    SW_PIERCE the piercing flag, SW_VN_LATTICE the lattice input vn* [m/s], SW_LIFT_AREA the
+    lift area [m^2], SW_SPEED the section speed q [m/s], SW_WASH the wake normal wash [m/s],
+    SW_VC, SW_VN the in-plane velocity (V.x_e, V.z_e) [m/s], SW_WIX..SW_WIZ the wave inertia
+    force [N, Rb] (dvpp.core.wetting.wave_inertia_force), SW_DEPTH the depth of the strip's
+    lowest wet point below the local surface [m]. ``wave`` is the sea's component table or None
+    in calm water (the sea's code is then not compiled into this kernel); ``sea``
+    (dvpp.core.model.SeaData) its parameters, phase scratch and the strips' probes. In waves
+    the surface crossing of the first panel is taken under the local surface at its first
+    strip, each strip's wetting under its own local surface, and the orbital velocity enters V
+    (eq. 60-62); an appendage its probes prove dry is not evaluated in the sea
+    (dvpp.core.wetting.strips_proved_dry). ``app.ll_k[a]`` is the appendage's table
     (dvpp.preprocess.lifting_line.circulation_table) with each matrix transposed, flattened in
     C order.
 
-    Circulation lag (dvpp.core.internal; only when ``lag_par`` has rows): after step 3 each
-    wet strip's geometric angle, speed and lift per unit angle a0 A_L q^2 go to ``strip_lag``,
-    the panel's correction dalpha is formed and the lattice input becomes q (alpha_g + dalpha)
-    (the circulatory angle is lagged; the geometric angle sw[7] is kept).
+    Circulation lag (dvpp.core.internal; only when ``app.lag_par`` has rows): after step 3
+    each wet strip's geometric angle, speed and lift per unit angle a0 A_L q^2 go to
+    ``work.strip_lag``, the panel's correction dalpha is formed and the lattice input becomes
+    q (alpha_g + dalpha) (the circulatory angle is lagged; the geometric angle is kept).
     """
+    app_par, strips, ll_s, ll_k, lag_par = app.app_par, app.strip, app.ll_s, app.ll_k, app.lag_par
+    geo, sw, strip_lag, strip_load = work.geo, work.strip_work, work.strip_lag, work.strip_load
     s0 = int(app_par[a, A_STRIP0])
     n = int(app_par[a, A_NSTRIP])
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
     u, v, w = x[U], x[V], x[W]
     mode = int(app_par[a, A_FS])
     c_ref = app_par[a, A_CREF]
-    waves = has_waves(wave_par)
+    waves = wave is not None
     # every strip proved dry by its probe: no load, and nothing below reads the surface
-    clear = waves and strips_proved_dry(s0, n, x, r_0b, geo, strips, t, wave_par, probe)
-    chain = (-1, 0.0, 0.0, 0.0, 0.0)
+    clear = False
+    if waves:
+        clear = strips_proved_dry(s0, n, x, r_0b, geo, strips, t, sea.wave_par, sea.strip_probe)
+    chain = (runtime_value(-1), 0.0, 0.0, 0.0, 0.0)  # -1: no strip evaluated yet
     # 1. start of the wetted part along the first panel
-    z_c = x[Z0] + e0 * geo[s0, 0] + e1 * geo[s0, 1] + e2 * geo[s0, 2]
+    z_c = x[Z0] + e0 * geo[s0, G_RX] + e1 * geo[s0, G_RY] + e2 * geo[s0, G_RZ]
     if waves and not clear:
-        eta0, chain = chained_elevation(s0, x, r_0b, geo, strips, t, wave, wave_par, cs, chain,
-                                        probe)
+        eta0, chain = chained_elevation(s0, x, r_0b, geo, strips, t, wave, sea.wave_par, sea.cs,
+                                        chain, sea.strip_probe)
         z_c -= eta0
-    dz_ds = e0 * geo[s0, 9] + e1 * geo[s0, 10] + e2 * geo[s0, 11]
+    dz_ds = e0 * geo[s0, G_SX] + e1 * geo[s0, G_SY] + e2 * geo[s0, G_SZ]
     along0 = strips[s0, S_ALONG]
     if dz_ds < -1e-9:
         s_cut = along0 - z_c / dz_ds
@@ -158,18 +171,18 @@ def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw
     # 2. image factor
     speed_b = math.sqrt(u * u + v * v + w * w)
     k_app = image_factor(mode, speed_b / math.sqrt(g * c_ref), -z_exit, c_ref)
-    # 3. wetting and velocities; the lattice input vn* goes to sw[12, i]
+    # 3. wetting and velocities; the lattice input vn* goes to SW_VN_LATTICE
     for i in range(s0, s0 + n):
-        sw[4, i] = 0.0  # Gamma and wake normal wash, accumulated below
-        sw[15, i] = 0.0
-        sw[6, i] = 0.0  # wet area: 0 marks a dry strip
-        sw[12, i] = 0.0  # lattice input
+        sw[SW_GAMMA, i] = 0.0  # Gamma and wake normal wash, accumulated below
+        sw[SW_WASH, i] = 0.0
+        sw[SW_AREA, i] = 0.0  # wet area: 0 marks a dry strip
+        sw[SW_VN_LATTICE, i] = 0.0  # lattice input
         if clear:
             continue
         eta = 0.0
         if waves:
-            eta, chain = chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain,
-                                           probe)
+            eta, chain = chained_elevation(i, x, r_0b, geo, strips, t, wave, sea.wave_par,
+                                           sea.cs, chain, sea.strip_probe)
         wet, rx, ry, rz, outside, frac, piercing, z_mid = wetted_part(
             i, x, geo, strips, e0, e1, e2, retracted, l_first, eta)
         if not wet:
@@ -178,51 +191,52 @@ def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw
         wu = wv = ww = wax = way = waz = 0.0
         if waves:
             wu, wv, ww, wax, way, waz = water_motion_b(x, r_0b, rx, ry, rz, eta, t, wave,
-                                                       wave_par, cs)
+                                                       sea.wave_par, sea.cs)
         vx, vy, vz, vc, vn = section_flow(i, x, geo, rx, ry, rz, waves, wu, wv, ww)
         if want_diag:
-            sw[21, i] = abs(0.5 * strips[i, S_DS] * (e0 * geo[i, 9] + e1 * geo[i, 10]
-                                                     + e2 * geo[i, 11])) - z_mid
+            sw[SW_DEPTH, i] = abs(0.5 * strips[i, S_DS] * (e0 * geo[i, G_SX] + e1 * geo[i, G_SY]
+                                                           + e2 * geo[i, G_SZ])) - z_mid
         q2 = vc * vc + vn * vn
         if q2 < 1e-12:
             continue
         alpha = math.atan2(vn, vc)
-        sw[0, i], sw[1, i], sw[2, i] = rx, ry, rz
-        sw[6, i] = strips[i, S_AREA] * outside * frac
+        sw[SW_RX, i], sw[SW_RY, i], sw[SW_RZ, i] = rx, ry, rz
+        sw[SW_AREA, i] = strips[i, S_AREA] * outside * frac
         if waves:
-            sw[18, i], sw[19, i], sw[20, i] = wave_inertia_force(i, geo, strips, rho, sw[6, i],
-                                                                 wax, way, waz)
-        sw[7, i] = alpha
-        sw[8, i], sw[9, i], sw[10, i] = vx, vy, vz
-        sw[11, i] = 1.0 if piercing else 0.0  # carries the spray drag
-        sw[14, i] = math.sqrt(q2)
-        sw[12, i] = sw[14, i] * alpha
-        sw[13, i] = strips[i, S_AREA] * (1.0 if first else frac)
-        sw[16, i] = vc
-        sw[17, i] = vn
-        sw[3, i] = 1.0
+            sw[SW_WIX, i], sw[SW_WIY, i], sw[SW_WIZ, i] = wave_inertia_force(
+                i, geo, strips, rho, sw[SW_AREA, i], wax, way, waz)
+        sw[SW_ALPHA, i] = alpha
+        sw[SW_VX, i], sw[SW_VY, i], sw[SW_VZ, i] = vx, vy, vz
+        sw[SW_PIERCE, i] = 1.0 if piercing else 0.0  # carries the spray drag
+        sw[SW_SPEED, i] = math.sqrt(q2)
+        sw[SW_VN_LATTICE, i] = sw[SW_SPEED, i] * alpha
+        sw[SW_LIFT_AREA, i] = strips[i, S_AREA] * (1.0 if first else frac)
+        sw[SW_VC, i] = vc
+        sw[SW_VN, i] = vn
+        sw[SW_TIP, i] = 1.0
         if mode == FS_AUTO:
-            nz = e0 * geo[i, 6] + e1 * geo[i, 7] + e2 * geo[i, 8]
+            nz = e0 * geo[i, G_NX] + e1 * geo[i, G_NY] + e2 * geo[i, G_NZ]
             depth = max(-z_mid, 0.0)
             # skipped for a vertical strip and below TIP_DEPTH_MAX chords, where the correction
             # (< 3e-3) is faded out over the last chord so that the loads stay C1 in depth
             c_i = strips[i, S_CHORD]
             if nz * nz > 0.0 and depth < TIP_DEPTH_MAX * c_i:
                 fade = smoothstep(TIP_DEPTH_MAX - depth / c_i)
-                sw[3, i] = 1.0 + fade * (tip_surface_factor(k_app, depth, c_i, speed_b, g,
-                                                            nz * nz) - 1.0)
+                sw[SW_TIP, i] = 1.0 + fade * (tip_surface_factor(k_app, depth, c_i, speed_b, g,
+                                                                 nz * nz) - 1.0)
     if lag_par.shape[0] > 0:
         a0_lag = app_par[a, A_A0]
         for i in range(s0, s0 + n):
             strip_lag[i, LS_WEIGHT] = 0.0
-            if sw[6, i] > 0.0:
-                strip_lag[i, LS_ALPHA] = sw[7, i]
-                strip_lag[i, LS_SPEED] = sw[14, i]
-                strip_lag[i, LS_WEIGHT] = a0_lag * sw[13, i] * sw[14, i] * sw[14, i]
-        if lag_corrections(a, x, lag_par, strip_lag, lag_qs):
+            if sw[SW_AREA, i] > 0.0:
+                strip_lag[i, LS_ALPHA] = sw[SW_ALPHA, i]
+                strip_lag[i, LS_SPEED] = sw[SW_SPEED, i]
+                strip_lag[i, LS_WEIGHT] = (a0_lag * sw[SW_LIFT_AREA, i] * sw[SW_SPEED, i]
+                                           * sw[SW_SPEED, i])
+        if lag_corrections(a, x, lag_par, strip_lag, work.lag_qs):
             for i in range(s0, s0 + n):
-                if sw[6, i] > 0.0:
-                    sw[12, i] += sw[14, i] * strip_lag[i, LS_DALPHA]
+                if sw[SW_AREA, i] > 0.0:
+                    sw[SW_VN_LATTICE, i] += sw[SW_SPEED, i] * strip_lag[i, LS_DALPHA]
     # 4. circulation: bilinear weights in (s_start, k) over the table nodes
     n_s = int(app_par[a, A_NSNODE])
     js = 0
@@ -243,61 +257,53 @@ def lifting_line_forces(a, x, r_0b, app_par, strips, ll_s, ll_k, rho, g, geo, sw
         base = ((js + dj) * N_LL_K + jk + dk) * 2 * n2
         # column sweep (the tables are stored transposed): no reduction chain, contiguous
         for j in range(i0, n):
-            vj = wt * sw[12, s0 + j]
+            vj = wt * sw[SW_VN_LATTICE, s0 + j]
             if vj == 0.0:
                 continue
             col_k = base + j * n
             col_d = col_k + n2
             for i in range(i0, n):
-                sw[4, s0 + i] += ll_k[a, col_k + i] * vj
-                sw[15, s0 + i] += ll_k[a, col_d + i] * vj
+                sw[SW_GAMMA, s0 + i] += ll_k[a, col_k + i] * vj
+                sw[SW_WASH, s0 + i] += ll_k[a, col_d + i] * vj
     # 5. section curves at the effective angle, forces along / normal to the effective flow
     a0 = app_par[a, A_A0]
     stall_lo = app_par[a, A_STALL] - app_par[a, A_STALL_W]
     inv_width = 0.5 / app_par[a, A_STALL_W]
     cd0, cd2, c_spray = app_par[a, A_CD0], app_par[a, A_CD2], app_par[a, A_SPRAY]
     for i in range(s0, s0 + n):
-        area_d = sw[6, i]
+        area_d = sw[SW_AREA, i]
         if want_diag:
             for k in range(4):
                 strip_load[i, k] = 0.0
         if area_d == 0.0:
-            sw[3, i] = sw[4, i] = sw[5, i] = 0.0
+            sw[SW_FX, i] = sw[SW_FY, i] = sw[SW_FZ, i] = 0.0
             continue
-        speed = sw[14, i]
+        speed = sw[SW_SPEED, i]
         chord = strips[i, S_CHORD]
-        gamma = sw[3, i] * sw[4, i]
+        gamma = sw[SW_TIP, i] * sw[SW_GAMMA, i]
         alpha_e = gamma / (0.5 * a0 * chord * speed)
-        abs_alpha = abs(alpha_e)
-        cl = a0 * alpha_e
-        cd = cd0 + cd2 * alpha_e * alpha_e
-        if abs_alpha > stall_lo:
-            ramp = (abs_alpha - stall_lo) * inv_width
-            sigma = 1.0 if ramp >= 1.0 else ramp * ramp * (3.0 - 2.0 * ramp)
-            sin_a = math.sin(alpha_e)
-            cl = cl * (1.0 - sigma) + sigma * 2.0 * sin_a * math.cos(alpha_e)
-            cd = cd0 + cd2 * alpha_e * alpha_e * (1.0 - sigma) + sigma * 2.0 * sin_a * sin_a
+        cl, cd = section_coefficients(alpha_e, a0, cd0, cd2, stall_lo, inv_width)
         # local flow at the bound vortex: the in-plane velocity plus the wake's normal wash
-        vc, vn = sw[16, i], sw[17, i]
-        vn_f = vn + sw[15, i]
+        vc, vn = sw[SW_VC, i], sw[SW_VN, i]
+        vn_f = vn + sw[SW_WASH, i]
         inv_f = 1.0 / math.sqrt(vc * vc + vn_f * vn_f)
-        area_l = sw[13, i]
+        area_l = sw[SW_LIFT_AREA, i]
         # 1/2 rho q^2 (A_D C_D d + A_L C_L l), d = (vc, vn_f) / |.|, l = (-vn_f, vc) / |.|
         kq = 0.5 * rho * speed * speed * inv_f
         fc = kq * (area_d * cd * vc - area_l * cl * vn_f)
         fn = kq * (area_d * cd * vn_f + area_l * cl * vc)
-        if sw[11, i] != 0.0:
+        if sw[SW_PIERCE, i] != 0.0:
             thick = strips[i, S_THICK]
             k_spray = 0.5 * rho * speed * c_spray * thick * thick
             fc += k_spray * vc
             fn += k_spray * vn
-        sw[3, i] = fc * geo[i, 3] + fn * geo[i, 6]
-        sw[4, i] = fc * geo[i, 4] + fn * geo[i, 7]
-        sw[5, i] = fc * geo[i, 5] + fn * geo[i, 8]
+        sw[SW_FX, i] = fc * geo[i, G_CX] + fn * geo[i, G_NX]
+        sw[SW_FY, i] = fc * geo[i, G_CY] + fn * geo[i, G_NY]
+        sw[SW_FZ, i] = fc * geo[i, G_CZ] + fn * geo[i, G_NZ]
         if waves:
-            sw[3, i] += sw[18, i]
-            sw[4, i] += sw[19, i]
-            sw[5, i] += sw[20, i]
+            sw[SW_FX, i] += sw[SW_WIX, i]
+            sw[SW_FY, i] += sw[SW_WIY, i]
+            sw[SW_FZ, i] += sw[SW_WIZ, i]
         if want_diag:
             strip_load[i, LD_CCN] = chord * cl * area_l / strips[i, S_AREA]
             strip_load[i, LD_ALPHA] = alpha_e

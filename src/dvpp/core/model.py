@@ -1,8 +1,18 @@
-"""The packed Model and the Scratch buffers passed to every kernel.
+"""The packed Model and the Scratch buffers passed to every kernel; the named groups the
+element kernels take.
 
 ``Model`` is a namedtuple of float64 arrays built once by dvpp.simulation.model.build_model
 from the validated boat and scenario; column layouts are in dvpp.core.layout. ``Scratch`` holds
 the preallocated work arrays, so that no kernel allocates in the time loop.
+
+Two fields are None when a build does not use them, so that numba compiles their code out
+(it prunes the branches on a None argument): ``wave`` in calm water (the sea's code) and
+``strip_model`` when no appendage is on the strip model.
+
+The element kernels take a few named groups instead of long positional lists, built in
+``total_loads`` from the Model and Scratch fields (:func:`appendage_data` ...): the packed
+data of an element kind (``HullData``, ``AppendageData``), its scratch (``HullWork``,
+``AppendageWork``) and the sea's parameters, phase scratch and probes (``SeaData``).
 """
 
 from collections import namedtuple
@@ -40,7 +50,8 @@ Model = namedtuple(
         "dirac",  # (n_dirac, 3) time [s], DOF index, displacement [m or rad]
         "hull_st",  # (n_hull, n_st, N_HS) added-volume Froude-Krylov stations (hull_waves)
         "hull_fk",  # (n_hull, n_panel, N_FK) pressure Froude-Krylov panels (hull_waves)
-        "wave",  # (N_WAVE_COL, max(n_comp, 1)) sea components, one column each (dvpp.core.waves)
+        "wave",  # (N_WAVE_COL, n_comp) sea components, one column each (dvpp.core.waves); None in
+        # calm water (the sea's code is compiled out)
         "wave_par",  # (N_WAVE_PAR,) depth, ramp, components, sums of A, A k, A k^2 (WP_*)
         # 2D+t dynamic lift (dvpp.core.planing_hull)
         "plan_sec",  # (n_hull, n_sec, N_PS) 2D+t sections, bow to transom (layout.PS_*)
@@ -55,8 +66,33 @@ Model = namedtuple(
         "rad_c",  # (n_mem,) the pairs' output vectors C_n [SI]
         "rad_mass",  # (max(n_rad, 1), 6, 6) A_inf or A(omega_e) of each radiating hull [SI]
         "rad_damp",  # (max(n_rad, 1), 6, 6) B(omega_e) (model constant) or 0 [SI]
+        # (len(KINDS), 2) first element and number of elements of each kind, in the order of
+        # dvpp.elements.registry.KINDS (layout.K_*): the rows of scr.elem and scr.diag
+        "elem_span",
+        # appendage load models (dvpp.core.appendage): None when no appendage is on the strip
+        # model, else (1,) (its kernel is then compiled in)
+        "strip_model",
+        # controllers (dvpp.core.controllers): one row per control law (layout.CL_*)
+        "ctrl_law",
     ],
 )
+
+#: The packed hulls (dvpp.core.hull.all_hull_loads).
+HullData = namedtuple("HullData", ["hull_par", "hull_tab", "hull_rr_fn", "hull_rr", "hull_st",
+                                   "hull_fk", "plan_sec", "rad_hull", "rad_pair", "rad_c",
+                                   "rad_mass", "rad_damp"])
+#: The hulls' scratch.
+HullWork = namedtuple("HullWork", ["hyd", "lo", "step", "plan_z", "plan_work", "plan_out",
+                                   "plan_load", "hull_a", "hull_wet", "rad_in", "rad_load", "oob"])
+#: The packed appendages (dvpp.core.appendage.all_appendage_loads).
+AppendageData = namedtuple("AppendageData", ["app_par", "strip", "ll_s", "ll_k", "lag_par"])
+#: The appendages' scratch: control rotation (3, 3), the eq. 53-57 work (3, 3), the controlled
+#: strip geometry (layout.G_*) and the controls it is for, the work rows (layout.SW_*), the
+#: per-strip load shape (LD_*), the lag inputs (LS_*) and the lagged surfaces' alpha_qs, U.
+AppendageWork = namedtuple("AppendageWork", ["rot", "angle_work", "geo", "geo_ctrl",
+                                             "strip_work", "strip_load", "strip_lag", "lag_qs"])
+#: The sea's parameters (dvpp.core.waves WP_*), phase scratch and the elements' probes.
+SeaData = namedtuple("SeaData", ["wave_par", "cs", "strip_probe", "fk_probe", "plan_probe"])
 
 Scratch = namedtuple(
     "Scratch",
@@ -109,6 +145,18 @@ Scratch = namedtuple(
 )
 
 
+def n_elements(model):
+    """Number of elements (rows of ``scr.elem``), from the registry's element spans."""
+    return int(model.elem_span[:, 1].sum())
+
+
+def n_controller_states(model):
+    """Number of controller states (dvpp.core.controllers), the last internal block."""
+    from .controllers import n_law_states
+
+    return n_law_states(model.ctrl_law)
+
+
 def n_lag_states(model):
     """Number of circulation-lag states of ``model`` (the first internal block)."""
     from .unsteady_lift import N_LAG_STATES
@@ -117,9 +165,9 @@ def n_lag_states(model):
 
 
 def n_internal(model):
-    """Number of internal element states of ``model`` (after the N_STATE body states): the
-    circulation-lag block, then the radiation memory block."""
-    return n_lag_states(model) + model.rad_b.shape[0]
+    """Number of internal states of ``model`` (after the N_STATE body states): the
+    circulation-lag block, the radiation memory block, then the controllers' states."""
+    return n_lag_states(model) + model.rad_b.shape[0] + n_controller_states(model)
 
 
 def n_states(model):
@@ -138,7 +186,7 @@ def make_scratch(model):
 
     n_x = n_states(model)
 
-    n_elem = model.hull_par.shape[0] + model.app_par.shape[0] + model.sail_par.shape[0]
+    n_elem = n_elements(model)
     n_out = model.hull_tab.shape[-1]
     return Scratch(
         r_0b=np.zeros((3, 3)),

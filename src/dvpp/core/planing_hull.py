@@ -63,7 +63,7 @@ from .frames import earth_xy
 from .jit import hot_kernel
 from .layout import H_KW, H_NPS, H_PDS, H_POFF, PS_DZ, PS_HB0, PS_X, PS_Y, PS_Z, U, Z0
 from .planing import PL_A33, PL_A35, PL_A55, PL_FZ, PL_MY, planing_loads, section_immersion
-from .waves import (N_PROBE_COL, STEP_TOL, WP_AMAX, WP_CURV, WP_K4, WP_K5, WP_N, WP_RATE_K4,
+from .waves import (N_PROBE_COL, STEP_TOL, WP_AMAX, WP_CURV, WP_K4, WP_K5, WP_RATE_K4,
                     WP_RATE_K5, WP_SLOPE, elevation, probe_store, ramp_factor, surface_node,
                     surface_upper_bound)
 
@@ -147,7 +147,7 @@ def node_window(h, plan_sec, n, stride, node, row, probe):
     return kn
 
 
-@hot_kernel(inline=True)
+@hot_kernel
 def proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0, stride, margin):
     """True if the probes of hull ``h``'s keel-line nodes (``probe`` rows ``row0`` + node, as
     :func:`keel_surface` last left them) prove every section dry now, so that the hull needs
@@ -201,7 +201,7 @@ N_PLAN_WORK = NODE_ROWS + 8
 HERMITE_TANGENT_MAX = 4.0 / 27.0
 
 
-@hot_kernel(inline=True)
+@hot_kernel
 def keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, stride, eta_out, rate_out,
                  probe, row0, work):
     """eta [m] and d eta/dt [m/s] at the keel point of every section of hull ``h`` into
@@ -310,20 +310,24 @@ def keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, stride, eta_out
 
 
 @hot_kernel
-def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz, pzd, work, out,
-                 load, a_pl, probe):
+def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, sea, pz, pzd, work, out, load,
+                 a_pl):
     """2D+t dynamic lift of hull ``h``: True if a section is wet, then ``load`` (6) [N, N m]
     (Rb about the CG) and the added mass added into ``a_pl`` (6, 6) [kg, kg m, kg m^2].
 
     ``pz``, ``pzd`` (n_sec,) (zeta, zeta_dot per section), ``work`` (N_PLAN_WORK, n_sec) and ``out``
-    (N_PLANING_OUT,) are scratch; ``cs`` the waves' phase scratch, ``probe`` the hulls' probes
+    (N_PLANING_OUT,) are scratch. ``wave`` is the sea's component table, None in calm water
+    (the sea's code is then not compiled into this kernel); ``sea`` (dvpp.core.model.SeaData)
+    holds its parameters, the phase scratch and ``sea.plan_probe``, the hulls' probes
     (N_PLAN_PROBE_COL columns: dvpp.core.waves' PR_* then the PN_* geometry; hull ``h``'s
     nodes from row h * the longest hull's number of sections, :func:`proved_dry`).
     """
     n = int(hull_par[h, H_NPS])
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
-    waves = wave_par[WP_N] > 0.0
-    z_wet = wave_par[WP_AMAX] if waves else 0.0
+    waves = wave is not None
+    z_wet = 0.0
+    if waves:
+        z_wet = sea.wave_par[WP_AMAX]
     lowest = 1e300
     for k in range(n):
         zk = x[Z0] + e0 * plan_sec[h, k, PS_X] + e1 * plan_sec[h, k, PS_Y] + e2 * plan_sec[h, k, PS_Z]
@@ -333,10 +337,11 @@ def hull_planing(h, x, r_0b, hull_par, plan_sec, rho, t, wave, wave_par, cs, pz,
         return False
     row0 = h * plan_sec.shape[1]  # one probe per node, at most one per section (stride 1)
     if waves:
+        wave_par, probe = sea.wave_par, sea.plan_probe
         stride, margin, _ = node_stride(h, hull_par, wave_par)
         if proved_dry(h, x, r_0b, plan_sec, n, t, wave_par, probe, row0, stride, margin):
             return False
-        if not keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, cs, stride, pz, pzd,
+        if not keel_surface(h, x, r_0b, plan_sec, n, t, wave, wave_par, sea.cs, stride, pz, pzd,
                             probe, row0, work):
             return False
     nu = x[U:U + 6]

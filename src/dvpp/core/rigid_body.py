@@ -23,6 +23,7 @@ import math
 from numba import njit
 
 from .frames import euler_rates
+from .jit import hot_kernel
 from .layout import PHI, THETA, U, V, W, P, Q, R
 
 
@@ -70,7 +71,7 @@ def constraint_row(k, phi, theta, dphi, dtheta, rows, drows, m):
         drows[m, 5] = (-sf * dphi * ct + cf * st * dtheta) / (ct * ct)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel
 def body_accelerations(x, tau, mass, inertia, minv, locked, lock_value, beta, work_a, work_s, acc):
     """Accelerations nu_dot [m/s^2, rad/s^2] in Rb for the generalised force ``tau`` (Rb, about CG).
 

@@ -15,13 +15,13 @@ import math
 from .frames import rotation_zyx
 from .jit import hot_kernel
 from .layout import N_STATE, PHI, PSI, THETA, U, Z0
-from .loads import accelerations
+from .loads import constrained_accelerations
 from .rigid_body import constraint_row
 
 
-@hot_kernel
-def steady_residual(t, boat_speed, leeway, heel, trim, z0, heading, tack_sign, ctrl, model,
-                    scr, g, l_ref, points_b, x, out):
+@hot_kernel(inline=True)
+def steady_state_residual(t, boat_speed, leeway, heel, trim, z0, heading, tack_sign, ctrl,
+                          model, scr, g, l_ref, points_b, x, out):
     """Scaled residual of a steady state at time ``t`` [s] into ``out[:6]`` and its ride
     height [m] into ``out[6]``; the state (N_STATE) is written into ``x``.
 
@@ -51,7 +51,7 @@ def steady_residual(t, boat_speed, leeway, heel, trim, z0, heading, tack_sign, c
             for i in range(6):
                 s += scr.ka[0, i] * x[U + i]
             scr.lock_value[k] = s
-    accelerations(t, x, ctrl, model, scr, False)
+    constrained_accelerations(t, x, ctrl, model, scr, False)
     for i in range(3):
         out[i] = scr.acc[i] / g
         out[3 + i] = scr.acc[3 + i] * l_ref / g
@@ -63,3 +63,13 @@ def steady_residual(t, boat_speed, leeway, heel, trim, z0, heading, tack_sign, c
         if zj < low:
             low = zj
     out[6] = low
+
+
+def steady_residual(t, boat_speed, leeway, heel, trim, z0, heading, tack_sign, ctrl, model, scr,
+                    g, l_ref, points_b, x, out):
+    """:func:`steady_state_residual` called from Python, through the one compiled entry point
+    (dvpp.core.entry)."""
+    from .entry import steady_entry
+
+    steady_entry(t, boat_speed, leeway, heel, trim, z0, heading, tack_sign, ctrl, model, scr, g,
+                 l_ref, points_b, x, out)

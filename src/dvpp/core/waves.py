@@ -550,8 +550,9 @@ def pressure_head(wave, wave_par, z0, eta, t, cs):
 
 def phase_scratch(wave):
     """The phase scratch ``cs`` (6, n_comp) the kernels take with the component table ``wave``
-    (N_WAVE_COL, n_comp): rows 0, 1 the cos and sin of each phase, rows 2-5 two step phasors."""
-    return np.zeros((6, max(wave.shape[1], 1)))
+    (N_WAVE_COL, n_comp) (None: calm water): rows 0, 1 the cos and sin of each phase, rows
+    2-5 two step phasors."""
+    return np.zeros((6, max(wave.shape[1], 1) if wave is not None else 1))
 
 
 @njit(cache=True)

@@ -20,7 +20,7 @@ from numba import njit
 from .frames import earth_xy
 from .jit import hot_kernel
 from .layout import (P, Q, R, S_ALONG, S_CHORD, S_DS, S_THICK, U, V, W, Z0)
-from .waves import (STEP_TOL, WP_AMAX, WP_N, elevation, elevation_step, kinematics, probe_store,
+from .waves import (STEP_TOL, WP_AMAX, elevation, elevation_step, kinematics, probe_store,
                     surface_upper_bound)
 
 
@@ -123,9 +123,25 @@ def wave_inertia_force(i, geo, strips, rho, area, axb, ayb, azb):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def has_waves(wave_par):
-    """True if the sea has at least one component."""
-    return wave_par[WP_N] > 0.0
+def section_coefficients(alpha, slope, cd0, cd2, stall_lo, inv_width):
+    """(C_L, C_D) [-] of a section at angle of attack ``alpha`` [rad] (both appendage models).
+
+    C_L = slope alpha and C_D = cd0 + cd2 alpha^2 below stall; above ``stall_lo`` [rad] (the
+    stall angle less its half-width) a C1 smoothstep sigma (1 at stall_lo + 1 / (2
+    ``inv_width``)) blends them to the flat plate's: C_L = slope alpha (1 - sigma) +
+    sigma sin(2 alpha), C_D = cd0 + cd2 alpha^2 (1 - sigma) + sigma 2 sin^2 alpha. ``slope``
+    [1/rad] is the strip model's finite-span slope or the lifting line's 2-D a0; no induced
+    drag here (each model adds its own)."""
+    cl = slope * alpha
+    cd = cd0 + cd2 * alpha * alpha
+    abs_alpha = abs(alpha)
+    if abs_alpha > stall_lo:
+        ramp = (abs_alpha - stall_lo) * inv_width
+        sigma = 1.0 if ramp >= 1.0 else ramp * ramp * (3.0 - 2.0 * ramp)
+        sin_a = math.sin(alpha)
+        cl = cl * (1.0 - sigma) + sigma * 2.0 * sin_a * math.cos(alpha)
+        cd = cd0 + cd2 * alpha * alpha * (1.0 - sigma) + sigma * 2.0 * sin_a * sin_a
+    return cl, cd
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -192,9 +192,9 @@ def sea_fingerprint(rows, depth):
 
 
 def calm_sea():
-    """(wave, wave_par) of calm water: no component."""
-    wave = np.zeros((N_WAVE_COL, 1))
-    return wave, wave_parameters(wave, 0)
+    """(wave, wave_par) of calm water: no component table (None, so that the kernels compile
+    the sea's code out, dvpp.core.model) and the parameters of no component."""
+    return None, wave_parameters(np.zeros((N_WAVE_COL, 1)), 0)
 
 
 def build_sea(cfg, heading, g=9.81):

@@ -80,10 +80,9 @@ class Equilibrium:
 
 
 def _first_sail(built):
-    for i, k in enumerate(built.element_kinds):
-        if k == "sail":
-            return i
-    return None
+    """Element index of the first sail (the apparent wind is read at its CE), or None."""
+    found = built.elements.with_role("apparent_wind")
+    return found[0] if found else None
 
 
 class SteadyProblem:
@@ -241,8 +240,8 @@ class SteadyProblem:
         q = {k: float(v) for k, v in q.items()}
         i_sail = _first_sail(built)
         if i_sail is not None:
-            q["awa"] = abs(float(scr.diag[i_sail, 0]))
-            q["aws"] = float(scr.diag[i_sail, 1])
+            q["awa"] = abs(float(scr.diag[i_sail, L.DG_SAIL_AWA]))
+            q["aws"] = float(scr.diag[i_sail, L.DG_SAIL_AWS])
         else:
             q["awa"] = q["aws"] = float("nan")
         reef_channels = [i for i, n in enumerate(built.control_names) if n.endswith(".reef")]

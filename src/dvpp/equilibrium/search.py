@@ -154,12 +154,10 @@ def classify(built, eq):
     weight = body[L.B_MASS] * body[L.B_G]
     volume = body[L.B_MASS] / body[L.B_RHO_W]
     r_0b_z = _earth_z_row(eq.state)
-    wet, app_fz = [], 0.0
-    for e, (name, kind) in enumerate(zip(built.element_names, built.element_kinds)):
-        if kind == "hull" and eq.element_diag[e, 0] > WET_VOLUME_FRACTION * volume:
-            wet.append(name)
-        elif kind == "appendage":
-            app_fz += float(r_0b_z @ eq.element_loads[e, :3])
+    elements = built.elements
+    wet = [elements.names[e] for e in elements.with_role("buoyant")
+           if eq.element_diag[e, L.DG_HULL_VOLUME] > WET_VOLUME_FRACTION * volume]
+    app_fz = sum(float(r_0b_z @ eq.element_loads[e, :3]) for e in elements.with_role("lifting"))
     eq.hulls_in_water = wet
     eq.foil_borne_fraction = app_fz / weight
     if not wet:

@@ -17,10 +17,12 @@ from dvpp.core.unsteady_lift import N_LAG_STATES
 from dvpp.core.waves import WP_N
 from dvpp.elements.added_mass import appendage_added_mass, sail_added_mass
 from dvpp.elements.appendage import appendage_controls, pack_appendage
+from dvpp.elements.controllers import law_state_names, pack_control_laws
 from dvpp.elements.hull import ANGLE_MARGIN, pack_hull, table_grid
 from dvpp.elements.hull_radiation import pack_radiation
 from dvpp.elements.hull_waves import pack_hull_stations, pack_pressure_panels
 from dvpp.elements.mass import mass_properties
+from dvpp.elements.registry import KINDS, ElementIndex
 from dvpp.elements.planing_hull import pack_planing
 from dvpp.elements.unsteady_lift import lag_state_names, lag_table
 from dvpp.elements.sail import pack_sail, pack_windage, sail_controls
@@ -40,8 +42,8 @@ class BuiltModel:
     boat: object
     scenario: object
     mass: object
-    element_names: list
-    element_kinds: list
+    #: the elements in scr.elem order, their kinds and load models (dvpp.elements.registry)
+    elements: ElementIndex
     control_names: list  # "element.control"
     control_base: np.ndarray  # baseline value of each control channel [rad or -]
     tack_sign: float  # +1 wind over port (leeward = starboard), -1 starboard tack
@@ -53,10 +55,23 @@ class BuiltModel:
     radiation_state_names: list = field(default_factory=list)
     #: hulls with BEM radiation (hydrodynamics.radiation)
     radiation_hulls: list = field(default_factory=list)
+    #: controllers' internal states ('law.integral', dvpp.core.controllers), after the
+    #: radiation states
+    controller_state_names: list = field(default_factory=list)
 
     def scratch(self):
         """Fresh scratch buffers for this model."""
         return make_scratch(self.model)
+
+    @property
+    def element_names(self):
+        """Name of every element, in scr.elem order."""
+        return list(self.elements.names)
+
+    @property
+    def element_kinds(self):
+        """Kind of every element ('hull', 'appendage', 'sail', 'windage')."""
+        return list(self.elements.kinds)
 
     def control_index(self, target):
         """Channel index of a control 'element.control'."""
@@ -257,72 +272,152 @@ def pack_lifting_line_tables(tables):
     return ll_s, ll_k
 
 
-def build_model(boat, scenario):
-    """Pack a validated boat and scenario (dvpp.config objects) into a :class:`BuiltModel`."""
-    mp = mass_properties(boat)
-    cg = mp.cg_design
-    tack = tack_sign(scenario)
-    windward_side = "port" if tack > 0 else "starboard"
-    names, kinds = [], []
-    # hulls
-    capsize = scenario.events.capsize_heel or boat.limits.capsize_heel
-    pitchpole = scenario.events.pitchpole_trim or boat.limits.pitchpole_trim
+@dataclass
+class _Build:
+    """What the packing stages of :func:`build_model` share: the validated inputs, their mass
+    properties, the tack, the sail set, the element index and the control channels."""
+
+    boat: object
+    scenario: object
+    mass: object
+    tack: float
+    sails: list
+    elements: ElementIndex
+    control_names: list
+    control_base: list
+    app_controls: list  # per appendage: {control: channel}
+    sail_controls: list  # per sail of the set: {control: channel}
+
+    @property
+    def cg(self):
+        return self.mass.cg_design
+
+    @classmethod
+    def of(cls, boat, scenario):
+        sails = boat.sails_in_set(scenario.sail_set)
+        names, base = [], []  # controls: appendages then sails
+        app_idx = [_register_controls(a, appendage_controls(a), scenario.settings.appendages,
+                                      names, base) for a in boat.appendages]
+        sail_idx = [_register_controls(s, sail_controls(s), scenario.settings.sails, names, base)
+                    for s in sails]
+        return cls(boat=boat, scenario=scenario, mass=mass_properties(boat),
+                   tack=tack_sign(scenario), sails=sails,
+                   elements=ElementIndex.of(boat, scenario, sails), control_names=names,
+                   control_base=base, app_controls=app_idx, sail_controls=sail_idx)
+
+    def limits(self):
+        """(capsize heel, pitch-pole trim) [rad]: the scenario's event limits, else the boat's."""
+        ev, lim = self.scenario.events, self.boat.limits
+        return ev.capsize_heel or lim.capsize_heel, ev.pitchpole_trim or lim.pitchpole_trim
+
+
+def _pack_hulls(b):
+    """The hull rows (a list, completed by later stages) and the hulls' tables: hydrostatics
+    (hull.hydrostatic), added-volume stations and pressure panels (waves), 2D+t sections
+    (hull.planing)."""
+    capsize, pitchpole = b.limits()
     theta_max = min(pitchpole + ANGLE_MARGIN, math.radians(80.0))
     phi_max = min(capsize + ANGLE_MARGIN, math.radians(85.0))
-    z_ranges, grid = table_grid(boat.hulls, theta_max, phi_max)
-    hull_rows, hull_tabs, rr_fn, rr = [], [], [], []
-    for h, z_range in zip(boat.hulls, z_ranges):
-        row, tab, (fn, r) = pack_hull(h, cg, z_range, grid, theta_max, phi_max)
-        hull_rows.append(row)
-        hull_tabs.append(tab)
+    z_ranges, grid = table_grid(b.boat.hulls, theta_max, phi_max)
+    rows, tabs, rr_fn, rr = [], [], [], []
+    for h, z_range in zip(b.boat.hulls, z_ranges):
+        row, tab, (fn, r) = pack_hull(h, b.cg, z_range, grid, theta_max, phi_max)
+        rows.append(row)
+        tabs.append(tab)
         rr_fn.append(fn)
         rr.append(r)
-        names.append(h.name)
-        kinds.append("hull")
-    # controls: appendages then sails
-    control_names, control_base = [], []
-    sails = boat.sails_in_set(scenario.sail_set)
-    app_ctrl_idx = [_register_controls(a, appendage_controls(a), scenario.settings.appendages,
-                                       control_names, control_base) for a in boat.appendages]
-    sail_ctrl_idx = [_register_controls(s, sail_controls(s), scenario.settings.sails,
-                                        control_names, control_base) for s in sails]
-    # appendages
-    app_rows, strips, ll_tables, app_strip0 = [], [], [], []
+    st_tabs = [pack_hull_stations(h, b.cg) for h in b.boat.hulls]
+    n_st = max(t.shape[0] for t in st_tabs)
+    hull_st = np.zeros((len(st_tabs), n_st, L.N_HS))
+    for i, tab in enumerate(st_tabs):
+        hull_st[i, :tab.shape[0]] = tab
+        rows[i][L.H_NST] = tab.shape[0]
+    waves = getattr(b.scenario, "waves", None)
+    return rows, {
+        "hull_tab": np.ascontiguousarray(np.stack(tabs)),
+        "hull_rr_fn": _pad(rr_fn, max(len(f) for f in rr_fn)),
+        "hull_rr": _pad(rr, max(len(f) for f in rr)),
+        "hull_st": hull_st,
+        "plan_sec": pack_planing(b.boat.hulls, b.cg, rows),  # dvpp.core.planing_hull
+        "hull_fk": pack_pressure_panels(b.boat.hulls, b.cg, rows,
+                                        waves is not None and waves.froude_krylov == "pressure"),
+    }
+
+
+def _pack_appendages(b):
+    """(first strip of each appendage, fields): the appendage rows and strips, the
+    lifting-line tables (appendage.lifting_line) and the strip model's presence."""
+    windward_side = "port" if b.tack > 0 else "starboard"
+    rows, strips, ll_tables, strip0 = [], [], [], []
     n_strip = 0
-    for i, a in enumerate(boat.appendages):
+    for i, a in enumerate(b.boat.appendages):
         active = not (a.retract_when_windward and a.side == windward_side)
-        app_strip0.append(n_strip)
-        packed = pack_appendage(a, i, n_strip, cg, app_ctrl_idx[i], active)
+        strip0.append(n_strip)
+        packed = pack_appendage(a, i, n_strip, b.cg, b.app_controls[i], active)
         ll_tables.append(set_appendage_model(a, packed))
-        app_rows.append(packed.row)
+        rows.append(packed.row)
         strips.append(packed.strips)
         n_strip += packed.strips.shape[0]
-        names.append(a.name)
-        kinds.append("appendage")
     ll_s, ll_k = pack_lifting_line_tables(ll_tables)
-    # sails, then windage
-    sail_rows, tabs = [], []
-    for s, idx in zip(sails, sail_ctrl_idx):
-        row, tab = pack_sail(s, cg, idx)
-        sail_rows.append(row)
+    return strip0, {
+        "app_par": _pad(rows, L.N_APP_PAR),
+        "strip": np.vstack(strips) if strips else np.zeros((0, L.N_STRIP_PAR)),
+        "ll_s": ll_s,
+        "ll_k": ll_k,
+        "strip_model": (np.ones(1) if any("appendage.strip" in m for m in b.elements.models)
+                        else None),
+    }
+
+
+def _pack_sails(b):
+    """The sails of the set, then the windage elements (one kernel, dvpp.core.sail)."""
+    rows, tabs = [], []
+    for s, idx in zip(b.sails, b.sail_controls):
+        row, tab = pack_sail(s, b.cg, idx)
+        rows.append(row)
         tabs.append(tab)
-        names.append(s.name)
-        kinds.append("sail")
-    for wnd in boat.windage:
-        sail_rows.append(pack_windage(wnd, cg))
+    for wnd in b.boat.windage:
+        rows.append(pack_windage(wnd, b.cg))
         tabs.append((np.zeros(1), np.zeros(1), np.zeros(1)))
-        names.append(wnd.name)
-        kinds.append("windage")
     n_tab = max(len(t[0]) for t in tabs) if tabs else 1
-    sail_awa = _pad([t[0] for t in tabs], n_tab)
-    sail_cl = _pad([t[1] for t in tabs], n_tab)
-    sail_cd = _pad([t[2] for t in tabs], n_tab)
-    # wind
-    wt, wf, wd = wind_time_table(scenario.wind)
-    # body
-    env = boat.environment
+    return {"sail_par": _pad(rows, L.N_SAIL_PAR),
+            "sail_awa": _pad([t[0] for t in tabs], n_tab),
+            "sail_cl": _pad([t[1] for t in tabs], n_tab),
+            "sail_cd": _pad([t[2] for t in tabs], n_tab)}
+
+
+def _pack_scenario(b):
+    """Wind, sea, locked DOFs, control schedule and perturbations of the scenario."""
+    sc, env = b.scenario, b.boat.environment
+    wt, wf, wd = wind_time_table(sc.wind)
+    wave, wave_par = build_sea(getattr(sc, "waves", None), sc.heading, env.gravity)
+    ctrl_t, ctrl_v, ctrl_n = control_schedule(np.asarray(b.control_base, dtype=float),
+                                              b.control_names, sc.perturbations,
+                                              sc.simulation.duration)
+    impulses = [[p.at, p.at + p.duration, *p.force, *p.moment]
+                for p in sc.perturbations if p.type == "impulse"]
+    return {
+        "locked": np.array([1.0 if d in sc.dofs.locked else 0.0 for d in L.DOF_NAMES]),
+        "wind_par": _wind_par(sc, len(wt)),
+        "wind_t": np.asarray(wt, float) if len(wt) else np.zeros(1),
+        "wind_f": np.asarray(wf, float) if len(wt) else np.ones(1),
+        "wind_d": np.asarray(wd, float) if len(wt) else np.zeros(1),
+        "ctrl_t": ctrl_t, "ctrl_v": ctrl_v, "ctrl_n": ctrl_n,
+        "impulse": np.asarray(impulses, float).reshape(-1, 8),
+        "dirac": dirac_table(sc.perturbations, sc.dofs.locked, b.tack),
+        "wave": wave, "wave_par": wave_par,
+    }
+
+
+def _pack_body(b, app_par, strip):
+    """(mass properties with the added masses, fields): the body scalars, inertia, generalised
+    mass and its inverse, damping. The appendages' added mass comes from their wetted strips
+    (eq. 58) at rest upright on the DWL, the sail set's from eq. 73 generalised (each sail a
+    plate lumped at its CE)."""
+    env = b.boat.environment
+    capsize, pitchpole = b.limits()
     body = np.zeros(L.N_BODY)
-    body[L.B_MASS] = mp.mass
+    body[L.B_MASS] = b.mass.mass
     body[L.B_G] = env.gravity
     body[L.B_RHO_W] = env.water_density
     body[L.B_RHO_A] = env.air_density
@@ -330,91 +425,66 @@ def build_model(boat, scenario):
     body[L.B_CAPSIZE] = capsize
     body[L.B_PITCHPOLE] = pitchpole
     body[L.B_BAUMGARTE] = BAUMGARTE_RATE
-    locked = np.array([1.0 if d in scenario.dofs.locked else 0.0 for d in L.DOF_NAMES])
-    base = np.asarray(control_base, dtype=float)
-    ctrl_t, ctrl_v, ctrl_n = control_schedule(base, control_names, scenario.perturbations,
-                                              scenario.simulation.duration)
-    app_par = _pad(app_rows, L.N_APP_PAR)
-    strip = np.vstack(strips) if strips else np.zeros((0, L.N_STRIP_PAR))
-    # the appendages' added mass from their wetted strips (eq. 58), at rest upright on the DWL
-    # and the sail set's (eq. 73 generalised: each sail a plate lumped at its CE)
-    mp = dataclasses.replace(mp, appendage_added_mass=appendage_added_mass(
-        app_par, strip, base, env.water_density, -cg[2]),
-        sail_added_mass=sail_added_mass(sails, cg, env.air_density))
-    # waves: the added-volume stations of every hull and the sea's components
-    st_tabs = [pack_hull_stations(h, cg) for h in boat.hulls]
-    n_st = max(t.shape[0] for t in st_tabs)
-    hull_st = np.zeros((len(st_tabs), n_st, L.N_HS))
-    for i, tab in enumerate(st_tabs):
-        hull_st[i, :tab.shape[0]] = tab
-        hull_rows[i][L.H_NST] = tab.shape[0]
-    plan_sec = pack_planing(boat.hulls, cg, hull_rows)  # 2D+t sections (dvpp.core.planing_hull)
-    waves = getattr(scenario, "waves", None)
-    wave, wave_par = build_sea(waves, scenario.heading, env.gravity)
-    hull_fk = pack_pressure_panels(boat.hulls, cg, hull_rows,
-                                   waves is not None and waves.froude_krylov == "pressure")
-    # internal states: the circulation lag of every panel (docs/models.md §12.1)
-    in_waves = wave_par[WP_N] > 0.0
-    lag_on = scenario.hydrodynamics.lift_lag_on(in_waves) and len(boat.appendages) > 0
+    base = np.asarray(b.control_base, dtype=float)
+    mp = dataclasses.replace(b.mass, appendage_added_mass=appendage_added_mass(
+        app_par, strip, base, env.water_density, -b.cg[2]),
+        sail_added_mass=sail_added_mass(b.sails, b.cg, env.air_density))
+    return mp, {"body": body, "inertia": mp.inertia.copy(),
+                "minv": np.linalg.inv(mp.generalised_mass), "damping": mp.damping.copy(),
+                "gmass": mp.generalised_mass}
+
+
+def _pack_internal_states(b, hull_rows, app_strip0, wave_par):
+    """(lag on, radiation, fields): the internal states after the 12 body states, in order: the
+    circulation lag of every panel (docs/models.md §12.1), the hulls' radiation memory (§12.2,
+    hull.radiation; marks the radiating hulls' rows), the controllers' (§9b)."""
+    sc, boat, env = b.scenario, b.boat, b.boat.environment
+    lag_on = sc.hydrodynamics.lift_lag_on(wave_par[WP_N] > 0.0) and len(boat.appendages) > 0
     lag_par = (lag_table(boat.appendages, app_strip0, L.N_STATE) if lag_on
                else np.zeros((0, L.N_LAG_PAR)))
-    # then the hulls' radiation memory (docs/models.md §12.2)
-    radiation = pack_radiation(boat, scenario.hydrodynamics.radiation, cg,
-                               L.N_STATE + N_LAG_STATES * lag_par.shape[0], env.water_density,
-                               env.gravity)
+    first = L.N_STATE + N_LAG_STATES * lag_par.shape[0]
+    radiation = pack_radiation(boat, sc.hydrodynamics.radiation, b.cg, first,
+                               env.water_density, env.gravity)
     for h, r in radiation.hull_rows.items():
         hull_rows[h][L.H_RAD] = r + 1
-    impulses = [[p.at, p.at + p.duration, *p.force, *p.moment]
-                for p in scenario.perturbations if p.type == "impulse"]
-    model = Model(
-        body=body,
-        inertia=mp.inertia.copy(),
-        minv=np.linalg.inv(mp.generalised_mass),
-        damping=mp.damping.copy(),
-        locked=locked,
-        hull_par=_pad(hull_rows, L.N_HULL_PAR),
-        hull_tab=np.ascontiguousarray(np.stack(hull_tabs)),
-        hull_rr_fn=_pad(rr_fn, max(len(f) for f in rr_fn)),
-        hull_rr=_pad(rr, max(len(f) for f in rr)),
-        app_par=app_par,
-        strip=strip,
-        ll_s=ll_s,
-        ll_k=ll_k,
-        sail_par=_pad(sail_rows, L.N_SAIL_PAR),
-        sail_awa=sail_awa,
-        sail_cl=sail_cl,
-        sail_cd=sail_cd,
-        wind_par=_wind_par(scenario, len(wt)),
-        wind_t=np.asarray(wt, float) if len(wt) else np.zeros(1),
-        wind_f=np.asarray(wf, float) if len(wt) else np.ones(1),
-        wind_d=np.asarray(wd, float) if len(wt) else np.zeros(1),
-        ctrl_t=ctrl_t,
-        ctrl_v=ctrl_v,
-        ctrl_n=ctrl_n,
-        impulse=np.asarray(impulses, float).reshape(-1, 8),
-        dirac=dirac_table(scenario.perturbations, scenario.dofs.locked, tack),
-        hull_st=hull_st,
-        hull_fk=hull_fk,
-        wave=wave,
-        wave_par=wave_par,
-        plan_sec=plan_sec,
-        gmass=mp.generalised_mass,
-        lag_par=lag_par,
-        rad_hull=radiation.rad_hull,
-        rad_pair=radiation.rad_pair,
-        rad_a=radiation.rad_a,
-        rad_b=radiation.rad_b,
-        rad_c=radiation.rad_c,
-        rad_mass=radiation.rad_mass,
-        rad_damp=radiation.rad_damp,
-    )
+    first += radiation.rad_b.shape[0]
+    return lag_on, radiation, {
+        "lag_par": lag_par, "rad_hull": radiation.rad_hull, "rad_pair": radiation.rad_pair,
+        "rad_a": radiation.rad_a, "rad_b": radiation.rad_b, "rad_c": radiation.rad_c,
+        "rad_mass": radiation.rad_mass, "rad_damp": radiation.rad_damp,
+        "ctrl_law": pack_control_laws(sc.control, b.control_names, b.tack, first),
+    }
+
+
+def build_model(boat, scenario):
+    """Pack a validated boat and scenario (dvpp.config objects) into a :class:`BuiltModel`.
+
+    One stage per part of the model (the element kinds' packers, the scenario, the body, the
+    internal states), each returning its Model fields; the element order, spans and load
+    models come from the registry (dvpp.elements.registry.ElementIndex).
+    """
+    b = _Build.of(boat, scenario)
+    hull_rows, fields = _pack_hulls(b)
+    app_strip0, app_fields = _pack_appendages(b)
+    fields.update(app_fields)
+    fields.update(_pack_sails(b))
+    fields.update(_pack_scenario(b))
+    mp, body_fields = _pack_body(b, fields["app_par"], fields["strip"])
+    fields.update(body_fields)
+    lag_on, radiation, internal = _pack_internal_states(b, hull_rows, app_strip0,
+                                                        fields["wave_par"])
+    fields.update(internal)
+    fields["hull_par"] = _pad(hull_rows, L.N_HULL_PAR)
+    fields["elem_span"] = np.array([b.elements.span(kind.name) for kind in KINDS], dtype=float)
     return BuiltModel(
-        model=model, boat=boat, scenario=scenario, mass=mp, element_names=names,
-        element_kinds=kinds, control_names=control_names, control_base=base, tack_sign=tack,
-        main_hull_points_b=_hull_points(boat.hulls[0], cg), sail_names=[s.name for s in sails],
+        model=Model(**fields), boat=boat, scenario=scenario, mass=mp, elements=b.elements,
+        control_names=b.control_names, control_base=np.asarray(b.control_base, dtype=float),
+        tack_sign=b.tack, main_hull_points_b=_hull_points(boat.hulls[0], b.cg),
+        sail_names=[s.name for s in b.sails],
         lag_names=lag_state_names(boat.appendages) if lag_on else [],
         radiation_state_names=radiation.state_names,
         radiation_hulls=[boat.hulls[h].name for h in radiation.hull_rows],
+        controller_state_names=law_state_names(scenario.control),
     )
 
 

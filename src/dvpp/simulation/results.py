@@ -14,6 +14,7 @@ import xarray as xr
 import dvpp
 from dvpp.core import layout as L
 from dvpp.core.waves import WP_N, phase_scratch, sea_at
+from dvpp.elements.registry import KINDS
 from dvpp.simulation.state import readable_states
 
 STATES = [
@@ -38,28 +39,6 @@ DERIVED = {
     "ride_height": ("m", "R0", "clearance of the main hull's lowest point above the calm surface"),
 }
 CONTROL_UNITS = {"rake": "rad", "rudder_angle": "rad", "extension": "1", "flat": "1", "reef": "1"}
-#: per-element diagnostics: (name, units, frame, long name); frame 'none' for a scalar that
-#: belongs to no frame (a volume, an area, a coefficient)
-DIAG_NAMES = {
-    "hull": [("volume", "m^3", "none", "immersed volume"),
-             ("wetted_area", "m^2", "none", "wetted area"),
-             ("immersion", "m", "R0", "immersion depth below the calm surface"),
-             ("froude", "1", "none", "Froude number on the waterline length"),
-             ("wave_elevation", "m", "R0", "surface elevation above the calm surface at the "
-              "hull table origin (0 in calm water)")],
-    "appendage": [("wetted_area", "m^2", "none", "wetted area"),
-                  ("aoa", "rad", "Re", "area-weighted angle of attack of the wet strips"),
-                  ("sideslip_eff", "rad", "Re", "effective sideslip of the inflow"),
-                  ("aoa_eff", "rad", "Re", "effective angle of attack of the inflow"),
-                  ("immersion", "m", "R0", "depth of the deepest wet point below the local "
-                   "surface (0 when dry)")],
-    "sail": [("awa", "rad", "Rb", "apparent wind angle at the CE (mast-normal plane)"),
-             ("aws", "m/s", "Rb", "apparent wind speed at the CE"),
-             ("cl", "1", "none", "lift coefficient"),
-             ("cd", "1", "none", "drag coefficient")],
-}
-
-
 def config_hash(boat, scenario):
     """SHA-256 of the validated boat and scenario (their SI values)."""
     blob = json.dumps([boat.model_dump(mode="json"), scenario.model_dump(mode="json")],
@@ -82,20 +61,22 @@ def wave_elevation_at_cg(model, t, x):
 
 def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
     """Assemble the Dataset of a run from the raw record arrays."""
-    names = built.element_names
-    kinds = built.element_kinds
+    elements = built.elements
+    names = list(elements.names)
+    kinds = list(elements.kinds)
     data = {}
     for name, col, unit, frame, long in STATES:
         data[name] = ("time", x[:, col], {"units": unit, "frame": frame, "long_name": long})
     readable = readable_states(x, built.tack_sign, built.main_hull_points_b)
     for name, (unit, frame, long) in DERIVED.items():
         data[name] = ("time", readable[name], {"units": unit, "frame": frame, "long_name": long})
-    i_sail = [i for i, k in enumerate(kinds) if k == "sail"]
-    if i_sail:
-        data["awa"] = ("time", np.abs(diag[:, i_sail[0], 0]),
+    i_wind = elements.with_role("apparent_wind")
+    if i_wind:
+        e = i_wind[0]
+        data["awa"] = ("time", np.abs(diag[:, e, L.DG_SAIL_AWA]),
                        {"units": "rad", "frame": "Rb", "long_name": f"apparent wind angle at "
-                        f"the {names[i_sail[0]]} CE (mast-normal plane)"})
-        data["aws"] = ("time", diag[:, i_sail[0], 1],
+                        f"the {names[e]} CE (mast-normal plane)"})
+        data["aws"] = ("time", diag[:, e, L.DG_SAIL_AWS],
                        {"units": "m/s", "frame": "Rb", "long_name": "apparent wind speed"})
     data["total_force"] = (("time", "axis"), tau[:, :3],
                            {"units": "N", "frame": "Rb", "long_name": "total external force"})
@@ -107,13 +88,10 @@ def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
     data["element_moment"] = (("time", "element", "axis"), elem[:, :, 3:],
                               {"units": "N m", "frame": "Rb about CG",
                                "long_name": "moment of each element about the CG"})
-    for kind, dim in (("hull", "hull"), ("appendage", "appendage"), ("sail", "sail")):
-        idx = [i for i, k in enumerate(kinds) if k == kind]
-        if not idx:
-            continue
-        for k, (dname, unit, frame, long) in enumerate(DIAG_NAMES[kind]):
-            data[f"{kind}_{dname}"] = (("time", dim), diag[:, idx, k],
-                                       {"units": unit, "frame": frame, "long_name": long})
+    for kind, d, idx in elements.diagnostics():  # every kind's, from the registry
+        data[f"{kind.name}_{d.name}"] = (("time", kind.name), diag[:, idx, d.column],
+                                         {"units": d.units, "frame": d.frame,
+                                          "long_name": d.long_name})
     data["wave_elevation_cg"] = ("time", wave_elevation_at_cg(built.model, t, x),
                                  {"units": "m", "frame": "R0",
                                   "long_name": "surface elevation above the calm surface at the "
@@ -128,6 +106,13 @@ def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
                  "long_name": f"circulation-lag state x{j + 1} of each lifting surface (R. T. "
                               f"Jones, rate b{j + 1} 2U/c; equals the surface's quasi-steady "
                               f"angle of attack in a steady state)"})
+    law_states = getattr(built, "controller_state_names", [])
+    if law_states and x.shape[1] >= L.N_STATE + len(law_states):
+        data["controller_state"] = (
+            ("time", "controller_state"), x[:, x.shape[1] - len(law_states):],
+            {"units": "SI of the sensed quantity times s", "frame": "none",
+             "long_name": "internal state of each PI control law: the time integral of its "
+                          "error (dvpp.core.controllers)"})
     data["control_value"] = (("time", "control"), ctrl,
                              {"units": "see control_units", "frame": "none",
                               "long_name": "control values (rake, rudder angle [rad]; "
@@ -139,11 +124,10 @@ def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
         "element_kind": ("element", kinds),
         "control": built.control_names,
         **({"lag_surface": list(built.lag_names)} if getattr(built, "lag_names", []) else {}),
+        **({"controller_state": list(law_states)} if law_states else {}),
         "control_units": ("control", [CONTROL_UNITS[n.split(".")[-1]]
                                       for n in built.control_names]),
-        "hull": [n for n, k in zip(names, kinds) if k == "hull"],
-        "appendage": [n for n, k in zip(names, kinds) if k == "appendage"],
-        "sail": [n for n, k in zip(names, kinds) if k == "sail"],
+        **{kind.name: [names[e] for e in elements.indices(kind.name)] for kind in KINDS},
     }
     ds = xr.Dataset(data, coords=coords)
     ds.attrs.update({

@@ -21,6 +21,7 @@ import numpy as np
 
 from dvpp.core import layout as L
 from dvpp.core.integrate import integrate
+from dvpp.elements.controllers import with_references
 from dvpp.equilibrium import solve_depowered, solve_equilibrium
 from dvpp.core.model import n_states
 from dvpp.simulation.convergence import BY_STATE_NAMES, convergence_times_by_state
@@ -174,7 +175,9 @@ def simulate(built, equilibrium=None, progress=None, should_stop=None, started=N
     ctrl_t, ctrl_v, ctrl_n = control_schedule(base, built.control_names, sc.perturbations,
                                               sim.duration)
     # this run's schedule, around the trimmed controls, in a copy of the model tuple
-    model = model._replace(ctrl_t=ctrl_t, ctrl_v=ctrl_v, ctrl_n=ctrl_n)
+    # and the control laws' references left to the start state (dvpp.elements.controllers)
+    model = model._replace(ctrl_t=ctrl_t, ctrl_v=ctrl_v, ctrl_n=ctrl_n,
+                           ctrl_law=with_references(model.ctrl_law, x0))
     x0 = with_internal_states(model, x0)  # the lag states at the start's alpha_qs
     dt = sim.dt
     n_steps = int(round(sim.duration / dt))

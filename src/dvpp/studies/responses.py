@@ -138,12 +138,11 @@ def response_metrics(result, eq, at, built):
     out["peak_heel_rad"] = peak("heel", q["heel"])
     out["peak_trim_rad"] = peak("trim", q["trim"])
     out["peak_speed_m_s"] = peak("boat_speed", q["boat_speed"])
-    kinds = built.element_kinds
-    ih = [i for i, k in enumerate(kinds) if k == "hull"]
-    ia = [i for i, k in enumerate(kinds) if k == "appendage"]
+    ih = built.elements.with_role("buoyant")
+    ia = built.elements.with_role("lifting")
     diag = eq.element_diag
-    eq_vol = diag[ih, 0] if diag is not None else np.zeros(len(ih))
-    eq_wet = diag[ia, 0] if diag is not None else np.full(len(ia), np.inf)
+    eq_vol = diag[ih, L.DG_HULL_VOLUME] if diag is not None else np.zeros(len(ih))
+    eq_wet = diag[ia, L.DG_APP_WETTED_AREA] if diag is not None else np.full(len(ia), np.inf)
     names = built.element_names
     out.update(_events(ds, at, eq_vol, last_panel_areas(built), eq_wet,
                        [names[i] for i in ih], [names[i] for i in ia]))

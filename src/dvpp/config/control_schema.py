@@ -1,0 +1,115 @@
+"""Pydantic models of the scenario's ``control:`` section: feedback laws on the controls.
+
+Each law drives one control channel ``"<element>.<control>"`` (as a control perturbation's
+``target``) from one measured state of the boat (:data:`SENSORS`) about a reference, on top
+of the control's schedule (the trimmed setting and any scripted steps)::
+
+    control:
+      - name: ride_height
+        law: pi                      # proportional | pi
+        control: rudder_port.rake
+        sensor: heave                # z0 of the CG [m]
+        reference: "2.9 m"           # default: the sensed value at the starting state
+        gain: "2 deg/m"              # control unit per sensor unit
+        integral_gain: "0.5 deg/(m s)"
+
+The core law is dvpp.core.controllers; this is only its configuration (SI after validation:
+gains in rad or 1 per m, rad or m/s of the sensor, integral gains per second more).
+"""
+
+from typing import Any, Literal, Optional
+
+from pydantic import ValidationInfo, field_validator
+from pydantic_core import PydanticCustomError
+
+from . import units as u
+from .base import Name, StrictModel
+
+_RATE = u.Kind("an angular rate", "rad/s", ("2 deg/s",))
+#: sensor -> (kind of the measured quantity, the DOF it measures); the state each one reads is
+#: dvpp.elements.controllers.SENSOR_STATE
+SENSORS: dict[str, tuple[u.Kind, str]] = {
+    "heave": (u.LENGTH, "heave"),
+    "heel": (u.ANGLE, "roll"),
+    "trim": (u.ANGLE, "pitch"),
+    "heading": (u.ANGLE, "yaw"),
+    "surge_velocity": (u.SPEED, "surge"),
+    "heave_velocity": (u.SPEED, "heave"),
+    "roll_rate": (_RATE, "roll"),
+    "pitch_rate": (_RATE, "pitch"),
+    "yaw_rate": (_RATE, "yaw"),
+}
+#: control -> SI unit of its value (rad for angles, 1 for fractions)
+CONTROL_UNITS = {"rake": "rad", "rudder_angle": "rad", "extension": "1", "flat": "1",
+                 "reef": "1"}
+#: a sensor's SI unit as it enters a gain's unit
+_SENSOR_SI = {"m": "m", "rad": "rad", "m/s": "(m/s)", "rad/s": "(rad/s)"}
+
+
+def _err(message: str) -> PydanticCustomError:
+    return PydanticCustomError("dvpp_value", "{message}", {"message": message})
+
+
+def _gain_kind(control: str, sensor: str, per_second: bool) -> u.Kind:
+    c_si = CONTROL_UNITS[control]
+    s_si = _SENSOR_SI[SENSORS[sensor][0].si]
+    si = f"{c_si} / {s_si}" + (" / s" if per_second else "")
+    label = f"a gain in {c_si} per {SENSORS[sensor][0].si}" + (" per second" if per_second else "")
+    example = {"rad": "2 deg", "1": "0.1"}[c_si] + " / " + {"m": "m", "rad": "deg", "m/s": "(m/s)",
+                                                         "rad/s": "(deg/s)"}[SENSORS[sensor][0].si]
+    return u.Kind(label, si, (example + (" / s" if per_second else ""),))
+
+
+class ControlLawConfig(StrictModel):
+    """A proportional or PI law on one control channel (module docstring)."""
+
+    name: Name
+    law: Literal["proportional", "pi"]
+    control: str
+    sensor: Literal["heave", "heel", "trim", "heading", "surge_velocity", "heave_velocity",
+                    "roll_rate", "pitch_rate", "yaw_rate"]
+    reference: Optional[Any] = None
+    gain: Any
+    integral_gain: Optional[Any] = None
+
+    @field_validator("control")
+    @classmethod
+    def _control(cls, value: str) -> str:
+        element, dot, control = value.partition(".")
+        if not dot or not element or control not in CONTROL_UNITS:
+            raise _err(f"must be '<element>.<control>' with control one of "
+                       f"{', '.join(repr(c) for c in CONTROL_UNITS)}, got {value!r}")
+        return value
+
+    @field_validator("reference", mode="before")
+    @classmethod
+    def _reference(cls, value: Any, info: ValidationInfo) -> Optional[float]:
+        sensor = info.data.get("sensor")
+        if value is None or sensor is None:
+            return None
+        try:
+            return u.parse_quantity(value, SENSORS[sensor][0])
+        except u.UnitError as err:
+            raise _err(f"{err} (the unit of sensor {sensor!r})") from None
+
+    @field_validator("gain", "integral_gain", mode="before")
+    @classmethod
+    def _gain(cls, value: Any, info: ValidationInfo) -> Optional[float]:
+        sensor, control = info.data.get("sensor"), info.data.get("control")
+        if value is None or sensor is None or control is None:
+            return None
+        kind = _gain_kind(control.partition(".")[2], sensor, info.field_name == "integral_gain")
+        try:
+            return u.parse_quantity(value, kind)
+        except u.UnitError as err:
+            raise _err(str(err)) from None
+
+    @property
+    def element(self) -> str:
+        """Name of the controlled element."""
+        return self.control.partition(".")[0]
+
+    @property
+    def control_name(self) -> str:
+        """Name of the controlled control ('rake', 'flat', ...)."""
+        return self.control.partition(".")[2]
