@@ -14,13 +14,16 @@ so the heave obeys the linear oscillator m_eff z'' + c z' + k (z - z_ref) = 0 wi
 
     c = sum over both elevators of q A (a + k_i a^2 alpha^2) / U,   k = q A_f a_f K_p,
 
-m_eff = m + rho pi c_e^2 / 4 (s_f + s_r) (thesis eq. 58 on the two elevators), a the Helmbold
+m_eff = m + sum rho pi c_e^2 / 4 s cos^2 i (thesis eq. 58 on the two elevators, normal to the
+chord plane, which the incidence i tilts from the vertical), a the Helmbold
 slope of each elevator (Helmbold 1942; Anderson, Fundamentals of Aerodynamics, §5.3). Without
 the law there is no heave stiffness at all (the strip model has no depth effect): the
 oscillation is the law's alone. The closed form is the textbook damped oscillator (e.g.
 Meirovitch, Fundamentals of Vibrations, 2001, §2.5). The simulated heave after a 2 cm Dirac
-is compared with it over 15 s; the tolerance, 2 % of the displacement, covers the terms of
-second order in w / U and delta - delta_0 (about 1e-3 here) and RK4 at dt = 0.01 s.
+is compared with it over 2.5 s (the decay time is 0.1 s); the tolerance, 0.5 % of the
+displacement, covers the terms of second order in w / U and delta - delta_0 (w / U up to 0.03,
+delta - delta_0 up to 0.04 rad here, so about 1e-3) and RK4 at dt = 2 ms (omega dt = 0.03);
+measured 9e-5.
 """
 
 import math
@@ -38,7 +41,7 @@ from dvpp.simulation.simulate import simulate
 TOY = Path(__file__).resolve().parents[1] / "data" / "toy_foiler" / "toy_foiler.yaml"
 RHO = 1025.0
 G = 9.81
-KP = 0.1  # [rad/m]
+KP = 2.0  # [rad/m]: damping ratio 0.63, natural frequency 16.7 rad/s
 DIRAC = 0.02  # [m]
 
 
@@ -68,10 +71,11 @@ def test_proportional_ride_height_law_is_the_closed_form_oscillator():
     scenario = scenario_from_dict({
         "name": "p_law", "wind": {"tws": "0 kn", "twa": "90 deg"},
         "dofs": {"locked": ["surge", "sway", "roll", "pitch", "yaw"]},
-        "simulation": {"duration": "15 s", "dt": "0.01 s", "record_every": "0.05 s",
+        "simulation": {"duration": "3 s", "dt": "0.002 s", "record_every": "0.004 s",
                        "start": "state",
                        "initial_state": {"boat_speed": f"{speed} m/s", "ride_height": "0.5 m"}},
-        "perturbations": [{"type": "dirac", "at": "1 s", "dof": "heave", "amount": f"{DIRAC} m"}],
+        "perturbations": [{"type": "dirac", "at": "0.5 s", "dof": "heave",
+                           "amount": f"{DIRAC} m"}],
         "control": [{"name": "ride_height", "law": "proportional", "control": "front.rake",
                      "sensor": "heave", "gain": f"{KP} rad/m"}],
     })
@@ -86,18 +90,20 @@ def test_proportional_ride_height_law_is_the_closed_form_oscillator():
     q = 0.5 * RHO * speed ** 2
     c = sum(q * area * (a + ki * (a * inc) ** 2) / speed for area, a, ki, inc, _ in elev)
     k = q * elev[0][0] * elev[0][1] * KP
-    m_eff = mass + RHO * math.pi * 0.25 ** 2 / 4.0 * (elev[0][4] + elev[1][4])
+    # eq. 58 per elevator, normal to its chord plane, tilted by its incidence from the vertical
+    m_eff = mass + sum(RHO * math.pi * 0.25 ** 2 / 4.0 * span * math.cos(inc) ** 2
+                       for _, _, _, inc, span in elev)
     np.testing.assert_allclose(built.model.gmass[2, 2], m_eff, rtol=1e-9)  # eq. 58 as packed
     omega_n = math.sqrt(k / m_eff)
     zeta = c / (2.0 * math.sqrt(k * m_eff))
     assert 0.05 < zeta < 0.9  # an oscillation, so that the stiffness is tested, not only c
     omega_d = omega_n * math.sqrt(1.0 - zeta ** 2)
-    after = t >= 1.0
-    tau = t[after] - 1.0
+    after = t > 0.5 + 1e-9  # the row at 0.5 s is recorded before the Dirac applies
+    tau = t[after] - 0.5
     expected = z_ref + DIRAC * np.exp(-zeta * omega_n * tau) * (
         np.cos(omega_d * tau) + zeta * omega_n / omega_d * np.sin(omega_d * tau))
     err = np.max(np.abs(z[after] - expected))
-    assert err < 0.02 * DIRAC, (err, zeta, omega_n)
+    assert err < 0.005 * DIRAC, (err, zeta, omega_n)  # measured: 9e-5 of the Dirac
     # the law is what the control channel did: delta - delta_0 = -K_p (z - z_ref)
     rake = ds["control_value"].sel(control="front.rake").values
     np.testing.assert_allclose(rake - rake[0], -KP * (z - z_ref), atol=1e-12)
@@ -129,7 +135,7 @@ def test_pi_law_integrates_its_error_as_a_state():
     ds = simulate(built).dataset
     t = ds["time"].values
     error = math.radians(2.0)  # heading 0 against a -2 deg reference
-    np.testing.assert_allclose(ds["controller_state"].values[:, 0], error * t, rtol=1e-12,
+    np.testing.assert_allclose(ds["controller_state_value"].values[:, 0], error * t, rtol=1e-12,
                                atol=1e-15)
     rake = ds["control_value"].sel(control="front.rake").values
     np.testing.assert_allclose(rake, -0.5 * error - 0.1 * error * t, rtol=1e-10, atol=1e-15)

@@ -17,6 +17,8 @@ The core law is dvpp.core.controllers; this is only its configuration (SI after 
 gains in rad or 1 per m, rad or m/s of the sensor, integral gains per second more).
 """
 
+import math
+import re
 from typing import Any, Literal, Optional
 
 from pydantic import ValidationInfo, field_validator
@@ -60,6 +62,31 @@ def _gain_kind(control: str, sensor: str, per_second: bool) -> u.Kind:
     return u.Kind(label, si, (example + (" / s" if per_second else ""),))
 
 
+_RATIO_RE = re.compile(r"^\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*([A-Za-z][A-Za-z ]*"
+                       r"\s*/\s*[A-Za-z][A-Za-z ]*)?\s*$")
+
+
+def _ratio_gain(value: Any, kind: u.Kind) -> float:
+    """A gain of the same unit over itself (an angle per angle, a fraction per fraction): a
+    plain number, or a number with such a ratio ('0.5 deg/deg', '2 deg/rad'), which pint
+    reduces to a pure number."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+        raise _err(f"expected {kind.hint} or a plain number, got {u.describe_input(value)}")
+    if not isinstance(value, str):
+        number = float(value)
+    else:
+        match = _RATIO_RE.match(value)
+        if not match:
+            raise _err(f"expected {kind.hint} or a plain number, got {value!r}")
+        try:
+            number = float(u.ureg.Quantity(value.strip()).to("dimensionless").magnitude)
+        except Exception:  # pint raises many types for an unknown or mismatched unit
+            raise _err(f"expected {kind.hint} or a plain number, got {value!r}") from None
+    if not math.isfinite(number):
+        raise _err(f"expected a finite gain, got {u.describe_input(value)}")
+    return number
+
+
 class ControlLawConfig(StrictModel):
     """A proportional or PI law on one control channel (module docstring)."""
 
@@ -99,6 +126,8 @@ class ControlLawConfig(StrictModel):
         if value is None or sensor is None or control is None:
             return None
         kind = _gain_kind(control.partition(".")[2], sensor, info.field_name == "integral_gain")
+        if kind.si in ("rad / rad", "1 / 1"):
+            return _ratio_gain(value, kind)
         try:
             return u.parse_quantity(value, kind)
         except u.UnitError as err:

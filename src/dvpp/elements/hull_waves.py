@@ -142,7 +142,8 @@ def pressure_loads(centres_b, areas_b, x, t, wave, wave_par, rho=1025.0, g=9.81)
     immersed hull; the difference with the calm-water value is the Froude-Krylov load, in all
     6 DOF and with the decay of the dynamic pressure with depth, to compare with the
     added-volume method (dvpp.core.hull_waves). A validation tool, in Python on any panel set:
-    the time loop's kernel is dvpp.core.hull_waves.hull_pressure_loads.
+    the time loop's kernel is dvpp.core.hull_waves.hull_pressure_loads. ``wave`` None is calm
+    water (dvpp.environment.waves.calm_sea).
     """
     from dvpp.core.frames import rotation_zyx
     from dvpp.core.layout import PHI, PSI, THETA, X0, Y0, Z0
@@ -156,7 +157,8 @@ def pressure_loads(centres_b, areas_b, x, t, wave, wave_par, rho=1025.0, g=9.81)
     f = np.zeros(3)
     m = np.zeros(3)
     for c_b, a_b, (px, py, pz) in zip(centres_b, areas_b, p0):
-        sea_at(wave, wave_par, px, py, pz, t, cs, out)
+        if wave is not None:  # None: calm water, no surface elevation or dynamic pressure
+            sea_at(wave, wave_par, px, py, pz, t, cs, out)
         if pz >= out[0]:
             continue  # above the local surface
         p = rho * g * (-pz + out[7])

@@ -108,7 +108,7 @@ def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
                               f"angle of attack in a steady state)"})
     law_states = getattr(built, "controller_state_names", [])
     if law_states and x.shape[1] >= L.N_STATE + len(law_states):
-        data["controller_state"] = (
+        data["controller_state_value"] = (
             ("time", "controller_state"), x[:, x.shape[1] - len(law_states):],
             {"units": "SI of the sensed quantity times s", "frame": "none",
              "long_name": "internal state of each PI control law: the time integral of its "
