@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench install clean studies studies-fresh studies-report
+.PHONY: demo test bench perf-doc install clean studies studies-fresh studies-report
 
 # (Re)create the virtual environment when it is missing or pyproject.toml changed.
 $(STAMP): pyproject.toml
@@ -30,6 +30,10 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) bench/run_bench.py --out bench/results.json
+
+# The "Current figures" table of docs/performance.md, from that bench/results.json.
+perf-doc: bench
+	$(PY) docs/tools/performance_figures.py --results bench/results.json --doc docs/performance.md
 
 clean:
 	rm -rf demo-output out bench/results.json .pytest_cache
