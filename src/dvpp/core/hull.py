@@ -20,8 +20,10 @@ In waves (a sea with components), the added-volume Froude-Krylov load of dvpp.co
 is added (thesis §II.5.3), and the surface elevation at the table origin goes to diag[e, 4];
 in calm water neither is evaluated, so the calm loads are unchanged bit for bit.
 
-Dynamic lift (planing), wave making by sinkage/trim changes other than through the Froude
-number, and hull-hull interaction are not modelled (docs/models.md).
+The 2D+t dynamic lift of a wet hull (planing, with its added mass) is not in this kernel:
+dvpp.core.planing_hull, which total_loads adds for a hull with ``dynamic_lift: planing`` (the
+default); the hull radiation is dvpp.core.radiation. Wave making by sinkage/trim changes other
+than through the Froude number, and hull-hull interaction, are not modelled (docs/models.md).
 """
 
 import math
