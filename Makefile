@@ -18,7 +18,7 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(PY) -m dvpp simulate boats/ultime32.yaml --scenario scenarios/heave_dirac.yaml --out demo-output
 
-# The demo run first fills the numba cache (src/**/__pycache__) in one process: on a fresh
+# The demo run first fills the numba cache (~/.cache/dvpp/numba/<hash>) in one process: on a fresh
 # clone both test workers would otherwise compile every kernel at the same time.
 test: $(STAMP)
 	$(VENV)/bin/ruff check src tests bench boats docs

@@ -7,8 +7,9 @@ many machines without changes (every machine needs dvpp installed and the study'
 the same paths). Cases are submitted at once and gathered with ``as_completed``; each finished
 case is committed to the store (dvpp.studies.store) before the next result is read.
 
-The numba kernels are compiled with ``cache=True`` and their cache sits on disk next to the
-sources (``__pycache__``), shared by every process that imports the same dvpp. The explicit
+The numba kernels are compiled with ``cache=True`` and their cache sits on disk in
+``~/.cache/dvpp/numba/<hash of the core sources>`` (dvpp.core; ``DVPP_NUMBA_CACHE`` or
+``NUMBA_CACHE_DIR`` move it), shared by every process that imports the same dvpp. The explicit
 warm-up step (:func:`warm_up`) runs first in the client (compiling once if the cache is cold)
 and then on every worker, where it must only *load*: it returns the numba cache hits and
 misses of the core kernels, and a worker that compiled is reported (``warm_up['compiled']``).
