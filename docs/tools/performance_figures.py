@@ -1,7 +1,7 @@
 """Regenerate the "Current figures" table of docs/performance.md from bench/results.json.
 
     python docs/tools/performance_figures.py [--results bench/results.json]
-                                             [--doc docs/performance.md] [--check]
+                                             [--doc docs/performance.md] [--note TEXT] [--check]
 
 The table is written between the lines ``<!-- figures:begin -->`` and ``<!-- figures:end -->``;
 the rest of the page is left as it is. Each figure that ``bench/run_bench.py`` writes is listed
@@ -205,8 +205,9 @@ def _measured_when(results, results_path):
     return when
 
 
-def render_table(results, results_path=None, source_name="bench/results.json"):
-    """The Markdown block (without the markers) for ``results`` (the parsed JSON)."""
+def render_table(results, results_path=None, source_name="bench/results.json", note=None):
+    """The Markdown block (without the markers) for ``results`` (the parsed JSON); ``note``, a
+    sentence on the run's conditions (e.g. the machine's load), is printed under the header."""
     machine = results.get("machine") or {}
     conditions = ", ".join(f"{k} {machine[k]}" for k in ("python", "processor", "cpus")
                            if k in machine)
@@ -220,6 +221,10 @@ def render_table(results, results_path=None, source_name="bench/results.json"):
         + ". Medians of repeated runs, warm numba cache unless named cold. Shared machines "
         "are noisy: compare figures measured in one run.",
         "",
+    ]
+    if note:
+        lines += [f"Conditions: {note.strip()}", ""]
+    lines += [
         "| figure | value | what it measures | goal |",
         "|---|---|---|---|",
     ]
@@ -267,6 +272,8 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--results", default=str(ROOT / "bench" / "results.json"))
     parser.add_argument("--doc", default=str(ROOT / "docs" / "performance.md"))
+    parser.add_argument("--note", default=None,
+                        help="a sentence on the run's conditions (machine load, partial run)")
     parser.add_argument("--check", action="store_true",
                         help="write nothing; exit 1 if the page is not up to date")
     args = parser.parse_args(argv)
@@ -289,7 +296,7 @@ def main(argv=None):
     except ValueError:
         rel = results_path.name
     try:
-        new = replace_block(old, render_table(results, results_path, rel))
+        new = replace_block(old, render_table(results, results_path, rel, args.note))
     except ValueError as err:
         print(f"{doc_path}: {err}", file=sys.stderr)
         return 2

@@ -129,6 +129,14 @@ def test_idempotent_and_check(tool, files):
     assert tool.main(["--results", str(results), "--doc", str(page), "--check"]) == 0
 
 
+def test_note_on_the_conditions(tool, files):
+    results, page = files
+    tool.main(["--results", str(results), "--doc", str(page), "--note", "load average 4 "])
+    assert "Conditions: load average 4\n\n| figure |" in page.read_text()
+    tool.main(["--results", str(results), "--doc", str(page)])  # regenerated without: gone
+    assert "Conditions:" not in page.read_text()
+
+
 def test_bad_inputs_leave_the_page_alone(tool, files, tmp_path):
     results, page = files
     assert tool.main(["--results", str(tmp_path / "absent.json"), "--doc", str(page)]) == 2
