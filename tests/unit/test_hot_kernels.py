@@ -109,7 +109,8 @@ def test_the_check_sees_the_stage_times(demo_displaced):
 def test_loads_compiled_once_whatever_the_callers_flag(demo_displaced):
     """Compiled callers pass ``want_diag`` (and ``record`` its row) through
     dvpp.core.jit.runtime_value, so that numba does not compile ``total_loads`` once per
-    literal value (two to three minutes each on a cold start, docs/performance.md): after
+    literal value (two to three minutes each on a cold start in 2026-12, docs/performance-history.md,
+    "Cold compile: found and cut"): after
     calls with the literals True and False from compiled code, no signature of
     ``total_loads`` holds a literal."""
     from numba import njit, types
