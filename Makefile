@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench install clean studies studies-fresh studies-report
+.PHONY: demo test bench bench-peers install clean studies studies-fresh studies-report
 
 # (Re)create the virtual environment when it is missing or pyproject.toml changed.
 $(STAMP): pyproject.toml
@@ -31,8 +31,28 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(PY) bench/run_bench.py --out bench/results.json
 
+# YD-41 side by side with python-vpp 1.0.0 (issue 19 item 7): python-vpp in its own virtual
+# environment bench/peers/.venv (never dvpp's), dvpp on boats/yd41.yaml in dvpp's, merged into
+# bench/peers_results.json. PEERS_DVPP_POINTS limits dvpp to the first N grid points (its
+# equilibrium_case searches every branch: slow per point); PEERS_DVPP_POINTS=all for the grid,
+# 0 to skip the dvpp side.
+PEERS_VENV := bench/peers/.venv
+PEERS_DVPP_POINTS ?= 8
+bench-peers: $(STAMP)
+	test -x $(PEERS_VENV)/bin/python || $(PYTHON) -m venv $(PEERS_VENV)
+	$(PEERS_VENV)/bin/python -m pip install --quiet python-vpp==1.0.0
+	$(PEERS_VENV)/bin/python bench/peers/run_peers.py python-vpp --out bench/peers/python_vpp.json
+	@if [ "$(PEERS_DVPP_POINTS)" = "0" ]; then \
+	  $(PY) bench/peers/run_peers.py merge bench/peers/python_vpp.json --out bench/peers_results.json; \
+	else \
+	  $(PY) bench/peers/run_peers.py dvpp --out bench/peers/dvpp.json \
+	    $$( [ "$(PEERS_DVPP_POINTS)" = "all" ] || echo --points $(PEERS_DVPP_POINTS) ) && \
+	  $(PY) bench/peers/run_peers.py merge bench/peers/python_vpp.json bench/peers/dvpp.json \
+	    --out bench/peers_results.json; \
+	fi
+
 clean:
-	rm -rf demo-output out bench/results.json .pytest_cache
+	rm -rf demo-output out bench/results.json bench/peers_results.json bench/peers/*.json .pytest_cache
 	find . -name __pycache__ -prune -exec rm -rf {} +
 
 # Thesis Part III stability studies (studies/*.yaml, Fig. 29-37) into studies-output/<name>/;
