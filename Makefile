@@ -33,11 +33,10 @@ bench: $(STAMP)
 
 # YD-41 side by side with python-vpp 1.0.0 (issue 19 item 7): python-vpp in its own virtual
 # environment bench/peers/.venv (never dvpp's), dvpp on boats/yd41.yaml in dvpp's, merged into
-# bench/peers_results.json. PEERS_DVPP_POINTS limits dvpp to the first N grid points (its
-# equilibrium_case searches every branch: slow per point); PEERS_DVPP_POINTS=all for the grid,
-# 0 to skip the dvpp side.
+# bench/peers_results.json. PEERS_DVPP_POINTS=N limits dvpp to the first N grid points (default
+# all: about 0.3 s per point), 0 skips the dvpp side.
 PEERS_VENV := bench/peers/.venv
-PEERS_DVPP_POINTS ?= 8
+PEERS_DVPP_POINTS ?= all
 bench-peers: $(STAMP)
 	test -x $(PEERS_VENV)/bin/python || $(PYTHON) -m venv $(PEERS_VENV)
 	$(PEERS_VENV)/bin/python -m pip install --quiet python-vpp==1.0.0

@@ -81,7 +81,7 @@ def run_dvpp(g, boat=ROOT / "boats" / "yd41.yaml", points=None, rule="fastest"):
     """dvpp on boats/yd41.yaml, one process, sail set per point the faster of upwind / downwind.
 
     rule ``fastest``: the fastest converged full-sail state of dvpp's branch search
-    (dvpp.equilibrium.search.find_equilibria from its standard starts), whatever its
+    (dvpp.equilibrium.search.find_equilibria from its standard starts, windward heel kept), whatever its
     fixed-control stability (issue 19: stability is reported, not used to discard a faster state;
     the YD-41's full-sail states have a lightly unstable heave-pitch mode, docs/polars.md).
     rule ``dvpp_default``: dvpp.run.equilibrium_case as ``dvpp equilibrium`` runs it (the fastest
@@ -116,7 +116,11 @@ def run_dvpp(g, boat=ROOT / "boats" / "yd41.yaml", points=None, rule="fastest"):
                         lines = check_scenario_against_boat(cfg, sc)
                         if lines:
                             raise ValueError("; ".join(lines))
-                        states, _, _ = find_equilibria(build_model(cfg, sc), stability=False)
+                        # windward heel kept: the crew point mass of boats/yd41.yaml (python-vpp's
+                        # crew moment) heels the boat up to ~1.2 deg to windward deep downwind,
+                        # where python-vpp ramps its crew moment out (below 7.5 deg of heel)
+                        states, _, _ = find_equilibria(build_model(cfg, sc), allow_windward=True,
+                                                       stability=False)
                         if not states:
                             raise RuntimeError("no converged state")
                         eq = states[0]  # fastest first
