@@ -158,8 +158,8 @@ def _tank_errors(model):
 def test_regression_against_dsyhs_tank_data(model):
     """Stated accuracy (shared reference 04/05 SOURCE.md): the regressions reproduce the tank
     data to roughly 10-20 % at Fn >= 0.25, where the residuary resistance matters. Measured here
-    (21 hulls): mean |error| 7-17 % per Fn over 0.325-0.45, 19-35 % at 0.25-0.30 (both under-
-    predict there), worse below where Rr/(rho g Vc) is under 1e-3 and its relative error is
+    (21 hulls, KS1998 / KK2008 alike): mean |error| 7-18 % per Fn over 0.325-0.45, 21-35 % at
+    0.25-0.30, the regressions under-predicting (mean error -1 to -35 %), worse below where Rr/(rho g Vc) is under 1e-3 and its relative error is
     meaningless for a VPP. Limits: 20 % mean per Fn above 0.325, 40 % at 0.25-0.30, and the
     predicted curve must follow the measured one (correlation over all hulls and Fn >= 0.25)."""
     errs = _tank_errors(model)
