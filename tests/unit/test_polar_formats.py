@@ -129,3 +129,25 @@ def test_dvpp_reads_hrosailing_files(tmp_path, hro_fmt, fmt):
     np.testing.assert_allclose(back["boat_speed_kn"].values, ds["boat_speed_kn"].values,
                                rtol=1e-12, equal_nan=True)
     np.testing.assert_array_equal(back["valid"].values, ds["valid"].values)
+
+
+def test_reads_opencpn_own_save_layout(tmp_path):
+    """OpenCPN weather_routing_pi Polar::Save writes 'twa/tws' and ';' separators (src/Polar.cpp);
+    Polar::Open also accepts a description line before the header."""
+    p = tmp_path / "boat.pol"
+    p.write_text("Example boat, description line\ntwa/tws;6;10\n45;5.1;6.4\n90;6;7.5\n150;0;6.9\n")
+    ds = polar.read(p, "opencpn")
+    np.testing.assert_array_equal(ds["tws_kn"].values, [6.0, 10.0])
+    np.testing.assert_array_equal(ds["twa_deg"].values, [45.0, 90.0, 150.0])
+    assert ds["boat_speed_kn"].values[1, 2] == 6.9
+    assert not ds["valid"].values[0, 2] and math.isnan(ds["boat_speed_kn"].values[0, 2])
+    assert ds["best_vmg_downwind_twa_deg"].values[1] == 150.0
+
+
+def test_reads_expedition_rows_of_their_own_angles(tmp_path):
+    p = tmp_path / "exp.txt"
+    p.write_text("!Expedition polar\n6\t40\t4.5\t90\t6.2\n10\t38\t5.9\t90\t7.4\t150\t7.0\n")
+    ds = polar.read(p, "expedition")
+    np.testing.assert_array_equal(ds["twa_deg"].values, [38.0, 40.0, 90.0, 150.0])
+    assert list(ds["valid"].values[0]) == [False, True, True, False]
+    assert list(ds["valid"].values[1]) == [True, False, True, True]
