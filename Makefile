@@ -34,7 +34,7 @@ bench: $(STAMP)
 # YD-41 side by side with python-vpp 1.0.0 (issue 19 item 7): python-vpp in its own virtual
 # environment bench/peers/.venv (never dvpp's), dvpp on boats/yd41.yaml in dvpp's, merged into
 # bench/peers_results.json. PEERS_DVPP_POINTS=N limits dvpp to the first N grid points (default
-# all: about 0.3 s per point), 0 skips the dvpp side.
+# all: about 1 s per point with run_peers.py's default rule heel_limited), 0 skips the dvpp side.
 PEERS_VENV := bench/peers/.venv
 PEERS_DVPP_POINTS ?= all
 bench-peers: $(STAMP)

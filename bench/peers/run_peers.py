@@ -77,8 +77,33 @@ def run_python_vpp(g):
             **_point_table(g, speed, heel, sail)}
 
 
-def run_dvpp(g, boat=ROOT / "boats" / "yd41.yaml", points=None, rule="fastest"):
+#: python-vpp's heel limits (VPPMod phi_max 35 deg; SailMod Kite max_heel 21.5 deg) and its
+#: lowest flat (VPPMod FLAT_MIN 0.53), for the dvpp rule ``heel_limited``.
+MAX_HEEL_DEG = {"upwind": 35.0, "downwind": 21.5}
+DEPOWER_SETTINGS = [(1.0, 1.0), (0.9, 1.0), (0.8, 1.0), (0.7, 1.0), (0.6, 1.0), (0.6, 0.85),
+                    (0.6, 0.7)]
+
+
+def _heel_limited(built, sail_set, find_equilibria, base_at):
+    """Fastest converged state with |heel| within python-vpp's limit, depowering as python-vpp
+    does (flat down to 0.6, then reef): the first (flat, reef) setting, in DEPOWER_SETTINGS
+    order, that has an admissible state gives it (depowering only slows the boat)."""
+    for flat, reef in DEPOWER_SETTINGS:
+        base = base_at(built, None if flat >= 1.0 else flat, None if reef >= 1.0 else reef)
+        states, _, _ = find_equilibria(built, base, allow_windward=True, stability=False)
+        ok = [st for st in states if abs(st.summary()["heel_deg"]) <= MAX_HEEL_DEG[sail_set]]
+        if ok:
+            return ok[0]
+    raise RuntimeError(f"no converged state within {MAX_HEEL_DEG[sail_set]} deg of heel")
+
+
+def run_dvpp(g, boat=ROOT / "boats" / "yd41.yaml", points=None, rule="heel_limited"):
     """dvpp on boats/yd41.yaml, one process, sail set per point the faster of upwind / downwind.
+
+    rule ``heel_limited`` (default): python-vpp's constraints on dvpp's states, the fastest
+    converged state with heel within python-vpp's limits (35 deg; 21.5 deg with the kite),
+    depowering the flat and then the reef as needed (:func:`_heel_limited`; the trim optimiser
+    of issue 19 item 1 will do this in dvpp itself).
 
     rule ``fastest``: the fastest converged full-sail state of dvpp's branch search
     (dvpp.equilibrium.search.find_equilibria from its standard starts, windward heel kept), whatever its
@@ -90,13 +115,14 @@ def run_dvpp(g, boat=ROOT / "boats" / "yd41.yaml", points=None, rule="fastest"):
     (numba compilation or cache load, hull tables) is reported apart."""
     from dvpp import __version__
     from dvpp.config import check_scenario_against_boat, load_boat
-    from dvpp.equilibrium.search import find_equilibria
+    from dvpp.equilibrium.search import _base_at, find_equilibria
     from dvpp.run import equilibrium_case, scenario_from_dict
     from dvpp.simulation.model import build_model
 
-    cfg = load_boat(boat) if rule == "fastest" else None
+    cfg = load_boat(boat) if rule != "dvpp_default" else None
     nt, na = len(g["tws_kn"]), len(g["twa_deg"])
     speed, heel = np.full((nt, na), np.nan), np.full((nt, na), np.nan)
+    leeway = np.full((nt, na), np.nan)
     sail = [[None] * na for _ in range(nt)]
     errors = {}
     times = []
@@ -109,7 +135,7 @@ def run_dvpp(g, boat=ROOT / "boats" / "yd41.yaml", points=None, rule="fastest"):
             t0 = time.perf_counter()
             for sail_set in ("upwind", "downwind"):
                 try:
-                    if rule == "fastest":
+                    if rule != "dvpp_default":
                         sc = scenario_from_dict({"name": "peers", "sail_set": sail_set,
                                                  "wind": {"tws": f"{tws} kn", "twa": f"{twa} deg",
                                                           "tack": "port"}})
@@ -119,11 +145,15 @@ def run_dvpp(g, boat=ROOT / "boats" / "yd41.yaml", points=None, rule="fastest"):
                         # windward heel kept: the crew point mass of boats/yd41.yaml (python-vpp's
                         # crew moment) heels the boat up to ~1.2 deg to windward deep downwind,
                         # where python-vpp ramps its crew moment out (below 7.5 deg of heel)
-                        states, _, _ = find_equilibria(build_model(cfg, sc), allow_windward=True,
-                                                       stability=False)
-                        if not states:
-                            raise RuntimeError("no converged state")
-                        eq = states[0]  # fastest first
+                        built = build_model(cfg, sc)
+                        if rule == "heel_limited":
+                            eq = _heel_limited(built, sail_set, find_equilibria, _base_at)
+                        else:
+                            states, _, _ = find_equilibria(built, allow_windward=True,
+                                                           stability=False)
+                            if not states:
+                                raise RuntimeError("no converged state")
+                            eq = states[0]  # fastest first
                     else:
                         _, eq = equilibrium_case(boat, f"{tws} kn", f"{twa} deg", sail_set=sail_set)
                 except Exception as exc:  # a failed point is recorded, the grid goes on
@@ -133,6 +163,7 @@ def run_dvpp(g, boat=ROOT / "boats" / "yd41.yaml", points=None, rule="fastest"):
                 v, h = float(d["boat_speed_kn"]), abs(float(d["heel_deg"]))
                 if not (v <= speed[i, j]):
                     speed[i, j], heel[i, j], sail[i][j] = v, h, sail_set
+                    leeway[i, j] = float(d["leeway_deg"])
             times.append(time.perf_counter() - t0)
     done = len(times)
     rest = times[1:] if done > 1 else times
@@ -140,7 +171,37 @@ def run_dvpp(g, boat=ROOT / "boats" / "yd41.yaml", points=None, rule="fastest"):
             "wall_s": float(sum(times)), "points": done,
             "first_point_s": times[0] if times else None,
             "s_per_point": float(np.mean(rest)) if rest else None,
-            "errors": errors, **_point_table(g, speed, heel, sail)}
+            "errors": errors, "leeway_deg": _nulls(leeway),
+            "note": "twa_deg is dvpp's, measured from the heading: the course through the water "
+                    "is twa + leeway off the wind (docs/conventions.md)",
+            **_point_table(g, speed, heel, sail)}
+
+
+def _nulls(a):
+    return [[None if not np.isfinite(x) else round(float(x), 4) for x in row] for row in a]
+
+
+def on_course_angles(g, side):
+    """dvpp's speed and heel re-gridded on the TWA of the course through the water.
+
+    dvpp's TWA is measured from the heading (docs/conventions.md), python-vpp's (and a routing
+    polar's) from the course: dvpp's boat at grid TWA a sails a + leeway off the wind. Per TWS
+    the dvpp points (course angle a + leeway, speed, heel) are interpolated linearly at the grid
+    angles, inside the range of course angles found only (no extrapolation, NaN elsewhere)."""
+    twa = np.asarray(g["twa_deg"], dtype=float)
+    v = np.array(side["boat_speed_kn"], dtype=float)
+    h = np.array(side["heel_deg"], dtype=float)
+    lw = np.array(side["leeway_deg"], dtype=float)
+    vs, hs = np.full_like(v, np.nan), np.full_like(v, np.nan)
+    for i in range(v.shape[0]):
+        ok = np.isfinite(v[i]) & np.isfinite(lw[i])
+        course = twa[ok] + lw[i][ok]
+        if course.size < 2 or np.any(np.diff(course) <= 0.0):
+            continue
+        inside = (twa >= course[0]) & (twa <= course[-1])
+        vs[i, inside] = np.interp(twa[inside], course, v[i][ok])
+        hs[i, inside] = np.interp(twa[inside], course, h[i][ok])
+    return vs, hs
 
 
 def merge(peer, dvpp=None):
@@ -161,6 +222,19 @@ def merge(peer, dvpp=None):
         diff["boat_speed_rel_max_abs"] = float(np.max(np.abs(rel[ok]))) if ok.any() else None
         diff["points_compared"] = int(ok.sum())
         out["difference_dvpp_minus_python_vpp"] = diff
+        if "leeway_deg" in dvpp:
+            vs, hs = on_course_angles(out["grid"], dvpp)
+            twa = np.radians(out["grid"]["twa_deg"])
+            rel_c = (vs - a) / a
+            okc = np.isfinite(rel_c)
+            out["dvpp_on_course_angles"] = {
+                "boat_speed_kn": _nulls(vs), "heel_deg": _nulls(hs),
+                "vmg_kn": _nulls(vs * np.cos(twa)[None, :]),
+                "boat_speed_diff_kn": _nulls(vs - a),
+                "boat_speed_rel_max_abs": float(np.max(np.abs(rel_c[okc]))) if okc.any() else None,
+                "points_compared": int(okc.sum()),
+                "points_within_3_percent": int(np.sum(np.abs(rel_c[okc]) < 0.03))}
+            diff["points_within_3_percent"] = int(np.sum(np.abs(rel[ok]) < 0.03))
         if dvpp.get("s_per_point") and peer.get("s_per_point"):
             out["speed_ratio_per_point"] = peer["s_per_point"] / dvpp["s_per_point"]
     return out
@@ -172,8 +246,10 @@ def main(argv=None):
     ap.add_argument("inputs", nargs="*", help="merge: python-vpp JSON [dvpp JSON]")
     ap.add_argument("--out", required=True)
     ap.add_argument("--points", type=int, default=None, help="dvpp: only the first N points")
-    ap.add_argument("--rule", choices=["fastest", "dvpp_default"], default="fastest",
-                    help="dvpp: fastest converged full-sail state, or dvpp equilibrium's own rule")
+    ap.add_argument("--rule", choices=["heel_limited", "fastest", "dvpp_default"],
+                    default="heel_limited",
+                    help="dvpp: python-vpp's heel limits with depowering, the fastest converged "
+                         "full-sail state, or dvpp equilibrium's own rule")
     a = ap.parse_args(argv)
     g = grid()
     if a.side == "python-vpp":

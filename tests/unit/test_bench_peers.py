@@ -42,3 +42,43 @@ def test_merge_differences_and_ratio(peers):
     assert out["speed_ratio_per_point"] == pytest.approx(50.0)
     twa = np.radians(g["twa_deg"][5])
     assert d["vmg_kn"][2][5] == pytest.approx(0.3 * np.cos(twa), abs=1e-4)
+
+
+def test_on_course_angles_shifts_by_leeway(peers):
+    """dvpp's TWA is from the heading: with 5 deg of leeway the speed found at grid TWA a belongs
+    to the course angle a + 5; re-gridded, the speed at a grid angle is the interpolation of the
+    neighbouring course angles, and angles outside the course range stay NaN."""
+    g = peers.grid()
+    twa = np.asarray(g["twa_deg"])
+    shape = (len(g["tws_kn"]), twa.size)
+    v = np.tile(0.1 * twa, (shape[0], 1))  # speed linear in the heading angle
+    sail = [["s"] * shape[1] for _ in range(shape[0])]
+    side = {**peers._point_table(g, v, v, sail), "leeway_deg": np.full(shape, 5.0).tolist()}
+    vs, _ = peers.on_course_angles(g, side)
+    assert np.isnan(vs[0, 0])  # course angles start at 35 deg
+    np.testing.assert_allclose(vs[0, 1:], 0.1 * (twa[1:] - 5.0), rtol=1e-9)
+
+
+def test_heel_limited_depowers_until_within_python_vpps_limit(peers):
+    class St:
+        def __init__(self, v, heel):
+            self.v, self.heel = v, heel
+
+        def summary(self):
+            return {"boat_speed_kn": self.v, "heel_deg": self.heel}
+
+    calls = []
+
+    def fake_find(built, base, allow_windward, stability):
+        calls.append(base)
+        flat, reef = base
+        return [St(9.0 * flat * reef, 60.0 * flat * reef)], None, 0  # heel falls with power
+
+    def base_at(built, flat, reef):
+        return (1.0 if flat is None else flat, 1.0 if reef is None else reef)
+
+    # heels 60, 54, 48, 42, 36 at flat 1.0-0.6, then 30.6 at flat 0.6 reef 0.85: admissible
+    eq = peers._heel_limited(None, "upwind", fake_find, base_at)
+    assert eq.heel == pytest.approx(30.6) and len(calls) == 6
+    with pytest.raises(RuntimeError, match="21.5 deg"):  # the kite's limit
+        peers._heel_limited(None, "downwind", lambda *a, **k: ([St(5.0, 30.0)], None, 0), base_at)
