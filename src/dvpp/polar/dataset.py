@@ -1,7 +1,10 @@
 """The polar as an xarray.Dataset: its variables, their conventions and the best VMG per TWS.
 
 Coordinates ``tws_kn`` (true wind speed [kn]) and ``twa_deg`` (true wind angle [deg], 0-180,
-the same on either tack). TWS x TWA variables (dims ``("tws_kn", "twa_deg")``):
+the same on either tack). For routing, ``twa_deg`` is the angle between the true wind and the
+course through the water (the routing programmes' and python-vpp's convention), while a dvpp
+scenario's TWA is measured from the heading (docs/conventions.md): a polar driver sailing the
+boat at scenario TWA a puts its point at a + leeway (docs/polars.md, "TWA conventions differ"). TWS x TWA variables (dims ``("tws_kn", "twa_deg")``):
 
 ============================ ========= =====================================================
 name                         dtype     meaning (value at an invalid point)
