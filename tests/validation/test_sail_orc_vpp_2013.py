@@ -39,6 +39,7 @@ import pytest
 from dvpp.core.layout import (KIND_SAIL, LAW_NONE, N_SAIL_PAR, N_STATE, N_WIND_PAR, P, Q, R,
                               SL_AREA, SL_CFLAT, SL_CREEF, SL_FRAC, SL_HEFF, SL_KIND, SL_NTAB,
                               SL_X, SL_Z, SL_ZFOOT, U, V, W, W_LAW, W_ZREF, Z0)
+from dvpp.core.model import SailData
 from dvpp.core.sail import sail_loads
 
 TESTS = Path(__file__).resolve().parents[1]
@@ -109,7 +110,7 @@ def run_sail(wind0, x=None, r_0b=None, flat=1.0, reef=1.0, fractionality=FRACTIO
     x = np.zeros(N_STATE) if x is None else x
     r_0b = np.eye(3) if r_0b is None else r_0b
     tau, elem, diag = np.zeros(6), np.zeros((1, 6)), np.zeros((1, 4))
-    sail_loads(0, x, r_0b, par, awa, cl, cd, wind_par, np.array([flat, reef]), RHO_A,
+    sail_loads(0, x, r_0b, SailData(par, awa, cl, cd), wind_par, np.array([flat, reef]), RHO_A,
                wind0[0], wind0[1], True, tau, elem, diag, 0)
     np.testing.assert_array_equal(tau, elem[0])
     return elem[0], diag[0]

@@ -27,6 +27,7 @@ import pytest
 from dvpp.core.layout import (KIND_WINDAGE, LAW_LOG, LAW_NONE, LAW_POWER, N_SAIL_PAR, N_STATE,
                               N_WIND_PAR, P, R, SL_AREA, SL_CDA, SL_CFLAT, SL_CREEF, SL_KIND, SL_X,
                               SL_Z, U, W, W_EXP, W_LAW, W_Z0, W_ZREF, Z0)
+from dvpp.core.model import SailData
 from dvpp.core.sail import sail_loads
 from dvpp.core.wind import gradient_factor
 
@@ -85,7 +86,7 @@ def windage_loads(x, r_0b, wind_ref, law):
     par[0, SL_KIND] = KIND_WINDAGE
     empty = np.zeros((1, 1))
     tau, elem, diag = np.zeros(6), np.zeros((1, 6)), np.zeros((1, 4))
-    sail_loads(0, x, r_0b, par, empty, empty, empty, wind_par(law), np.zeros(1), RHO_A,
+    sail_loads(0, x, r_0b, SailData(par, empty, empty, empty), wind_par(law), np.zeros(1), RHO_A,
                wind_ref[0], wind_ref[1], True, tau, elem, diag, 0)
     np.testing.assert_array_equal(tau, elem[0])
     return elem[0], diag[0]

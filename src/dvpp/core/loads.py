@@ -41,7 +41,7 @@ from .interp import interp_row
 from .jit import hot_kernel, runtime_value
 from .layout import (B_BAUMGARTE, B_G, B_MASS, B_NU_W, B_RHO_A, B_RHO_W, ES_FIRST, K_APPENDAGE,
                      K_HULL, K_SAIL, N_STATE, PHI, PSI, THETA, U, W_ZREF)
-from .model import AppendageData, AppendageWork, HullData, HullWork, SeaData
+from .model import AppendageData, AppendageWork, HullData, HullWork, SailData, SeaData
 from .planing_hull import invert6
 from .radiation import radiation_derivative
 from .rigid_body import body_accelerations
@@ -100,10 +100,10 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
                         int(span[K_APPENDAGE, ES_FIRST]), t, model.wave, sea, model.strip_model)
     e_sail = int(span[K_SAIL, ES_FIRST])  # sails, then windage, share the sail kernel
     rho_a = body[B_RHO_A]
-    sail_par = model.sail_par
-    for s in range(sail_par.shape[0]):
-        sail_loads(s, x, r_0b, sail_par, model.sail_awa, model.sail_cl, model.sail_cd, wind_par,
-                   ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag, tau, elem, diag, e_sail + s)
+    sail = SailData(model.sail_par, model.sail_awa, model.sail_cl, model.sail_cd)
+    for s in range(model.sail_par.shape[0]):
+        sail_loads(s, x, r_0b, sail, wind_par, ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag, tau,
+                   elem, diag, e_sail + s)
     damp = model.damping
     for i in range(6):
         s = 0.0

@@ -91,6 +91,8 @@ AppendageData = namedtuple("AppendageData", ["app_par", "strip", "ll_s", "ll_k",
 #: per-strip load shape (LD_*), the lag inputs (LS_*) and the lagged surfaces' alpha_qs, U.
 AppendageWork = namedtuple("AppendageWork", ["rot", "angle_work", "geo", "geo_ctrl",
                                              "strip_work", "strip_load", "strip_lag", "lag_qs"])
+#: The packed sails and windage elements and their coefficient tables (dvpp.core.sail).
+SailData = namedtuple("SailData", ["sail_par", "sail_awa", "sail_cl", "sail_cd"])
 #: The sea's parameters (dvpp.core.waves WP_*), phase scratch and the elements' probes.
 SeaData = namedtuple("SeaData", ["wave_par", "cs", "strip_probe", "fk_probe", "plan_probe"])
 

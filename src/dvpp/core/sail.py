@@ -20,20 +20,23 @@ import math
 from numba import njit
 
 from .interp import interp_row
-from .layout import (KIND_WINDAGE, P, Q, R, SL_AREA, SL_CDA, SL_CFLAT, SL_CREEF, SL_FRAC,
+from .layout import (DG_SAIL_AWA, DG_SAIL_AWS, DG_SAIL_CD, DG_SAIL_CL, KIND_WINDAGE, P, Q, R, SL_AREA, SL_CDA, SL_CFLAT, SL_CREEF, SL_FRAC,
                      SL_HEFF, SL_KIND, SL_NTAB, SL_X, SL_Y, SL_Z, SL_ZFOOT, U, V, W, Z0)
 from .wind import gradient_factor
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def sail_loads(s, x, r_0b, sail_par, sail_awa, sail_cl, sail_cd, wind_par, ctrl, rho_a,
-               wind_ref_x, wind_ref_y, want_diag, tau, elem, diag, e):
+def sail_loads(s, x, r_0b, sail, wind_par, ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag, tau,
+               elem, diag, e):
     """Add the loads of sail or windage ``s`` (Rb, about CG) to ``tau``; write them to ``elem[e]``.
 
-    ``(wind_ref_x, wind_ref_y)`` [m/s] is the true wind in R0 at the reference height at the
-    current time; the gradient scales it to the CE height. ``diag[e]``
-    receives the effective AWA [rad] (signed: > 0 wind from port), AWS [m/s], cl and cd [-].
+    ``sail`` (dvpp.core.model.SailData) holds the packed rows (sails, then windage) and the
+    coefficient tables, ``wind_par`` the wind's parameters (layout.W_*) and ``(wind_ref_x,
+    wind_ref_y)`` [m/s] the true wind in R0 at the reference height at the current time; the
+    gradient scales it to the CE height. ``diag[e]`` (layout DG_SAIL_*) receives the effective
+    AWA [rad] (signed: > 0 wind from port), AWS [m/s], cl and cd [-].
     """
+    sail_par, sail_awa, sail_cl, sail_cd = sail.sail_par, sail.sail_awa, sail.sail_cl, sail.sail_cd
     for k in range(6):
         elem[e, k] = 0.0
     cex, cey, cez = sail_par[s, SL_X], sail_par[s, SL_Y], sail_par[s, SL_Z]
@@ -60,10 +63,10 @@ def sail_loads(s, x, r_0b, sail_par, sail_awa, sail_cl, sail_cd, wind_par, ctrl,
         k = 0.5 * rho_a * sail_par[s, SL_CDA] * speed
         fx, fy, fz = k * wx, k * wy, k * wz
         if want_diag:
-            diag[e, 0] = math.atan2(-wy, -wx)
-            diag[e, 1] = speed
-            diag[e, 2] = 0.0
-            diag[e, 3] = sail_par[s, SL_CDA]
+            diag[e, DG_SAIL_AWA] = math.atan2(-wy, -wx)
+            diag[e, DG_SAIL_AWS] = speed
+            diag[e, DG_SAIL_CL] = 0.0
+            diag[e, DG_SAIL_CD] = sail_par[s, SL_CDA]
     else:
         aws2 = wx * wx + wy * wy
         if aws2 < 1e-12:
@@ -89,10 +92,10 @@ def sail_loads(s, x, r_0b, sail_par, sail_awa, sail_cl, sail_cd, wind_par, ctrl,
         fy = qa * (cd * dy + cl * ly)
         fz = 0.0
         if want_diag:
-            diag[e, 0] = awa
-            diag[e, 1] = aws
-            diag[e, 2] = cl
-            diag[e, 3] = cd
+            diag[e, DG_SAIL_AWA] = awa
+            diag[e, DG_SAIL_AWS] = aws
+            diag[e, DG_SAIL_CL] = cl
+            diag[e, DG_SAIL_CD] = cd
     elem[e, 0], elem[e, 1], elem[e, 2] = fx, fy, fz
     elem[e, 3] = cey * fz - cez * fy
     elem[e, 4] = cez * fx - cex * fz

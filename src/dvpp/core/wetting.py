@@ -19,7 +19,8 @@ from numba import njit
 
 from .frames import earth_xy
 from .jit import hot_kernel
-from .layout import (P, Q, R, S_ALONG, S_CHORD, S_DS, S_THICK, U, V, W, Z0)
+from .layout import (G_CX, G_CY, G_CZ, G_NX, G_NY, G_NZ, G_RX, G_RY, G_RZ, G_SX, G_SY, G_SZ, P,
+                     Q, R, S_ALONG, S_CHORD, S_DS, S_THICK, U, V, W, Z0)
 from .waves import (STEP_TOL, WP_AMAX, elevation, elevation_step, kinematics, probe_store,
                     surface_upper_bound)
 
@@ -33,8 +34,8 @@ def strips_proved_dry(s0, n, x, r_0b, geo, strips, t, wave_par, probe):
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
     amax = wave_par[WP_AMAX]
     for i in range(s0, s0 + n):
-        rx, ry, rz = geo[i, 0], geo[i, 1], geo[i, 2]
-        half = abs(0.5 * strips[i, S_DS] * (e0 * geo[i, 9] + e1 * geo[i, 10] + e2 * geo[i, 11]))
+        rx, ry, rz = geo[i, G_RX], geo[i, G_RY], geo[i, G_RZ]
+        half = abs(0.5 * strips[i, S_DS] * (e0 * geo[i, G_SX] + e1 * geo[i, G_SY] + e2 * geo[i, G_SZ]))
         z_low = x[Z0] + e0 * rx + e1 * ry + e2 * rz - half
         if z_low >= amax:
             continue
@@ -60,10 +61,10 @@ def chained_elevation(i, x, r_0b, geo, strips, t, wave, wave_par, cs, chain, pro
     places, and inlined it was compiled in each (docs/performance.md, "Waves: probes prove the
     dry elements dry", compile time)."""
     i_prev, eta_prev, sx, sy, sz = chain
-    rx, ry, rz = geo[i, 0], geo[i, 1], geo[i, 2]
+    rx, ry, rz = geo[i, G_RX], geo[i, G_RY], geo[i, G_RZ]
     e0, e1, e2 = r_0b[2, 0], r_0b[2, 1], r_0b[2, 2]
     z_mid = x[Z0] + e0 * rx + e1 * ry + e2 * rz
-    half = abs(0.5 * strips[i, S_DS] * (e0 * geo[i, 9] + e1 * geo[i, 10] + e2 * geo[i, 11]))
+    half = abs(0.5 * strips[i, S_DS] * (e0 * geo[i, G_SX] + e1 * geo[i, G_SY] + e2 * geo[i, G_SZ]))
     if z_mid - half >= wave_par[WP_AMAX]:
         return 0.0, (-1, 0.0, 0.0, 0.0, 0.0)  # out of reach: the phases are not advanced
     if i_prev == i:
@@ -117,7 +118,7 @@ def wave_inertia_force(i, geo, strips, rho, area, axb, ayb, azb):
     ds_wet = area / chord
     m_fk = rho * SECTION_AREA_FACTOR * strips[i, S_THICK] * chord * ds_wet
     m_a = rho * 0.25 * math.pi * chord * chord * ds_wet
-    nx, ny, nz = geo[i, 6], geo[i, 7], geo[i, 8]
+    nx, ny, nz = geo[i, G_NX], geo[i, G_NY], geo[i, G_NZ]
     a_n = m_a * (axb * nx + ayb * ny + azb * nz)
     return m_fk * axb + a_n * nx, m_fk * ayb + a_n * ny, m_fk * azb + a_n * nz
 
@@ -161,8 +162,8 @@ def wetted_part(i, x, geo, strips, e0, e1, e2, retracted, l_first, eta):
     along = strips[i, S_ALONG]
     if along + 0.5 * ds <= retracted:
         return False, 0.0, 0.0, 0.0, 0.0, 0.0, False, 0.0  # inside the hull
-    rx, ry, rz = geo[i, 0], geo[i, 1], geo[i, 2]
-    sx, sy, sz = geo[i, 9], geo[i, 10], geo[i, 11]
+    rx, ry, rz = geo[i, G_RX], geo[i, G_RY], geo[i, G_RZ]
+    sx, sy, sz = geo[i, G_SX], geo[i, G_SY], geo[i, G_SZ]
     outside = 1.0
     if along < l_first and along - 0.5 * ds < retracted:
         # a first-panel strip leaving the hull part-way keeps its outer part only
@@ -206,6 +207,6 @@ def section_flow(i, x, geo, rx, ry, rz, waves, wu, wv, ww):
         vx += wu
         vy += wv
         vz += ww
-    vc = vx * geo[i, 3] + vy * geo[i, 4] + vz * geo[i, 5]
-    vn = vx * geo[i, 6] + vy * geo[i, 7] + vz * geo[i, 8]
+    vc = vx * geo[i, G_CX] + vy * geo[i, G_CY] + vz * geo[i, G_CZ]
+    vn = vx * geo[i, G_NX] + vy * geo[i, G_NY] + vz * geo[i, G_NZ]
     return vx, vy, vz, vc, vn
