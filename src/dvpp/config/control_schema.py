@@ -48,6 +48,11 @@ CONTROL_UNITS = {"rake": "rad", "rudder_angle": "rad", "extension": "1", "flat":
 _SENSOR_SI = {"m": "m", "rad": "rad", "m/s": "(m/s)", "rad/s": "(rad/s)"}
 
 
+#: largest |gain| accepted [SI]: 1e6 rad per m (a full turn of rake per micrometre) is no
+#: tuning, only a mistake (issue 23: every input within physical bounds)
+MAX_GAIN = 1e6
+
+
 def _err(message: str) -> PydanticCustomError:
     return PydanticCustomError("dvpp_value", "{message}", {"message": message})
 
@@ -127,11 +132,16 @@ class ControlLawConfig(StrictModel):
             return None
         kind = _gain_kind(control.partition(".")[2], sensor, info.field_name == "integral_gain")
         if kind.si in ("rad / rad", "1 / 1"):
-            return _ratio_gain(value, kind)
-        try:
-            return u.parse_quantity(value, kind)
-        except u.UnitError as err:
-            raise _err(str(err)) from None
+            gain = _ratio_gain(value, kind)
+        else:
+            try:
+                gain = u.parse_quantity(value, kind)
+            except u.UnitError as err:
+                raise _err(str(err)) from None
+        if abs(gain) > MAX_GAIN:
+            raise _err(f"{u.describe_input(value)} is beyond the bounds of a gain (at most "
+                       f"{MAX_GAIN:g} in SI, {kind.si}; refused as a mistake)")
+        return gain
 
     @property
     def element(self) -> str:
