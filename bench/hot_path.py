@@ -6,9 +6,10 @@ tree: ``python bench/hot_path.py [--cold] [--repeat N]`` prints one JSON object:
 * ``loads_eval_us``: one ``total_loads`` evaluation at the demo trim (median over repeats of a
   compiled loop of 20 000 calls) [us];
 * ``sim_300s_wall_s``: the demo's 300 s run, integration only (median over repeats) [s];
-* with ``--cold``: ``compile_cold_s``, the CPU time [s] (user + system) of a first demo run
-  (`dvpp simulate` of the demo boat and scenario, outputs included) in a fresh process with an
-  empty numba cache and an empty table cache, and ``compile_cold_wall_s`` its wall time.
+* with ``--cold``: ``compile_cold_s``, the CPU time [s] (user + system) of the demo path
+  (``dvpp.run.run_simulation`` of the demo boat and scenario: imports, build, trim, the 300 s
+  run; no output files, as the figure was measured before) in a fresh process with an empty
+  numba cache and an empty table cache, and ``compile_cold_wall_s`` its wall time.
 """
 
 import argparse
@@ -35,9 +36,9 @@ def cold_start(python=sys.executable, env=None):
         run_env.pop("NUMBA_CACHE_DIR", None)
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
-        subprocess.run([python, "-m", "dvpp", "simulate", str(BOAT), "--scenario", str(SCENARIO),
-                        "--out", str(Path(tmp) / "out")], env=run_env, check=True,
-                       capture_output=True)
+        code = ("from dvpp.run import run_simulation; "
+                f"run_simulation(r'{BOAT}', r'{SCENARIO}')")
+        subprocess.run([python, "-c", code], env=run_env, check=True, capture_output=True)
         wall = time.perf_counter() - t0
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)

@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from dvpp.core import layout as L
-from dvpp.core.loads import total_loads
+from dvpp.core.loads import loads
 
 #: Wind over port (leeward starboard) -> +1, over starboard -> -1.
 TACK_SIGN = {"port": 1.0, "starboard": -1.0}
@@ -137,7 +137,7 @@ def element_loads(built, a, x, scr=None, ctrl=None):
     scr = built.scratch() if scr is None else scr
     ctrl = built.control_base if ctrl is None else np.asarray(ctrl, dtype=float)
     tau = np.zeros(6)
-    total_loads(0.0, np.asarray(x, dtype=float), ctrl, built.model, scr, True, tau)
+    loads(0.0, np.asarray(x, dtype=float), ctrl, built.model, scr, True, tau)
     row = scr.elem[built.n_hull + a]
     par = built.model.app_par[a]
     s0, n = int(par[L.A_STRIP0]), int(par[L.A_NSTRIP])

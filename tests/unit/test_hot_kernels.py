@@ -19,10 +19,12 @@ import numpy as np
 import pytest
 from numba.core.compiler import Flags
 
-from dvpp.core import appendage as core_appendage
 from dvpp.core import entry as core_entry
-from dvpp.core import hull as core_hull
-from dvpp.core import lifting_line as core_lifting_line
+from dvpp.core import appendage as core_appendage
+from dvpp.core import controllers as core_controllers
+from dvpp.core import planing_hull as core_planing_hull
+from dvpp.core import rigid_body as core_rigid_body
+from dvpp.core import sail as core_sail
 from dvpp.core import frames as core_frames
 from dvpp.core import integrate as core_integrate
 from dvpp.core import loads as core_loads
@@ -35,10 +37,12 @@ from dvpp.simulation.model import build_model
 REPO = Path(__file__).resolve().parents[2]
 
 HOT_ENTRY_POINTS = [
-    core_entry.entry, core_loads.total_loads, core_loads.constrained_accelerations,
-    core_loads.state_derivative, core_appendage.all_appendage_loads,
-    core_appendage.strip_appendage_loads, core_lifting_line.lifting_line_forces,
-    core_hull.all_hull_loads, core_loads.is_finite, core_integrate.record,
+    core_entry.entry, core_loads.loads_kernel, core_loads.total_loads,
+    core_loads.constrained_accelerations, core_loads.state_derivative,
+    core_appendage.all_appendage_loads, core_appendage.lifting_lines,
+    core_appendage.strip_appendage_loads, core_sail.all_sail_loads,
+    core_rigid_body.body_accelerations, core_controllers.control_vector,
+    core_planing_hull.hull_planing, core_loads.is_finite, core_integrate.record,
     core_integrate.integrate_steps, core_integrate.rk4_step, core_integrate.apply_dirac,
     core_frames.effective_angles, core_frames.axis_angle_rotation,
     core_frames.angles_from_rotation,
@@ -130,7 +134,7 @@ def test_loads_compiled_once_whatever_the_callers_flag(demo_displaced):
         core_loads.constrained_accelerations(0.0, x, u, model, scr, True)
 
     with_literal_flags(x, scr.ctrl, model, scr, np.zeros(N_STATE))
-    signatures = core_loads.total_loads.signatures
+    signatures = core_loads.loads_kernel.signatures
     assert signatures
     for sig in signatures:
         assert not isinstance(sig[5], types.Literal), sig[5]

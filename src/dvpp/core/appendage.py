@@ -85,7 +85,7 @@ def control_rotation(app_par, a, ctrl, rot):
     rot[2, 2] = sr * r02 + cr * r22
 
 
-@hot_kernel
+@njit(cache=True, error_model="numpy", inline="always")
 def place_strips(a, app_par, strips, ctrl, rot, geo, geo_ctrl):
     """Controlled geometry of the strips of appendage ``a`` in Rb, cached in ``geo``.
 
@@ -320,23 +320,45 @@ def immersion(a, app_par, sw):
     return d
 
 
+@hot_kernel
+def lifting_lines(x, r_0b, app, work, ctrl, rho, g, want_diag, t, wave, sea):
+    """The strip loads of every active lifting-line appendage into ``work.strip_work``: its
+    controlled geometry (:func:`place_strips`) then its lattice
+    (dvpp.core.lifting_line.lifting_line_forces), both inlined. One call per evaluation for
+    all of them: a call per appendage, each passing its arrays flattened, cost as much as the
+    lattice itself; the lattice inlined in the per-element loop of :func:`all_appendage_loads`
+    cost five times its own compile time there."""
+    app_par, strips = app.app_par, app.strip
+    for a in range(app_par.shape[0]):
+        if app_par[a, A_ACTIVE] == 0.0 or app_par[a, A_MODEL] != MODEL_LIFTING_LINE:
+            continue
+        i_ext = int(app_par[a, A_CEXT])
+        extension = ctrl[i_ext] if i_ext >= 0 else 1.0
+        l_first = app_par[a, A_L1]
+        retracted = (1.0 - extension) * l_first
+        place_strips(a, app_par, strips, ctrl, work.rot, work.geo, work.geo_ctrl)
+        lifting_line_forces(a, x, r_0b, app, work, rho, g, retracted, l_first, want_diag, t,
+                            wave, sea)
+
+
 @njit(cache=True, error_model="numpy", inline="always")
-def lifting_line_appendage(a, x, r_0b, app, work, ctrl, rho, g, want_diag, tau, elem, diag, e,
-                           t, wave, sea):
-    """The coupled lifting-line loads of appendage ``a`` (dvpp.core.lifting_line), summed into
-    ``tau`` and ``elem[e]``; arguments as :func:`strip_appendage_loads`. The per-element body
-    of :func:`all_appendage_loads` (inlined there); the lattice itself is a called kernel."""
-    app_par, strips, geo, sw = app.app_par, app.strip, work.geo, work.strip_work
-    clear_outputs(a, app_par, want_diag, elem, diag, e, work.strip_load)
+def lifting_line_appendage(a, app, work, want_diag, tau, elem, diag, e):
+    """The lifting-line loads of appendage ``a``, summed from its strips' (computed for every
+    lifting-line appendage by :func:`lifting_lines`) into ``tau`` and ``elem[e]``, with its
+    diagnostics (layout DG_APP_*). The per-element body of :func:`all_appendage_loads`."""
+    app_par, geo, sw = app.app_par, work.geo, work.strip_work
+    for k in range(6):
+        elem[e, k] = 0.0
+    if want_diag:
+        for k in range(N_DIAG):
+            diag[e, k] = 0.0
     if app_par[a, A_ACTIVE] == 0.0:
+        if want_diag:  # a raised appendage: no load shape (the lattice did not run)
+            s0 = int(app_par[a, A_STRIP0])
+            for i in range(s0, s0 + int(app_par[a, A_NSTRIP])):
+                for k in range(N_STRIP_LOAD):
+                    work.strip_load[i, k] = 0.0
         return
-    i_ext = int(app_par[a, A_CEXT])
-    extension = ctrl[i_ext] if i_ext >= 0 else 1.0
-    l_first = app_par[a, A_L1]
-    retracted = (1.0 - extension) * l_first
-    place_strips(a, app_par, strips, ctrl, work.rot, geo, work.geo_ctrl)
-    lifting_line_forces(a, x, r_0b, app, work, rho, g, retracted, l_first, want_diag, t, wave,
-                        sea)
     fx_t = fy_t = fz_t = mx_t = my_t = mz_t = 0.0
     wet_area = 0.0
     aoa_area = 0.0
@@ -376,17 +398,18 @@ def all_appendage_loads(x, r_0b, app, work, ctrl, rho, g, want_diag, tau, elem, 
                         wave, sea, strip_model):
     """The loads of every appendage (element ``e0 + a`` for appendage ``a``), in their order.
 
-    One compiled function, called (not inlined) from ``total_loads``, with the lifting line's
-    per-element body inlined and the lattice and the strip model called. ``strip_model`` is
+    One compiled function, called (not inlined) from ``total_loads``: the lifting lines' strip
+    loads in one call (:func:`lifting_lines`), then per appendage its summed loads (the lifting
+    line's per-element body, inlined) or the strip model (a called kernel). ``strip_model`` is
     None when no appendage of the boat is on the strip model, and then the strip model's
     kernel is not compiled into the build (numba prunes the branch on the None argument);
     likewise the sea's code when ``wave`` is None.
     """
     app_par = app.app_par
+    lifting_lines(x, r_0b, app, work, ctrl, rho, g, want_diag, t, wave, sea)
     for a in range(app_par.shape[0]):
         if strip_model is not None and app_par[a, A_MODEL] != MODEL_LIFTING_LINE:
             strip_appendage_loads(a, x, r_0b, app, work, ctrl, rho, want_diag, tau, elem, diag,
                                   e0 + a, t, wave, sea)
         else:
-            lifting_line_appendage(a, x, r_0b, app, work, ctrl, rho, g, want_diag, tau, elem,
-                                   diag, e0 + a, t, wave, sea)
+            lifting_line_appendage(a, app, work, want_diag, tau, elem, diag, e0 + a)

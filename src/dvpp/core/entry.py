@@ -6,20 +6,20 @@ for optimising the whole loads tree once more. The time integration, the equilib
 steady residual and the accelerations the linearisation and the equilibrium read from Python
 are therefore one compiled function, :func:`entry`, selecting its work by ``op``; the
 Python-facing functions (dvpp.core.integrate.integrate, dvpp.core.steady.steady_residual,
-dvpp.core.loads.accelerations) call it through the wrappers below. Their bodies
+dvpp.core.loads.accelerations, dvpp.core.loads.loads) call it through the wrappers below. Their bodies
 (``integrate_steps``, ``steady_state_residual``, ``constrained_accelerations``) are inlined
-here. ``total_loads`` itself stays a compiled function of its own (it is called, from here
-and from Python, never inlined).
+here. The loads themselves are one compiled function of their own,
+dvpp.core.loads.loads_kernel, called from here (``total_loads`` is its inlined wrapper).
 """
 
 import numpy as np
 
 from .integrate import integrate_steps
 from .jit import hot_kernel
-from .loads import constrained_accelerations
+from .loads import constrained_accelerations, total_loads
 from .steady import steady_state_residual
 
-OP_INTEGRATE, OP_STEADY, OP_ACCELERATIONS = 0, 1, 2
+OP_INTEGRATE, OP_STEADY, OP_ACCELERATIONS, OP_LOADS = 0, 1, 2, 3
 #: steady_in entries (the steady residual's scalars)
 SI_SPEED, SI_LEEWAY, SI_HEEL, SI_TRIM, SI_Z0, SI_HEADING, SI_TACK, SI_G, SI_LREF = range(9)
 
@@ -35,7 +35,8 @@ def entry(op, t, x, ctrl, model, scr, n_steps, dt, record_every, want_diag, rec_
     record arrays (dvpp.core.integrate.integrate_steps); the scaled steady residual of the
     scalars ``steady_in`` (SI_*) at controls ``ctrl`` into ``out``, its state into ``x_out``
     (dvpp.core.steady.steady_state_residual); or the loads and constrained accelerations at
-    (t, x, ctrl) into ``scr.tau`` and ``scr.acc``. Returns (rows written, status, time
+    (t, x, ctrl) into ``scr.tau`` and ``scr.acc``; or (OP_LOADS) the total loads alone into
+    ``out`` (6). Returns (rows written, status, time
     reached [s]) for OP_INTEGRATE, (0, 0, t) otherwise."""
     if op == OP_INTEGRATE:
         return integrate_steps(x, t, n_steps, dt, record_every, model, scr, rec_t, rec_x,
@@ -45,8 +46,10 @@ def entry(op, t, x, ctrl, model, scr, n_steps, dt, record_every, want_diag, rec_
                               steady_in[SI_TRIM], steady_in[SI_Z0], steady_in[SI_HEADING],
                               steady_in[SI_TACK], ctrl, model, scr, steady_in[SI_G],
                               steady_in[SI_LREF], points_b, x_out, out)
-    else:
+    elif op == OP_ACCELERATIONS:
         constrained_accelerations(t, x, ctrl, model, scr, want_diag)
+    else:
+        total_loads(t, x, ctrl, model, scr, want_diag, out)
     return 0, 0, t
 
 
@@ -71,3 +74,9 @@ def accelerations_entry(t, x, ctrl, model, scr, want_diag):
     """OP_ACCELERATIONS (dvpp.core.loads.accelerations)."""
     entry(OP_ACCELERATIONS, float(t), x, ctrl, model, scr, 0, 0.0, 1, bool(want_diag), _EMPTY1,
           _EMPTY2, _EMPTY2, _EMPTY3, _EMPTY3, _EMPTY2, _EMPTY1, _EMPTY2, _EMPTY1, _EMPTY1)
+
+
+def loads_entry(t, x, ctrl, model, scr, want_diag, tau):
+    """OP_LOADS (dvpp.core.loads.loads): the total loads into ``tau``."""
+    entry(OP_LOADS, float(t), x, ctrl, model, scr, 0, 0.0, 1, bool(want_diag), _EMPTY1, _EMPTY2,
+          _EMPTY2, _EMPTY3, _EMPTY3, _EMPTY2, _EMPTY1, _EMPTY2, _EMPTY1, tau)

@@ -33,7 +33,6 @@ from numba import njit
 from .frames import earth_xy
 from .hull_waves import hull_pressure_loads, hull_wave_loads
 from .interp import interp_row, trilinear_row
-from .jit import hot_kernel
 from .layout import (DG_HULL_ETA, DG_HULL_FROUDE, DG_HULL_IMMERSION, DG_HULL_VOLUME,
                      DG_HULL_WETTED_AREA, FKM_PRESSURE, H_FKM, H_FORM, H_LWL, H_NRR, H_OX, H_OY,
                      H_OZ, H_PLAN, H_PLO, H_PSTEP, H_RAD, H_TLO, H_TSTEP, H_ZLO, H_ZSTEP,
@@ -154,7 +153,7 @@ def outside_table(theta, phi, hull_par, h, shape):
     return theta < t_lo or theta > t_hi or phi < p_lo or phi > p_hi
 
 
-@hot_kernel
+@njit(cache=True, error_model="numpy", inline="always")
 def all_hull_loads(t, x, r_0b, hull, hwork, rho, g, nu, want_diag, tau, elem, diag, e0, wave,
                    sea):
     """The loads of every hull (element ``e0 + h`` for hull ``h``): hydrostatics, resistance

@@ -108,25 +108,25 @@ def integrate_steps(x_init, t0, n_steps, dt, record_every, model, scr,
         next_dirac += 1  # applied by an earlier call (integration in chunks)
     capsize = model.body[B_CAPSIZE]
     pitchpole = model.body[B_PITCHPOLE]
-    record(runtime_value(0), t0, x, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag,
-           rec_ctrl)
-    j = runtime_value(1)  # a literal 1 would compile a second ``record`` for Literal[int](1)
+    j = runtime_value(0)  # rows written (a run-time value: no literal specialisation)
     status = ST_OK
     t = t0
-    for step in range(n_steps):
-        t = t0 + step * dt
-        while next_dirac < diracs.shape[0] and diracs[next_dirac, 0] <= t + 0.5 * dt:
-            apply_dirac(x, int(diracs[next_dirac, 1]), diracs[next_dirac, 2])
-            next_dirac += 1
-        rk4_step(t, dt, x, model, scr, k, k_sum, xt)
-        t = t0 + (step + 1) * dt
-        if not is_finite(x):
-            status = ST_NAN
-        elif abs(x[PHI]) > capsize:
-            status = ST_CAPSIZE
-        elif abs(x[THETA]) > pitchpole:
-            status = ST_PITCHPOLE
-        if status != ST_OK or (step + 1) % record_every == 0 or step == n_steps - 1:
+    # step -1 records the initial state: one call site of the (inlined) record
+    for step in range(-1, n_steps):
+        if step >= 0:
+            t = t0 + step * dt
+            while next_dirac < diracs.shape[0] and diracs[next_dirac, 0] <= t + 0.5 * dt:
+                apply_dirac(x, int(diracs[next_dirac, 1]), diracs[next_dirac, 2])
+                next_dirac += 1
+            rk4_step(t, dt, x, model, scr, k, k_sum, xt)
+            t = t0 + (step + 1) * dt
+            if not is_finite(x):
+                status = ST_NAN
+            elif abs(x[PHI]) > capsize:
+                status = ST_CAPSIZE
+            elif abs(x[THETA]) > pitchpole:
+                status = ST_PITCHPOLE
+        if step < 0 or status != ST_OK or (step + 1) % record_every == 0 or step == n_steps - 1:
             if j < rec_t.shape[0]:
                 if status == ST_NAN:
                     rec_t[j] = t

@@ -45,7 +45,7 @@ from .model import AppendageData, AppendageWork, HullData, HullWork, SailData, S
 from .planing_hull import invert6
 from .radiation import radiation_derivative
 from .rigid_body import body_accelerations
-from .sail import sail_loads
+from .sail import all_sail_loads
 from .wind import time_factors, true_wind_velocity
 
 
@@ -57,15 +57,26 @@ def evaluate_controls(t, ctrl_t, ctrl_v, ctrl_n, ctrl):
         ctrl[c] = interp_row(ctrl_t, ctrl_v, c, int(ctrl_n[c]), t)
 
 
-@hot_kernel
+@hot_kernel(inline=True)
 def total_loads(t, x, ctrl, model, scr, want_diag, tau):
     """Total generalised force ``tau`` (6) [N, N m] in Rb about the CG.
 
     At time ``t`` [s], state ``x`` (12) and control values ``ctrl`` (one per channel [rad or
     -]). Per-element loads go to ``scr.elem`` and, when ``want_diag``, diagnostics to
     ``scr.diag`` (elements in the order hulls, appendages, sails then windage:
-    dvpp.core.model.n_elements).
+    dvpp.core.model.n_elements). Tuple glue: the work is :func:`loads_kernel`, which takes the
+    sea and the strip model as arguments so that numba compiles their code out when they are
+    None (calm water; no appendage on the strip model).
     """
+    loads_kernel(t, x, ctrl, model, scr, want_diag, tau, model.wave, model.strip_model)
+
+
+@hot_kernel
+def loads_kernel(t, x, ctrl, model, scr, want_diag, tau, wave, strip_model):
+    """:func:`total_loads` with the sea's component table ``wave`` and the strip model's flag
+    ``strip_model`` as arguments (each None when the build does not use it). One compile unit:
+    every element kind's per-element body is inlined in its loop here (a call per element,
+    its arrays passed flattened, was measured to cost as much as the lifting line itself)."""
     body = model.body
     r_0b = scr.r_0b
     rotation_zyx(x[PHI], x[THETA], x[PSI], r_0b)
@@ -89,7 +100,7 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
                      scr.plan_load, scr.hull_a, scr.hull_wet, scr.rad_in, scr.rad_load, scr.oob)
     span = model.elem_span  # each kind's first element (dvpp.elements.registry)
     all_hull_loads(t, x, r_0b, hull, hwork, rho_w, g, nu, want_diag, tau, elem, diag,
-                   int(span[K_HULL, ES_FIRST]), model.wave, sea)
+                   int(span[K_HULL, ES_FIRST]), wave, sea)
     lag_par = model.lag_par
     if lag_par.shape[0] > 0:
         reset_lag_inputs(x, lag_par, scr.lag_qs)
@@ -97,13 +108,12 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
     work = AppendageWork(scr.rot, scr.work, scr.strip_geo, scr.strip_ctrl, scr.strip_work,
                          scr.strip_load, scr.strip_lag, scr.lag_qs)
     all_appendage_loads(x, r_0b, app, work, ctrl, rho_w, g, want_diag, tau, elem, diag,
-                        int(span[K_APPENDAGE, ES_FIRST]), t, model.wave, sea, model.strip_model)
+                        int(span[K_APPENDAGE, ES_FIRST]), t, wave, sea, strip_model)
     e_sail = int(span[K_SAIL, ES_FIRST])  # sails, then windage, share the sail kernel
     rho_a = body[B_RHO_A]
     sail = SailData(model.sail_par, model.sail_awa, model.sail_cl, model.sail_cd)
-    for s in range(model.sail_par.shape[0]):
-        sail_loads(s, x, r_0b, sail, wind_par, ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag, tau,
-                   elem, diag, e_sail + s)
+    all_sail_loads(x, r_0b, sail, wind_par, ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag, tau,
+                   elem, diag, e_sail)
     damp = model.damping
     for i in range(6):
         s = 0.0
@@ -168,3 +178,12 @@ def accelerations(t, x, ctrl, model, scr, want_diag):
     from .entry import accelerations_entry
 
     accelerations_entry(t, x, ctrl, model, scr, want_diag)
+
+
+def loads(t, x, ctrl, model, scr, want_diag, tau):
+    """:func:`total_loads` called from Python, through the one compiled entry point
+    (dvpp.core.entry): ``tau`` (6) [N, N m], ``scr.elem`` and, with ``want_diag``,
+    ``scr.diag``."""
+    from .entry import loads_entry
+
+    loads_entry(t, x, ctrl, model, scr, want_diag, tau)

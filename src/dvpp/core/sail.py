@@ -20,6 +20,7 @@ import math
 from numba import njit
 
 from .interp import interp_row
+from .jit import hot_kernel
 from .layout import (DG_SAIL_AWA, DG_SAIL_AWS, DG_SAIL_CD, DG_SAIL_CL, KIND_WINDAGE, P, Q, R, SL_AREA, SL_CDA, SL_CFLAT, SL_CREEF, SL_FRAC,
                      SL_HEFF, SL_KIND, SL_NTAB, SL_X, SL_Y, SL_Z, SL_ZFOOT, U, V, W, Z0)
 from .wind import gradient_factor
@@ -102,3 +103,13 @@ def sail_loads(s, x, r_0b, sail, wind_par, ctrl, rho_a, wind_ref_x, wind_ref_y, 
     elem[e, 5] = cex * fy - cey * fx
     for k in range(6):
         tau[k] += elem[e, k]
+
+
+@hot_kernel
+def all_sail_loads(x, r_0b, sail, wind_par, ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag, tau,
+                   elem, diag, e0):
+    """The loads of every sail, then every windage element (element ``e0 + s`` for row ``s``):
+    :func:`sail_loads` inlined in the loop, one call per loads evaluation."""
+    for s in range(sail.sail_par.shape[0]):
+        sail_loads(s, x, r_0b, sail, wind_par, ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag,
+                   tau, elem, diag, e0 + s)

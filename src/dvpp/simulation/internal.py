@@ -11,7 +11,7 @@ linearisation holds the lag states at their equilibrium values (docs/models.md Â
 import numpy as np
 
 from dvpp.core import layout as L
-from dvpp.core.loads import evaluate_controls, total_loads
+from dvpp.core.loads import evaluate_controls, loads
 from dvpp.core.model import make_scratch, n_internal, n_states
 from dvpp.core.unsteady_lift import N_LAG_STATES
 
@@ -24,7 +24,7 @@ def with_internal_states(model, x_body, t=0.0):
         return x_body.copy()
     scr = make_scratch(model)
     evaluate_controls(t, model.ctrl_t, model.ctrl_v, model.ctrl_n, scr.ctrl)
-    total_loads(t, x_body, scr.ctrl, model, scr, False, scr.tau)
+    loads(t, x_body, scr.ctrl, model, scr, False, scr.tau)
     x = np.zeros(n_states(model))
     x[:L.N_STATE] = x_body
     for s in range(model.lag_par.shape[0]):

@@ -41,7 +41,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from dvpp.core import layout as L
-from dvpp.core.loads import total_loads
+from dvpp.core import loads as core_loads
 from dvpp.equilibrium.problem import T_STEADY
 from dvpp.simulation.state import state_from_attitude
 
@@ -139,7 +139,7 @@ class TrimProbe:
 
     def loads(self, x, want_diag=False):
         """Total generalised force (6) [N, N m] in Rb about the CG at state ``x``."""
-        total_loads(T_STEADY, x, self.ctrl, self.model, self.scr, want_diag, self.tau)
+        core_loads.loads(T_STEADY, x, self.ctrl, self.model, self.scr, want_diag, self.tau)
         return self.tau.copy()
 
     def heading_force(self, x):

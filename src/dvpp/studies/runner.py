@@ -67,7 +67,7 @@ def warm_up(study, base_trim=False):
 
     from dvpp.core import layout as L
     from dvpp.core.integrate import integrate
-    from dvpp.core.loads import total_loads
+    from dvpp.core.loads import loads
     from dvpp.simulation.model import build_model
     from dvpp.studies.spec import validate_case
 
@@ -81,7 +81,7 @@ def warm_up(study, base_trim=False):
     x[L.U] = 10.0
     scr = built.scratch()
     tau = np.zeros(6)
-    total_loads(-1.0, x, built.control_base.copy(), built.model, scr, True, tau)
+    loads(-1.0, x, built.control_base.copy(), built.model, scr, True, tau)
     n_elem = len(built.element_names)
     rec = (np.zeros(2), np.zeros((2, x.shape[0])), np.zeros((2, 6)), np.zeros((2, n_elem, 6)),
            np.zeros((2, n_elem, L.N_DIAG)), np.zeros((2, len(built.control_names))))
