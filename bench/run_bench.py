@@ -51,6 +51,11 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
                       stations)
   study_case_{validate,build,trim,responses,total}_median_s, study_failed_case_ids
                       per-case medians of each phase and the failed cases, 2-worker run
+  cli_help_wall_s     `dvpp --help` in a fresh process (interpreter start-up included)
+  check_wall_s        `dvpp check boats/ultime32.yaml` in a fresh process (the quantity parser,
+                      the YAML limits and the physics checks; issue 23 bounds it at +10 %)
+  cli_*_other_s       the same two figures of another source tree (--other-src, e.g. the main
+                      checkout's src), measured interleaved with this tree's
 Shared machines are noisy: compare ratios measured in one run.
 """
 
@@ -447,6 +452,33 @@ def study_figures():
     }
 
 
+# --- command-line start-up (issue 18 item 5, issue 23) ------------------------------------------
+
+def _cli_wall(args, src, repeat):
+    """Median wall time [s] of ``python -m dvpp ARGS`` with ``src`` first on the path."""
+    env = dict(os.environ, PYTHONPATH=str(src))
+    walls = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "dvpp", *args], env=env, cwd=ROOT,
+                       capture_output=True, check=False)
+        walls.append(time.perf_counter() - t)
+    return statistics.median(walls)
+
+
+def cli_figures(repeat, other_src=None):
+    """``cli_help_wall_s`` and ``check_wall_s`` (and those of ``other_src``, interleaved)."""
+    trees = [("", ROOT / "src")] + ([("_other", Path(other_src))] if other_src else [])
+    out = {}
+    for _ in range(3):  # interleaved rounds, so that a noisy neighbour hits both trees alike
+        for suffix, src in trees:
+            for name, args in (("cli_help_wall_s", ["--help"]),
+                               ("check_wall_s", ["check", str(BOAT)])):
+                key = name[:-2] + suffix + "_s" if suffix else name
+                out.setdefault(key, []).append(_cli_wall(args, src, max(1, repeat // 3)))
+    return {k: statistics.median(v) for k, v in out.items()}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(ROOT / "bench" / "results.json"))
@@ -455,10 +487,16 @@ def main():
                         help="run only the 100-case study benchmark (and merge it into --out)")
     parser.add_argument("--only-waves", action="store_true",
                         help="run only the runs in waves (from the demo's trim; merged into --out)")
+    parser.add_argument("--only-cli", action="store_true",
+                        help="run only the command-line start-up figures (merged into --out)")
+    parser.add_argument("--other-src", default=None,
+                        help="another tree's src directory whose CLI figures are measured too")
     args = parser.parse_args()
-    if args.only_study or args.only_waves:
+    if args.only_study or args.only_waves or args.only_cli:
         old = json.loads(Path(args.out).read_text()) if Path(args.out).exists() else {}
-        if args.only_study:
+        if args.only_cli:
+            old.update(cli_figures(args.repeat, args.other_src))
+        elif args.only_study:
             old.update(study_figures())
         else:
             from dvpp.run import load_case
@@ -510,6 +548,7 @@ def main():
         **seaway_kernel_figures(args.repeat),
         **bem_figures(),
         **study_figures(),
+        **cli_figures(args.repeat, args.other_src),
         "machine": {"python": platform.python_version(), "processor": platform.machine(),
                     "cpus": os.cpu_count()},
     }

@@ -23,6 +23,7 @@ from pydantic import ValidationInfo, create_model
 from pydantic_core import PydanticCustomError
 
 from . import units as u
+from dvpp.limits import path_name_problem
 from .units import describe_input
 
 #: Degrees of freedom, in the order used for 6x6 matrices (body frame).
@@ -94,6 +95,9 @@ def _check_file_name(value: Any) -> Any:
             "dvpp_path", "{message}",
             {"message": f"expected a file name such as 'data/table.csv', got {describe_input(value)}"},
         )
+    problem = path_name_problem(value)
+    if problem:
+        raise PydanticCustomError("dvpp_path", "{message}", {"message": problem})
     return value
 
 

@@ -30,6 +30,8 @@ from typing import Any, Callable
 import yaml
 from pydantic import BaseModel, TypeAdapter, ValidationError
 
+from dvpp import limits
+
 from . import checks
 from .errors import ConfigError, format_line, format_validation_error
 from .schema import BoatConfig, ScenarioConfig
@@ -38,7 +40,41 @@ PathLike = str | Path
 
 
 class _UniqueKeyLoader(yaml.SafeLoader):
-    """SafeLoader that rejects duplicate mapping keys."""
+    """SafeLoader that rejects duplicate mapping keys, nesting deeper than
+    :data:`~dvpp.limits.MAX_YAML_DEPTH` (before the recursion that a file of 10 000
+    ``[`` would overflow) and integers longer than :data:`~dvpp.limits.MAX_INT_DIGITS`
+    (kept as an :class:`OversizedNumber`, which every schema refuses with its key path)."""
+
+    _depth = 0
+
+    def compose_node(self, parent, index):
+        self._depth += 1
+        try:
+            if self._depth > limits.MAX_YAML_DEPTH:
+                raise yaml.composer.ComposerError(
+                    None, None, f"lists and mappings nested deeper than {limits.MAX_YAML_DEPTH} "
+                    f"levels (allowed at most {limits.MAX_YAML_DEPTH})",
+                    self.peek_event().start_mark)
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+
+class OversizedNumber:
+    """An integer of a YAML file with more than MAX_INT_DIGITS digits (never converted)."""
+
+    def __init__(self, digits: int):
+        self.digits = digits
+
+    def __repr__(self) -> str:
+        return f"an integer of {self.digits} digits (allowed at most {limits.MAX_INT_DIGITS})"
+
+
+def _construct_int(loader: _UniqueKeyLoader, node: yaml.ScalarNode) -> Any:
+    digits = sum(ch.isdigit() for ch in str(node.value))
+    if digits > limits.MAX_INT_DIGITS:
+        return OversizedNumber(digits)
+    return yaml.constructor.SafeConstructor.construct_yaml_int(loader, node)
 
 
 def _construct_mapping(loader: _UniqueKeyLoader, node: yaml.MappingNode, deep: bool = False) -> dict:
@@ -53,6 +89,30 @@ def _construct_mapping(loader: _UniqueKeyLoader, node: yaml.MappingNode, deep: b
 
 
 _UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+_UniqueKeyLoader.add_constructor("tag:yaml.org,2002:int", _construct_int)
+
+
+def expanded_size(data: Any, limit: int) -> int:
+    """Number of values in ``data`` with every shared (aliased) part counted each time it is
+    used; stops counting beyond ``limit``. Each distinct container is walked once."""
+    memo: dict[int, int] = {}
+
+    def size(obj: Any) -> int:
+        if not isinstance(obj, (dict, list)):
+            return 1
+        key = id(obj)
+        if key not in memo:
+            memo[key] = limit + 1  # a cycle (a recursive alias) counts as too large
+            items = obj.values() if isinstance(obj, dict) else obj
+            total = 1 + (len(obj) if isinstance(obj, dict) else 0)
+            for item in items:
+                total += size(item)
+                if total > limit:
+                    break
+            memo[key] = total
+        return memo[key]
+
+    return size(data)
 
 
 def read_error_reason(err: Exception) -> str:
@@ -67,10 +127,22 @@ def read_error_reason(err: Exception) -> str:
 
 
 def read_yaml(path: Path, label: str) -> tuple[dict | None, list[str]]:
-    """Parse ``path``; errors as one-line messages (``file:line: ...``)."""
-    if not path.is_file():
-        return None, [format_line(label, "", "file not found" if not path.exists() else "is not a file")]
+    """Parse ``path``; errors as one-line messages (``file:line: ...``).
+
+    A file name too long for the file system, a file larger than MAX_YAML_BYTES, nesting deeper
+    than MAX_YAML_DEPTH or more than MAX_YAML_NODES values (aliases expanded) is refused
+    (dvpp.limits)."""
+    problem = limits.path_name_problem(path)
+    if problem:
+        return None, [format_line(label[:80], "", problem)]
     try:
+        if not path.is_file():
+            return None, [format_line(label, "", "file not found" if not path.exists()
+                                      else "is not a file")]
+        size = path.stat().st_size
+        if size > limits.MAX_YAML_BYTES:
+            return None, [format_line(label, "", f"the file is {size} bytes (allowed at most "
+                                                 f"{limits.MAX_YAML_BYTES} for a YAML file)")]
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as err:
         return None, [format_line(label, "", f"cannot be read ({read_error_reason(err)})")]
@@ -87,6 +159,12 @@ def read_yaml(path: Path, label: str) -> tuple[dict | None, list[str]]:
         return None, [f"{where}: YAML syntax error: {' '.join(text.split())}"]
     except yaml.YAMLError as err:
         return None, [f"{label}: YAML syntax error: {' '.join(str(err).split())}"]
+    except (RecursionError, ValueError, OverflowError) as err:  # a value PyYAML cannot build
+        return None, [f"{label}: YAML value error: {' '.join(str(err).split())[:200]}"]
+    if expanded_size(data, limits.MAX_YAML_NODES) > limits.MAX_YAML_NODES:
+        return None, [format_line(label, "", f"more than {limits.MAX_YAML_NODES} values once "
+                                             f"its aliases (*name) are expanded (allowed at "
+                                             f"most {limits.MAX_YAML_NODES})")]
     if data is None:
         return None, [format_line(label, "", "the file is empty (expected a mapping of keys)")]
     if not isinstance(data, dict):

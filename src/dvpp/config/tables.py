@@ -22,7 +22,10 @@ from pathlib import Path
 
 import numpy as np
 
+from dvpp import limits
+
 from .schema import SailCoefficients, Station
+from .units import LENGTH
 
 OFFSET_COLUMNS = ("x_m", "z_m", "half_breadth_m")
 SAIL_COLUMNS = ("awa_deg", "cl", "cd")
@@ -38,9 +41,16 @@ def _frozen(values: list[float]) -> np.ndarray:
 def _read_rows(path: Path, columns: tuple[str, ...]) -> tuple[list[tuple[int, dict[str, float]]], list[str]]:
     """Rows as ``(line number, {column: value})``; problems as messages."""
     name = str(path)
-    if not path.is_file():
-        return [], [f"file not found: {name}"]
+    problem = limits.path_name_problem(path)
+    if problem:
+        return [], [f"{name[:80]}: {problem}"]
     try:
+        if not path.is_file():
+            return [], [f"file not found: {name}"]
+        size = path.stat().st_size
+        if size > limits.MAX_CSV_BYTES:
+            return [], [f"{name}: the file is {size} bytes (allowed at most "
+                        f"{limits.MAX_CSV_BYTES} for a CSV table)"]
         text = path.read_text(encoding="utf-8-sig")
     except PermissionError:
         return [], [f"{name}: cannot be read (permission denied)"]
@@ -81,6 +91,11 @@ def _read_rows(path: Path, columns: tuple[str, ...]) -> tuple[list[tuple[int, di
                 value = math.nan
             if not math.isfinite(value):
                 problems.append(f"{name} line {no}: {col} = {cell!r} is not a finite number")
+            elif col.endswith("_m") and abs(value) > LENGTH.limit_si:
+                problems.append(f"{name} line {no}: {col} = {cell!r} is beyond the physical "
+                                f"bounds of a length (allowed -{LENGTH.limit} to "
+                                f"{LENGTH.limit}; refused as a mistake)")
+                value = math.nan
             row[col] = value
         if all(math.isfinite(v) for v in row.values()):
             rows.append((no, row))

@@ -30,6 +30,7 @@ of the wrong dimension is an error naming the expected and the given unit.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 import re
@@ -43,7 +44,19 @@ from pydantic_core import PydanticCustomError
 #: The one unit registry shared by all of dvpp.
 ureg = pint.UnitRegistry()
 
+#: Longest quantity string read [characters]: a number and a unit expression fit in far less.
+MAX_QUANTITY_CHARS = 64
+
+# The grammar of a quantity string: a plain decimal number, optional blanks, a unit expression.
+# The number is read by float() (no Python expression, no integer powers); the unit expression
+# is unit names joined by blanks, '*' or '/', each with an optional one-digit exponent
+# ('m^2', 'kg m^-3', 'N s/m', 'm**2'); only a string matching it is handed to pint, and then
+# only its unit part, to ``ureg.parse_units``. pint itself evaluates Python-style integer
+# powers without limit ('9**9**9 t' runs for hours): nothing else reaches it.
 _NUMBER_RE = re.compile(r"^\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+_NAME = r"(?:%|[A-Za-z_\u00b0\u00b5][A-Za-z0-9_]*)"
+_FACTOR = rf"{_NAME}(?:\s*(?:\^|\*\*)\s*[+-]?\d)?"
+_UNIT_RE = re.compile(rf"^{_FACTOR}(?:(?:\s*[*/]\s*|\s+){_FACTOR})*$")
 
 
 class UnitError(ValueError):
@@ -57,13 +70,17 @@ class Kind:
     ``label`` is used in messages ("expected <label> (e.g. ...)"), ``si`` is the
     SI unit the value is converted to, ``examples`` are quantity strings shown
     to the user.  ``angle`` marks plane angles, which pint treats as
-    dimensionless: for them the unit itself must be an angle unit.
+    dimensionless: for them the unit itself must be an angle unit.  ``limit``
+    (a quantity string) bounds the magnitude of any value of the kind: a value
+    beyond it is refused as a mistake (a 1e300 m span, a 1e6 deg rake), never
+    computed; it is far beyond any sailing yacht, so that only nonsense meets it.
     """
 
     label: str
     si: str
     examples: tuple[str, ...]
     angle: bool = False
+    limit: str | None = None
 
     @property
     def hint(self) -> str:
@@ -75,23 +92,33 @@ class Kind:
         units = [e.split(None, 1)[1] for e in self.examples]
         return " or ".join(f"'{number} {u}'" for u in units)
 
+    @property
+    def limit_si(self) -> float:
+        """:attr:`limit` in SI units (inf without a limit)."""
+        return math.inf if self.limit is None else _limit_si(self)
 
-LENGTH = Kind("a length", "m", ("12 m",))
-MASS = Kind("a mass", "kg", ("15 t", "400 kg"))
-SPEED = Kind("a speed", "m/s", ("20 kn", "10 m/s"))
-ANGLE = Kind("an angle", "rad", ("120 deg", "0.5 rad"), angle=True)
-TIME = Kind("a time", "s", ("10 s",))
-AREA = Kind("an area", "m^2", ("410 m^2",))
-DENSITY = Kind("a density", "kg/m^3", ("1025 kg/m^3",))
-KINEMATIC_VISCOSITY = Kind("a kinematic viscosity", "m^2/s", ("1.19e-6 m^2/s",))
-ACCELERATION = Kind("an acceleration", "m/s^2", ("9.81 m/s^2",))
-INERTIA = Kind("a moment of inertia", "kg m^2", ("600 kg m^2",))
-MASS_LENGTH = Kind("a mass times length", "kg m", ("3.5 kg m",))
-FORCE = Kind("a force", "N", ("1e4 N",))
-MOMENT = Kind("a moment", "N m", ("1e4 N m",))
-DAMPING_TRANSLATION = Kind("a translational damping", "N s/m", ("2e4 N s/m",))
-DAMPING_ROTATION = Kind("a rotational damping", "N m s", ("1e5 N m s",))
-DAMPING_COUPLING = Kind("a coupling damping", "N s", ("1e4 N s",))
+
+# The kinds of quantity and their physical bounds, declared once (|value| <= limit).
+LENGTH = Kind("a length", "m", ("12 m",), limit="10 km")
+MASS = Kind("a mass", "kg", ("15 t", "400 kg"), limit="10000 t")
+SPEED = Kind("a speed", "m/s", ("20 kn", "10 m/s"), limit="200 kn")
+ANGLE = Kind("an angle", "rad", ("120 deg", "0.5 rad"), angle=True, limit="360 deg")
+TIME = Kind("a time", "s", ("10 s",), limit="24 h")
+AREA = Kind("an area", "m^2", ("410 m^2",), limit="1e5 m^2")
+DENSITY = Kind("a density", "kg/m^3", ("1025 kg/m^3",), limit="1e5 kg/m^3")
+KINEMATIC_VISCOSITY = Kind("a kinematic viscosity", "m^2/s", ("1.19e-6 m^2/s",),
+                           limit="1 m^2/s")
+ACCELERATION = Kind("an acceleration", "m/s^2", ("9.81 m/s^2",), limit="1000 m/s^2")
+INERTIA = Kind("a moment of inertia", "kg m^2", ("600 kg m^2",), limit="1e12 kg m^2")
+MASS_LENGTH = Kind("a mass times length", "kg m", ("3.5 kg m",), limit="1e10 kg m")
+FORCE = Kind("a force", "N", ("1e4 N",), limit="1e9 N")
+MOMENT = Kind("a moment", "N m", ("1e4 N m",), limit="1e11 N m")
+DAMPING_TRANSLATION = Kind("a translational damping", "N s/m", ("2e4 N s/m",),
+                           limit="1e10 N s/m")
+DAMPING_ROTATION = Kind("a rotational damping", "N m s", ("1e5 N m s",), limit="1e12 N m s")
+DAMPING_COUPLING = Kind("a coupling damping", "N s", ("1e4 N s",), limit="1e11 N s")
+CIRCULAR_FREQUENCY = Kind("a circular frequency", "rad/s", ("0.8 rad/s",), limit="100 rad/s")
+SPECTRAL_DENSITY = Kind("a spectral density", "m^2 s", ("0.5 m^2 s",), limit="1e4 m^2 s")
 
 
 def describe_input(value: Any) -> str:
@@ -101,7 +128,8 @@ def describe_input(value: Any) -> str:
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, str):
-        return repr(value)
+        return repr(value) if len(value) <= MAX_QUANTITY_CHARS else \
+            f"{value[:MAX_QUANTITY_CHARS]!r}... ({len(value)} characters)"
     if isinstance(value, (int, float)):
         return f"{value:g}" if isinstance(value, float) else str(value)
     if isinstance(value, (list, tuple)):
@@ -111,16 +139,28 @@ def describe_input(value: Any) -> str:
     return repr(value)
 
 
-def _is_angle(q: pint.Quantity) -> bool:
-    _, root = ureg.get_root_units(q.units)
+def _is_angle(units: Any) -> bool:
+    _, root = ureg.get_root_units(units)
     return root == ureg.radian
+
+
+@functools.lru_cache(maxsize=512)
+def _units(text: str) -> Any:
+    """pint units of a unit expression that matched :data:`_UNIT_RE` (cached)."""
+    return ureg.parse_units(text)
+
+
+@functools.lru_cache(maxsize=None)
+def _limit_si(kind: Kind) -> float:
+    return _parse_string(kind.limit, dataclasses.replace(kind, limit=None))
 
 
 def parse_quantity(value: Any, kind: Kind) -> float:
     """Parse ``value`` (a string such as ``"20 kn"``) as ``kind``; return SI float.
 
     Raises :class:`UnitError` with a one-line message for bare numbers, wrong
-    dimensions, unreadable strings and non-finite numbers.
+    dimensions, unreadable or over-long strings, non-finite numbers and magnitudes
+    beyond the kind's physical bound (:attr:`Kind.limit`).
     """
     if isinstance(value, bool) or value is None or not isinstance(value, (str, int, float)):
         raise UnitError(f"expected {kind.hint}, got {describe_input(value)}")
@@ -129,43 +169,57 @@ def parse_quantity(value: Any, kind: Kind) -> float:
             f"{kind.label} needs a unit, e.g. {kind.unit_suggestions(describe_input(value))}, "
             f"got {describe_input(value)}"
         )
+    if len(value) > MAX_QUANTITY_CHARS:
+        raise UnitError(f"expected {kind.hint}, got {describe_input(value)} (a quantity is "
+                        f"at most {MAX_QUANTITY_CHARS} characters)")
     return _parse_string(value, kind)
 
 
 @functools.lru_cache(maxsize=4096)
 def _parse_string(value: str, kind: Kind) -> float:
     """SI value of the quantity string ``value`` as ``kind`` (pure; cached: a study validates
-    the same strings for every case, and pint's parser is most of the validation time)."""
+    the same strings for every case)."""
     text = value.strip()
     match = _NUMBER_RE.match(text)
     if not match:
         raise UnitError(f"expected {kind.hint}: a number followed by a unit, got {value!r}")
-    if not text[match.end():].strip():
+    unit_text = text[match.end():].strip()
+    if not unit_text:
         raise UnitError(
             f"{kind.label} needs a unit, e.g. {kind.unit_suggestions(match.group(0).strip())}, "
             f"got {value!r}"
         )
+    if not _UNIT_RE.match(unit_text):
+        raise UnitError(f"expected {kind.hint}, got {value!r} (cannot read it as a quantity: "
+                        f"a number followed by unit names, e.g. 'kg m^2', 'N s/m'; no "
+                        f"arithmetic)")
     try:
-        q = ureg.Quantity(text)
+        units = _units(unit_text)
     except pint.UndefinedUnitError as err:
         names = err.unit_names if isinstance(err.unit_names, (list, tuple)) else [err.unit_names]
         unknown = ", ".join(repr(str(n)) for n in names)
         raise UnitError(f"expected {kind.hint}, got {value!r} (unknown unit {unknown})") from None
     except Exception:  # pint raises many exception types for unreadable text
         raise UnitError(f"expected {kind.hint}, got {value!r} (cannot read it as a quantity)") from None
-    if not isinstance(q, pint.Quantity):  # e.g. "3 * 4"
-        raise UnitError(f"{kind.label} needs a unit, e.g. {kind.unit_suggestions(text)}, got {value!r}")
+    magnitude = float(match.group(0))
+    if not math.isfinite(magnitude):
+        raise UnitError(f"expected a finite value for {kind.label}, got {value!r}")
     if kind.angle:
-        if not _is_angle(q):
+        if not _is_angle(units):
             raise UnitError(f"expected {kind.hint}, got {value!r}")
-    elif q.dimensionless and q.unitless:
+    elif units.dimensionless and not units._units:  # noqa: SLF001 (no unit at all)
         raise UnitError(f"{kind.label} needs a unit, e.g. {kind.unit_suggestions(text)}, got {value!r}")
     try:
-        si = float(q.to(kind.si).magnitude)
+        si = float(ureg.Quantity(magnitude, units).to(kind.si).magnitude)
     except pint.DimensionalityError:
         raise UnitError(f"expected {kind.hint}, got {value!r}") from None
+    except (OverflowError, ZeroDivisionError, ValueError):
+        si = math.nan
     if not math.isfinite(si):
         raise UnitError(f"expected a finite value for {kind.label}, got {value!r}")
+    if kind.limit is not None and abs(si) > kind.limit_si:
+        raise UnitError(f"{value!r} is beyond the physical bounds of {kind.label} (allowed "
+                        f"-{kind.limit} to {kind.limit}; refused as a mistake)")
     return si
 
 
@@ -228,21 +282,34 @@ def quantity(kind: Kind, *, ge: str | None = None, gt: str | None = None,
     return Annotated[float, BeforeValidator(validate)]
 
 
+#: Largest magnitude of a plain (dimensionless) number without an explicit upper bound (a
+#: coefficient, a factor): beyond it the value is refused as a mistake.
+PLAIN_LIMIT = 1e6
+#: Largest integer without an explicit upper bound (a seed, a count).
+INTEGER_LIMIT = 2**31 - 1
+
+
 def bounded(*, ge: float | None = None, gt: float | None = None,
             le: float | None = None, lt: float | None = None, integer: bool = False) -> Any:
     """Pydantic type: a plain (dimensionless) float or int with a range check.
 
-    The message reads ``1.4 is out of range (allowed 0 to 1)``.
+    The message reads ``1.4 is out of range (allowed 0 to 1)``. Without an upper bound the
+    magnitude is still bounded, by :data:`PLAIN_LIMIT` (:data:`INTEGER_LIMIT` for integers).
     """
     lo, lo_incl, hi, hi_incl = _bounds(ge, gt, le, lt)
     rng = _range_text(None if lo is None else _fmt_bound(lo), lo_incl,
                       None if hi is None else _fmt_bound(hi), hi_incl)
+    cap = INTEGER_LIMIT if integer else PLAIN_LIMIT
 
     def validate(value: float) -> float:
         if not math.isfinite(value):
             raise PydanticCustomError("dvpp_range", "{message}", {"message": f"expected a finite number, got {value}"})
         if not _in_range(value, lo, lo_incl, hi, hi_incl):
             raise PydanticCustomError("dvpp_range", "{message}", {"message": f"{value:g} is out of range ({rng})"})
+        if abs(value) > cap:
+            raise PydanticCustomError("dvpp_range", "{message}", {
+                "message": f"{value:g} is beyond the bounds of a plain number (allowed at most "
+                           f"{cap:g} in magnitude; refused as a mistake)"})
         return value
 
     return Annotated[int if integer else float, AfterValidator(validate)]

@@ -29,8 +29,8 @@ from pydantic_core import PydanticCustomError
 from . import units as u
 from .base import StrictModel
 
-CIRCULAR_FREQUENCY = u.Kind("a circular frequency", "rad/s", ("0.8 rad/s",))
-SPECTRAL_DENSITY = u.Kind("a spectral density", "m^2 s", ("0.5 m^2 s",))
+CIRCULAR_FREQUENCY = u.CIRCULAR_FREQUENCY
+SPECTRAL_DENSITY = u.SPECTRAL_DENSITY
 
 
 def _err(message: str) -> PydanticCustomError:

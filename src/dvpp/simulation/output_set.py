@@ -21,6 +21,7 @@ import tempfile
 from pathlib import Path
 
 from dvpp import interrupt
+from dvpp.limits import path_name_problem
 
 #: the files of a simulation's output set (docs/cli.md)
 OUTPUT_NAMES = ("timeseries.nc", "timeseries.csv", "summary.json", "motions.png",
@@ -48,7 +49,12 @@ def check_output_dir(target, option="--out", allowed=OUTPUT_NAMES):
 
     Allowed: a new directory below existing writable directories, an empty directory, or one
     holding only files named in ``allowed`` (an earlier run's outputs) and hidden files.
+    A name too long for the file system is refused first (dvpp.limits).
     """
+    problem = path_name_problem(target)
+    if problem:
+        where = f"<command line>: {option}" if option.startswith("--") else option
+        raise OutputPathError(f"{where}: {problem}")
     path = Path(os.path.abspath(os.path.expanduser(str(target))))
     if path.is_symlink():
         path = Path(os.path.realpath(path))
