@@ -3,6 +3,12 @@
 
 A thin shell over dvpp.run: configuration errors print one line each and exit with code 2,
 a missing equilibrium exits with code 1, never with a traceback.
+
+Start-up (issue 18): this module imports only typer and rich's console at the top; every
+command imports what it needs (pint and pydantic for the configuration, numba, scipy, xarray
+and dask for the computing ones) inside its function, so that ``dvpp --help`` imports none of
+them and ``dvpp check`` / ``dvpp seakeeping`` neither numba nor scipy
+(tests/unit/test_cli_startup.py).
 """
 
 import json
@@ -13,17 +19,25 @@ from typing import Optional
 
 import typer
 from rich.console import Console
-from rich.markup import escape
-from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
-from rich.table import Table
-
-from dvpp.config import ConfigError, run_check
-from dvpp.equilibrium import KN, EquilibriumNotFound
 
 app = typer.Typer(add_completion=False, no_args_is_help=True,
                   help="dvpp: dynamic velocity prediction for high-performance sailing yachts.")
 console = Console()
 err_console = Console(stderr=True)
+#: one knot [m/s] (dvpp.equilibrium.KN, without importing the solver)
+KN = 1852.0 / 3600.0
+
+
+def Table(*args, **kwargs):  # noqa: N802 (rich's class, imported when a table is printed)
+    from rich.table import Table as RichTable
+
+    return RichTable(*args, **kwargs)
+
+
+def escape(text):
+    from rich.markup import escape as rich_escape
+
+    return rich_escape(text)
 
 
 def _config_fail(exc):
@@ -56,11 +70,15 @@ def _equilibrium_table(summary, title):
 @app.command()
 def check(boat: Path, scenario: Optional[Path] = typer.Argument(None)):
     """Validate a boat file (and a scenario file) without running anything."""
+    from dvpp.config import run_check
+
     raise typer.Exit(run_check(boat, scenario))
 
 
 def _parse_guess(text):
     """``--initial-guess`` 'speed=35kn,heel=10deg,trim=0.5deg,ride_height=1m' -> mapping."""
+    from dvpp.config import ConfigError
+
     if not text:
         return None
     keys = {"speed": "boat_speed", "boat_speed": "boat_speed", "heel": "heel", "trim": "trim",
@@ -109,6 +127,8 @@ def _equilibrium_json(eq):
 
 def _solve_cli(boat, tws, twa, tack, adjust, target, branch, initial_guess, sail_set,
                allow_windward):
+    from dvpp.config import ConfigError
+    from dvpp.equilibrium import EquilibriumNotFound
     from dvpp.run import equilibrium_case
 
     try:
@@ -224,7 +244,11 @@ def simulate(boat: Path,
     SIGTERM stops the run within a chunk (< 1 s) and writes what was computed, status
     'interrupted', exit code 130 or 143; a second signal exits at once.
     """
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
     from dvpp import interrupt
+    from dvpp.config import ConfigError
+    from dvpp.equilibrium import EquilibriumNotFound
     from dvpp.run import load_case, prepare_outputs, simulate_case, summary, write_outputs
     from dvpp.simulation.output_set import OutputPathError
 
@@ -306,7 +330,7 @@ def loads(boat: Path,
           tack: str = typer.Option("port", help="port or starboard"),
           as_json: bool = typer.Option(False, "--json", help="print JSON")):
     """Loads of one appendage of BOAT in a steady state (dvpp.probe.probe_element)."""
-    from dvpp.config import load_boat
+    from dvpp.config import ConfigError, load_boat
     from dvpp.config import units as u
     from dvpp.probe import ProbeError, probe_element
 
@@ -382,7 +406,9 @@ def indices(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION, tack: str 
                                                      "e.g. 0.1deg (default 0.25 deg)"),
             as_json: bool = JSON_OPTION):
     """Static stability indices of BOAT at its chosen equilibrium (thesis eq. 74-82)."""
+    from dvpp.config import ConfigError
     from dvpp.config import units as u
+    from dvpp.equilibrium import EquilibriumNotFound
     from dvpp.run import indices_case
     from dvpp.studies.indices import INDEX_UNITS
 
@@ -432,6 +458,7 @@ def study(study_file: Path,
                                                   "scheduler (e.g. tcp://host:8786) instead"),
           resume: bool = typer.Option(False, "--resume", help="skip the cases already done in OUT")):
     """Run the cases of STUDY_FILE (boat, scenario, perturbations, sweep) into OUT."""
+    from dvpp.config import ConfigError
     from dvpp.interrupt import Interrupted
     from dvpp.run import run_study
     from dvpp.simulation.output_set import OutputPathError

@@ -34,12 +34,33 @@ import dataclasses
 import functools
 import math
 import re
+import sys
 from dataclasses import dataclass
 from typing import Annotated, Any
 
-import pint
 from pydantic import AfterValidator, BeforeValidator, PlainSerializer
 from pydantic_core import PydanticCustomError
+
+
+
+def _import_pint() -> Any:
+    """pint, imported without its optional scipy and dask integrations (dvpp uses neither
+    through pint): pint's compat module imports both when they are installed, which would
+    make ``dvpp check`` import scipy and spend 0.15 s importing dask (issue 18). Where either is
+    already imported, pint sees it as usual."""
+    blocked = [name for name in ("scipy", "dask") if name not in sys.modules]
+    for name in blocked:
+        sys.modules[name] = None  # type: ignore[assignment]  (import and find_spec: absent)
+    try:
+        import pint as module
+    finally:
+        for name in blocked:
+            if name in sys.modules and sys.modules[name] is None:
+                del sys.modules[name]
+    return module
+
+
+pint = _import_pint()
 
 #: The one unit registry shared by all of dvpp.
 ureg = pint.UnitRegistry()

@@ -5,13 +5,18 @@ that inlines or calls a function from another core module keeps stale machine co
 that other module changes. The cache directory is therefore keyed on a hash of every core
 source file: editing any of them starts a fresh cache. Set ``DVPP_NUMBA_CACHE`` to move the
 cache root (default ``~/.cache/dvpp/numba``); an explicit ``NUMBA_CACHE_DIR`` is respected.
+
+Importing this package does not import numba (``import dvpp.core.layout``, a constants module,
+stays cheap for the command line, issue 18): when numba is not imported yet the directory is
+handed to it through ``NUMBA_CACHE_DIR``, which numba reads when it is imported (and which
+the processes started from this one, such as a study's workers, inherit: same sources, same
+directory); when it is, ``numba.config.CACHE_DIR`` is set as before.
 """
 
 import hashlib
 import os
+import sys
 from pathlib import Path
-
-import numba
 
 
 def _cache_dir():
@@ -25,4 +30,7 @@ def _cache_dir():
 
 
 if not os.environ.get("NUMBA_CACHE_DIR"):
-    numba.config.CACHE_DIR = _cache_dir()
+    if "numba" in sys.modules:
+        sys.modules["numba"].config.CACHE_DIR = _cache_dir()
+    else:
+        os.environ["NUMBA_CACHE_DIR"] = _cache_dir()

@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-from .waves import wave_number
+from .dispersion import wave_number
 
 
 def _admissible_intervals(speed, mu, g, w_max=20.0):
