@@ -20,6 +20,8 @@ from typing import Optional
 import typer
 from rich.console import Console
 
+from dvpp.limits import DEFAULT_MAX_CASES
+
 app = typer.Typer(add_completion=False, no_args_is_help=True,
                   help="dvpp: dynamic velocity prediction for high-performance sailing yachts.")
 console = Console()
@@ -453,35 +455,59 @@ def indices(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION, tack: str 
 @app.command()
 def study(study_file: Path,
           out: Path = typer.Option(..., help="output directory (study.sqlite, study.nc, study.csv, PNGs)"),
-          workers: int = typer.Option(2, min=1, help="worker processes of the local dask cluster"),
+          workers: int = typer.Option(2, min=1, max=256,
+                                      help="worker processes of the local dask cluster"),
           scheduler: Optional[str] = typer.Option(None, help="address of an existing dask "
                                                   "scheduler (e.g. tcp://host:8786) instead"),
-          resume: bool = typer.Option(False, "--resume", help="skip the cases already done in OUT")):
-    """Run the cases of STUDY_FILE (boat, scenario, perturbations, sweep) into OUT."""
+          resume: bool = typer.Option(False, "--resume", help="skip the cases already done in OUT"),
+          max_cases: int = typer.Option(DEFAULT_MAX_CASES, min=1, max=10**9,
+                                        help="largest sweep run (counted before expansion)")):
+    """Run the cases of STUDY_FILE (boat, scenario, perturbations, sweep) into OUT.
+
+    SIGINT or SIGTERM stops the study between cases (exit 130 or 143); everything committed
+    stays in the store (continue with --resume). One process at a time writes OUT.
+    """
+    from dvpp import interrupt
     from dvpp.config import ConfigError
     from dvpp.interrupt import Interrupted
     from dvpp.run import run_study
     from dvpp.simulation.output_set import OutputPathError
-    from dvpp.studies.runner import rich_progress
-    from dvpp.studies.store import StoreMismatch
+    from dvpp.studies.runner import SchedulerError, rich_progress
+    from dvpp.studies.store import StoreError
 
-    bar, callback = rich_progress(err_console)
+    def signal_exit_code():
+        signum = interrupt.received()
+        return 130 if signum is None else interrupt.exit_code(signum)
+
+    bar, update = rich_progress(err_console)
+    started = []
+
+    def callback(done, failed, total):  # the bar starts with the cases: a refusal is one line
+        if not started:
+            bar.start()
+            started.append(True)
+        update(done, failed, total)
+
     try:
-        with bar:
+        try:
             summary = run_study(study_file, out, workers=workers, scheduler=scheduler,
-                                resume=resume, progress=callback)
+                                resume=resume, progress=callback, max_cases=max_cases)
+        finally:
+            if started:
+                bar.stop()
     except (ConfigError, OutputPathError) as exc:
         _config_fail(exc)
-    except StoreMismatch as exc:
-        print(f"error: {exc}", file=sys.stderr)
+    except (StoreError, SchedulerError) as exc:
+        print(f"error: {exc}" if not str(exc).startswith("<command line>") else str(exc),
+              file=sys.stderr)
         raise typer.Exit(2)
     except OSError as exc:
         print(f"error: cannot connect or write: {exc}", file=sys.stderr)
         raise typer.Exit(1)
-    except (KeyboardInterrupt, Interrupted):
+    except (KeyboardInterrupt, Interrupted) as exc:
         print("interrupted before the cases ran; the store is intact (continue with --resume)",
               file=sys.stderr)
-        raise typer.Exit(130)
+        raise typer.Exit(exc.exit_code if isinstance(exc, Interrupted) else signal_exit_code())
     counts = summary["store_counts"]
     console.print(f"{summary['done']} cases done, {summary['failed']} failed this run "
                   f"({summary['skipped']} already done); store: {counts['done']} done, "
@@ -489,7 +515,7 @@ def study(study_file: Path,
     if summary["interrupted"]:
         console.print("interrupted: the cases in flight were lost; the store is intact "
                       "(continue with --resume)")
-        raise typer.Exit(130)
+        raise typer.Exit(signal_exit_code())
     console.print(f"cases {summary['wall_s']:.1f} s wall on {summary['workers']} workers "
                   f"(cluster start-up {summary['startup_s']:.1f} s)")
     console.print("outputs: " + ", ".join(summary["outputs"]))

@@ -236,7 +236,8 @@ class _StudyOutputs:
         return name.startswith("study") or name.endswith(".png")
 
 
-def run_study(study_path, out_dir, workers=2, scheduler=None, resume=False, progress=None):
+def run_study(study_path, out_dir, workers=2, scheduler=None, resume=False, progress=None,
+              max_cases=None):
     """Run a study file into ``out_dir``: store, Dataset, CSV and figures; a summary dict.
 
     Every case is validated first (ConfigError with the lines of every failing case, before
@@ -244,25 +245,45 @@ def run_study(study_path, out_dir, workers=2, scheduler=None, resume=False, prog
     DIR/study.sqlite as it finishes; ``resume`` skips the cases already done. Then
     DIR/study.nc, DIR/study.csv and the PNG figures are written from the store, and the
     summary (also DIR/study_summary.json) lists them.
+
+    Refused before anything runs (issue 23): a sweep of more than ``max_cases`` cases
+    (default dvpp.limits.DEFAULT_MAX_CASES), a ``scheduler`` that is not an address
+    (SchedulerError), a directory another process is writing (StoreLocked: the lock is held
+    from the first check of the store to the last output), an empty, damaged or foreign store
+    and a resume of a store without a study (dvpp.studies.store.check_store).
     """
+    from dvpp.limits import DEFAULT_MAX_CASES
     from dvpp.studies.dataset import study_dataset, write_study_outputs
-    from dvpp.studies.runner import run_study_cases
+    from dvpp.studies.runner import check_scheduler_address, run_study_cases
     from dvpp.studies.spec import load_study, validate_all
-    from dvpp.studies.store import Store, clean_for_json
+    from dvpp.studies.store import Store, StoreLock, check_store, clean_for_json
     from dvpp.viz.study_plots import write_study_figures
 
-    study = load_study(study_path)
-    hashes = validate_all(study)
+    if scheduler is not None:
+        check_scheduler_address(scheduler)
+    study = load_study(study_path, max_cases=DEFAULT_MAX_CASES if max_cases is None
+                       else max_cases)
     out = check_output_dir(out_dir, allowed=_StudyOutputs())
-    out.mkdir(parents=True, exist_ok=True)
-    summary = run_study_cases(study, out, workers=workers, scheduler=scheduler, resume=resume,
-                              progress=progress, expected_hashes=hashes)
-    with Store(out) as store:
-        rows = store.rows()
-        summary["store_counts"] = store.counts()
-    paths = write_study_outputs(study, rows, out)
-    paths += write_study_figures(study_dataset(study, rows), out)
-    summary["outputs"] = [str(p) for p in paths]
-    with open(out / "study_summary.json", "w") as f:
-        json.dump(clean_for_json(summary), f, indent=2)
+    lock = StoreLock(out)
+    try:
+        if out.is_dir():  # an existing store: refused at once, before the cases are validated
+            lock.acquire()
+            check_store(out, resume)
+        hashes = validate_all(study)
+        if not lock.held:
+            out.mkdir(parents=True, exist_ok=True)
+            lock.acquire()
+            check_store(out, resume)
+        summary = run_study_cases(study, out, workers=workers, scheduler=scheduler,
+                                  resume=resume, progress=progress, expected_hashes=hashes)
+        with Store(out) as store:
+            rows = store.rows()
+            summary["store_counts"] = store.counts()
+        paths = write_study_outputs(study, rows, out)
+        paths += write_study_figures(study_dataset(study, rows), out)
+        summary["outputs"] = [str(p) for p in paths]
+        with open(out / "study_summary.json", "w") as f:
+            json.dump(clean_for_json(summary), f, indent=2)
+    finally:
+        lock.release()
     return summary

@@ -18,6 +18,7 @@ committed stays in the store, and ``resume`` continues from there. The LocalClus
 processes are started with SIGINT ignored, so that only the client reacts to it.
 """
 
+import re
 import signal
 import threading
 import time
@@ -106,6 +107,47 @@ def _failed_row(case, message):
             "traceback": None, "timings": {}, "worker": None, "cache_hits": {}}
 
 
+#: Seconds given to a connection to ``--scheduler`` before the study is refused.
+SCHEDULER_TIMEOUT_S = 5.0
+_HOST = r"(?:[A-Za-z0-9](?:[A-Za-z0-9-]{0,61}[A-Za-z0-9])?(?:\.[A-Za-z0-9](?:[A-Za-z0-9-]{0,61}" \
+        r"[A-Za-z0-9])?)*|\[[0-9A-Fa-f:.]{2,45}\])"
+_ADDRESS_RE = re.compile(rf"^(?:(?:tcp|tls|ws|wss|ucx)://)?{_HOST}:(\d{{1,5}})$")
+
+
+class SchedulerError(OSError):
+    """``--scheduler`` is not an address, or no dask scheduler answers there; one-line message."""
+
+
+def check_scheduler_address(address):
+    """``address`` if it reads as a dask scheduler address (``[tcp://]host:port``, also tls,
+    ws, wss, ucx; port 1 to 65535); else SchedulerError naming the option."""
+    match = _ADDRESS_RE.match(address) if isinstance(address, str) and len(address) <= 300 \
+        else None
+    if match is None or not 1 <= int(match.group(1)) <= 65535:
+        shown = address if len(str(address)) <= 80 else f"{str(address)[:80]}..."
+        raise SchedulerError(f"<command line>: --scheduler: expected the address of a dask "
+                             f"scheduler such as tcp://host:8786 or host:8786, got {shown!r}")
+    return address
+
+
+def connect_scheduler(address, timeout=SCHEDULER_TIMEOUT_S):
+    """A dask Client of the scheduler at ``address``, or SchedulerError within about
+    ``timeout`` seconds: nothing listening, something that is not a dask scheduler (whose
+    answer dask may misread as a frame of exabytes: MemoryError), a refused handshake."""
+    from dask.distributed import Client
+
+    check_scheduler_address(address)
+    try:
+        return Client(address, timeout=f"{timeout:g}s")
+    except MemoryError:
+        raise SchedulerError(f"<command line>: --scheduler: {address!r} answered, but not as a "
+                             f"dask scheduler (its reply could not be read)") from None
+    except Exception as exc:  # noqa: BLE001 (dask raises OSError, TimeoutError, ValueError...)
+        reason = " ".join(f"{type(exc).__name__}: {exc}".split())[:160]
+        raise SchedulerError(f"<command line>: --scheduler: no dask scheduler answered at "
+                             f"{address!r} within {timeout:g} s ({reason})") from None
+
+
 def open_client(workers=2, scheduler=None):
     """(client, cluster or None, start-up time [s]): a LocalCluster or a given scheduler."""
     import logging
@@ -115,7 +157,7 @@ def open_client(workers=2, scheduler=None):
 
     t0 = time.perf_counter()
     if scheduler:
-        client = Client(scheduler, timeout="30s")
+        client = scheduler if not isinstance(scheduler, str) else connect_scheduler(scheduler)
         cluster = None
     else:
         # the worker processes ignore Ctrl-C (SIGINT reaches the whole terminal process
@@ -172,13 +214,15 @@ def run_study_cases(study, out_dir, workers=2, scheduler=None, resume=False, pro
         summary = {"total": len(study.cases), "skipped": len(done_before), "done": 0,
                    "failed": 0, "interrupted": False, "wall_s": 0.0, "startup_s": 0.0,
                    "warm_up": {}, "workers": 0}
+        # a given scheduler is reached first, so that a wrong address fails within seconds
+        remote = connect_scheduler(scheduler) if scheduler and todo else None
         if progress:
             progress(0, 0, total)
         if not todo:
             return summary
         summary["warm_up"]["client"] = warm_up(study)
         with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES}):
-            client, cluster, startup = open_client(workers, scheduler)
+            client, cluster, startup = open_client(workers, remote)
         summary["startup_s"] = startup
         try:
             summary["workers"] = len(client.scheduler_info()["workers"])

@@ -34,7 +34,7 @@ import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Literal, Optional, Union
+from typing import Annotated, Literal, Optional, Union
 
 from pydantic import Field, ValidationError, model_validator
 from pydantic_core import PydanticCustomError
@@ -46,6 +46,7 @@ from dvpp.config.base import Name, StrictModel
 from dvpp.config.errors import format_validation_error
 from dvpp.config.load import read_yaml
 from dvpp.config.schema import BoatConfig, ScenarioConfig
+from dvpp.limits import DEFAULT_MAX_CASES
 from dvpp.studies.keypaths import locate, parse_path, scaled, schema_has, set_raw, split_target
 
 __all__ = ["StudySpec", "Study", "Case", "load_study", "expand_cases", "case_dicts",
@@ -60,9 +61,9 @@ class RangeSpec(StrictModel):
     """Evenly spaced numbers from ``start`` to ``stop`` (inclusive) by ``step`` or ``num``,
     written with ``unit`` (e.g. ``m``, ``deg in``; empty for plain numbers)."""
 
-    start: float
-    stop: float
-    step: Optional[float] = None
+    start: Annotated[float, Field(allow_inf_nan=False)]
+    stop: Annotated[float, Field(allow_inf_nan=False)]
+    step: Optional[Annotated[float, Field(allow_inf_nan=False)]] = None
     num: Optional[int] = Field(default=None, ge=2, le=10000)
     unit: str = ""
 
@@ -75,6 +76,14 @@ class RangeSpec(StrictModel):
             raise PydanticCustomError("dvpp_value", "{message}", {
                 "message": f"step {self.step:g} does not lead from {self.start:g} to {self.stop:g}"})
         return self
+
+    def count(self):
+        """Number of values, computed without listing them (a step of 1e-9 over 1 gives 10^9:
+        counted, then refused, never expanded). inf if the count is not even a finite number."""
+        if self.num is not None:
+            return self.num
+        n = (self.stop - self.start) / self.step + 1e-9
+        return int(math.floor(n)) + 1 if math.isfinite(n) else math.inf
 
     def numbers(self):
         if self.num is not None:
@@ -111,6 +120,12 @@ class ParameterSpec(StrictModel):
         if self.name:
             return self.name
         return re.sub(r"_+", "_", re.sub(r"[^A-Za-z0-9]", "_", self.paths[0])).strip("_")
+
+    def n_levels(self):
+        """Number of levels, without expanding a range."""
+        if self.range is not None:
+            return self.range.count()
+        return len(self.values if self.values is not None else self.scale)
 
     def levels(self):
         """The raw levels: values, range values (unit strings) or scale factors."""
@@ -210,10 +225,23 @@ def _errors_of(exc, label):
     return format_validation_error(exc, StudySpec, label)
 
 
-def load_study(path):
+def sweep_size(spec):
+    """Number of cases of a study spec's sweep, computed before anything is expanded (product:
+    the product of the level counts; zip: the common count; no parameter: one case)."""
+    params = spec.sweep.parameters
+    if not params:
+        return 1
+    counts = [p.n_levels() for p in params]
+    if spec.sweep.mode == "zip":
+        return max(counts)
+    return math.prod(counts)
+
+
+def load_study(path, max_cases=DEFAULT_MAX_CASES):
     """Read and check a study file, its boat and scenario, and expand the cases.
 
-    Raises ConfigError with one line per problem (key paths of the study file).
+    Raises ConfigError with one line per problem (key paths of the study file); a sweep of
+    more than ``max_cases`` cases is refused, with its count, before it is expanded.
     """
     path = Path(path)
     label = str(path)
@@ -224,6 +252,11 @@ def load_study(path):
         spec = StudySpec.model_validate(data)
     except ValidationError as exc:
         raise ConfigError(_errors_of(exc, label)) from None
+    n_cases = sweep_size(spec)
+    if n_cases > max_cases:
+        shown = "more than 10^18" if n_cases > 10**18 else f"{n_cases}"
+        raise ConfigError([f"{label}: sweep: {shown} cases (allowed at most {max_cases}; "
+                           f"--max-cases raises the limit)"])
     lines = []
     files = {}
     for key in ("boat", "scenario"):
@@ -279,10 +312,10 @@ def _check_parameters(study):
         lines.append(f"{study.label}: sweep.parameters: two parameters are named "
                      f"{', '.join(dup)}; give them distinct names")
     if study.spec.sweep.mode == "zip" and params:
-        sizes = {len(p.levels()) for p in params}
+        sizes = {p.n_levels() for p in params}
         if len(sizes) > 1:
             lines.append(f"{study.label}: sweep.mode: zip needs the same number of levels for "
-                         f"every parameter, got {[len(p.levels()) for p in params]}")
+                         f"every parameter, got {[p.n_levels() for p in params]}")
     return lines
 
 

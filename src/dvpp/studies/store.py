@@ -24,10 +24,20 @@ duplicates it). The database is in WAL mode with ``synchronous=FULL``: a commit 
 once it returns, and a process killed at any moment (SIGKILL) leaves the last committed state,
 so an interrupted study loses at most the cases in flight. ``--resume`` skips the ``done``
 cases and recomputes the failed and missing ones.
+
+Untrusted stores (issue 23): one process at a time writes a study directory (:class:`StoreLock`,
+an exclusive ``flock`` on DIR/.study.lock holding the writer's host and pid: a second process
+is refused at once, naming the first); :func:`check_store` refuses, before anything is
+written, a store that is empty (0 bytes), not a SQLite file, damaged (``quick_check``) or a
+SQLite file of something else, and a resume of a store that holds no study. A refused store is
+never overwritten.
 """
 
+import fcntl
 import json
 import math
+import os
+import socket
 import sqlite3
 import time
 from pathlib import Path
@@ -64,8 +74,108 @@ JSON_COLUMNS = ("inputs", "inputs_si", "outputs", "timings", "cache_hits")
 STORE_NAME = "study.sqlite"
 
 
-class StoreMismatch(RuntimeError):
+LOCK_NAME = ".study.lock"
+SQLITE_HEADER = b"SQLite format 3\x00"
+
+
+class StoreError(RuntimeError):
+    """A study store that cannot be used; ``str(err)`` is a one-line message."""
+
+
+class StoreMismatch(StoreError):
     """The store in DIR belongs to another study (or another version of its file)."""
+
+
+class StoreDamaged(StoreError):
+    """DIR/study.sqlite is empty, not a SQLite database, damaged, or of something else."""
+
+
+class StoreLocked(StoreError):
+    """Another process holds the study directory's lock."""
+
+
+class StoreLock:
+    """Exclusive lock of a study directory for the life of one run (a context manager).
+
+    ``flock(LOCK_EX | LOCK_NB)`` on DIR/.study.lock: the kernel releases it when the process
+    ends, however it ends, so a killed run never leaves a stale lock. The file holds the
+    holder's ``host:pid`` for the message of the process refused.
+    """
+
+    def __init__(self, out_dir):
+        self.path = Path(out_dir) / LOCK_NAME
+        self._fd = None
+
+    def acquire(self):
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            holder = os.pread(fd, 200, 0).decode("utf-8", "replace").strip() or "unknown"
+            os.close(fd)
+            raise StoreLocked(f"{self.path.parent}: in use by another dvpp study (process "
+                              f"{holder}); wait for it to finish or choose another --out") from None
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"{socket.gethostname()}:{os.getpid()}\n".encode(), 0)
+        self._fd = fd
+        return self
+
+    @property
+    def held(self):
+        """True while this object holds the lock."""
+        return self._fd is not None
+
+    def release(self):
+        if self._fd is not None:
+            os.ftruncate(self._fd, 0)
+            os.close(self._fd)  # closing the descriptor releases the flock
+            self._fd = None
+
+    def __enter__(self):
+        return self.acquire()
+
+    def __exit__(self, *exc):
+        self.release()
+
+
+def check_store(out_dir, resume):
+    """Refuse (StoreDamaged / StoreMismatch) a store of ``out_dir`` that cannot be used; None
+    when there is none yet or it is a readable study store. Reads only, never writes."""
+    path = Path(out_dir) / STORE_NAME
+    if not path.exists():
+        return
+    size = path.stat().st_size
+    keep = "it is left as it is; remove it or choose another --out"
+    if size == 0:
+        raise StoreDamaged(f"{path}: the store is empty (0 bytes, not a study store"
+                           f"{'; nothing to resume' if resume else ''}); {keep}")
+    with open(path, "rb") as f:
+        header = f.read(len(SQLITE_HEADER))
+    if header != SQLITE_HEADER:
+        raise StoreDamaged(f"{path}: not a SQLite database (damaged or foreign file); {keep}")
+    try:
+        conn = sqlite3.connect(f"file:{path}?mode=ro", uri=True, timeout=5.0)
+        try:
+            status = conn.execute("PRAGMA quick_check").fetchone()[0]
+            tables = {r[0] for r in conn.execute(
+                "SELECT name FROM sqlite_master WHERE type = 'table'")}
+            study = (conn.execute("SELECT COUNT(*) FROM study").fetchone()[0]
+                     if "study" in tables else 0)
+        finally:
+            conn.close()
+    except sqlite3.DatabaseError as exc:
+        raise StoreDamaged(f"{path}: the store is damaged ({' '.join(str(exc).split())}); "
+                           f"{keep}") from None
+    if status != "ok":
+        raise StoreDamaged(f"{path}: the store is damaged (SQLite quick_check: "
+                           f"{' '.join(str(status).split())[:120]}); {keep}")
+    if tables and not {"cases", "study"} <= tables:
+        raise StoreDamaged(f"{path}: a SQLite database of something else (tables "
+                           f"{', '.join(sorted(tables)[:5])}), not a study store; {keep}")
+    if resume and not study:
+        raise StoreMismatch(f"{path}: the store holds no study to resume; run without "
+                            f"--resume to start it, or choose another --out")
 
 
 class Store:
