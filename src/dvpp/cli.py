@@ -315,6 +315,52 @@ def _option_value(option, text, kind):
         raise typer.Exit(2) from None
 
 
+def _option_range(option, value, text, lo=None, hi=None, unit="", lo_open=False):
+    """Exit 2 with one line unless ``lo`` (<, or <= with ``lo_open``) ``value`` <= ``hi``
+    (SI values; ``unit`` and the bounds as shown, e.g. ``lo=(0.1, '0.1 s')``)."""
+    low_ok = lo is None or (value > lo[0] if lo_open else value >= lo[0])
+    if low_ok and (hi is None or value <= hi[0]):
+        return value
+    parts = []
+    if lo is not None:
+        parts.append(f"{'>' if lo_open else '>='} {lo[1]}")
+    if hi is not None:
+        parts.append(f"<= {hi[1]}")
+    print(f"<command line>: {option}: {text!r} is out of range (allowed {' and '.join(parts)})",
+          file=sys.stderr)
+    raise typer.Exit(2)
+
+
+def _non_finite(obj, path=""):
+    """Key path of the first NaN or infinity in a JSON-like result, or None."""
+    if isinstance(obj, dict):
+        items = obj.items()
+    elif isinstance(obj, (list, tuple)):
+        items = ((f"[{i}]", v) for i, v in enumerate(obj))
+    else:
+        try:
+            return None if obj is None or isinstance(obj, (str, bool)) or \
+                math.isfinite(obj) else path
+        except TypeError:
+            return None
+    for key, value in items:
+        sub = f"{path}{key}" if str(key).startswith("[") else (f"{path}.{key}" if path else key)
+        found = _non_finite(value, sub)
+        if found is not None:
+            return found
+    return None
+
+
+def _finite_result(result, command):
+    """Exit 2 with one line if ``result`` (JSON-like) holds a NaN or an infinity: such a
+    number is never printed as a result (issue 23)."""
+    where = _non_finite(result)
+    if where is not None:
+        print(f"<command line>: {command}: these options give a non-finite {where}; no result "
+              f"is printed (check the options against their ranges)", file=sys.stderr)
+        raise typer.Exit(2)
+
+
 def _vector_rows(table, name, unit, values):
     table.add_row(name, unit, *(f"{v:.4g}" for v in values))
 
@@ -336,13 +382,16 @@ def loads(boat: Path,
     from dvpp.config import units as u
     from dvpp.probe import ProbeError, probe_element
 
-    args = dict(speed=_option_value("--speed", speed, u.SPEED),
-                aoa=_option_value("--aoa", aoa, u.ANGLE),
-                leeway=_option_value("--leeway", leeway, u.ANGLE),
-                heel=_option_value("--heel", heel, u.ANGLE),
-                trim=_option_value("--trim", trim, u.ANGLE),
-                ride_height=(None if ride_height is None else
-                             _option_value("--ride-height", ride_height, u.LENGTH)))
+    right = (math.pi / 2.0, "90 deg")
+    args = dict(speed=_option_range("--speed", _option_value("--speed", speed, u.SPEED), speed,
+                                    lo=(0.0, "0 kn"), lo_open=True),
+                ride_height=(None if ride_height is None else _option_range(
+                    "--ride-height", _option_value("--ride-height", ride_height, u.LENGTH),
+                    ride_height, lo=(-100.0, "-100 m"), hi=(100.0, "100 m"))))
+    for name, text in (("aoa", aoa), ("leeway", leeway), ("heel", heel), ("trim", trim)):
+        option = f"--{name.replace('_', '-')}"
+        args[name] = _option_range(option, _option_value(option, text, u.ANGLE), text,
+                                   lo=(-right[0], "-90 deg"), hi=right)
     if tack not in ("port", "starboard"):
         print(f"<command line>: --tack: expected 'port' or 'starboard', got {tack!r}",
               file=sys.stderr)
@@ -354,6 +403,7 @@ def loads(boat: Path,
     except ProbeError as exc:
         print(f"<command line>: {exc}", file=sys.stderr)
         raise typer.Exit(2) from None
+    _finite_result(result.to_dict(), "loads")
     if as_json:
         print(json.dumps(result.to_dict(), indent=2))
         return
@@ -523,6 +573,30 @@ def study(study_file: Path,
 
 # --------------------------------------------------------------------------- seakeeping (waves)
 
+def _check_plot_path(plot):
+    """Exit 2 with one line naming --plot unless ``plot`` can receive a new PNG file."""
+    import os
+
+    from dvpp.limits import path_name_problem
+
+    problem = path_name_problem(plot)
+    if problem is None:
+        parent = plot.parent if str(plot.parent) else Path(".")
+        if plot.is_dir():
+            problem = "is a directory (expected a PNG file name such as domains.png)"
+        elif plot.suffix.lower() != ".png":
+            problem = "must end in .png (the plot is a PNG image)"
+        elif not parent.is_dir():
+            problem = f"cannot be written: its folder {str(parent)!r} does not exist"
+        elif not os.access(parent, os.W_OK | os.X_OK):
+            problem = f"cannot be written: its folder {str(parent)!r} is not writable"
+        else:
+            return
+        problem = f"{str(plot)!r} {problem}"
+    print(f"<command line>: --plot: {problem}", file=sys.stderr)
+    raise typer.Exit(2)
+
+
 @app.command()
 def seakeeping(speed: str = typer.Option(..., help="boat speed, e.g. 30kn"),
                period: str = typer.Option(..., help="wave period, e.g. 10s"),
@@ -539,22 +613,21 @@ def seakeeping(speed: str = typer.Option(..., help="boat speed, e.g. 30kn"),
     from dvpp.environment.seakeeping import plot_domains
     from dvpp.environment.seakeeping import seakeeping as seakeeping_figures
 
-    v = _option_value("--speed", speed, u.SPEED)
-    t = _option_value("--period", period, u.TIME)
-    mu = _option_value("--heading", heading, u.ANGLE)
-    amp = _option_value("--amplitude", amplitude, u.LENGTH)
-    h = math.inf if depth is None else _option_value("--depth", depth, u.LENGTH)
-    for option, value, text in (("--speed", v, speed), ("--period", t, period),
-                                ("--depth", h, depth)):
-        if not value > 0.0:
-            print(f"<command line>: {option}: {text!r} is out of range (allowed > 0)",
-                  file=sys.stderr)
-            raise typer.Exit(2)
-    if amp < 0.0:
-        print(f"<command line>: --amplitude: {amplitude!r} is out of range (allowed >= 0 m)",
-              file=sys.stderr)
-        raise typer.Exit(2)
+    v = _option_range("--speed", _option_value("--speed", speed, u.SPEED), speed,
+                      lo=(0.0, "0 kn"), lo_open=True)
+    t = _option_range("--period", _option_value("--period", period, u.TIME), period,
+                      lo=(0.1, "0.1 s"), hi=(1000.0, "1000 s"))
+    mu = _option_range("--heading", _option_value("--heading", heading, u.ANGLE), heading,
+                       lo=(-2.0 * math.pi, "-360 deg"), hi=(2.0 * math.pi, "360 deg"))
+    amp = _option_range("--amplitude", _option_value("--amplitude", amplitude, u.LENGTH),
+                        amplitude, lo=(0.0, "0 m"), hi=(100.0, "100 m"))
+    h = math.inf if depth is None else _option_range(
+        "--depth", _option_value("--depth", depth, u.LENGTH), depth, lo=(0.0, "0 m"),
+        lo_open=True)
+    if plot is not None:
+        _check_plot_path(plot)
     res = seakeeping_figures(v, t, mu, amp, h)
+    _finite_result(res, "seakeeping")
     if plot is not None:
         plot_domains(v, mu, plot, omega=res["omega_rad_s"])
     if as_json:
@@ -572,7 +645,7 @@ def seakeeping(speed: str = typer.Option(..., help="boat speed, e.g. 30kn"),
             ("gamma = |omega_e| V_b / g [-]", res["gamma"]),
             ("omega_lim (gamma = 1/4) [rad/s]", res["omega_lim_rad_s"])]
     for name, value in rows:
-        table.add_row(escape(name), f"{value:.4g}")
+        table.add_row(escape(name), "-" if value is None else f"{value:.4g}")
     for i, (k, cg) in enumerate(zip(res["k_rad_m"], res["group_velocity_m_s"])):
         table.add_row(escape(f"radiated k{i + 1} [rad/m], c_g [m/s]"), f"{k:.4g}, {cg:.4g}")
     dom = ", ".join(f"{lo:.3f}..{'inf' if hi is None else f'{hi:.3f}'}"

@@ -61,7 +61,8 @@ def seakeeping(speed, period, heading, amplitude, depth=math.inf, g=9.81):
     """The figures of the module doc as a dict (JSON keys of ``dvpp seakeeping --json``).
 
     ``speed`` V_b [m/s] > 0, ``period`` T [s] > 0, ``heading`` mu [rad] (0 following, pi head
-    seas), ``amplitude`` zeta_0 [m], ``depth`` [m] (inf: deep water).
+    seas), ``amplitude`` zeta_0 [m], ``depth`` [m] (inf: deep water). ``encounter_period_s``
+    is None where omega_e = 0 (the boat rides with the wave: no finite period).
     """
     if not speed > 0.0:
         raise ValueError("speed must be > 0")
@@ -91,7 +92,7 @@ def seakeeping(speed, period, heading, amplitude, depth=math.inf, g=9.81):
         "wavelength_m": 2.0 * math.pi / k,
         "phase_speed_m_s": omega / k,
         "omega_e_rad_s": omega_e,
-        "encounter_period_s": math.inf if abs_we == 0.0 else 2.0 * math.pi / abs_we,
+        "encounter_period_s": None if abs_we == 0.0 else 2.0 * math.pi / abs_we,
         "delta": amplitude * abs_we / speed,
         "gamma": gamma,
         "omega_lim_rad_s": g / (4.0 * speed),
