@@ -219,7 +219,12 @@ def _simulate_report(result, s, paths):
         console.print("convergence time: none (the run was stopped by an event)")
     else:
         conv = s["convergence_time_s"]
-        console.print("convergence time: " + (f"{conv:.1f} s" if conv is not None else
+        t = result.dataset["time"].values
+        every = float(t[1] - t[0]) if len(t) > 1 else math.inf
+        coarse = (f" (coarse: measured on the record, every {every:g} s, more than a tenth of "
+                  f"it; record more often, simulation.record_every)"
+                  if conv is not None and every > 0.1 * conv else "")
+        console.print("convergence time: " + (f"{conv:.1f} s{coarse}" if conv is not None else
                                               "none (the monitored states did not settle "
                                               "within their band before the end of the run)"))
         by_state = s["convergence_time_by_state_s"]
@@ -261,6 +266,12 @@ def simulate(boat: Path,
     except (ConfigError, OutputPathError) as exc:
         _config_fail(exc)
     for line in boat_cfg.warnings:  # also listed in summary.json "warnings"
+        print(f"warning: {line}", file=sys.stderr)
+    from dvpp.config.checks import Report, check_simulation
+
+    rep = Report()  # a long run or a coarse record: said before it starts
+    check_simulation(scenario_cfg.simulation, rep)
+    for line in rep.warning_lines(str(scenario) if scenario else "<default scenario>"):
         print(f"warning: {line}", file=sys.stderr)
     with oset:  # an exception or an interruption before the commit deletes the temp dir
         try:

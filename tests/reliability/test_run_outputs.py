@@ -125,12 +125,21 @@ def test_stop_before_the_first_chunk_keeps_the_initial_state(tmp_path):
     assert assert_complete_set(tmp_path / "out")["simulated_time_s"] == 0.0
 
 
-def test_too_long_a_run_is_refused_at_once(tmp_path):
-    """duration 1e7 s recorded every 0.05 s: about 2e8 rows x 150 columns x 8 B = 240 GB."""
-    scenario = demo_scenario(tmp_path / "long.yaml", duration="1e7 s")
+def test_too_long_a_run_is_refused_at_once(tmp_path, monkeypatch):
+    """duration 24 h recorded every 0.01 s: about 8.6e6 rows x 150 columns x 8 B = 10 GB, times
+    PEAK_FACTOR. (Was 1e7 s every 0.05 s; since issue 23 a time beyond 24 h is refused as a
+    mistake by the quantity parser, before the memory check.)"""
+    import dvpp.simulation.simulate as sim_module
+
+    # at most 64 GiB available, so that a machine with more memory refuses it too
+    real = sim_module.available_memory
+    monkeypatch.setattr(sim_module, "available_memory",
+                        lambda: min(real() or 2**36, 2**36))
+    scenario = demo_scenario(tmp_path / "long.yaml", duration="24 h", record_every="0.01 s")
     res = _invoke("simulate", BOAT, "--scenario", scenario, "--out", tmp_path / "out")
     assert res.exit_code == 2, res.stdout + res.stderr
-    lines = [ln for ln in res.stderr.splitlines() if ln.strip()]
+    lines = [ln for ln in res.stderr.splitlines() if ln.strip()
+             and not ln.startswith("warning: ")]  # the long-run warning (dt) comes first
     assert len(lines) == 1 and "Traceback" not in res.stderr
     assert lines[0].startswith(f"{scenario}: simulation.duration: ")
     assert "GiB" in lines[0] and "record_every" in lines[0]

@@ -32,6 +32,14 @@ from .scenario_schema import (
 )
 from .tables import read_offsets, read_sail_coefficients
 
+#: time steps of a run (duration / dt) above which it is refused: at the measured 10-30 us per
+#: RK4 step of the example boats, hours of computing (dt 1e-6 s over 300 s: 3e8 steps)
+MAX_STEPS = 50_000_000
+#: steps above which the run is flagged as long (a minute or more of computing)
+LONG_RUN_STEPS = 5_000_000
+#: records of a run below which its convergence time is flagged as coarse (it is measured on
+#: the record, to within record_every)
+MIN_RECORDS = 20
 MIN_TOTAL_MASS = 100.0  # kg
 MAX_TOTAL_MASS = 100_000.0  # kg
 
@@ -306,6 +314,24 @@ def check_simulation(sim: SimulationConfig, rep: Report, path: str = "simulation
                                           f"(allowed >= dt)")
     if sim.duration < sim.dt:
         rep.error(f"{path}.duration", f"{sim.duration:g} s is shorter than dt = {sim.dt:g} s")
+    steps = sim.duration / sim.dt
+    if steps > MAX_STEPS:
+        rep.error(f"{path}.dt", f"{sim.dt:g} s over {sim.duration:g} s is {steps:.3g} time "
+                                f"steps (allowed at most {MAX_STEPS:.3g}: hours of computing); "
+                                f"use a longer step or a shorter run")
+    elif steps > LONG_RUN_STEPS:
+        rep.warn(f"{path}.dt", f"{sim.dt:g} s over {sim.duration:g} s is {steps:.3g} time steps "
+                               f"(more than {LONG_RUN_STEPS:.3g}): a run of minutes or more")
+    records = sim.duration / sim.record_every
+    if sim.record_every > sim.duration >= sim.dt:
+        rep.error(f"{path}.record_every", f"{sim.record_every:g} s is longer than the run "
+                                          f"({sim.duration:g} s): nothing would be recorded "
+                                          f"after the start (allowed <= duration)")
+    elif records < MIN_RECORDS:
+        rep.warn(f"{path}.record_every", f"{sim.record_every:g} s gives only {records:.0f} "
+                                         f"records over {sim.duration:g} s (fewer than "
+                                         f"{MIN_RECORDS}): the convergence time is measured "
+                                         f"on the record, to within {sim.record_every:g} s")
     if sim.start == "state" and sim.initial_state is None:
         rep.error(f"{path}.initial_state", "missing (required when start is 'state')")
     if sim.start != "state" and sim.initial_state is not None:

@@ -69,8 +69,11 @@ def output_size(built):
 
 
 #: peak memory of a run and its outputs / size of the record arrays: the arrays themselves,
-#: the Dataset's derived series and diagnostic copies, and the CSV table built from them
-PEAK_FACTOR = 3.0
+#: the Dataset's derived series and diagnostic copies, and the CSV table built from them.
+#: Measured with tracemalloc (tests/reliability/test_hostile_resources.py): 8.3 for the demo
+#: boat at 6 000 and 15 000 rows (simulate, whose Dataset assembly is the peak; writing the
+#: outputs stays below it); 9 leaves a margin. The former 3.0 reserved about a third of it.
+PEAK_FACTOR = 9.0
 
 
 def available_memory():
