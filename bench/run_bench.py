@@ -56,6 +56,8 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
                       the YAML limits and the physics checks; issue 23 bounds it at +10 %)
   cli_*_other_s       the same two figures of another source tree (--other-src, e.g. the main
                       checkout's src), measured interleaved with this tree's
+  first_output_wall_s time to the first byte `dvpp equilibrium` writes to a terminal (a pty; the
+                      status line shown while it loads), and first_output_total_s its whole run
 Shared machines are noisy: compare ratios measured in one run.
 """
 
@@ -466,6 +468,35 @@ def _cli_wall(args, src, repeat):
     return statistics.median(walls)
 
 
+def _first_output(args):
+    """(seconds to the first byte on a pseudo-terminal, seconds to the end) of dvpp ARGS."""
+    import pty
+    import select
+
+    master, slave = pty.openpty()
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
+    t0 = time.perf_counter()
+    proc = subprocess.Popen([sys.executable, "-m", "dvpp", *args], stdin=slave, stdout=slave,
+                            stderr=slave, env=env, cwd=ROOT, close_fds=True)
+    os.close(slave)
+    first = None
+    while True:
+        ready, _, _ = select.select([master], [], [], 0.02)
+        if ready:
+            try:
+                chunk = os.read(master, 65536)
+            except OSError:  # the child closed the terminal
+                break
+            if not chunk:
+                break
+            first = time.perf_counter() - t0 if first is None else first
+        elif proc.poll() is not None:
+            break
+    proc.wait()
+    os.close(master)
+    return first, time.perf_counter() - t0
+
+
 def cli_figures(repeat, other_src=None):
     """``cli_help_wall_s`` and ``check_wall_s`` (and those of ``other_src``, interleaved)."""
     trees = [("", ROOT / "src")] + ([("_other", Path(other_src))] if other_src else [])
@@ -476,6 +507,10 @@ def cli_figures(repeat, other_src=None):
                                ("check_wall_s", ["check", str(BOAT)])):
                 key = name[:-2] + suffix + "_s" if suffix else name
                 out.setdefault(key, []).append(_cli_wall(args, src, max(1, repeat // 3)))
+    runs = [_first_output(["equilibrium", str(BOAT), "--tws", "20kn", "--twa", "120deg"])
+            for _ in range(3)]
+    out["first_output_wall_s"] = [r[0] for r in runs]
+    out["first_output_total_s"] = [r[1] for r in runs]
     return {k: statistics.median(v) for k, v in out.items()}
 
 

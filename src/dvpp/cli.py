@@ -42,6 +42,18 @@ def escape(text):
     return rich_escape(text)
 
 
+def _starting(text):
+    """A transient status line on an interactive stderr while a long command imports its
+    libraries and loads its files (issue 18: the first output within a second, before numba,
+    scipy and the boat's tables are ready); nothing when stderr is not a terminal, so that
+    logs and error output stay one line per message."""
+    import contextlib
+
+    if not err_console.is_terminal:
+        return contextlib.nullcontext()
+    return err_console.status(escape(text), spinner="line")
+
+
 def _config_fail(exc):
     for line in exc.lines:
         print(line, file=sys.stderr)  # plain print: one line each, never wrapped
@@ -129,14 +141,16 @@ def _equilibrium_json(eq):
 
 def _solve_cli(boat, tws, twa, tack, adjust, target, branch, initial_guess, sail_set,
                allow_windward):
-    from dvpp.config import ConfigError
-    from dvpp.equilibrium import EquilibriumNotFound
-    from dvpp.run import equilibrium_case
+    with _starting(f"loading dvpp for {boat} ..."):
+        from dvpp.config import ConfigError
+        from dvpp.equilibrium import EquilibriumNotFound
+        from dvpp.run import equilibrium_case
 
     try:
-        return equilibrium_case(boat, tws, twa, tack, adjust, target, branch=branch,
-                                initial_guess=_parse_guess(initial_guess), sail_set=sail_set,
-                                allow_windward=allow_windward)
+        with _starting(f"solving the equilibria of {boat} ..."):
+            return equilibrium_case(boat, tws, twa, tack, adjust, target, branch=branch,
+                                    initial_guess=_parse_guess(initial_guess),
+                                    sail_set=sail_set, allow_windward=allow_windward)
     except ConfigError as exc:
         _config_fail(exc)
     except EquilibriumNotFound as exc:
@@ -251,18 +265,20 @@ def simulate(boat: Path,
     SIGTERM stops the run within a chunk (< 1 s) and writes what was computed, status
     'interrupted', exit code 130 or 143; a second signal exits at once.
     """
-    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+    with _starting(f"loading dvpp and {boat} ..."):
+        from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from dvpp import interrupt
-    from dvpp.config import ConfigError
-    from dvpp.equilibrium import EquilibriumNotFound
-    from dvpp.run import load_case, prepare_outputs, simulate_case, summary, write_outputs
-    from dvpp.simulation.output_set import OutputPathError
+        from dvpp import interrupt
+        from dvpp.config import ConfigError
+        from dvpp.equilibrium import EquilibriumNotFound
+        from dvpp.run import load_case, prepare_outputs, simulate_case, summary, write_outputs
+        from dvpp.simulation.output_set import OutputPathError
 
     handling = interrupt.installed()  # only under main(): library and test calls leave it
     try:
-        boat_cfg, scenario_cfg = load_case(boat, scenario)
-        oset = prepare_outputs(out)
+        with _starting(f"checking {boat} ..."):
+            boat_cfg, scenario_cfg = load_case(boat, scenario)
+            oset = prepare_outputs(out)
     except (ConfigError, OutputPathError) as exc:
         _config_fail(exc)
     for line in boat_cfg.warnings:  # also listed in summary.json "warnings"
@@ -389,9 +405,10 @@ def loads(boat: Path,
           tack: str = typer.Option("port", help="port or starboard"),
           as_json: bool = typer.Option(False, "--json", help="print JSON")):
     """Loads of one appendage of BOAT in a steady state (dvpp.probe.probe_element)."""
-    from dvpp.config import ConfigError, load_boat
-    from dvpp.config import units as u
-    from dvpp.probe import ProbeError, probe_element
+    with _starting(f"loading dvpp and {boat} ..."):
+        from dvpp.config import ConfigError, load_boat
+        from dvpp.config import units as u
+        from dvpp.probe import ProbeError, probe_element
 
     right = (math.pi / 2.0, "90 deg")
     args = dict(speed=_option_range("--speed", _option_value("--speed", speed, u.SPEED), speed,
@@ -408,7 +425,8 @@ def loads(boat: Path,
               file=sys.stderr)
         raise typer.Exit(2)
     try:
-        result = probe_element(load_boat(boat), element, tack=tack, **args)
+        with _starting(f"building {boat} and its tables ..."):
+            result = probe_element(load_boat(boat), element, tack=tack, **args)
     except ConfigError as exc:
         _config_fail(exc)
     except ProbeError as exc:
@@ -469,11 +487,12 @@ def indices(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION, tack: str 
                                                      "e.g. 0.1deg (default 0.25 deg)"),
             as_json: bool = JSON_OPTION):
     """Static stability indices of BOAT at its chosen equilibrium (thesis eq. 74-82)."""
-    from dvpp.config import ConfigError
-    from dvpp.config import units as u
-    from dvpp.equilibrium import EquilibriumNotFound
-    from dvpp.run import indices_case
-    from dvpp.studies.indices import INDEX_UNITS
+    with _starting(f"loading dvpp for {boat} ..."):
+        from dvpp.config import ConfigError
+        from dvpp.config import units as u
+        from dvpp.equilibrium import EquilibriumNotFound
+        from dvpp.run import indices_case
+        from dvpp.studies.indices import INDEX_UNITS
 
     steps = dict(heave_step=None if heave_step is None else
                  _option_value("--heave-step", heave_step, u.LENGTH),
@@ -488,9 +507,11 @@ def indices(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION, tack: str 
             print(f"<command line>: {option}: must be > 0, got {value:g}", file=sys.stderr)
             raise typer.Exit(2)
     try:
-        _, eq, values = indices_case(boat, tws, twa, tack, adjust, target, branch=branch,
-                                     initial_guess=_parse_guess(initial_guess),
-                                     sail_set=sail_set, allow_windward=allow_windward, **steps)
+        with _starting(f"solving the equilibria and indices of {boat} ..."):
+            _, eq, values = indices_case(boat, tws, twa, tack, adjust, target, branch=branch,
+                                         initial_guess=_parse_guess(initial_guess),
+                                         sail_set=sail_set, allow_windward=allow_windward,
+                                         **steps)
     except ConfigError as exc:
         _config_fail(exc)
     except EquilibriumNotFound as exc:
@@ -528,13 +549,14 @@ def study(study_file: Path,
     SIGINT or SIGTERM stops the study between cases (exit 130 or 143); everything committed
     stays in the store (continue with --resume). One process at a time writes OUT.
     """
-    from dvpp import interrupt
-    from dvpp.config import ConfigError
-    from dvpp.interrupt import Interrupted
-    from dvpp.run import run_study
-    from dvpp.simulation.output_set import OutputPathError
-    from dvpp.studies.runner import SchedulerError, rich_progress
-    from dvpp.studies.store import StoreError
+    with _starting(f"loading dvpp for {study_file} ..."):
+        from dvpp import interrupt
+        from dvpp.config import ConfigError
+        from dvpp.interrupt import Interrupted
+        from dvpp.run import run_study
+        from dvpp.simulation.output_set import OutputPathError
+        from dvpp.studies.runner import SchedulerError, rich_progress
+        from dvpp.studies.store import StoreError
 
     def signal_exit_code():
         signum = interrupt.received()
@@ -542,20 +564,25 @@ def study(study_file: Path,
 
     bar, update = rich_progress(err_console)
     started = []
+    status = _starting(f"checking {study_file} and its cases ...")
 
     def callback(done, failed, total):  # the bar starts with the cases: a refusal is one line
         if not started:
+            status.__exit__(None, None, None)  # one live display at a time
             bar.start()
             started.append(True)
         update(done, failed, total)
 
     try:
         try:
+            status.__enter__()
             summary = run_study(study_file, out, workers=workers, scheduler=scheduler,
                                 resume=resume, progress=callback, max_cases=max_cases)
         finally:
             if started:
                 bar.stop()
+            else:
+                status.__exit__(None, None, None)
     except (ConfigError, OutputPathError) as exc:
         _config_fail(exc)
     except (StoreError, SchedulerError) as exc:

@@ -162,10 +162,13 @@ def test_bow_down_pitch_impulse_pitchpoles_at_a_lowered_scenario_limit(ultime32)
 @pytest.fixture(scope="module")
 def nan_run(ultime32):
     """A 1e308 N heave impulse from 1 s: the state overflows to inf / NaN within a step or
-    two (the scenario's own values, nothing patched)."""
-    return _run(ultime32, _scenario([
-        {"type": "impulse", "at": "1 s", "duration": "0.5 s",
-         "force": ["0 N", "0 N", "1e308 N"]}]))
+    two. Since issue 23 such a force is refused in a scenario file (beyond the 1e9 N bound of a
+    force), so the validated impulse gets it afterwards: the model and the core are not
+    patched, the event is still the core's own detection."""
+    scenario = _scenario([{"type": "impulse", "at": "1 s", "duration": "0.5 s",
+                           "force": ["0 N", "0 N", "1e4 N"]}])
+    scenario.perturbations[0].force = (0.0, 0.0, 1e308)
+    return _run(ultime32, scenario)
 
 
 def test_non_finite_state_stops_the_run(nan_run, unperturbed):

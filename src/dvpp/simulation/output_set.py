@@ -17,6 +17,7 @@ appears.
 import ctypes
 import os
 import shutil
+import signal
 import tempfile
 from pathlib import Path
 
@@ -151,9 +152,15 @@ class OutputSet:
         try:
             parent.mkdir(parents=True, exist_ok=True)
             _remove_stale(parent, self.target.name)
-            self.tmp = Path(tempfile.mkdtemp(prefix=f".{self.target.name}.tmp-{os.getpid()}-",
-                                             dir=parent))
-            interrupt.register_temp_dir(self.tmp)
+            # SIGINT / SIGTERM held between the creation and the registration: a signal
+            # there (raised as Interrupted) would otherwise leave an unregistered directory
+            held = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+            try:
+                self.tmp = Path(tempfile.mkdtemp(
+                    prefix=f".{self.target.name}.tmp-{os.getpid()}-", dir=parent))
+                interrupt.register_temp_dir(self.tmp)
+            finally:
+                signal.pthread_sigmask(signal.SIG_SETMASK, held)
             umask = os.umask(0)
             os.umask(umask)
             os.chmod(self.tmp, 0o777 & ~umask)  # mkdtemp's 0700 would become the target's
