@@ -27,7 +27,12 @@ class Literal(str):
     Python itself will not convert to text)."""
 
 
+class Csv(str):
+    """The text of a CSV table written beside the file as bad.csv; the key gets its name."""
+
+
 PLACEHOLDER = "LITERAL-VALUE-HERE"
+OFFSETS_1E300 = Csv("x_m,z_m,half_breadth_m\n0,0,0\n0,1,1e300\n10,0,0\n10,1,1\n")
 
 
 def _nested(depth):
@@ -44,6 +49,8 @@ CASES = [
      "appendages[0].shaft.span"),
     ("root_offset_1e300", "boat", ("appendages", 0, "root", 0), "1e300 m",
      "appendages[0].root[0]"),
+    ("offsets_csv_1e300_m", "boat", ("hulls", 0, "offsets"), OFFSETS_1E300,
+     "bad.csv line 3: half_breadth_m = '1e300' is beyond the physical bounds of a length"),
     ("length_beyond_10_km", "boat", ("hulls", 0, "lwl"), "11 km", "hulls[0].lwl"),
     ("long_quantity", "boat", ("mass", "lightship"), "1" * 200 + " t", "mass.lightship"),
     ("file_name_305_chars", "boat", ("hulls", 0, "offsets"), "d" * 305 + ".csv",
@@ -91,6 +98,9 @@ def write_case(folder, case):
     folder.mkdir(parents=True, exist_ok=True)
     scenario = demo_scenario(folder / "scenario.yaml")
     boat = BOAT
+    if isinstance(value, Csv):
+        (folder / "bad.csv").write_text(str(value))
+        value = "bad.csv"
     if target == "boat":
         (folder / "data").symlink_to(REPO / "boats" / "data")
         boat = folder / "boat.yaml"

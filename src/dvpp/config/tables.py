@@ -25,7 +25,7 @@ import numpy as np
 from dvpp import limits
 
 from .schema import SailCoefficients, Station
-from .units import LENGTH
+from .units import LENGTH, PLAIN_LIMIT
 
 OFFSET_COLUMNS = ("x_m", "z_m", "half_breadth_m")
 SAIL_COLUMNS = ("awa_deg", "cl", "cd")
@@ -95,6 +95,11 @@ def _read_rows(path: Path, columns: tuple[str, ...]) -> tuple[list[tuple[int, di
                 problems.append(f"{name} line {no}: {col} = {cell!r} is beyond the physical "
                                 f"bounds of a length (allowed -{LENGTH.limit} to "
                                 f"{LENGTH.limit}; refused as a mistake)")
+                value = math.nan
+            elif abs(value) > PLAIN_LIMIT:
+                problems.append(f"{name} line {no}: {col} = {cell!r} is beyond the bounds of "
+                                f"a plain number (allowed at most {PLAIN_LIMIT:g} in "
+                                f"magnitude; refused as a mistake)")
                 value = math.nan
             row[col] = value
         if all(math.isfinite(v) for v in row.values()):

@@ -2,9 +2,13 @@
 
 Every dimensional value in a dvpp YAML file is written as a string holding a
 number and a unit, e.g. ``"32 m"``, ``"15 t"``, ``"20 kn"``, ``"120 deg"``,
-``"600 kg m^2"``, ``"1.19e-6 m^2/s"``, ``"2e4 N s/m"``.  The string is parsed
-with one shared :mod:`pint` registry (:data:`ureg`) and converted to SI:
-metres, kilograms, seconds, radians, newtons (and products of these).
+``"600 kg m^2"``, ``"1.19e-6 m^2/s"``, ``"2e4 N s/m"``.  The string must match
+a strict grammar (a decimal number, then unit names with one-digit exponents; no
+arithmetic, at most MAX_QUANTITY_CHARS characters); its unit part alone is parsed
+with one shared :mod:`pint` registry (:data:`ureg`) and the value converted to SI:
+metres, kilograms, seconds, radians, newtons (and products of these). A value
+beyond its kind's physical bound (:attr:`Kind.limit`: 10 km, 200 kn, ...) is
+refused as a mistake (issue 23).
 
 The module exposes
 
@@ -40,7 +44,6 @@ from typing import Annotated, Any
 
 from pydantic import AfterValidator, BeforeValidator, PlainSerializer
 from pydantic_core import PydanticCustomError
-
 
 
 def _import_pint() -> Any:
