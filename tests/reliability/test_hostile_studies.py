@@ -223,3 +223,16 @@ def test_a_signal_during_a_study_exits_128_plus_its_number(monkeypatch, tmp_path
     result = CliRunner().invoke(app, ["study", str(write_study(tmp_path)), "--out",
                                       str(tmp_path / "o")])
     assert result.exit_code == code, result.output
+
+
+def test_sigterm_to_a_study_process_exits_143(tmp_path):
+    """A real process: SIGTERM while the study loads and validates its case (main: 130)."""
+    from reliability_helpers import finish, start_cli
+
+    proc = start_cli("study", write_study(tmp_path), "--out", tmp_path / "o")
+    time.sleep(2.0)
+    proc.send_signal(signal.SIGTERM)
+    code, out, err = finish(proc, timeout=FAST_S)
+    assert code == 143, (code, out, err)
+    assert "Traceback" not in out + err
+    assert len([x for x in err.splitlines() if x.strip()]) == 1, err
