@@ -3,6 +3,12 @@
 
 A thin shell over dvpp.run: configuration errors print one line each and exit with code 2,
 a missing equilibrium exits with code 1, never with a traceback.
+
+Start-up (issue 18): this module imports only typer and rich's console at the top; every
+command imports what it needs (pint and pydantic for the configuration, numba, scipy, xarray
+and dask for the computing ones) inside its function, so that ``dvpp --help`` imports none of
+them and ``dvpp check`` / ``dvpp seakeeping`` neither numba nor scipy
+(tests/unit/test_cli_startup.py).
 """
 
 import json
@@ -13,17 +19,39 @@ from typing import Optional
 
 import typer
 from rich.console import Console
-from rich.markup import escape
-from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
-from rich.table import Table
 
-from dvpp.config import ConfigError, run_check
-from dvpp.equilibrium import KN, EquilibriumNotFound
+from dvpp.limits import DEFAULT_MAX_CASES
 
 app = typer.Typer(add_completion=False, no_args_is_help=True,
                   help="dvpp: dynamic velocity prediction for high-performance sailing yachts.")
 console = Console()
 err_console = Console(stderr=True)
+#: one knot [m/s] (dvpp.equilibrium.KN, without importing the solver)
+KN = 1852.0 / 3600.0
+
+
+def Table(*args, **kwargs):  # noqa: N802 (rich's class, imported when a table is printed)
+    from rich.table import Table as RichTable
+
+    return RichTable(*args, **kwargs)
+
+
+def escape(text):
+    from rich.markup import escape as rich_escape
+
+    return rich_escape(text)
+
+
+def _starting(text):
+    """A transient status line on an interactive stderr while a long command imports its
+    libraries and loads its files (issue 18: the first output within a second, before numba,
+    scipy and the boat's tables are ready); nothing when stderr is not a terminal, so that
+    logs and error output stay one line per message."""
+    import contextlib
+
+    if not err_console.is_terminal:
+        return contextlib.nullcontext()
+    return err_console.status(escape(text), spinner="line")
 
 
 def _config_fail(exc):
@@ -56,11 +84,15 @@ def _equilibrium_table(summary, title):
 @app.command()
 def check(boat: Path, scenario: Optional[Path] = typer.Argument(None)):
     """Validate a boat file (and a scenario file) without running anything."""
+    from dvpp.config import run_check
+
     raise typer.Exit(run_check(boat, scenario))
 
 
 def _parse_guess(text):
     """``--initial-guess`` 'speed=35kn,heel=10deg,trim=0.5deg,ride_height=1m' -> mapping."""
+    from dvpp.config import ConfigError
+
     if not text:
         return None
     keys = {"speed": "boat_speed", "boat_speed": "boat_speed", "heel": "heel", "trim": "trim",
@@ -109,12 +141,16 @@ def _equilibrium_json(eq):
 
 def _solve_cli(boat, tws, twa, tack, adjust, target, branch, initial_guess, sail_set,
                allow_windward):
-    from dvpp.run import equilibrium_case
+    with _starting(f"loading dvpp for {boat} ..."):
+        from dvpp.config import ConfigError
+        from dvpp.equilibrium import EquilibriumNotFound
+        from dvpp.run import equilibrium_case
 
     try:
-        return equilibrium_case(boat, tws, twa, tack, adjust, target, branch=branch,
-                                initial_guess=_parse_guess(initial_guess), sail_set=sail_set,
-                                allow_windward=allow_windward)
+        with _starting(f"solving the equilibria of {boat} ..."):
+            return equilibrium_case(boat, tws, twa, tack, adjust, target, branch=branch,
+                                    initial_guess=_parse_guess(initial_guess),
+                                    sail_set=sail_set, allow_windward=allow_windward)
     except ConfigError as exc:
         _config_fail(exc)
     except EquilibriumNotFound as exc:
@@ -197,7 +233,12 @@ def _simulate_report(result, s, paths):
         console.print("convergence time: none (the run was stopped by an event)")
     else:
         conv = s["convergence_time_s"]
-        console.print("convergence time: " + (f"{conv:.1f} s" if conv is not None else
+        t = result.dataset["time"].values
+        every = float(t[1] - t[0]) if len(t) > 1 else math.inf
+        coarse = (f" (coarse: measured on the record, every {every:g} s, more than a tenth of "
+                  f"it; record more often, simulation.record_every)"
+                  if conv is not None and every > 0.1 * conv else "")
+        console.print("convergence time: " + (f"{conv:.1f} s{coarse}" if conv is not None else
                                               "none (the monitored states did not settle "
                                               "within their band before the end of the run)"))
         by_state = s["convergence_time_by_state_s"]
@@ -224,17 +265,29 @@ def simulate(boat: Path,
     SIGTERM stops the run within a chunk (< 1 s) and writes what was computed, status
     'interrupted', exit code 130 or 143; a second signal exits at once.
     """
-    from dvpp import interrupt
-    from dvpp.run import load_case, prepare_outputs, simulate_case, summary, write_outputs
-    from dvpp.simulation.output_set import OutputPathError
+    with _starting(f"loading dvpp and {boat} ..."):
+        from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+        from dvpp import interrupt
+        from dvpp.config import ConfigError
+        from dvpp.equilibrium import EquilibriumNotFound
+        from dvpp.run import load_case, prepare_outputs, simulate_case, summary, write_outputs
+        from dvpp.simulation.output_set import OutputPathError
 
     handling = interrupt.installed()  # only under main(): library and test calls leave it
     try:
-        boat_cfg, scenario_cfg = load_case(boat, scenario)
-        oset = prepare_outputs(out)
+        with _starting(f"checking {boat} ..."):
+            boat_cfg, scenario_cfg = load_case(boat, scenario)
+            oset = prepare_outputs(out)
     except (ConfigError, OutputPathError) as exc:
         _config_fail(exc)
     for line in boat_cfg.warnings:  # also listed in summary.json "warnings"
+        print(f"warning: {line}", file=sys.stderr)
+    from dvpp.config.checks import Report, check_simulation
+
+    rep = Report()  # a long run or a coarse record: said before it starts
+    check_simulation(scenario_cfg.simulation, rep)
+    for line in rep.warning_lines(str(scenario) if scenario else "<default scenario>"):
         print(f"warning: {line}", file=sys.stderr)
     with oset:  # an exception or an interruption before the commit deletes the temp dir
         try:
@@ -289,6 +342,52 @@ def _option_value(option, text, kind):
         raise typer.Exit(2) from None
 
 
+def _option_range(option, value, text, lo=None, hi=None, unit="", lo_open=False):
+    """Exit 2 with one line unless ``lo`` (<, or <= with ``lo_open``) ``value`` <= ``hi``
+    (SI values; ``unit`` and the bounds as shown, e.g. ``lo=(0.1, '0.1 s')``)."""
+    low_ok = lo is None or (value > lo[0] if lo_open else value >= lo[0])
+    if low_ok and (hi is None or value <= hi[0]):
+        return value
+    parts = []
+    if lo is not None:
+        parts.append(f"{'>' if lo_open else '>='} {lo[1]}")
+    if hi is not None:
+        parts.append(f"<= {hi[1]}")
+    print(f"<command line>: {option}: {text!r} is out of range (allowed {' and '.join(parts)})",
+          file=sys.stderr)
+    raise typer.Exit(2)
+
+
+def _non_finite(obj, path=""):
+    """Key path of the first NaN or infinity in a JSON-like result, or None."""
+    if isinstance(obj, dict):
+        items = obj.items()
+    elif isinstance(obj, (list, tuple)):
+        items = ((f"[{i}]", v) for i, v in enumerate(obj))
+    else:
+        try:
+            return None if obj is None or isinstance(obj, (str, bool)) or \
+                math.isfinite(obj) else path
+        except TypeError:
+            return None
+    for key, value in items:
+        sub = f"{path}{key}" if str(key).startswith("[") else (f"{path}.{key}" if path else key)
+        found = _non_finite(value, sub)
+        if found is not None:
+            return found
+    return None
+
+
+def _finite_result(result, command):
+    """Exit 2 with one line if ``result`` (JSON-like) holds a NaN or an infinity: such a
+    number is never printed as a result (issue 23)."""
+    where = _non_finite(result)
+    if where is not None:
+        print(f"<command line>: {command}: these options give a non-finite {where}; no result "
+              f"is printed (check the options against their ranges)", file=sys.stderr)
+        raise typer.Exit(2)
+
+
 def _vector_rows(table, name, unit, values):
     table.add_row(name, unit, *(f"{v:.4g}" for v in values))
 
@@ -306,28 +405,34 @@ def loads(boat: Path,
           tack: str = typer.Option("port", help="port or starboard"),
           as_json: bool = typer.Option(False, "--json", help="print JSON")):
     """Loads of one appendage of BOAT in a steady state (dvpp.probe.probe_element)."""
-    from dvpp.config import load_boat
-    from dvpp.config import units as u
-    from dvpp.probe import ProbeError, probe_element
+    with _starting(f"loading dvpp and {boat} ..."):
+        from dvpp.config import ConfigError, load_boat
+        from dvpp.config import units as u
+        from dvpp.probe import ProbeError, probe_element
 
-    args = dict(speed=_option_value("--speed", speed, u.SPEED),
-                aoa=_option_value("--aoa", aoa, u.ANGLE),
-                leeway=_option_value("--leeway", leeway, u.ANGLE),
-                heel=_option_value("--heel", heel, u.ANGLE),
-                trim=_option_value("--trim", trim, u.ANGLE),
-                ride_height=(None if ride_height is None else
-                             _option_value("--ride-height", ride_height, u.LENGTH)))
+    right = (math.pi / 2.0, "90 deg")
+    args = dict(speed=_option_range("--speed", _option_value("--speed", speed, u.SPEED), speed,
+                                    lo=(0.0, "0 kn"), lo_open=True),
+                ride_height=(None if ride_height is None else _option_range(
+                    "--ride-height", _option_value("--ride-height", ride_height, u.LENGTH),
+                    ride_height, lo=(-100.0, "-100 m"), hi=(100.0, "100 m"))))
+    for name, text in (("aoa", aoa), ("leeway", leeway), ("heel", heel), ("trim", trim)):
+        option = f"--{name.replace('_', '-')}"
+        args[name] = _option_range(option, _option_value(option, text, u.ANGLE), text,
+                                   lo=(-right[0], "-90 deg"), hi=right)
     if tack not in ("port", "starboard"):
         print(f"<command line>: --tack: expected 'port' or 'starboard', got {tack!r}",
               file=sys.stderr)
         raise typer.Exit(2)
     try:
-        result = probe_element(load_boat(boat), element, tack=tack, **args)
+        with _starting(f"building {boat} and its tables ..."):
+            result = probe_element(load_boat(boat), element, tack=tack, **args)
     except ConfigError as exc:
         _config_fail(exc)
     except ProbeError as exc:
         print(f"<command line>: {exc}", file=sys.stderr)
         raise typer.Exit(2) from None
+    _finite_result(result.to_dict(), "loads")
     if as_json:
         print(json.dumps(result.to_dict(), indent=2))
         return
@@ -382,9 +487,12 @@ def indices(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION, tack: str 
                                                      "e.g. 0.1deg (default 0.25 deg)"),
             as_json: bool = JSON_OPTION):
     """Static stability indices of BOAT at its chosen equilibrium (thesis eq. 74-82)."""
-    from dvpp.config import units as u
-    from dvpp.run import indices_case
-    from dvpp.studies.indices import INDEX_UNITS
+    with _starting(f"loading dvpp for {boat} ..."):
+        from dvpp.config import ConfigError
+        from dvpp.config import units as u
+        from dvpp.equilibrium import EquilibriumNotFound
+        from dvpp.run import indices_case
+        from dvpp.studies.indices import INDEX_UNITS
 
     steps = dict(heave_step=None if heave_step is None else
                  _option_value("--heave-step", heave_step, u.LENGTH),
@@ -399,9 +507,11 @@ def indices(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION, tack: str 
             print(f"<command line>: {option}: must be > 0, got {value:g}", file=sys.stderr)
             raise typer.Exit(2)
     try:
-        _, eq, values = indices_case(boat, tws, twa, tack, adjust, target, branch=branch,
-                                     initial_guess=_parse_guess(initial_guess),
-                                     sail_set=sail_set, allow_windward=allow_windward, **steps)
+        with _starting(f"solving the equilibria and indices of {boat} ..."):
+            _, eq, values = indices_case(boat, tws, twa, tack, adjust, target, branch=branch,
+                                         initial_guess=_parse_guess(initial_guess),
+                                         sail_set=sail_set, allow_windward=allow_windward,
+                                         **steps)
     except ConfigError as exc:
         _config_fail(exc)
     except EquilibriumNotFound as exc:
@@ -427,34 +537,65 @@ def indices(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION, tack: str 
 @app.command()
 def study(study_file: Path,
           out: Path = typer.Option(..., help="output directory (study.sqlite, study.nc, study.csv, PNGs)"),
-          workers: int = typer.Option(2, min=1, help="worker processes of the local dask cluster"),
+          workers: int = typer.Option(2, min=1, max=256,
+                                      help="worker processes of the local dask cluster"),
           scheduler: Optional[str] = typer.Option(None, help="address of an existing dask "
                                                   "scheduler (e.g. tcp://host:8786) instead"),
-          resume: bool = typer.Option(False, "--resume", help="skip the cases already done in OUT")):
-    """Run the cases of STUDY_FILE (boat, scenario, perturbations, sweep) into OUT."""
-    from dvpp.interrupt import Interrupted
-    from dvpp.run import run_study
-    from dvpp.simulation.output_set import OutputPathError
-    from dvpp.studies.runner import rich_progress
-    from dvpp.studies.store import StoreMismatch
+          resume: bool = typer.Option(False, "--resume", help="skip the cases already done in OUT"),
+          max_cases: int = typer.Option(DEFAULT_MAX_CASES, min=1, max=10**9,
+                                        help="largest sweep run (counted before expansion)")):
+    """Run the cases of STUDY_FILE (boat, scenario, perturbations, sweep) into OUT.
 
-    bar, callback = rich_progress(err_console)
+    SIGINT or SIGTERM stops the study between cases (exit 130 or 143); everything committed
+    stays in the store (continue with --resume). One process at a time writes OUT.
+    """
+    with _starting(f"loading dvpp for {study_file} ..."):
+        from dvpp import interrupt
+        from dvpp.config import ConfigError
+        from dvpp.interrupt import Interrupted
+        from dvpp.run import run_study
+        from dvpp.simulation.output_set import OutputPathError
+        from dvpp.studies.runner import SchedulerError, rich_progress
+        from dvpp.studies.store import StoreError
+
+    def signal_exit_code():
+        signum = interrupt.received()
+        return 130 if signum is None else interrupt.exit_code(signum)
+
+    bar, update = rich_progress(err_console)
+    started = []
+    status = _starting(f"checking {study_file} and its cases ...")
+
+    def callback(done, failed, total):  # the bar starts with the cases: a refusal is one line
+        if not started:
+            status.__exit__(None, None, None)  # one live display at a time
+            bar.start()
+            started.append(True)
+        update(done, failed, total)
+
     try:
-        with bar:
+        try:
+            status.__enter__()
             summary = run_study(study_file, out, workers=workers, scheduler=scheduler,
-                                resume=resume, progress=callback)
+                                resume=resume, progress=callback, max_cases=max_cases)
+        finally:
+            if started:
+                bar.stop()
+            else:
+                status.__exit__(None, None, None)
     except (ConfigError, OutputPathError) as exc:
         _config_fail(exc)
-    except StoreMismatch as exc:
-        print(f"error: {exc}", file=sys.stderr)
+    except (StoreError, SchedulerError) as exc:
+        print(f"error: {exc}" if not str(exc).startswith("<command line>") else str(exc),
+              file=sys.stderr)
         raise typer.Exit(2)
     except OSError as exc:
         print(f"error: cannot connect or write: {exc}", file=sys.stderr)
         raise typer.Exit(1)
-    except (KeyboardInterrupt, Interrupted):
+    except (KeyboardInterrupt, Interrupted) as exc:
         print("interrupted before the cases ran; the store is intact (continue with --resume)",
               file=sys.stderr)
-        raise typer.Exit(130)
+        raise typer.Exit(exc.exit_code if isinstance(exc, Interrupted) else signal_exit_code())
     counts = summary["store_counts"]
     console.print(f"{summary['done']} cases done, {summary['failed']} failed this run "
                   f"({summary['skipped']} already done); store: {counts['done']} done, "
@@ -462,13 +603,37 @@ def study(study_file: Path,
     if summary["interrupted"]:
         console.print("interrupted: the cases in flight were lost; the store is intact "
                       "(continue with --resume)")
-        raise typer.Exit(130)
+        raise typer.Exit(signal_exit_code())
     console.print(f"cases {summary['wall_s']:.1f} s wall on {summary['workers']} workers "
                   f"(cluster start-up {summary['startup_s']:.1f} s)")
     console.print("outputs: " + ", ".join(summary["outputs"]))
 
 
 # --------------------------------------------------------------------------- seakeeping (waves)
+
+def _check_plot_path(plot):
+    """Exit 2 with one line naming --plot unless ``plot`` can receive a new PNG file."""
+    import os
+
+    from dvpp.limits import path_name_problem
+
+    problem = path_name_problem(plot)
+    if problem is None:
+        parent = plot.parent if str(plot.parent) else Path(".")
+        if plot.is_dir():
+            problem = "is a directory (expected a PNG file name such as domains.png)"
+        elif plot.suffix.lower() != ".png":
+            problem = "must end in .png (the plot is a PNG image)"
+        elif not parent.is_dir():
+            problem = f"cannot be written: its folder {str(parent)!r} does not exist"
+        elif not os.access(parent, os.W_OK | os.X_OK):
+            problem = f"cannot be written: its folder {str(parent)!r} is not writable"
+        else:
+            return
+        problem = f"{str(plot)!r} {problem}"
+    print(f"<command line>: --plot: {problem}", file=sys.stderr)
+    raise typer.Exit(2)
+
 
 @app.command()
 def seakeeping(speed: str = typer.Option(..., help="boat speed, e.g. 30kn"),
@@ -486,22 +651,21 @@ def seakeeping(speed: str = typer.Option(..., help="boat speed, e.g. 30kn"),
     from dvpp.environment.seakeeping import plot_domains
     from dvpp.environment.seakeeping import seakeeping as seakeeping_figures
 
-    v = _option_value("--speed", speed, u.SPEED)
-    t = _option_value("--period", period, u.TIME)
-    mu = _option_value("--heading", heading, u.ANGLE)
-    amp = _option_value("--amplitude", amplitude, u.LENGTH)
-    h = math.inf if depth is None else _option_value("--depth", depth, u.LENGTH)
-    for option, value, text in (("--speed", v, speed), ("--period", t, period),
-                                ("--depth", h, depth)):
-        if not value > 0.0:
-            print(f"<command line>: {option}: {text!r} is out of range (allowed > 0)",
-                  file=sys.stderr)
-            raise typer.Exit(2)
-    if amp < 0.0:
-        print(f"<command line>: --amplitude: {amplitude!r} is out of range (allowed >= 0 m)",
-              file=sys.stderr)
-        raise typer.Exit(2)
+    v = _option_range("--speed", _option_value("--speed", speed, u.SPEED), speed,
+                      lo=(0.0, "0 kn"), lo_open=True)
+    t = _option_range("--period", _option_value("--period", period, u.TIME), period,
+                      lo=(0.1, "0.1 s"), hi=(1000.0, "1000 s"))
+    mu = _option_range("--heading", _option_value("--heading", heading, u.ANGLE), heading,
+                       lo=(-2.0 * math.pi, "-360 deg"), hi=(2.0 * math.pi, "360 deg"))
+    amp = _option_range("--amplitude", _option_value("--amplitude", amplitude, u.LENGTH),
+                        amplitude, lo=(0.0, "0 m"), hi=(100.0, "100 m"))
+    h = math.inf if depth is None else _option_range(
+        "--depth", _option_value("--depth", depth, u.LENGTH), depth, lo=(0.0, "0 m"),
+        lo_open=True)
+    if plot is not None:
+        _check_plot_path(plot)
     res = seakeeping_figures(v, t, mu, amp, h)
+    _finite_result(res, "seakeeping")
     if plot is not None:
         plot_domains(v, mu, plot, omega=res["omega_rad_s"])
     if as_json:
@@ -519,7 +683,7 @@ def seakeeping(speed: str = typer.Option(..., help="boat speed, e.g. 30kn"),
             ("gamma = |omega_e| V_b / g [-]", res["gamma"]),
             ("omega_lim (gamma = 1/4) [rad/s]", res["omega_lim_rad_s"])]
     for name, value in rows:
-        table.add_row(escape(name), f"{value:.4g}")
+        table.add_row(escape(name), "-" if value is None else f"{value:.4g}")
     for i, (k, cg) in enumerate(zip(res["k_rad_m"], res["group_velocity_m_s"])):
         table.add_row(escape(f"radiated k{i + 1} [rad/m], c_g [m/s]"), f"{k:.4g}, {cg:.4g}")
     dom = ", ".join(f"{lo:.3f}..{'inf' if hi is None else f'{hi:.3f}'}"

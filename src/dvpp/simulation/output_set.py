@@ -17,10 +17,12 @@ appears.
 import ctypes
 import os
 import shutil
+import signal
 import tempfile
 from pathlib import Path
 
 from dvpp import interrupt
+from dvpp.limits import path_name_problem
 
 #: the files of a simulation's output set (docs/cli.md)
 OUTPUT_NAMES = ("timeseries.nc", "timeseries.csv", "summary.json", "motions.png",
@@ -48,7 +50,12 @@ def check_output_dir(target, option="--out", allowed=OUTPUT_NAMES):
 
     Allowed: a new directory below existing writable directories, an empty directory, or one
     holding only files named in ``allowed`` (an earlier run's outputs) and hidden files.
+    A name too long for the file system is refused first (dvpp.limits).
     """
+    problem = path_name_problem(target)
+    if problem:
+        where = f"<command line>: {option}" if option.startswith("--") else option
+        raise OutputPathError(f"{where}: {problem}")
     path = Path(os.path.abspath(os.path.expanduser(str(target))))
     if path.is_symlink():
         path = Path(os.path.realpath(path))
@@ -145,9 +152,15 @@ class OutputSet:
         try:
             parent.mkdir(parents=True, exist_ok=True)
             _remove_stale(parent, self.target.name)
-            self.tmp = Path(tempfile.mkdtemp(prefix=f".{self.target.name}.tmp-{os.getpid()}-",
-                                             dir=parent))
-            interrupt.register_temp_dir(self.tmp)
+            # SIGINT / SIGTERM held between the creation and the registration: a signal
+            # there (raised as Interrupted) would otherwise leave an unregistered directory
+            held = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+            try:
+                self.tmp = Path(tempfile.mkdtemp(
+                    prefix=f".{self.target.name}.tmp-{os.getpid()}-", dir=parent))
+                interrupt.register_temp_dir(self.tmp)
+            finally:
+                signal.pthread_sigmask(signal.SIG_SETMASK, held)
             umask = os.umask(0)
             os.umask(umask)
             os.chmod(self.tmp, 0o777 & ~umask)  # mkdtemp's 0700 would become the target's
