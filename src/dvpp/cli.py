@@ -547,3 +547,57 @@ def main():
 
 if __name__ == "__main__":
     sys.exit(main())
+
+
+# --- visual interface (issue 22): thin wrappers over dvpp.viz.replay and dvpp.viz.play ------
+
+@app.command()
+def view(result_dir: Path,
+         out: Optional[Path] = typer.Option(None, help="HTML file (default RESULT_DIR.html)"),
+         boat: Optional[Path] = typer.Option(None, help="boat YAML (default: the run's)"),
+         scenario: Optional[Path] = typer.Option(None, help="scenario YAML (default: the run's)"),
+         study: Optional[Path] = typer.Option(None, help="study YAML: run its --case into "
+                                                          "RESULT_DIR first"),
+         case: Optional[str] = typer.Option(None, help="case id of --study (e.g. 0003)"),
+         open_page: bool = typer.Option(False, "--open", help="open the page in a browser")):
+    """Write one self-contained HTML page (works offline) replaying RESULT_DIR in 3D."""
+    from dvpp.visual.view import ViewError, build_view, simulate_study_case
+
+    try:
+        if study is not None or case is not None:
+            if study is None or case is None:
+                raise ViewError("--study and --case go together")
+            simulate_study_case(study, case, result_dir)
+        path = build_view(result_dir, out=out, boat=boat, scenario=scenario)
+    except (ViewError, ConfigError) as exc:
+        for line in getattr(exc, "lines", None) or [str(exc)]:
+            print(f"{result_dir}: {line}", file=sys.stderr)
+        raise typer.Exit(2) from None
+    print(f"wrote {path} ({path.stat().st_size / 1e6:.1f} MB)")
+    if open_page:
+        import webbrowser
+
+        webbrowser.open(path.resolve().as_uri())
+
+
+@app.command()
+def play(boat: Path,
+         scenario: Optional[Path] = typer.Option(None, help="scenario YAML file"),
+         port: int = typer.Option(8050, help="TCP port"),
+         host: str = typer.Option("127.0.0.1", help="address to bind (loopback only unless "
+                                                     "--allow-remote)"),
+         allow_remote: bool = typer.Option(False, "--allow-remote",
+                                           help="allow a non-loopback address (no authentication!)"),
+         speed: float = typer.Option(1.0, help="simulated seconds per wall second"),
+         record_dir: Path = typer.Option(Path("play-records"), help="where recordings go"),
+         open_page: bool = typer.Option(False, "--open", help="open the page in a browser")):
+    """Sail BOAT by hand in the browser: the simulation runs live on this machine."""
+    from dvpp.visual.play import PlayError, serve
+
+    try:
+        serve(boat, scenario, host=host, port=port, allow_remote=allow_remote, speed=speed,
+              record_dir=record_dir, open_page=open_page)
+    except (PlayError, ConfigError) as exc:
+        for line in getattr(exc, "lines", None) or [str(exc)]:
+            print(f"play: {line}", file=sys.stderr)
+        raise typer.Exit(2) from None

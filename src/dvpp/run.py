@@ -8,6 +8,7 @@ Everything the command line does is callable from here::
 import json
 import math
 import shutil
+from pathlib import Path
 
 from pydantic import ValidationError
 
@@ -118,11 +119,22 @@ def simulate_case(boat, scenario, progress=None, should_stop=None, started=None,
     if output_dir is not None:
         check_output_space(built, output_dir)
     try:
-        return built, simulate(built, progress=progress, should_stop=should_stop,
-                               started=started)
+        result = simulate(built, progress=progress, should_stop=should_stop, started=started)
     except RecordTooLarge as exc:
         raise ConfigError([f"{scenario.source or '<scenario>'}: simulation.duration: "
                            f"{exc}"]) from None
+    result.dataset.attrs.update(source_files(boat, scenario))
+    return built, result
+
+
+def source_files(boat, scenario):
+    """{'boat_file', 'scenario_file'}: the absolute paths of the files a run was built from
+    ('' for a scenario not read from a file), recorded in timeseries.nc and summary.json so
+    that ``dvpp view`` finds the boat's geometry and the sea."""
+    def path(cfg):
+        src = getattr(cfg, "source", None)
+        return str(Path(src).resolve()) if src else ""
+    return {"boat_file": path(boat), "scenario_file": path(scenario)}
 
 
 def _rounded(value, digits=6):
@@ -195,7 +207,8 @@ def write_outputs(result, out_dir=None, output_set=None, warnings=(), extra=None
         write_netcdf(ds, oset.path("timeseries.nc"))
         write_csv(ds, oset.path("timeseries.csv"))
         pngs = write_plots(ds, oset.tmp)
-        content = dict(summary(result, warnings), **(extra or {}))
+        sources = {k: ds.attrs[k] for k in ("boat_file", "scenario_file") if k in ds.attrs}
+        content = dict(summary(result, warnings), **sources, **(extra or {}))
         with open(oset.path("summary.json"), "w") as f:
             json.dump(content, f, indent=2, allow_nan=False)
         oset.commit()
