@@ -20,7 +20,12 @@ demo: $(STAMP)
 
 # The demo run first fills the numba cache (src/**/__pycache__) in one process: on a fresh
 # clone both test workers would otherwise compile every kernel at the same time.
+# The browser tests (tests/viewer) drive Debian's chromium: installed here through apt when it
+# is missing and we are root; otherwise they skip with a one-line reason.
 test: $(STAMP)
+	@command -v chromium > /dev/null 2>&1 || { [ "$$(id -u)" = 0 ] && command -v apt-get > /dev/null \
+	  && (apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium) \
+	  > /dev/null 2>&1; } || echo "chromium could not be installed: the browser tests will skip"
 	$(VENV)/bin/ruff check src tests bench boats docs
 	$(VENV)/bin/lint-imports
 	@tmp=$$(mktemp -d) && $(PY) -m dvpp simulate boats/ultime32.yaml \

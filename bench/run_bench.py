@@ -510,6 +510,7 @@ def main():
         **seaway_kernel_figures(args.repeat),
         **bem_figures(),
         **study_figures(),
+        **__import__("bench_viewer").viewer_figures(),  # bench/bench_viewer.py (issue 22)
         "machine": {"python": platform.python_version(), "processor": platform.machine(),
                     "cpus": os.cpu_count()},
     }

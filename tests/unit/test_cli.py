@@ -99,7 +99,8 @@ def test_summary_json_has_the_documented_keys(simulated):
     s = _strict_json((out / "summary.json").read_text())
     assert set(s) == {"equilibrium", "convergence_time_s", "convergence_time_by_state_s",
                       "events", "status", "simulated_time_s", "duration_s", "wall_time_s",
-                      "warnings"}
+                      "warnings", "boat_file", "scenario_file"}
+    assert s["boat_file"] == str(BOAT.resolve())  # absolute: dvpp view finds the geometry
     assert set(s["equilibrium"]) == EQ_KEYS | {"branch", "hulls_in_water", "stable"}
     assert s["equilibrium"]["branch"] in ("displacement", "hybrid", "flying")
     assert isinstance(s["equilibrium"]["stable"], bool)

@@ -72,7 +72,7 @@
     const kind = D.controls[c].split(".").pop();
     let moves = false;
     for (let i = 1; i < n && !moves; i++) moves = ctrl[i * nc + c] !== ctrl[c];
-    if (moves || !kindSeen[kind]) shownCtrl.push(c);
+    if (moves || (!kindSeen[kind] && kind !== "reef" && kind !== "extension")) shownCtrl.push(c);
     kindSeen[kind] = true;
   }
   panels.forEach((p, k) => {
@@ -92,7 +92,7 @@
     if (p.lines) for (const [key, sc, name] of p.lines)
       if (S[key]) add(S[key].map(v => v * sc), name);
     if (p.forces) for (let e = 0; e < ne; e++) {
-      if (["hull", "appendage", "sail"].indexOf(D.element_kinds[e]) < 0) continue;
+      if (["hull", "appendage"].indexOf(D.element_kinds[e]) < 0) continue;
       forceTraces.push([traces.length, e]);
       add(column(force, ne * 3, e * 3 + 2, 1e-3), D.elements[e]);
     }
@@ -127,8 +127,7 @@
     const st = state(i);
     api.frame = i; api.lastState = st;
     slider.value = String(i);
-    const w = n > 1 ? "" : "";
-    readout.textContent = w + `t ${st.t.toFixed(2)} s | speed ${(S.boat_speed[i] * KN).toFixed(2)}` +
+    readout.textContent = `t ${st.t.toFixed(2)} s | speed ${(S.boat_speed[i] * KN).toFixed(2)}` +
       ` kn | heel ${(S.heel[i] * DEG).toFixed(2)} deg | trim ${(S.trim[i] * DEG).toFixed(2)} deg` +
       ` | leeway ${(S.leeway[i] * DEG).toFixed(2)} deg | ride height ${S.ride_height[i].toFixed(3)} m` +
       (S.awa ? ` | AWA ${(S.awa[i] * DEG).toFixed(1)} deg` : "");
@@ -214,7 +213,6 @@
       });
       return draw(0);
     })
-    .then(() => { timing.first_frame_ms = performance.now() - T0; return draw(n > 1 ? 1 : 0); })
     .then(() => {
       timing.ready_ms = performance.now() - T0; api.timing = timing; api.ready = true; });
 })();

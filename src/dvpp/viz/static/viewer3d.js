@@ -233,7 +233,7 @@ class DvppScene {
 }
 
 DvppScene.cameras = {
-  front: {eye: {x: 1.9, y: 0.0, z: 0.25}, up: {x: 0, y: 0, z: 1}, center: {x: 0, y: 0, z: 0}},
+  front: {eye: {x: 1.5, y: 0.0, z: 0.2}, up: {x: 0, y: 0, z: 1}, center: {x: 0, y: 0, z: 0}},
   side: {eye: {x: 0.0, y: -2.0, z: 0.25}, up: {x: 0, y: 0, z: 1}, center: {x: 0, y: 0, z: 0}},
   top: {eye: {x: 0.0, y: 0.0, z: 2.6}, up: {x: 1, y: 0, z: 0}, center: {x: 0, y: 0, z: 0}},
   orbit: {eye: {x: 1.3, y: -1.3, z: 0.8}, up: {x: 0, y: 0, z: 1}, center: {x: 0, y: 0, z: 0}},
