@@ -160,7 +160,9 @@ def page_data(ds, summary, boat, scenario, boat_path=None, scenario_path=None):
         "force_max": {e: float(np.nanmax(fmag[:, i])) if np.isfinite(fmag[:, i]).any() else 0.0
                       for i, e in enumerate(elements)},
         "controls": [str(c) for c in ds["control"].values],
-        "control_value": _b64(sel["control_value"].values),
+        # channels that never move are sent once (most of a run's controls): "control_moving"
+        # lists the others, whose series are in "control_value" (frames x moving)
+        **_controls(sel["control_value"].values),
         "hulls": [str(n) for n in ds["hull"].values] if "hull" in ds.coords else [],
         "appendages": [str(n) for n in ds["appendage"].values] if "appendage" in ds.coords else [],
         "diag": diag,
@@ -168,6 +170,15 @@ def page_data(ds, summary, boat, scenario, boat_path=None, scenario_path=None):
         "scene": scene,
         "sea": sea_components(scenario, boat.environment.gravity),
     }
+
+
+def _controls(values):
+    """Controls of the page: each channel's first value, the moving channels' indices and
+    their series (base64 float32, frames x moving)."""
+    v = np.asarray(values, float)
+    moving = [c for c in range(v.shape[1]) if not np.all(v[:, c] == v[0, c])]
+    return {"control_first": [float(x) for x in v[0]], "control_moving": moving,
+            "control_value": _b64(v[:, moving])}
 
 
 def plotly_js():

@@ -9,7 +9,16 @@
   const t = dvppB64(D.t, "f8"), pose = dvppB64(D.pose, "f8");
   const S = {};
   for (const k in D.series) S[k] = dvppB64(D.series[k]);
-  const force = dvppB64(D.force), ctrl = dvppB64(D.control_value);
+  const force = dvppB64(D.force);
+  // the controls, rebuilt frames x channels from the constant channels and the moving ones
+  const ctrl = new Float32Array(D.n * D.controls.length);
+  {
+    const mv = dvppB64(D.control_value), nm = D.control_moving.length, ncc = D.controls.length;
+    for (let i = 0; i < D.n; i++) {
+      for (let c = 0; c < ncc; c++) ctrl[i * ncc + c] = D.control_first[c];
+      for (let m = 0; m < nm; m++) ctrl[i * ncc + D.control_moving[m]] = mv[i * nm + m];
+    }
+  }
   const diag = {};
   for (const k in D.diag) diag[k] = dvppB64(D.diag[k]);
   const ne = D.elements.length, nc = D.controls.length;
