@@ -100,6 +100,38 @@ def test_replay_page_loads_poses_and_follows_the_slider(short_run, browser_conte
     page.close()
 
 
+def test_force_arrows_and_load_colours(short_run, browser_context, artefacts):
+    """The foil_starboard checkbox shows its force arrow: drawn from the foil, its vector the
+    recorded Rb force turned into the display frame times the page's scale (the run's largest
+    force 12 m long), within 1 mm; the load colouring paints that foil by |F| / max."""
+    out, _ = short_run
+    page, log, _ = _open(browser_context, build_view(out, out=artefacts / "replay_arrows.html"))
+    ds, _ = read_result(out)
+    e = [str(n) for n in ds["element"].values].index("foil_starboard")
+    page.check("input[data-el=foil_starboard]")
+    page.wait_for_timeout(300)
+    arrow = page.evaluate("""() => { const gd = document.getElementById('view3d');
+        const tr = gd.data.find(t => t.name === 'F foil_starboard');
+        return {visible: tr.visible, x: tr.x, y: tr.y, z: tr.z}; }""")
+    assert arrow["visible"] is True
+    f = ds["element_force"].values[0, e]
+    fmax = max(np.nanmax(np.linalg.norm(ds["element_force"].values[:, i], axis=1))
+               for i in range(len(ds["element"])))
+    p0 = page.evaluate("window.dvpp.pose()")
+    m = rotation_matrix(p0["phi"], p0["theta"], p0["psi"] - p0["psi_ref"])
+    want = m @ f * 12.0 / fmax
+    got = [arrow[c][1] - arrow[c][0] for c in "xyz"]
+    np.testing.assert_allclose(got, want, atol=1e-3)
+    page.select_option("#colour", "load")
+    page.wait_for_timeout(500)
+    intensity = page.evaluate("""() => { const gd = document.getElementById('view3d');
+        return gd.data.find(t => t.name === 'foil_starboard').intensity[0]; }""")
+    assert intensity == pytest.approx(2 * min(1.0, np.linalg.norm(f) / fmax) - 1, abs=1e-3)
+    page.screenshot(path=str(artefacts / "replay_arrows.png"))
+    assert log.errors == []
+    page.close()
+
+
 def test_replay_page_plays(short_run, browser_context, artefacts):
     """The play button advances the frames in time at the chosen speed."""
     out, _ = short_run
