@@ -584,6 +584,7 @@ def main():
         **bem_figures(),
         **study_figures(),
         **cli_figures(args.repeat, args.other_src),
+        **__import__("bench_viewer").viewer_figures(),  # bench/bench_viewer.py (issue 22)
         "machine": {"python": platform.python_version(), "processor": platform.machine(),
                     "cpus": os.cpu_count()},
     }
