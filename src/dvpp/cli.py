@@ -725,6 +725,7 @@ def view(result_dir: Path,
          case: Optional[str] = typer.Option(None, help="case id of --study (e.g. 0003)"),
          open_page: bool = typer.Option(False, "--open", help="open the page in a browser")):
     """Write one self-contained HTML page (works offline) replaying RESULT_DIR in 3D."""
+    from dvpp.config import ConfigError
     from dvpp.visual.view import ViewError, build_view, simulate_study_case
 
     try:
@@ -756,6 +757,7 @@ def play(boat: Path,
          record_dir: Path = typer.Option(Path("play-records"), help="where recordings go"),
          open_page: bool = typer.Option(False, "--open", help="open the page in a browser")):
     """Sail BOAT by hand in the browser: the simulation runs live on this machine."""
+    from dvpp.config import ConfigError
     from dvpp.visual.play import PlayError, serve
 
     try:
