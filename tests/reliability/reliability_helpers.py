@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 import xarray as xr
 import yaml
-from conftest import BOX_BOAT, ZERO_SAIL_CSV, box_offsets_csv  # the box boat of tests/conftest.py
+from box_boat import BOX_BOAT, ZERO_SAIL_CSV, box_offsets_csv  # the box boat of the tests
 
 REPO = Path(__file__).resolve().parents[2]
 BOAT = REPO / "boats" / "ultime32.yaml"

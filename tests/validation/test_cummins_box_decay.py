@@ -153,7 +153,7 @@ def _box_as_boat(box_boat, tmp_path):
     at mid-length (the BEM fixture's rotation centre), mass rho L B T; no friction (kinematic
     viscosity 1e-300 m^2/s, as tests/validation/test_undamped.py), no residuary resistance,
     no wind and an inert sail: the radiation is the only damping."""
-    from conftest import box_offsets_csv
+    from box_boat import box_offsets_csv
 
     offsets = tmp_path / "box_10x4x3.csv"
     offsets.write_text(box_offsets_csv(L, B, D, n_stations=2, n_points=2))

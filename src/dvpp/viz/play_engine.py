@@ -90,7 +90,7 @@ class PlayEngine:
         foils = {a.name for a in built.boat.appendages if a.kind == "l_foil"}
         self.i_rake = [i for i, n in enumerate(names)
                        if n.endswith(".rake") and n.split(".")[0] in foils]
-        self.i_sail = [i for i, k in enumerate(built.element_kinds) if k == "sail"]
+        self.i_sail = built.elements.with_role("apparent_wind")
         self.tws0 = float(built.model.wind_par[L.W_TWS])
         self.chi = float(built.model.wind_par[L.W_CHI])
         self.scr = built.scratch()
