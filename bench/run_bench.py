@@ -11,7 +11,9 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
   rk4_step_us         one RK4 step (4 derivative evaluations)
   equilibrium_wall_s  trimming the demo scenario (flat for ride height)
   build_model_s       validating and packing the boat (hydrostatic tables included)
-  compile_cold_s      first simulation in a fresh process with an empty numba cache
+  compile_cold_s      CPU time [s] of the demo path (run_simulation) in a fresh process with
+                      empty numba and table caches (bench/hot_path.py); compile_cold_wall_s
+                      its wall time
   static_indices_ms   every static stability index at the demo trim (dvpp.studies.indices)
   lag_eval_us, radiation_memory_eval_us, planing_eval_us
                       one evaluation of the seaway kernels at the demo boat's sizes: the
@@ -92,7 +94,7 @@ def kernel_figures(built, eq, repeat):
     from numba import njit
 
     from dvpp.core.integrate import rk4_step
-    from dvpp.core.jit import HOT_KERNEL_OPTIONS
+    from dvpp.core.jit import HOT_KERNEL_OPTIONS, runtime_value
     from dvpp.core.loads import state_derivative, total_loads
 
     # the loops are compiled like the integrator (no reference counting), so that the inlined
@@ -102,7 +104,7 @@ def kernel_figures(built, eq, repeat):
     @njit(**loop_options)
     def loop_loads(n, x, u, m, scr):
         for _ in range(n):
-            total_loads(0.0, x, u, m, scr, False, scr.tau)
+            total_loads(0.0, x, u, m, scr, runtime_value(False), scr.tau)
 
     @njit(**loop_options)
     def loop_rhs(n, x, u, m, scr, dx):
@@ -218,7 +220,7 @@ def wave_figures(boat, eq, repeat):
     sea per component and point (kernel_figures at t = 60 s, after the ramp-in)."""
     from numba import njit
 
-    from dvpp.core.jit import HOT_KERNEL_OPTIONS
+    from dvpp.core.jit import HOT_KERNEL_OPTIONS, runtime_value
     from dvpp.core.loads import total_loads
     from dvpp.run import load_case
     from dvpp.simulation.model import build_model, calm_copy
@@ -231,7 +233,7 @@ def wave_figures(boat, eq, repeat):
             scr.strip_probe[:, 0] = np.nan
             scr.fk_probe[:, 0] = np.nan
             scr.plan_probe[:, 0] = np.nan
-            total_loads(t, x, u, m, scr, False, scr.tau)
+            total_loads(t, x, u, m, scr, runtime_value(False), scr.tau)
 
     out = {}
     for key, name, height in (
@@ -281,14 +283,11 @@ def wave_figures(boat, eq, repeat):
 
 
 def cold_compile_seconds():
-    """Wall time of a first simulation in a fresh process with an empty numba cache."""
-    code = ("import time; t = time.perf_counter(); from dvpp.run import run_simulation; "
-            f"run_simulation(r'{BOAT}', r'{SCENARIO}'); print(time.perf_counter() - t)")
-    with tempfile.TemporaryDirectory() as cache:
-        env = dict(os.environ, NUMBA_CACHE_DIR=cache)
-        out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
-                             text=True, check=True)
-    return float(out.stdout.strip().splitlines()[-1])
+    """(CPU seconds, wall seconds) of the demo path (run_simulation) in a fresh process with
+    empty numba and table caches (bench/hot_path.py's cold_start)."""
+    from hot_path import cold_start
+
+    return cold_start()
 
 
 # --- static stability indices (dvpp.studies.indices) ---------------------------------------
@@ -579,7 +578,7 @@ def main():
         **indices_figures(built, eq, args.repeat),
         **output_figures(built, eq, args.repeat),
         **wave_figures(boat, eq, args.repeat),
-        "compile_cold_s": cold_compile_seconds(),
+        **dict(zip(("compile_cold_s", "compile_cold_wall_s"), cold_compile_seconds())),
         **seaway_kernel_figures(args.repeat),
         **bem_figures(),
         **study_figures(),

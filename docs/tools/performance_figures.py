@@ -64,9 +64,10 @@ FIGURES = [
     Figure("loads_eval_us_lifting_line", "us", "the same, every appendage on the lifting line"),
     Figure("rhs_eval_us", "us", "one state derivative (loads + constrained dynamics)"),
     Figure("rk4_step_us", "us", "one RK4 step (four state derivatives)"),
-    Figure("compile_cold_s", "s", "wall time of a first simulation in a fresh process with an "
-           "empty numba cache (the goal is CPU time on an otherwise idle machine)",
+    Figure("compile_cold_s", "s", "CPU time (user + system) of the demo path (run_simulation) "
+           "in a fresh process with empty numba and table caches",
            Goal("<=", 45, "issue 18")),
+    Figure("compile_cold_wall_s", "s", "wall time of that cold demo path"),
     Figure("cli_help_wall_s", "s", "`dvpp --help`, wall time", Goal("<=", 0.5, "issue 18")),
     Figure("build_model_s", "s", "validating and packing the boat, hull and lifting-line "
            "tables included (geometry cache cleared)"),
