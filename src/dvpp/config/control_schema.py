@@ -41,9 +41,6 @@ SENSORS: dict[str, tuple[u.Kind, str]] = {
     "pitch_rate": (_RATE, "pitch"),
     "yaw_rate": (_RATE, "yaw"),
 }
-#: control -> SI unit of its value (rad for angles, 1 for fractions)
-CONTROL_UNITS = {"rake": "rad", "rudder_angle": "rad", "extension": "1", "flat": "1",
-                 "reef": "1"}
 #: a sensor's SI unit as it enters a gain's unit
 _SENSOR_SI = {"m": "m", "rad": "rad", "m/s": "(m/s)", "rad/s": "(rad/s)"}
 
@@ -55,6 +52,27 @@ MAX_GAIN = 1e6
 
 def _err(message: str) -> PydanticCustomError:
     return PydanticCustomError("dvpp_value", "{message}", {"message": message})
+
+
+#: Control name -> (kind, allowed range) of its value; kind None = plain number (the one table
+#: of the controls a scenario may name: control perturbations and control laws)
+CONTROLS: dict[str, tuple[Optional[u.Kind], tuple]] = {
+    "rake": (u.ANGLE, ()), "rudder_angle": (u.ANGLE, ()),
+    "extension": (None, (0.0, True, 1.0, True)), "flat": (None, (0.0, True, 1.0, True)),
+    "reef": (None, (0.0, False, 1.0, True)),
+}
+#: control -> SI unit of its value (rad for angles, 1 for fractions)
+CONTROL_UNITS = {c: ("rad" if kind is not None else "1") for c, (kind, _) in CONTROLS.items()}
+
+
+def check_control_target(value: str) -> str:
+    """``value`` if it is ``"<element>.<control>"`` with a known control, else a one-line
+    error naming the allowed controls."""
+    element, dot, control = value.partition(".")
+    if not dot or not element or control not in CONTROLS:
+        raise _err(f"must be '<element>.<control>' with control one of "
+                   f"{', '.join(repr(c) for c in CONTROLS)}, got {value!r}")
+    return value
 
 
 def _gain_kind(control: str, sensor: str, per_second: bool) -> u.Kind:
@@ -107,11 +125,7 @@ class ControlLawConfig(StrictModel):
     @field_validator("control")
     @classmethod
     def _control(cls, value: str) -> str:
-        element, dot, control = value.partition(".")
-        if not dot or not element or control not in CONTROL_UNITS:
-            raise _err(f"must be '<element>.<control>' with control one of "
-                       f"{', '.join(repr(c) for c in CONTROL_UNITS)}, got {value!r}")
-        return value
+        return check_control_target(value)
 
     @field_validator("reference", mode="before")
     @classmethod

@@ -21,7 +21,7 @@ from pydantic_core import PydanticCustomError
 
 from . import units as u
 from .base import DOFS, ForceVec, MomentVec, Name, StrictModel
-from .control_schema import ControlLawConfig
+from .control_schema import CONTROLS, ControlLawConfig, check_control_target  # noqa: F401
 from .hydrodynamics_schema import HydrodynamicsConfig
 from .waves_schema import WavesConfig
 
@@ -32,12 +32,6 @@ _Twd = u.quantity(u.ANGLE, ge="0 deg", le="360 deg")
 _LimitAngle = u.quantity(u.ANGLE, gt="0 deg", lt="180 deg")
 _PositiveAngle = u.quantity(u.ANGLE, gt="0 deg")
 
-#: Control name -> (kind, allowed range) of its value; kind None = plain number.
-CONTROLS: dict[str, tuple[Optional[u.Kind], tuple]] = {
-    "rake": (u.ANGLE, ()), "rudder_angle": (u.ANGLE, ()),
-    "extension": (None, (0.0, True, 1.0, True)), "flat": (None, (0.0, True, 1.0, True)),
-    "reef": (None, (0.0, False, 1.0, True)),
-}
 
 
 def _err(message: str) -> PydanticCustomError:
@@ -225,11 +219,7 @@ class ControlPerturbation(StrictModel):
     @field_validator("target")
     @classmethod
     def _target(cls, value: str) -> str:
-        element, dot, control = value.partition(".")
-        if not dot or not element or control not in CONTROLS:
-            raise _err(f"must be '<element>.<control>' with control one of "
-                       f"{', '.join(repr(c) for c in CONTROLS)}, got {value!r}")
-        return value
+        return check_control_target(value)
 
     @field_validator("value", mode="before")
     @classmethod
