@@ -3,10 +3,12 @@
 ``total_loads`` sums, in Rb about the CG, gravity, every hull, appendage, sail and windage
 element (hulls and appendages in the sea of ``model.wave``, dvpp.core.waves; None in calm
 water, and then the sea's code is not compiled), the linear damping matrix and the scheduled
-external impulses. It is glue: each element kind's loads are one called kernel
-(dvpp.core.hull.all_hull_loads, dvpp.core.appendage.all_appendage_loads) or an inlined
-per-element body (the sails), and the element kernels take named groups
-(dvpp.core.model.HullData ...) built here. ``state_derivative``
+external impulses. It is an inlined wrapper of the compiled :func:`loads_kernel`, which takes
+the sea and the strip model as arguments (so that numba prunes their code when they are None)
+and runs the hulls' loop inlined (dvpp.core.hull.all_hull_loads), then the called kernels of
+the appendages (dvpp.core.appendage.all_appendage_loads) and the sails
+(dvpp.core.sail.all_sail_loads); the element kernels take named groups
+(dvpp.core.model.HullData ...) built there. ``state_derivative``
 adds the rigid-body dynamics with locked DOFs, the kinematics of eta and the derivatives of the
 internal element states that follow the 12 body states (dvpp.core.internal: the circulation
 lag of the lifting surfaces; dvpp.core.radiation: the hulls' radiation memory) when ``x``
@@ -23,9 +25,11 @@ The loads are a function of (t, x, u) alone. The one state the scratch carries f
 call, the probes of the sea (dvpp.core.waves, "Probes"), only lets an element proved dry skip
 its evaluation; it never changes a load (tested bit for bit against fresh scratch).
 
-All entry points are hot kernels (dvpp.core.jit: no reference counting). ``total_loads`` is one
-compiled function; ``accelerations`` and ``state_derivative`` are inlined into their callers,
-so that the time loop makes one call per derivative (docs/performance.md).
+All entry points are hot kernels (dvpp.core.jit: no reference counting). ``loads_kernel`` is one
+compiled function; ``total_loads``, ``constrained_accelerations`` and ``state_derivative``
+are inlined into their callers, so that the time loop makes one call of the loads per
+derivative. From Python, :func:`loads` and :func:`accelerations` go through the one compiled
+entry point (dvpp.core.entry).
 """
 
 import math
