@@ -10,7 +10,8 @@ Importing this package does not import numba (``import dvpp.core.layout``, a con
 stays cheap for the command line, issue 18): when numba is not imported yet the directory is
 handed to it through ``NUMBA_CACHE_DIR``, which numba reads when it is imported (and which
 the processes started from this one, such as a study's workers, inherit: same sources, same
-directory); when it is, ``numba.config.CACHE_DIR`` is set as before.
+directory); when it is, ``numba.config.CACHE_DIR`` is set as before. The LLVM optimisation
+level is handed over the same way (:data:`LLVM_OPT_LEVEL`).
 """
 
 import hashlib
@@ -34,3 +35,14 @@ if not os.environ.get("NUMBA_CACHE_DIR"):
         sys.modules["numba"].config.CACHE_DIR = _cache_dir()
     else:
         os.environ["NUMBA_CACHE_DIR"] = _cache_dir()
+
+#: LLVM optimisation level of the kernels (numba's NUMBA_OPT, default 3). Level 2 was measured
+#: to compile the cold demo path 16 % faster (62.6 -> 52.4 s of CPU) for the same hot path
+#: (loads 2.61 against 2.53-2.74 us, the demo 0.360 against 0.365 s; bench/hot_path.py,
+#: 2026-12-22). An explicit NUMBA_OPT is respected.
+LLVM_OPT_LEVEL = 2
+if not os.environ.get("NUMBA_OPT"):
+    if "numba" in sys.modules:
+        sys.modules["numba"].config.OPT = LLVM_OPT_LEVEL
+    else:
+        os.environ["NUMBA_OPT"] = str(LLVM_OPT_LEVEL)
