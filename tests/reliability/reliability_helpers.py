@@ -118,3 +118,15 @@ def assert_complete_set(out, variables=None):
     with open(out / "timeseries.csv") as f:
         assert sum(1 for _ in f) == n + 1
     return s
+
+
+def key_paths(node, prefix=()):
+    """Every key path of a YAML-like structure (mappings and list items), leaves and branches,
+    the empty path first."""
+    yield prefix
+    if isinstance(node, dict):
+        for k, v in node.items():
+            yield from key_paths(v, prefix + (k,))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            yield from key_paths(v, prefix + (i,))

@@ -22,6 +22,7 @@ from typer.testing import CliRunner
 
 from dvpp.cli import app
 from dvpp.config import units as u
+from reliability_helpers import key_paths
 
 runner = CliRunner()
 KINDS = [u.LENGTH, u.MASS, u.SPEED, u.ANGLE, u.TIME, u.AREA, u.DENSITY, u.FORCE, u.MOMENT,
@@ -69,17 +70,7 @@ def test_a_number_and_a_unit_give_pints_conversion_of_that_number(number, unit, 
     assert value == expected or math.isclose(value, expected, rel_tol=1e-12), (text, value)
 
 
-def _paths(node, prefix=()):
-    yield prefix
-    if isinstance(node, dict):
-        for k, v in node.items():
-            yield from _paths(v, prefix + (k,))
-    elif isinstance(node, list):
-        for i, v in enumerate(node):
-            yield from _paths(v, prefix + (i,))
-
-
-PATHS = [p for p in _paths(BOAT_DATA) if p]
+PATHS = [p for p in key_paths(BOAT_DATA) if p]
 leaves = st.one_of(
     st.integers(-10**30, 10**30), st.floats(), st.booleans(), st.none(),
     st.text(max_size=40), st.sampled_from(["9**9**9 t", "10**400 m", "1e300 m", "1e6 deg",

@@ -14,7 +14,7 @@ import copy
 import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from reliability_helpers import BOAT, DEMO
+from reliability_helpers import BOAT, DEMO, key_paths
 from typer.testing import CliRunner
 
 from dvpp.cli import app
@@ -28,18 +28,7 @@ BASE = yaml.safe_load(DEMO.read_text())
 UNITS = ["s", "m", "kn", "deg", "rad", "m/s", "t", "kg", "N", "", "%", "furlong", "deg/s"]
 
 
-def _paths(node, prefix=()):
-    """Every key path of the scenario (mappings and list items), leaves and branches."""
-    yield prefix
-    if isinstance(node, dict):
-        for k, v in node.items():
-            yield from _paths(v, prefix + (k,))
-    elif isinstance(node, list):
-        for i, v in enumerate(node):
-            yield from _paths(v, prefix + (i,))
-
-
-PATHS = [p for p in _paths(BASE) if p]
+PATHS = [p for p in key_paths(BASE) if p]
 numbers = st.one_of(st.floats(allow_nan=True, allow_infinity=True),
                     st.integers(-10**12, 10**12),
                     st.sampled_from([0, -1, 1e-300, 1e300, 1e7, 1e12, 0.001]))
