@@ -27,7 +27,7 @@ from pydantic_core import PydanticCustomError
 from . import units as u
 from .base import Name, StrictModel
 
-_RATE = u.Kind("an angular rate", "rad/s", ("2 deg/s",))
+_RATE = u.Kind("an angular rate", "rad/s", ("2 deg/s",), limit="3600 deg/s")
 #: sensor -> (kind of the measured quantity, the DOF it measures); the state each one reads is
 #: dvpp.elements.controllers.SENSOR_STATE
 SENSORS: dict[str, tuple[u.Kind, str]] = {

@@ -11,7 +11,8 @@ linearisation holds the lag states at their equilibrium values (docs/models.md Â
 import numpy as np
 
 from dvpp.core import layout as L
-from dvpp.core.loads import evaluate_controls, loads
+from dvpp.core.controllers import control_vector
+from dvpp.core.loads import loads
 from dvpp.core.model import make_scratch, n_internal, n_states
 from dvpp.core.unsteady_lift import N_LAG_STATES
 
@@ -23,7 +24,9 @@ def with_internal_states(model, x_body, t=0.0):
     if n_internal(model) == 0:
         return x_body.copy()
     scr = make_scratch(model)
-    evaluate_controls(t, model.ctrl_t, model.ctrl_v, model.ctrl_n, scr.ctrl)
+    # the controls the run starts with: the schedule and the control laws at this state
+    control_vector(t, x_body, model.ctrl_t, model.ctrl_v, model.ctrl_n, model.ctrl_law,
+                   scr.ctrl)
     loads(t, x_body, scr.ctrl, model, scr, False, scr.tau)
     x = np.zeros(n_states(model))
     x[:L.N_STATE] = x_body
