@@ -42,7 +42,8 @@ if not os.environ.get("NUMBA_CACHE_DIR"):
 #: 2026-12-22). An explicit NUMBA_OPT is respected.
 LLVM_OPT_LEVEL = 2
 if not os.environ.get("NUMBA_OPT"):
-    if "numba" in sys.modules:
-        sys.modules["numba"].config.OPT = LLVM_OPT_LEVEL
+    if "numba" in sys.modules:  # numba read its environment already: its own parsed type
+        from numba.core import config as _numba_config
+        _numba_config.OPT = _numba_config._process_opt_level(str(LLVM_OPT_LEVEL))
     else:
         os.environ["NUMBA_OPT"] = str(LLVM_OPT_LEVEL)
