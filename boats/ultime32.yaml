@@ -181,3 +181,22 @@ sail_sets:
 limits:
   capsize_heel: "45 deg"      # past this the windward float is far beyond recovery for a trimaran
   pitchpole_trim: "20 deg"
+
+# How the crew sails her (dvpp.equilibrium.trim, `--adjust crew`; docs/models.md "Trim like a
+# crew"). The 32 m trimarans are sailed at 5-10 deg of heel, on the leeward float or flying:
+# 12 deg is the limit here; a float flying to windward is allowed 1 deg of windward heel; the
+# leeward L-foil's tip and every wet elevator at least one chord under the surface (nearer,
+# a foil ventilates: issue 19). Trimmed: the L-foils' rake (one value for both, -1 to 6 deg:
+# the windward one is raised anyway), the three T-rudders' rake together (-2 to 4 deg), the
+# sheets (flat, one value for every sail of the set) and the mainsail's reef.
+sailing:
+  max_heel: "12 deg"
+  max_windward_heel: "1 deg"
+  max_leeway: "8 deg"
+  min_tip_depth: 1.0
+  min_elevator_depth: 1.0
+  trim:
+    - {name: foil_rake, controls: [foil_port.rake, foil_starboard.rake], min: "-1 deg", max: "6 deg"}
+    - {name: rudder_rake, controls: [rudder_central.rake, rudder_port.rake, rudder_starboard.rake], min: "-2 deg", max: "4 deg"}
+    - {name: flat, controls: [main.flat, j2.flat, gennaker.flat], min: 0.2, max: 1.0}
+    - {name: reef, controls: [main.reef], min: 0.6, max: 1.0}

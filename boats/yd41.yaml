@@ -121,3 +121,14 @@ sail_sets:
 limits:
   capsize_heel: "70 deg"    # a ballasted monohull: dvpp's default
   pitchpole_trim: "30 deg"
+
+# How the crew sails her (dvpp.equilibrium.trim, `--adjust crew`; docs/models.md "Trim like a
+# crew"): heel held at 25 deg at most (an assumption of this file: a cruiser-racer's crew
+# depowers rather than sail her further over), the sheets (flat, one value for every sail)
+# and the mainsail's reef trimmed within the ranges python-vpp 1.0 searches (flat 0.3-1 here:
+# below a third of its lift a sail is luffing, not trimmed).
+sailing:
+  max_heel: "25 deg"
+  trim:
+    - {name: flat, controls: [main.flat, jib.flat, kite.flat], min: 0.3, max: 1.0}
+    - {name: reef, controls: [main.reef], min: 0.6, max: 1.0}

@@ -113,7 +113,8 @@ def _parse_guess(text):
 TWS_OPTION = typer.Option(..., help="true wind speed, e.g. 20kn")
 TWA_OPTION = typer.Option(..., help="true wind angle, e.g. 120deg")
 TACK_OPTION = typer.Option("port", help="port or starboard")
-ADJUST_OPTION = typer.Option("none", help="none, flat_for_boat_speed or flat_for_ride_height")
+ADJUST_OPTION = typer.Option("none", help="none, flat_for_boat_speed, flat_for_ride_height or "
+                             "crew (the boat's sailing.trim settings trimmed for speed)")
 TARGET_OPTION = typer.Option(None, help="target boat speed or ride height, e.g. 35kn or 2.8m")
 BRANCH_OPTION = typer.Option("fastest", help="fastest (the fastest stable state of any "
                              "branch), flying, hybrid or displacement")
@@ -136,7 +137,10 @@ def _equilibrium_json(eq):
                 depowered=eq.depowered, residual_force_N=eq.residual_force,
                 residual_moment_N_m=eq.residual_moment, branch=eq.branch,
                 hulls_in_water=list(eq.hulls_in_water), stable=eq.stable,
-                eigenvalues=_eigen_pairs(eq))
+                eigenvalues=_eigen_pairs(eq), settings=dict(eq.settings),
+                active_limits=list(eq.active_limits),
+                lock_loads={f"{dof}_{'N' if dof in ('surge', 'sway', 'heave') else 'N_m'}": v
+                            for dof, v in eq.lock_loads.items()})
 
 
 def _solve_cli(boat, tws, twa, tack, adjust, target, branch, initial_guess, sail_set,
@@ -173,8 +177,13 @@ def equilibrium(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION,
         print(json.dumps(out, indent=2))
         return
     table = {k: v for k, v in out.items()
-             if k not in ("eigenvalues", "hulls_in_water", "branch", "stable")}
+             if k not in ("eigenvalues", "hulls_in_water", "branch", "stable", "settings",
+                          "active_limits", "lock_loads")}
+    table.update({f"setting {k}": v for k, v in eq.settings.items()})
+    table.update({f"lock {k}": v for k, v in out["lock_loads"].items()})
     console.print(_equilibrium_table(table, f"equilibrium of {boat.name}"))
+    if adjust == "crew":
+        console.print(f"active limits: {', '.join(eq.active_limits) or 'none'}")
     console.print(f"branch: {eq.branch}; hulls in the water: "
                   f"{', '.join(eq.hulls_in_water) or 'none'}; stable with fixed controls: "
                   f"{'yes' if eq.stable else 'no'}")

@@ -34,7 +34,8 @@ OUTPUTS = ("timeseries.nc", "timeseries.csv", "summary.json", "motions.png",
 EQ_KEYS = {"boat_speed_kn", "heel_deg", "trim_deg", "leeway_deg", "ride_height_m", "awa_deg",
            "aws_kn"}
 EXTRA_KEYS = {"flat", "reef", "depowered", "residual_force_N", "residual_moment_N_m", "branch",
-              "hulls_in_water", "stable", "eigenvalues"}
+              "hulls_in_water", "stable", "eigenvalues", "settings", "active_limits",
+              "lock_loads"}
 PNG = b"\x89PNG\r\n\x1a\n"
 
 runner = CliRunner()
@@ -257,6 +258,9 @@ def test_equilibrium_json_is_valid_and_matches_the_documented_trim():
     lam = eq.pop("eigenvalues")
     assert lam and all(len(p) == 2 for p in lam)
     eq.pop("branch")
+    # not a crew trim (--adjust crew): no settings, no limits; the default scenario locks yaw
+    assert eq.pop("settings") == {} and eq.pop("active_limits") == []
+    assert set(eq.pop("lock_loads")) == {"yaw_N_m"}
     # stable: every real part below -1e-3 1/s (dvpp.stability.modes.STABILITY_MARGIN)
     assert (max(p[0] for p in lam) < -1e-3) == stable
     assert all(isinstance(v, float) and math.isfinite(v) for v in eq.values())

@@ -215,6 +215,30 @@ def check_boat_raw(data: dict, rep: Report) -> None:
         check_sail_sets([x["name"] for x in sails], {str(k): v for k, v in sets.items()}, rep)
 
 
+def check_trim_settings(boat: BoatConfig, rep: Report) -> None:
+    """``sailing.trim``: every control names an element of the boat that has it; a control is
+    trimmed by one setting only."""
+    elements = {s.name: s for s in boat.sails} | {a.name: a for a in boat.appendages}
+    seen = {}
+    for i, setting in enumerate(boat.sailing.trim):
+        for j, target in enumerate(setting.controls):
+            path = f"sailing.trim[{i}].controls[{j}]"
+            element_name, _, control = target.partition(".")
+            element = elements.get(element_name)
+            if element is None:
+                rep.error(path, f"unknown element {element_name!r} (sails and appendages: "
+                                f"{', '.join(elements)})")
+            elif control not in element.controls:
+                rep.error(path, f"{element_name!r} has no control {control!r} (allowed: "
+                                f"{', '.join(element.controls)})")
+            elif target in seen:
+                rep.error(path, f"{target!r} is already trimmed by setting {seen[target]!r}")
+            seen.setdefault(target, setting.name)
+    names = [s.name for s in boat.sailing.trim]
+    for name in sorted({n for n in names if names.count(n) > 1}):
+        rep.error("sailing.trim", f"setting name {name!r} is used twice")
+
+
 def check_boat(boat: BoatConfig, rep: Report | None = None) -> Report:
     """All boat checks (element checks, names, sail sets, CG vs hulls, sanity)."""
     rep = rep or Report()
@@ -228,6 +252,7 @@ def check_boat(boat: BoatConfig, rep: Report | None = None) -> Report:
 
     check_names(list(_names(boat)), rep)
     check_sail_sets([x.name for x in boat.sails], boat.sail_sets, rep)
+    check_trim_settings(boat, rep)
 
     if all(h.stations for h in boat.hulls):
         xs = [h.position[0] + st.x for h in boat.hulls for st in h.stations]

@@ -146,13 +146,18 @@ class InitialState(StrictModel):
 class EquilibriumConfig(StrictModel):
     """Initial equilibrium search; targets in m/s and m."""
 
-    adjust: Literal["none", "flat_for_boat_speed", "flat_for_ride_height"] = "none"
+    #: 'crew': the crew's settings (the boat's ``sailing.trim``) are unknowns, the boat speed
+    #: maximised within its sailing limits (dvpp.equilibrium.trim)
+    adjust: Literal["none", "flat_for_boat_speed", "flat_for_ride_height", "crew"] = "none"
     target_boat_speed: Optional[u.quantity(u.SPEED, gt="0 kn")] = None
     target_ride_height: Optional[u.Length] = None
     initial_guess: StateGuess = Field(default_factory=StateGuess)
     #: which steady state to start from (dvpp.equilibrium.search.select): the fastest stable
     #: one of any branch, or the fastest stable one of the named branch
     branch: Literal["fastest", "flying", "hybrid", "displacement"] = "fastest"
+    #: with ``adjust: crew``: 'fastest' (stability with fixed controls reported, not used:
+    #: the real boats are flown) or 'fastest_stable'
+    rule: Literal["fastest", "fastest_stable"] = "fastest"
     #: keep states heeled to windward (the windward float's foil is usually raised)
     allow_windward: bool = False
 

@@ -289,6 +289,93 @@ class LimitsConfig(StrictModel):
     pitchpole_trim: u.quantity(u.ANGLE, gt="0 deg", lt="180 deg") = math.radians(30.0)
 
 
+class TrimSettingConfig(StrictModel):
+    """One setting the crew trims (dvpp.equilibrium.trim): a single value applied to every
+    control in ``controls`` (``"<element>.<control>"``, e.g. both L-foils' rake), searched
+    within [``min``, ``max``]: angles with a unit ('-1 deg') for rake and rudder_angle, plain
+    fractions in [0, 1] for extension, flat and reef. Values SI after validation."""
+
+    name: Name
+    controls: list[str] = Field(min_length=1)
+    min: float | str
+    max: float | str
+
+    @field_validator("controls", mode="after")
+    @classmethod
+    def _targets(cls, value: list[str]) -> list[str]:
+        from .control_schema import check_control_target
+
+        kinds = set()
+        for target in value:
+            check_control_target(target)
+            kinds.add(_control_kind(target))
+        if len(kinds) > 1:
+            raise ValueError("the controls of one setting must be all angles (rake, "
+                             "rudder_angle) or all fractions (extension, flat, reef), got "
+                             f"{', '.join(value)}")
+        return value
+
+    @model_validator(mode="after")
+    def _range(self) -> "TrimSettingConfig":
+        from .control_schema import CONTROLS
+
+        control = self.controls[0].partition(".")[2]
+        kind, allowed = CONTROLS[control]
+        values = []
+        for key in ("min", "max"):
+            raw = getattr(self, key)
+            if kind is not None:
+                try:
+                    value = u.parse_quantity(raw, kind)
+                except u.UnitError as err:
+                    raise ValueError(f"{key}: {err}") from None
+            else:
+                if isinstance(raw, bool) or not isinstance(raw, (int, float)):
+                    raise ValueError(f"{key}: expected a plain fraction in [0, 1] for "
+                                     f"{control!r}, got {u.describe_input(raw)}")
+                value = float(raw)
+                lo, lo_incl, hi, hi_incl = allowed
+                if not ((value >= lo if lo_incl else value > lo)
+                        and (value <= hi if hi_incl else value < hi)):
+                    raise ValueError(f"{key}: {control!r} must be in "
+                                     f"{'[' if lo_incl else '('}{lo:g}, {hi:g}], got {value:g}")
+            if not math.isfinite(value):
+                raise ValueError(f"{key}: expected a finite value, got {raw!r}")
+            values.append(value)
+        if not values[0] < values[1]:
+            raise ValueError(f"min must be below max, got {self.min!r} and {self.max!r}")
+        self.min, self.max = values
+        return self
+
+
+def _control_kind(target: str) -> str:
+    control = target.partition(".")[2]
+    return "angle" if control in ("rake", "rudder_angle") else "fraction"
+
+
+class SailingConfig(StrictModel):
+    """How the boat is sailed: the limits a crew keeps to and the settings it trims
+    (dvpp.equilibrium.trim, docs/models.md "Trim like a crew"). Angles [rad], depths in chords
+    of the strip concerned; ``None``: not a limit of this boat.
+
+    * ``max_heel``: largest heel a crew sails at (a trimaran is sailed at 5-10 deg);
+    * ``max_windward_heel``: heel to windward allowed (a float flying to windward);
+    * ``max_leeway``: largest leeway;
+    * ``min_tip_depth``: every strip of a deployed L-foil's tip at least this many of its
+      chords under the calm surface (a tip nearer the surface ventilates);
+    * ``min_elevator_depth``: the same for the elevator of every T-rudder in the water;
+    * ``trim``: the settings searched (besides the rudder angle, which balances the yaw
+      moment whenever yaw is free); the sail set is searched by the polar.
+    """
+
+    max_heel: Optional[u.quantity(u.ANGLE, gt="0 deg", lt="90 deg")] = None
+    max_windward_heel: u.quantity(u.ANGLE, ge="0 deg", lt="90 deg") = math.radians(1.0)
+    max_leeway: Optional[u.quantity(u.ANGLE, gt="0 deg", lt="45 deg")] = None
+    min_tip_depth: Optional[u.bounded(ge=0.0, le=20.0)] = None
+    min_elevator_depth: Optional[u.bounded(ge=0.0, le=20.0)] = None
+    trim: list[TrimSettingConfig] = Field(default_factory=list)
+
+
 # --------------------------------------------------------------------------- boat
 
 class BoatConfig(StrictModel):
@@ -305,6 +392,7 @@ class BoatConfig(StrictModel):
     windage: list[WindageConfig] = Field(default_factory=list)
     sail_sets: dict[Name, list[str]]
     limits: LimitsConfig = Field(default_factory=LimitsConfig)
+    sailing: SailingConfig = Field(default_factory=SailingConfig)
 
     _source: Optional[str] = PrivateAttr(default=None)
     _warnings: list[str] = PrivateAttr(default_factory=list)

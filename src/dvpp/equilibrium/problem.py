@@ -57,6 +57,11 @@ class Equilibrium:
     modes: list = field(default_factory=list)  # dvpp.stability.modes.mode_table
     reef: float = float("nan")
     branches: list = field(default_factory=list)  # every distinct state found (Equilibrium)
+    #: the load each locked DOF's constraint supplies at the state [N or N m, Rb about the CG]:
+    #: minus the total load on that DOF (the rates vanish in a steady state)
+    lock_loads: dict = field(default_factory=dict)
+    settings: dict = field(default_factory=dict)  # crew settings trimmed (dvpp.equilibrium.trim)
+    active_limits: list = field(default_factory=list)  # sailing limits at their bound (trim)
 
     def summary(self):
         """The designer's summary in edge units (knots, degrees, metres)."""
@@ -114,7 +119,7 @@ class SteadyProblem:
         self.flat_channels = [i for i, n in enumerate(built.control_names) if n.endswith(".flat")]
         self.rudder_channels = [i for i, n in enumerate(built.control_names)
                                 if n.endswith(".rudder_angle")]
-        if self.adjust != "none":
+        if self.adjust in ("flat_for_boat_speed", "flat_for_ride_height"):
             if not self.flat_channels:
                 raise EquilibriumNotFound("equilibrium.adjust needs a sail with a flat control")
             self.names.append("flat")
@@ -253,7 +258,9 @@ class SteadyProblem:
                                 if self.flat_channels else np.nan)),
             rudder_angle=float(vals.get("rudder", np.nan)),
             reef=float(np.min(ctrl[reef_channels])) if reef_channels else float("nan"),
-            evaluations=n_eval, element_loads=scr.elem.copy(), element_diag=scr.diag.copy())
+            evaluations=n_eval, element_loads=scr.elem.copy(), element_diag=scr.diag.copy(),
+            lock_loads={dof: -float(scr.tau[k]) for k, dof in enumerate(L.DOF_NAMES)
+                        if self.model.locked[k] != 0.0})
 
 
 #: A least-squares run stops when its best max |scaled residual| has not fallen below

@@ -411,6 +411,12 @@ def solve_case_equilibrium(built, extra_starts=(), first_starts=()):
     otherwise the full search follows (with ``first_starts`` among its extra starts).
     """
     eq_cfg = built.scenario.equilibrium
+    if eq_cfg.adjust == "crew":
+        from dvpp.equilibrium.trim import trim_like_a_crew
+
+        return trim_like_a_crew(built, rule=eq_cfg.rule, branch=eq_cfg.branch,
+                                extra_starts=list(extra_starts) + list(first_starts),
+                                allow_windward=eq_cfg.allow_windward).chosen
     if eq_cfg.adjust != "none" and first_starts:
         quick = quick_equilibrium(built, first_starts, eq_cfg.branch, eq_cfg.allow_windward)
         if quick is not None:

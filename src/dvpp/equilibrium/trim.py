@@ -1,0 +1,416 @@
+"""Trim like a crew: the fastest steady state over the crew's settings, within the boat's
+sailing limits (issue 19; docs/models.md "Trim like a crew").
+
+A VPP's equilibrium is not only the state of the boat at fixed settings: the crew trims the
+foils' rake, the rudders' rake, the sheets (flat) and the reef for the fastest speed it can
+hold while keeping the boat inside what it is willing to sail at (heel, leeway, a foil tip
+deep enough not to ventilate). The unknowns here are
+
+* the steady state of :class:`~dvpp.equilibrium.problem.SteadyProblem` (boat speed, leeway,
+  CG height, heel, trim) and, when yaw is free, the rudder angle that balances the yaw moment;
+* one value per setting of the boat's ``sailing.trim`` (dvpp.config.schema.TrimSettingConfig),
+  applied to every control the setting names, within its range.
+
+The problem solved from each start is
+
+    maximise V   subject to   r(u) = 0            (the scaled steady residual: 6 equations)
+                              g(u) >= 0           (the sailing limits, below)
+                              lo <= u <= hi       (SteadyProblem.bounds, the settings' ranges)
+
+with scipy's SLSQP (sequential least squares programming). At a fixed true wind angle the
+velocity made good is V cos(TWA), so maximising VMG is maximising V; the best-VMG angle is the
+polar's business. The limits (dvpp.config.schema.SailingConfig), each ``None`` when the boat
+does not declare it:
+
+* ``max_heel``: heel <= max_heel; ``max_windward_heel``: heel >= -max_windward_heel;
+* ``max_leeway``: leeway <= max_leeway;
+* ``min_tip_depth``: every strip of a deployed L-foil's tip (its second panel) has its centre
+  at least that many of its chords under the calm surface;
+* ``min_elevator_depth``: the same for the elevator strips of every deployed T-rudder that is
+  in the water at the start (a float rudder lifted clear with its float is not constrained
+  while it stays clear: the check of the final state requires each elevator either clear of
+  the water or deep enough, never skimming).
+
+Starts: the states of the branch search (dvpp.equilibrium.search.find_equilibria at the boat's
+own settings, continuation starts included) and the search's two flying starts. SLSQP meets
+its equality constraints only to its own tolerance, so each optimum is **polished**: the
+least squares of SteadyProblem solved again at the optimiser's settings (to RESIDUAL_TOL, the
+same converged equilibrium as every other dvpp state), the limits are checked on the polished
+state (within :data:`LIMIT_TOL`) and the active ones named. Every converged state of the
+search that already meets the limits is a candidate too. Among the candidates of the requested
+branch the rule chooses: ``fastest`` (the real boats are flown: stability with fixed controls
+is reported, not used) or ``fastest_stable``.
+
+Simplification, stated: the depths are measured under the calm surface (the steady problem is
+in calm water); the settings are continuous (the sail set is chosen by the polar, one set per
+solve).
+"""
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import minimize
+
+from dvpp.core import layout as L
+from dvpp.equilibrium.problem import (DEG, KN, RESIDUAL_TOL, EquilibriumNotFound, SteadyProblem,
+                                      _SCALE)
+from dvpp.equilibrium.search import (_at_bound, _with_z0, WINDWARD_HEEL, assess_stability,
+                                     classify, find_equilibria, standard_starts)
+
+RULES = ("fastest", "fastest_stable")
+#: The DOFs in the order of the residual's first six rows.
+DOF_ORDER = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+#: A limit holds when its margin is above -LIMIT_TOL (angles [rad], depths [chords]); it is
+#: active (reported) when its margin is below LIMIT_ACTIVE.
+LIMIT_TOL = {"angle": 0.02 * DEG, "depth": 0.01, "range": 1e-6}
+LIMIT_ACTIVE = {"angle": 0.1 * DEG, "depth": 0.05, "range": 1e-3}
+#: SLSQP: iterations, tolerance on the objective, finite-difference step (scaled unknowns).
+SLSQP_MAXITER = 120
+SLSQP_FTOL = 1e-9
+FD_STEP = 1e-6
+#: The flying starts of the branch search also started from (their labels).
+FLYING_STARTS = ("flying_high", "flying_on_tips")
+
+
+@dataclass
+class TrimResult:
+    """The chosen state (an Equilibrium with ``settings`` and ``active_limits`` set), every
+    candidate found, and the loads evaluations spent."""
+
+    chosen: object
+    candidates: list = field(default_factory=list)
+    evaluations: int = 0
+
+
+class CrewTrim:
+    """The crew-trim problem of one built model (module docstring)."""
+
+    def __init__(self, built, control_base=None):
+        self.built = built
+        self.problem = SteadyProblem(built, control_base)
+        if "boat_speed" not in self.problem.names:
+            raise EquilibriumNotFound("trimming like a crew maximises the boat speed: surge "
+                                      "must be free and no target boat speed set")
+        self.base = self.problem.base.copy()
+        sailing = built.boat.sailing
+        self.sailing = sailing
+        names = list(built.control_names)
+        # a setting acts on the controls the build has (a sail outside the set has none)
+        channels = [[names.index(c) for c in s.controls if c in names] for s in sailing.trim]
+        self.settings = [s for s, ch in zip(sailing.trim, channels) if ch]
+        self.setting_channels = [ch for ch in channels if ch]
+        self.n_state = len(self.problem.names)
+        self.names = list(self.problem.names) + [s.name for s in self.settings]
+        self.scale = np.array([_SCALE[n] for n in self.problem.names]
+                              + [0.01 if _is_angle(s) else 0.1 for s in self.settings])
+        # the equations of the free DOFs: a locked DOF's residual is a combination of the
+        # others (its constraint force absorbs it), which SLSQP's subproblem cannot take
+        locked = set(built.scenario.dofs.locked)
+        self.free_rows = [i for i, dof in enumerate(DOF_ORDER) if dof not in locked]
+        self._strip_sets()
+        self._cache_key = None
+        self._cache = None
+        self.evaluations = 0
+
+    # ------------------------------------------------------------------ geometry of limits
+    def _strip_sets(self):
+        """Strip ranges of the deployed L-foils' tips and T-rudders' elevators."""
+        boat, par = self.built.boat, self.built.model.app_par
+        self.tips, self.elevators = [], []
+        for a, app in enumerate(boat.appendages):
+            if par[a, L.A_ACTIVE] == 0.0 or app.kind == "board":
+                continue
+            s0, n = int(par[a, L.A_STRIP0]), int(par[a, L.A_NSTRIP])
+            first = app.shaft if app.kind == "l_foil" else app.blade
+            rows = np.arange(s0 + first.n_strips, s0 + n)
+            (self.tips if app.kind == "l_foil" else self.elevators).append((app.name, rows))
+
+    def _depths(self):
+        """Depth [m] under the calm surface of every strip centre at the last evaluation."""
+        x, geo = self.problem._x, self.problem.scr.strip_geo
+        phi, theta = x[L.PHI], x[L.THETA]
+        e = np.array([-math.sin(theta), math.cos(theta) * math.sin(phi),
+                      math.cos(theta) * math.cos(phi)])
+        return -(x[L.Z0] + geo[:, L.G_RX] * e[0] + geo[:, L.G_RY] * e[1] + geo[:, L.G_RZ] * e[2])
+
+    # ------------------------------------------------------------------ evaluation
+    def controls(self, values):
+        """Control vector with the settings ``values`` (one per setting) applied."""
+        ctrl = self.base.copy()
+        for channels, v in zip(self.setting_channels, values):
+            ctrl[channels] = v
+        return ctrl
+
+    def evaluate(self, u, wet_elevators):
+        """(residual (6), limit margins (list of (name, kind, margin))) at unknowns ``u``."""
+        key = (u.tobytes(), wet_elevators)
+        if key == self._cache_key:
+            return self._cache
+        p = self.problem
+        p.base = self.controls(u[self.n_state:])
+        r = p.residual(u[:self.n_state])
+        r = np.concatenate([r[self.free_rows], r[6:]])  # [6:]: a target's miss, if any
+        self.evaluations += 1
+        margins = self.margins(dict(zip(p.names, u[:self.n_state])), self._depths(),
+                               wet_elevators)
+        self._cache_key, self._cache = key, (r, margins)
+        return r, margins
+
+    def margins(self, vals, depths, wet_elevators):
+        """The sailing limits' margins at state values ``vals`` and strip depths ``depths``:
+        list of (limit name, kind, margin); a limit holds at margin >= 0 (module docstring)."""
+        s, out = self.sailing, []
+        heel = vals.get("heel")
+        if heel is not None:
+            if s.max_heel is not None:
+                out.append(("max_heel", "angle", s.max_heel - heel))
+            out.append(("max_windward_heel", "angle", heel + s.max_windward_heel))
+        if s.max_leeway is not None and "leeway" in vals:
+            out.append(("max_leeway", "angle", s.max_leeway - vals["leeway"]))
+        chord = self.built.model.strip[:, L.S_CHORD]
+        if s.min_tip_depth is not None:
+            for name, rows in self.tips:
+                out.append((f"min_tip_depth:{name}", "depth",
+                            float(np.min(depths[rows] / chord[rows])) - s.min_tip_depth))
+        if s.min_elevator_depth is not None:
+            for name, rows in self.elevators:
+                if name in wet_elevators:
+                    out.append((f"min_elevator_depth:{name}", "depth",
+                                float(np.min(depths[rows] / chord[rows])) - s.min_elevator_depth))
+        return out
+
+    def limit_margins(self, eq):
+        """The sailing limits' margins (list of (name, kind, margin)) at the solved state
+        ``eq`` with its own controls; the elevators constrained are those in the water."""
+        p = self.problem
+        p.base = np.asarray(eq.controls, dtype=float).copy()
+        q = eq.quantities
+        vals = {"boat_speed": q["boat_speed"], "leeway": q["leeway"], "heel": q["heel"],
+                "trim": q["trim"], "z0": float(eq.state[L.Z0])}
+        if np.isfinite(eq.rudder_angle):
+            vals["rudder"] = eq.rudder_angle
+        p.fixed = dict(vals)
+        p.residual(np.array([vals[n] for n in p.names]))
+        depths = self._depths()
+        wet = tuple(name for name, rows in self.elevators if np.any(depths[rows] > 0.0))
+        return self.margins(vals, depths, wet)
+
+    def bounds(self, z0):
+        lo, hi = self.problem.bounds(z0)
+        lo = np.concatenate([lo, [s.min for s in self.settings]])
+        hi = np.concatenate([hi, [s.max for s in self.settings]])
+        return lo, hi
+
+    # ------------------------------------------------------------------ one start
+    def optimise(self, start, settings0):
+        """SLSQP from the state ``start`` (dict as the search's starts, with z0) and settings
+        ``settings0``; returns the polished Equilibrium or None."""
+        p = self.problem
+        p.fixed = {n: start[n] for n in ("boat_speed", "leeway", "z0", "heel", "trim")}
+        lo, hi = self.bounds(start["z0"])
+        u0 = np.concatenate([[start[n] for n in p.names], settings0])
+        u0 = np.clip(u0, lo + 1e-9 * (hi - lo), hi - 1e-9 * (hi - lo))
+        wet = self._wet_elevators(u0)
+        scale = self.scale
+        i_speed = p.names.index("boat_speed")
+
+        def unscale(z):
+            return z * scale
+
+        def objective(z):
+            return -z[i_speed] * scale[i_speed] / KN / 10.0
+
+        def objective_jac(z):
+            g = np.zeros_like(z)
+            g[i_speed] = -scale[i_speed] / KN / 10.0
+            return g
+
+        def eq(z):
+            return self.evaluate(unscale(z), wet)[0]
+
+        def ineq(z):
+            return np.array([_scaled_margin(kind, m)
+                             for _, kind, m in self.evaluate(unscale(z), wet)[1]] or [1.0])
+
+        jac = _ForwardJacobian(lambda z: (eq(z), ineq(z)))
+        try:
+            sol = minimize(objective, u0 / scale, jac=objective_jac, method="SLSQP",
+                           bounds=list(zip(lo / scale, hi / scale)),
+                           constraints=[{"type": "eq", "fun": eq, "jac": jac.first},
+                                        {"type": "ineq", "fun": ineq, "jac": jac.second}],
+                           options={"maxiter": SLSQP_MAXITER, "ftol": SLSQP_FTOL})
+        except (ValueError, FloatingPointError, np.linalg.LinAlgError):
+            return None
+        return self.polish(unscale(sol.x), wet)
+
+    def _wet_elevators(self, u):
+        self.evaluate(u, ())
+        depths = self._depths()
+        return tuple(name for name, rows in self.elevators if np.any(depths[rows] > 0.0))
+
+    def polish(self, u, wet=None):
+        """The converged equilibrium at the settings of ``u`` (least squares of the state
+        from ``u``'s), checked against the limits; None when it does not converge, sits on a
+        search bound or breaks a limit."""
+        p = self.problem
+        values = u[self.n_state:]
+        p.base = self.controls(values)
+        start = dict(p.fixed)
+        start.update(zip(p.names, u[:self.n_state]))
+        err, us, fixed, n_eval = p.solve(start)
+        self.evaluations += n_eval
+        if err >= RESIDUAL_TOL or _at_bound(p, us, start["z0"]):
+            return None
+        eq = p.finish(us, fixed, n_eval)
+        return self._accept(eq, values, us)
+
+    def _accept(self, eq, values, us):
+        p = self.problem
+        vals = dict(p.fixed)
+        vals.update(zip(p.names, us))
+        self.evaluate(np.concatenate([us, values]), ())  # geometry of this state
+        depths = self._depths()
+        if eq.quantities["heel"] < -max(WINDWARD_HEEL, self.sailing.max_windward_heel):
+            return None
+        wet = tuple(name for name, rows in self.elevators if np.any(depths[rows] > 0.0))
+        margins = self.margins(vals, depths, wet)
+        if any(m < -LIMIT_TOL[kind] for _, kind, m in margins):
+            return None
+        active = [name for name, kind, m in margins if m < LIMIT_ACTIVE[kind]]
+        for s, v in zip(self.settings, values):
+            span = s.max - s.min
+            if v - s.min < LIMIT_ACTIVE["range"] * span:
+                active.append(f"{s.name}:min")
+            elif s.max - v < LIMIT_ACTIVE["range"] * span:
+                active.append(f"{s.name}:max")
+        eq.settings = {s.name: float(v) for s, v in zip(self.settings, values)}
+        eq.active_limits = active
+        return eq
+
+
+def _is_angle(setting):
+    return setting.controls[0].partition(".")[2] in ("rake", "rudder_angle")
+
+
+def _scaled_margin(kind, margin):
+    return margin / (DEG if kind == "angle" else 0.1)
+
+
+class _ForwardJacobian:
+    """Forward-difference Jacobians of two vector functions sharing their evaluations."""
+
+    def __init__(self, fun):
+        self.fun = fun
+        self.key = None
+
+    def _compute(self, z):
+        key = z.tobytes()
+        if key == self.key:
+            return
+        f0 = [np.array(v, dtype=float) for v in self.fun(z)]
+        jacs = [np.zeros((f.size, z.size)) for f in f0]
+        for j in range(z.size):
+            zj = z.copy()
+            h = FD_STEP * max(1.0, abs(z[j]))
+            zj[j] += h
+            fj = self.fun(zj)
+            for k in range(2):
+                jacs[k][:, j] = (np.asarray(fj[k], dtype=float) - f0[k]) / h
+        self.key, self.jacs = key, jacs
+
+    def first(self, z):
+        self._compute(z)
+        return self.jacs[0]
+
+    def second(self, z):
+        self._compute(z)
+        return self.jacs[1]
+
+
+def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
+                     initial_guess=None, allow_windward=False):
+    """The state a crew would sail (module docstring): a :class:`TrimResult`.
+
+    Raises EquilibriumNotFound (with the reason) when no candidate meets the limits, or when
+    ``rule`` is 'fastest_stable' and none of them is stable with fixed controls.
+    """
+    if rule not in RULES:
+        raise ValueError(f"rule must be one of {', '.join(RULES)}, got {rule!r}")
+    crew = CrewTrim(built)
+    states, best, n_search = find_equilibria(built, extra_starts=extra_starts,
+                                             initial_guess=initial_guess,
+                                             allow_windward=allow_windward, stability=False)
+    starts = [_start_of(e) for e in states]
+    starts += [_with_z0(built, crew.problem, st) for label, st in
+               standard_starts(built, SteadyProblem(built), initial_guess)
+               if label in FLYING_STARTS]
+    settings0 = np.array([float(np.mean(crew.base[ch])) for ch in crew.setting_channels])
+    settings0 = np.clip(settings0, [s.min for s in crew.settings], [s.max for s in crew.settings])
+    candidates = []
+    for eq in states:  # the search's own states, where they already meet the limits
+        u = np.concatenate([[_start_of(eq)[n] for n in crew.problem.names], settings0])
+        crew.problem.fixed = {n: _start_of(eq)[n] for n in
+                              ("boat_speed", "leeway", "z0", "heel", "trim")}
+        polished = crew.polish(u)
+        if polished is not None:
+            candidates.append(polished)
+    for st in starts:
+        found = crew.optimise(st, settings0)
+        if found is not None:
+            candidates.append(found)
+    candidates = _distinct(candidates)
+    for c in candidates:
+        classify(built, c)
+    pool = [c for c in candidates if branch == "fastest" or c.branch == branch]
+    pool.sort(key=lambda c: -c.quantities["boat_speed"])
+    n_total = n_search + crew.evaluations
+    chosen = None
+    for c in pool:
+        assess_stability(built, c)
+        if rule == "fastest" or c.stable:
+            chosen = c
+            break
+    if chosen is None:
+        if pool:
+            raise EquilibriumNotFound(
+                f"no state stable with fixed controls ({len(pool)} found within the sailing "
+                f"limits, the fastest at {pool[0].quantities['boat_speed'] / KN:.1f} kn); "
+                f"rule 'fastest' keeps it")
+        what = f" on the {branch} branch" if branch != "fastest" else ""
+        raise EquilibriumNotFound(
+            f"no equilibrium{what} within the sailing limits (sailing: in the boat file): "
+            f"{len(states)} state(s) found at the boat's own settings, none could be trimmed "
+            f"inside the limits")
+    for c in candidates:
+        if c.stable is None:
+            assess_stability(built, c)
+    chosen.branches = candidates
+    chosen.evaluations = n_total
+    return TrimResult(chosen=chosen, candidates=candidates, evaluations=n_total)
+
+
+def _start_of(eq):
+    q = eq.quantities
+    return {"boat_speed": q["boat_speed"], "leeway": q["leeway"], "heel": q["heel"],
+            "trim": q["trim"], "ride_height": q["ride_height"], "z0": float(eq.state[L.Z0]),
+            "flat": eq.flat if np.isfinite(eq.flat) else 0.7,
+            "rudder": eq.rudder_angle if np.isfinite(eq.rudder_angle) else 0.0}
+
+
+def _distinct(states):
+    out = []
+    for s in sorted(states, key=lambda e: -e.quantities["boat_speed"]):
+        if not any(_close(s, o) for o in out):
+            out.append(s)
+    return out
+
+
+def _close(a, b):
+    qa, qb = a.quantities, b.quantities
+    if any(abs(qa[k] - qb[k]) > tol for k, tol in
+           (("boat_speed", 0.05), ("heel", 0.2 * DEG), ("trim", 0.1 * DEG),
+            ("ride_height", 0.01))):
+        return False
+    return all(abs(a.settings.get(k, 0.0) - b.settings.get(k, 0.0)) < 1e-3 for k in
+               set(a.settings) | set(b.settings))

@@ -1,0 +1,224 @@
+"""Trim like a crew (dvpp.equilibrium.trim; issue 19 item 1).
+
+What is checked, and against what:
+
+* the optimiser against an independent brute-force search: a grid over the crew's settings
+  (flat x reef of the YD-41, every node solved as an ordinary equilibrium at fixed settings by
+  the least squares of SteadyProblem) may not beat the optimiser's speed by more than 0.5 %
+  (issue 19's test; the grid's step, 0.05, is finer than the speed's sensitivity resolves);
+* every state returned is a converged equilibrium (scaled residual below RESIDUAL_TOL, the
+  tolerance of every dvpp state) inside the boat's declared sailing limits, and names the
+  limits that are active;
+* with yaw free the rudders balance the yaw moment (its residual vanishes); with yaw locked the
+  lock's moment is reported, not hidden;
+* the boat file's limits need units, and a setting names controls the boat has.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from box_boat import REPO
+from dvpp.config import ConfigError, load_boat
+from dvpp.core import layout as L
+from dvpp.equilibrium.problem import KN, RESIDUAL_TOL, SteadyProblem
+from dvpp.equilibrium.trim import LIMIT_TOL, CrewTrim, trim_like_a_crew
+from dvpp.run import equilibrium_case, scenario_from_dict
+from dvpp.simulation.model import build_model
+
+DEG = math.pi / 180.0
+YD41 = REPO / "boats" / "yd41.yaml"
+
+
+def _built(boat_path, tws, twa, **eq):
+    boat = load_boat(boat_path)
+    data = {"name": "trim", "wind": {"tws": tws, "twa": twa},
+            "equilibrium": {"adjust": "crew", **eq}}
+    return build_model(boat, scenario_from_dict(data))
+
+
+@pytest.fixture(scope="module")
+def yd41_upwind():
+    built = _built(YD41, "16 kn", "45 deg")
+    return built, trim_like_a_crew(built)
+
+
+def test_the_crew_trim_is_a_converged_equilibrium_within_the_limits(yd41_upwind):
+    built, result = yd41_upwind
+    eq = result.chosen
+    problem = SteadyProblem(built, eq.controls)
+    x = eq.state
+    vals = {"boat_speed": eq.quantities["boat_speed"], "leeway": eq.quantities["leeway"],
+            "z0": float(x[L.Z0]), "heel": eq.quantities["heel"], "trim": eq.quantities["trim"]}
+    problem.fixed = vals
+    r = problem.residual(np.array([vals[n] for n in problem.names]))
+    assert np.max(np.abs(r)) < RESIDUAL_TOL
+    sailing = built.boat.sailing
+    assert eq.quantities["heel"] <= sailing.max_heel + LIMIT_TOL["angle"]
+    for name, value in eq.settings.items():
+        setting = next(s for s in sailing.trim if s.name == name)
+        assert setting.min - 1e-9 <= value <= setting.max + 1e-9
+        for target in setting.controls:
+            if target in built.control_names:
+                assert eq.controls[built.control_names.index(target)] == pytest.approx(value)
+
+
+def test_upwind_in_16_knots_the_yd41_is_held_at_its_heel_limit(yd41_upwind):
+    """In 16 kn at TWA 45 the YD-41 at full sail heels past 25 deg: the crew depowers and the
+    limit is active (named), the state at the limit."""
+    _, result = yd41_upwind
+    eq = result.chosen
+    assert "max_heel" in eq.active_limits
+    assert eq.quantities["heel"] == pytest.approx(25.0 * DEG, abs=0.1 * DEG)
+    assert eq.settings["reef"] < 1.0 or eq.settings["flat"] < 1.0
+
+
+def _grid_best(built, flats, reefs, start):
+    """Brute force: the fastest equilibrium over the grid within the heel limit."""
+    crew = CrewTrim(built)
+    names = built.control_names
+    best = None
+    for flat in flats:
+        for reef in reefs:
+            base = built.control_base.copy()
+            for target in ("main.flat", "jib.flat"):
+                base[names.index(target)] = flat
+            base[names.index("main.reef")] = reef
+            problem = SteadyProblem(built, base)
+            err, u, fixed, _ = problem.solve(start)
+            if err >= RESIDUAL_TOL:
+                continue
+            vals = dict(fixed)
+            vals.update(zip(problem.names, u))
+            if vals["heel"] > built.boat.sailing.max_heel + LIMIT_TOL["angle"]:
+                continue
+            if best is None or vals["boat_speed"] > best[0]:
+                best = (vals["boat_speed"], flat, reef)
+    assert crew.settings  # the grid spans the boat's own settings
+    return best
+
+
+def test_no_brute_force_grid_over_the_settings_beats_the_optimiser(yd41_upwind):
+    """Issue 19: 'no brute-force grid over the settings beats the optimiser by more than
+    0.5 %'. Grid flat 0.30-1.00 x reef 0.60-1.00, step 0.05, each node solved from the
+    optimiser's own state (a neighbouring start reaches the same branch)."""
+    built, result = yd41_upwind
+    eq = result.chosen
+    start = {"boat_speed": eq.quantities["boat_speed"], "leeway": eq.quantities["leeway"],
+             "heel": eq.quantities["heel"], "trim": eq.quantities["trim"],
+             "z0": float(eq.state[L.Z0]), "flat": 0.7, "rudder": 0.0}
+    best = _grid_best(built, np.arange(0.30, 1.0001, 0.05), np.arange(0.60, 1.0001, 0.05), start)
+    assert best is not None
+    assert eq.quantities["boat_speed"] >= best[0] * (1.0 - 0.005), (
+        f"grid {best[0] / KN:.3f} kn at flat {best[1]:.2f} reef {best[2]:.2f} against the "
+        f"optimiser's {eq.quantities['boat_speed'] / KN:.3f} kn")
+
+
+def test_in_light_air_nothing_is_depowered():
+    """8 kn at TWA 60: the YD-41 is under-powered, heels far less than 25 deg, and the crew
+    sails full sail (the settings at the top of their ranges, named as active)."""
+    result = trim_like_a_crew(_built(YD41, "8 kn", "60 deg"))
+    eq = result.chosen
+    assert eq.quantities["heel"] < 20.0 * DEG
+    assert eq.settings["flat"] == pytest.approx(1.0, abs=1e-3)
+    assert eq.settings["reef"] == pytest.approx(1.0, abs=1e-3)
+    assert {"flat:max", "reef:max"} <= set(eq.active_limits)
+
+
+@pytest.fixture(scope="module")
+def ultime32_reaching():
+    """ultime32 at 20 kn TWA 110 trimmed with yaw free and with yaw locked."""
+    boat = load_boat(REPO / "boats" / "ultime32.yaml")
+    out = {}
+    for locked in ((), ("yaw",)):
+        data = {"name": "trim", "wind": {"tws": "20 kn", "twa": "110 deg"},
+                "dofs": {"locked": list(locked)}, "equilibrium": {"adjust": "crew"}}
+        built = build_model(boat, scenario_from_dict(data))
+        out[locked] = (built, trim_like_a_crew(built).chosen)
+    return out
+
+
+def test_with_yaw_free_the_rudders_balance_the_yaw_moment(ultime32_reaching):
+    """The yaw moment's residual vanishes (round-off of the generalised loads, the weight
+    times a metre times RESIDUAL_TOL) with the rudder angle among the unknowns; no lock."""
+    built, eq = ultime32_reaching[()]
+    assert np.isfinite(eq.rudder_angle) and abs(eq.rudder_angle) < 15 * DEG
+    weight = built.model.body[L.B_MASS] * built.model.body[L.B_G]
+    assert eq.residual_moment < 10.0 * RESIDUAL_TOL * weight
+    assert eq.lock_loads == {}
+
+
+def test_with_yaw_locked_the_lock_moment_is_reported(ultime32_reaching):
+    """Locked yaw: no rudder unknown, and the moment the lock supplies is the state's own
+    yaw moment (all accelerations vanish in a steady state: lambda = -tau_yaw)."""
+    built, eq = ultime32_reaching[("yaw",)]
+    assert set(eq.lock_loads) == {"yaw"}
+    from dvpp.core.loads import accelerations
+    scr = built.scratch()
+    scr.lock_value[:] = 0.0
+    accelerations(-1.0, eq.state, eq.controls, built.model, scr, False)
+    assert eq.lock_loads["yaw"] == pytest.approx(-scr.tau[5], rel=1e-9, abs=1e-6)
+
+
+def test_the_reaching_trimaran_flies_within_its_limits(ultime32_reaching):
+    """The crew trim of ultime32 at 20 kn TWA 110 flies (no hull in the water) at most 12 deg
+    heeled, every wet elevator and the leeward tip at least a chord deep (its sailing block)."""
+    for built, eq in ultime32_reaching.values():
+        assert eq.branch == "flying"
+        assert eq.quantities["heel"] <= 12 * DEG + LIMIT_TOL["angle"]
+        margins = {name: m for name, _, m in CrewTrim(built).limit_margins(eq)}
+        assert "min_tip_depth:foil_starboard" in margins or "min_tip_depth:foil_port" in margins
+        assert any(name.startswith("min_elevator_depth") for name in margins)
+        for name, kind, margin in CrewTrim(built).limit_margins(eq):
+            assert margin >= -LIMIT_TOL[kind], name
+
+
+def test_the_command_line_path_reports_settings_and_limits():
+    _, eq = equilibrium_case(YD41, "16 kn", "45 deg", adjust="crew")
+    assert set(eq.settings) == {"flat", "reef"}
+    assert "max_heel" in eq.active_limits
+    assert eq.stable is not None and eq.eigenvalues is not None
+
+
+def _boat_text(sailing):
+    text = YD41.read_text()
+    head = text[:text.index("\nsailing:")]
+    return head.replace("data/", str(YD41.parent / "data") + "/") + "\n" + sailing
+
+
+@pytest.mark.parametrize("sailing, message", [
+    ("sailing:\n  max_heel: 25\n", "sailing.max_heel"),
+    ("sailing:\n  trim:\n    - {name: f, controls: [main.flat], min: 0.3, max: 1.3}\n",
+     "sailing.trim[0]: max"),
+    ("sailing:\n  trim:\n    - {name: r, controls: [keel.rake], min: 1, max: 3}\n",
+     "needs a unit"),
+    ("sailing:\n  trim:\n    - {name: f, controls: [genoa.flat], min: 0.3, max: 1.0}\n",
+     "unknown element 'genoa'"),
+    ("sailing:\n  trim:\n    - {name: f, controls: [main.flat, keel.rake], min: 0.3, "
+     "max: 1.0}\n", "all angles"),
+])
+def test_sailing_limits_are_checked_with_their_key_path(tmp_path, sailing, message):
+    path = tmp_path / "boat.yaml"
+    path.write_text(_boat_text(sailing))
+    with pytest.raises(ConfigError) as err:
+        load_boat(path)
+    assert message in str(err.value)
+    assert len(str(err.value).strip().splitlines()) <= 3
+
+
+def test_dvpp_equilibrium_adjust_crew_prints_the_settings_and_active_limits():
+    import json
+
+    from typer.testing import CliRunner
+
+    from dvpp.cli import app
+
+    result = CliRunner().invoke(app, ["equilibrium", str(YD41), "--tws", "16kn", "--twa", "45deg",
+                                      "--adjust", "crew", "--json"])
+    assert result.exit_code == 0, result.output
+    out = json.loads(result.output)
+    assert set(out["settings"]) == {"flat", "reef"}
+    assert "max_heel" in out["active_limits"]
+    assert out["heel_deg"] == pytest.approx(25.0, abs=0.1)
+    assert out["lock_loads"] and set(out["lock_loads"]) == {"yaw_N_m"}
