@@ -324,10 +324,12 @@ def immersion(a, app_par, sw):
 def lifting_lines(x, r_0b, app, work, ctrl, rho, g, want_diag, t, wave, sea):
     """The strip loads of every active lifting-line appendage into ``work.strip_work``: its
     controlled geometry (:func:`place_strips`) then its lattice
-    (dvpp.core.lifting_line.lifting_line_forces), both inlined. One call per evaluation for
-    all of them: a call per appendage, each passing its arrays flattened, cost as much as the
-    lattice itself; the lattice inlined in the per-element loop of :func:`all_appendage_loads`
-    cost five times its own compile time there."""
+    (dvpp.core.lifting_line.lifting_line_forces), a called kernel per appendage. Inlined
+    here, the lattice's IR (copied by numba's untyped inliner, whose cost grows with the
+    product of a function's blocks and variables) cost more compile time than the code
+    itself: called, the cold demo path compiles about 10 % faster (bench/hot_path.py, in
+    alternated runs) for 4 % more per loads evaluation (2.99 against 2.86 us, bench/compare.py,
+    2026-12-22); the placement stays inlined."""
     app_par, strips = app.app_par, app.strip
     for a in range(app_par.shape[0]):
         if app_par[a, A_ACTIVE] == 0.0 or app_par[a, A_MODEL] != MODEL_LIFTING_LINE:

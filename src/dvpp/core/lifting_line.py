@@ -51,7 +51,7 @@ import math
 from numba import njit
 
 from .internal import lag_corrections
-from .jit import runtime_value
+from .jit import hot_kernel, runtime_value
 from .layout import (A_A0, A_CD0, A_CD2, A_CREF, A_FS, A_NSNODE, A_NSTRIP, A_SPRAY, A_STALL,
                      A_STALL_W, A_STRIP0, FS_AUTO, FS_NEGATIVE, FS_NONE, FS_WALL, G_CX, G_CY,
                      G_CZ, G_NX, G_NY, G_NZ, G_RX, G_RY, G_RZ, G_SX, G_SY, G_SZ, LD_ALPHA,
@@ -109,7 +109,7 @@ def tip_surface_factor(k_app, depth, chord, speed, g, horizontal):
     return 1.0 + horizontal * ((1.0 - k_in * r) / (1.0 - k_loc * r) - 1.0)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@hot_kernel
 def lifting_line_forces(a, x, r_0b, app, work, rho, g, retracted, l_first, want_diag, t, wave,
                         sea):
     """Per-strip loads of appendage ``a`` (module doc) into ``work.strip_work`` (rows
