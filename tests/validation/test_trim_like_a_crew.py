@@ -222,3 +222,17 @@ def test_dvpp_equilibrium_adjust_crew_prints_the_settings_and_active_limits():
     assert "max_heel" in out["active_limits"]
     assert out["heel_deg"] == pytest.approx(25.0, abs=0.1)
     assert out["lock_loads"] and set(out["lock_loads"]) == {"yaw_N_m"}
+
+
+def test_continuation_from_a_neighbouring_trim_reaches_the_same_optimum(yd41_upwind):
+    """Started only from its own trimmed state (with its settings, dvpp.equilibrium.trim.
+    trim_start), the optimiser returns that optimum again: the continuation a polar uses."""
+    from dvpp.equilibrium.trim import trim_start
+
+    built, result = yd41_upwind
+    eq = result.chosen
+    again = trim_like_a_crew(built, extra_starts=[trim_start(eq)]).chosen
+    assert again.quantities["boat_speed"] == pytest.approx(eq.quantities["boat_speed"],
+                                                           rel=1e-4)
+    for name, value in eq.settings.items():
+        assert again.settings[name] == pytest.approx(value, abs=2e-3)

@@ -332,13 +332,17 @@ def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
                      initial_guess=None, allow_windward=False):
     """The state a crew would sail (module docstring): a :class:`TrimResult`.
 
+    ``extra_starts``: further starts (dicts as dvpp.equilibrium.search's); one made by
+    :func:`trim_start` also carries its settings, and is optimised from them directly.
+
     Raises EquilibriumNotFound (with the reason) when no candidate meets the limits, or when
     ``rule`` is 'fastest_stable' and none of them is stable with fixed controls.
     """
     if rule not in RULES:
         raise ValueError(f"rule must be one of {', '.join(RULES)}, got {rule!r}")
     crew = CrewTrim(built)
-    states, best, n_search = find_equilibria(built, extra_starts=extra_starts,
+    plain = [{k: v for k, v in st.items() if k != "settings"} for st in extra_starts]
+    states, best, n_search = find_equilibria(built, extra_starts=plain,
                                              initial_guess=initial_guess,
                                              allow_windward=allow_windward, stability=False)
     starts = [_start_of(e) for e in states]
@@ -347,6 +351,14 @@ def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
                if label in FLYING_STARTS]
     settings0 = np.array([float(np.mean(crew.base[ch])) for ch in crew.setting_channels])
     settings0 = np.clip(settings0, [s.min for s in crew.settings], [s.max for s in crew.settings])
+    lo = np.array([s.min for s in crew.settings])
+    hi = np.array([s.max for s in crew.settings])
+    # continuation: a start that carries its own settings (a neighbouring trim's) is also
+    # optimised from them directly, without first converging at the boat's own settings
+    own = [(_with_z0(built, crew.problem, st),
+            np.clip([st["settings"].get(s.name, v) for s, v in zip(crew.settings, settings0)],
+                    lo, hi))
+           for st in extra_starts if isinstance(st, dict) and st.get("settings")]
     candidates = []
     for eq in states:  # the search's own states, where they already meet the limits
         u = np.concatenate([[_start_of(eq)[n] for n in crew.problem.names], settings0])
@@ -355,8 +367,8 @@ def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
         polished = crew.polish(u)
         if polished is not None:
             candidates.append(polished)
-    for st in starts:
-        found = crew.optimise(st, settings0)
+    for st, values in [(st, settings0) for st in starts] + own:
+        found = crew.optimise(st, np.asarray(values, dtype=float))
         if found is not None:
             candidates.append(found)
     candidates = _distinct(candidates)
@@ -388,6 +400,12 @@ def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
     chosen.branches = candidates
     chosen.evaluations = n_total
     return TrimResult(chosen=chosen, candidates=candidates, evaluations=n_total)
+
+
+def trim_start(eq):
+    """A start of :func:`trim_like_a_crew` (for ``extra_starts``) at the trimmed state ``eq``,
+    with its settings (continuation along a polar)."""
+    return dict(_start_of(eq), settings=dict(eq.settings))
 
 
 def _start_of(eq):
