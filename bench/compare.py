@@ -23,7 +23,12 @@ KEYS = ("compile_cold_s", "compile_cold_wall_s", "loads_eval_us", "sim_300s_wall
 
 def measure(tree, cold, repeat):
     env = dict(os.environ, PYTHONPATH=str(Path(tree) / "src"))
-    args = [sys.executable, str(ROOT / "bench" / "hot_path.py"), "--repeat", str(repeat)]
+    # each tree is timed by its own bench/hot_path.py on its own boat files (a boat file of
+    # one tree may use keys the other's schema does not know); this one's for a tree without
+    script = Path(tree) / "bench" / "hot_path.py"
+    if not script.exists():
+        script = ROOT / "bench" / "hot_path.py"
+    args = [sys.executable, str(script), "--repeat", str(repeat)]
     if cold:
         args.append("--cold")
     out = subprocess.run(args, env=env, cwd=tree, check=True, capture_output=True, text=True)
