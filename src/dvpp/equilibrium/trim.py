@@ -32,7 +32,9 @@ does not declare it:
   the water or deep enough, never skimming).
 
 Starts: the states of the branch search (dvpp.equilibrium.search.find_equilibria at the boat's
-own settings, continuation starts included) and the search's two flying starts. SLSQP meets
+own settings, continuation starts included) and the search's two flying starts; when none of
+them gives a candidate, every other start of the branch search (a state at full sail may not
+exist where the crew's trimmed one does: ultime32 upwind at TWA 45 in 16 kn). SLSQP meets
 its equality constraints only to its own tolerance, so each optimum is **polished**: the
 least squares of SteadyProblem solved again at the optimiser's settings (to RESIDUAL_TOL, the
 same converged equilibrium as every other dvpp state), the limits are checked on the polished
@@ -371,6 +373,12 @@ def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
         found = crew.optimise(st, np.asarray(values, dtype=float))
         if found is not None:
             candidates.append(found)
+    if not candidates:  # nothing converged near those: every start of the branch search
+        for label, st in standard_starts(built, SteadyProblem(built), initial_guess):
+            if label not in FLYING_STARTS:
+                found = crew.optimise(_with_z0(built, crew.problem, st), settings0)
+                if found is not None:
+                    candidates.append(found)
     candidates = _distinct(candidates)
     for c in candidates:
         classify(built, c)
