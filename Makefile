@@ -13,7 +13,34 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet -e ".[test]"
 	touch $(STAMP)
 
-install: $(STAMP)
+# The replay and play pages inline plotly.js. The plotly package ships the full bundle (4.8 MB,
+# about 1.2 s to evaluate in a browser); the pages need only scatter, scatter3d, surface and
+# mesh3d, all in the gl3d partial bundle (1.75 MB), fetched here from the npm registry at the
+# version of the plotly package's bundle (plotly.offline.get_plotlyjs_version(); a test checks
+# the pin), its sha512 checked against the pinned one. Not in git (.gitignore): without npm the
+# pages inline the full bundle (dvpp view says which); a checksum mismatch stops make.
+PLOTLY_JS_VERSION := 4.1.1
+PLOTLY_JS_SHA512 := HNdhOi/mVr29u6BbzJvz1kAjEzCxwfaZNLipjNCxg33JE3RmRHhPDUd0LCuQMDcRR5LLFFfaSMMdtOWl0bERZA==
+PLOTLY_TGZ := build/npm/plotly.js-gl3d-dist-min-$(PLOTLY_JS_VERSION).tgz
+PLOTLY_GL3D := src/dvpp/viz/static/vendor/plotly-gl3d-$(PLOTLY_JS_VERSION).min.js
+
+$(PLOTLY_GL3D):
+	@mkdir -p build/npm $(@D)
+	@if ! command -v npm > /dev/null 2>&1; then \
+	  echo "npm not found: the viewer pages will inline the plotly package's full plotly.js"; \
+	elif ! (cd build/npm && npm pack --silent plotly.js-gl3d-dist-min@$(PLOTLY_JS_VERSION) > /dev/null); then \
+	  echo "npm pack failed: the viewer pages will inline the plotly package's full plotly.js"; \
+	else \
+	  sum=$$($(PYTHON) -c "import base64, hashlib, sys; \
+	    print(base64.b64encode(hashlib.sha512(open(sys.argv[1], 'rb').read()).digest()).decode())" \
+	    $(PLOTLY_TGZ)) && \
+	  if [ "$$sum" != "$(PLOTLY_JS_SHA512)" ]; then \
+	    echo "$(PLOTLY_TGZ): sha512 $$sum, not the pinned one" >&2; exit 1; fi && \
+	  tar -xzf $(PLOTLY_TGZ) -O package/plotly-gl3d.min.js > $@.part && mv $@.part $@ && \
+	  echo "fetched $@ (plotly.js-gl3d-dist-min $(PLOTLY_JS_VERSION), sha512 checked)"; \
+	fi
+
+install: $(STAMP) $(PLOTLY_GL3D)
 
 demo: $(STAMP)
 	$(PY) -m dvpp simulate boats/ultime32.yaml --scenario scenarios/heave_dirac.yaml --out demo-output
@@ -22,7 +49,7 @@ demo: $(STAMP)
 # clone both test workers would otherwise compile every kernel at the same time.
 # The browser tests (tests/viewer) drive Debian's chromium: installed here through apt when it
 # is missing and we are root; otherwise they skip with a one-line reason.
-test: $(STAMP)
+test: $(STAMP) $(PLOTLY_GL3D)
 	@command -v chromium > /dev/null 2>&1 || { [ "$$(id -u)" = 0 ] && command -v apt-get > /dev/null \
 	  && (apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium) \
 	  > /dev/null 2>&1; } || echo "chromium could not be installed: the browser tests will skip"
@@ -33,7 +60,7 @@ test: $(STAMP)
 	  status=$$?; rm -rf $$tmp; test $$status -eq 0
 	$(PY) -m pytest -q -n 2
 
-bench: $(STAMP)
+bench: $(STAMP) $(PLOTLY_GL3D)
 	$(PY) bench/run_bench.py --out bench/results.json
 
 # The "Current figures" table of docs/performance.md, from that bench/results.json.
@@ -60,7 +87,7 @@ bench-peers: $(STAMP)
 	fi
 
 clean:
-	rm -rf demo-output out bench/results.json bench/peers_results.json bench/peers/*.json .pytest_cache
+	rm -rf demo-output out build/npm bench/results.json bench/peers_results.json bench/peers/*.json .pytest_cache
 	find . -name __pycache__ -prune -exec rm -rf {} +
 
 # Thesis Part III stability studies (studies/*.yaml, Fig. 29-37) into studies-output/<name>/;

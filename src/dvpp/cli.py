@@ -738,7 +738,9 @@ def view(result_dir: Path,
         for line in getattr(exc, "lines", None) or [str(exc)]:
             print(f"{result_dir}: {line}", file=sys.stderr)
         raise typer.Exit(2) from None
-    print(f"wrote {path} ({path.stat().st_size / 1e6:.1f} MB)")
+    from dvpp.viz.replay import plotly_bundle
+
+    print(f"wrote {path} ({path.stat().st_size / 1e6:.1f} MB; {plotly_bundle()[0]})")
     if open_page:
         import webbrowser
 

@@ -57,6 +57,37 @@ def test_view_writes_one_offline_page(short_run, tmp_path):
         np.testing.assert_allclose(pose[k], want, rtol=0, atol=1e-12)
 
 
+def test_the_pinned_gl3d_bundle_is_the_plotly_packages_version():
+    """make install fetches plotly.js-gl3d-dist-min at the plotly package's plotly.js version
+    (PLOTLY_JS_VERSION in the Makefile): a plotly upgrade must move the pin with it, else the
+    pages fall back to the full bundle."""
+    from plotly.offline import get_plotlyjs_version
+
+    pin = re.search(r"^PLOTLY_JS_VERSION := (\S+)$", (REPO / "Makefile").read_text(), re.M)
+    assert pin and pin.group(1) == get_plotlyjs_version()
+
+
+def test_the_page_falls_back_to_the_full_bundle(short_run, tmp_path, monkeypatch):
+    """Without the fetched gl3d bundle the page inlines the plotly package's full plotly.js,
+    and says so; with it, the gl3d bundle of the same version (its header) is inline."""
+    import dvpp.viz.replay as replay
+    from plotly.offline import get_plotlyjs, get_plotlyjs_version
+
+    out, _ = short_run
+    version = get_plotlyjs_version()
+    fetched = replay.VENDOR / f"plotly-gl3d-{version}.min.js"
+    if fetched.is_file():
+        label, js = replay.plotly_bundle()
+        assert label == f"plotly.js {version} gl3d bundle"
+        assert f"plotly.js (gl3d - minified) v{version}" in js[:300]
+        assert js in build_view(out, out=tmp_path / "gl3d.html").read_text()
+    monkeypatch.setattr(replay, "VENDOR", tmp_path / "no-vendor")
+    label, js = replay.plotly_bundle()
+    assert label.startswith(f"plotly.js {version} full bundle") and "make install" in label
+    assert js == get_plotlyjs()
+    assert get_plotlyjs() in build_view(out, out=tmp_path / "full.html").read_text()
+
+
 def test_default_page_path_is_beside_the_result(short_run):
     """Without --out the page is RESULT_DIR.html beside the directory, which keeps only the
     files dvpp simulate writes (a rerun into it stays possible)."""

@@ -1,6 +1,6 @@
 """``dvpp view``: one self-contained HTML page replaying a result directory in 3D.
 
-The page embeds plotly.js (from the plotly Python package: no network needed), the boat's
+The page embeds plotly.js (:func:`plotly_bundle`: no network needed), the boat's
 geometry (dvpp.viz.scene, from the boat file the run recorded), the sea's components
 (dvpp.environment.waves.build_sea, evaluated in the page as dvpp.core.waves does) and the
 time series of timeseries.nc at most :data:`MAX_FPS` frames per second of simulated time,
@@ -24,6 +24,7 @@ from dvpp.viz.scene import boat_scene, scene_json
 
 MAX_FPS = 20.0  # [1/s of simulated time] frames kept in the page
 STATIC = Path(__file__).with_name("static")
+VENDOR = STATIC / "vendor"  # third-party files fetched by make install, not in git
 
 
 class ViewError(ValueError):
@@ -181,15 +182,29 @@ def _controls(values):
             "control_value": _b64(v[:, moving])}
 
 
-def plotly_js():
-    """The plotly.js bundle shipped with the plotly Python package (a string)."""
-    from plotly.offline import get_plotlyjs
+def plotly_bundle():
+    """(label, plotly.js source) of the bundle the pages inline: the gl3d partial bundle of
+    the plotly package's plotly.js version when ``make install`` fetched it into
+    :data:`VENDOR` (scatter, scatter3d, surface and mesh3d, all the pages draw: 1.75 MB
+    against 4.8 MB, docs/viewer.md), otherwise the plotly package's full bundle."""
+    from plotly.offline import get_plotlyjs, get_plotlyjs_version
 
-    return get_plotlyjs()
+    version = get_plotlyjs_version()
+    small = VENDOR / f"plotly-gl3d-{version}.min.js"
+    if small.is_file():
+        return f"plotly.js {version} gl3d bundle", small.read_text(encoding="utf-8")
+    return (f"plotly.js {version} full bundle of the plotly package ({small.name} not found: "
+            f"make install fetches it)"), get_plotlyjs()
+
+
+def plotly_js():
+    """The plotly.js source the pages inline (:func:`plotly_bundle`)."""
+    return plotly_bundle()[1]
 
 
 def render_page(data, title):
-    """The HTML page: plotly.js, the shared 3D view, the replay script and the data inline."""
+    """The HTML page: plotly.js (:func:`plotly_bundle`), the shared 3D view, the replay script
+    and the data inline."""
     html = (STATIC / "replay.html").read_text()
     blob = json.dumps(data, separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
     html = html.replace("{{TITLE}}", _escape(title))
