@@ -1,8 +1,9 @@
 """The replay page in a real browser (headless Debian chromium driven by playwright).
 
-The page exposes ``window.dvpp`` (src/dvpp/viz/static/replay.js): ``ready``, ``frame``,
-``setFrame(i)``, ``pose()`` (the frame's state and the drawn first vertex of every appendage
-and hull, read back from the plotly traces) and ``seaAt(X, Y)``. The expected drawing is
+The page exposes ``window.dvpp`` (src/dvpp/viz/static/replay.js): ``ready`` (the 3D view
+drawn at frame 0 and shown, the slider wired), ``complete`` (the time-series panels drawn
+too), ``frame``, ``setFrame(i)``, ``pose()`` (the frame's state and the drawn first vertex of
+every appendage and hull, read back from the plotly traces) and ``seaAt(X, Y)``. The expected drawing is
 computed here from the netCDF and dvpp.viz.scene with dvpp.core.frames.rotation_matrix.
 """
 
@@ -25,13 +26,18 @@ pytestmark = pytest.mark.slow
 READY_TIMEOUT_MS = 180_000  # a loaded 2-core machine with software WebGL
 
 
-def _open(ctx, path):
+def _open(ctx, path, until="complete"):
+    """(page, console log, seconds from navigation to ``window.dvpp[until]``)."""
     page = ctx.new_page()
     log = PageLog(page)
     t0 = time.perf_counter()
     page.goto(path.resolve().as_uri(), wait_until="commit", timeout=READY_TIMEOUT_MS)
-    page.wait_for_function("window.dvpp && window.dvpp.ready", timeout=READY_TIMEOUT_MS)
+    page.wait_for_function(f"window.dvpp && window.dvpp.{until}", timeout=READY_TIMEOUT_MS)
     return page, log, time.perf_counter() - t0
+
+
+def _cursor_time(page):
+    return page.evaluate("document.getElementById('series').layout.shapes[0].x0")
 
 
 def _expected_drawing(ds, k, scene, psi_ref):
@@ -61,30 +67,40 @@ def _check_pose(page, ds, k, scene):
 
 
 def test_replay_page_loads_poses_and_follows_the_slider(short_run, browser_context, artefacts):
-    """No console error; the pose drawn at t = 0 and at the end is the netCDF's (state to
-    1e-9, every appendage's and hull's drawn vertex within 1 mm); moving the slider moves the
-    boat (the heave Dirac at 5 s shows at 5.5 s); the arrow key steps one frame."""
+    """No console error; as soon as the page says it is ready (before the time-series panels
+    are drawn, maybe) the pose drawn at t = 0 and at the end is the netCDF's (state to 1e-9,
+    every appendage's and hull's drawn vertex within 1 mm); moving the slider moves the boat
+    (the heave Dirac at 5 s shows at 5.5 s) and the panels' cursor; the arrow key steps one
+    frame."""
     out, _ = short_run
     page_path = build_view(out, out=artefacts / "replay_short.html")
     ds, _ = read_result(out)
     scene = boat_scene(load_boat(BOAT), [str(s) for s in ds["sail"].values])
-    page, log, ready_s = _open(browser_context, page_path)
-    timing = page.evaluate("window.dvpp.timing")
-    (artefacts / "replay_timing.json").write_text(json.dumps(
-        dict(timing, wall_ready_s=ready_s, html_mb=page_path.stat().st_size / 1e6), indent=2))
+    page, log, ready_s = _open(browser_context, page_path, until="ready")
     n = page.evaluate("window.dvpp.n")
     assert n == len(ds["time"])
     first = _check_pose(page, ds, 0, scene)
-    page.screenshot(path=str(artefacts / "replay.png"))
     page.evaluate(f"window.dvpp.setFrame({n - 1})")
     page.wait_for_function(f"window.dvpp.frame === {n - 1}")
     _check_pose(page, ds, n - 1, scene)
+    page.wait_for_function("window.dvpp.complete", timeout=READY_TIMEOUT_MS)
+    timing = page.evaluate("window.dvpp.timing")
+    (artefacts / "replay_timing.json").write_text(json.dumps(
+        dict(timing, wall_ready_s=ready_s, html_mb=page_path.stat().st_size / 1e6), indent=2))
+    assert 0 < timing["ready_ms"] <= timing["complete_ms"]
+    assert _cursor_time(page) == pytest.approx(float(ds["time"].values[n - 1]))
+    page.evaluate("window.dvpp.setFrame(0)")
+    page.wait_for_function("window.dvpp.frame === 0")
+    page.wait_for_timeout(300)
+    assert _cursor_time(page) == pytest.approx(float(ds["time"].values[0]))
+    page.screenshot(path=str(artefacts / "replay.png"))
     k = int(np.argmin(np.abs(ds["time"].values - 5.5)))
     page.evaluate(f"""() => {{ const s = document.getElementById('slider');
                       s.value = '{k}'; s.dispatchEvent(new Event('input')); }}""")
     page.wait_for_function(f"window.dvpp.frame === {k}")
     page.wait_for_timeout(300)
     moved = _check_pose(page, ds, k, scene)
+    assert _cursor_time(page) == pytest.approx(float(ds["time"].values[k]))
     assert abs(moved["z0"] - first["z0"]) > 0.05  # the 20 cm Dirac
     assert abs(moved["hulls"][0][2] - first["hulls"][0][2]) > 0.05
     page.keyboard.press("ArrowRight")

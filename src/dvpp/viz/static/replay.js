@@ -1,9 +1,15 @@
 // dvpp replay page: time slider, play/pause/speed, time series with a cursor, events.
 // Data: dvpp.viz.replay.page_data (SI; base64 float arrays). window.dvpp exposes the state
-// for tests: ready, n, frame, setFrame(i), pose().
+// for tests: ready, complete, timing, n, frame, setFrame(i), pose().
+// Load order: the 3D view is drawn first, at frame 0, and the controls wired; once the
+// browser has shown that frame (two animation frames later) window.dvpp.ready is set (the
+// page is interactive: the boat is drawn, the slider, keys and play button move it). The
+// time-series panels are built after that; window.dvpp.complete is set when they are drawn
+// (their cursor follows the frame from then on). timing: milliseconds since navigation start
+// (performance.now()) at which this script started and each of those steps ended.
 "use strict";
 (function () {
-  const T0 = performance.now(), timing = {};
+  const timing = {script_ms: performance.now()};
   const D = JSON.parse(document.getElementById("dvpp-data").textContent);
   const n = D.n;
   const t = dvppB64(D.t, "f8"), pose = dvppB64(D.pose, "f8");
@@ -24,7 +30,7 @@
   const ne = D.elements.length, nc = D.controls.length;
   const DEG = 180 / Math.PI, KN = 3600 / 1852;
   const fmaxAll = Math.max(1, ...Object.values(D.force_max));
-  timing.decode_ms = performance.now() - T0;
+  timing.decode_ms = performance.now();
   const view = new DvppScene(document.getElementById("view3d"), D.scene, D.sea, D.controls,
                              D.elements, pose[5]);
   view.forceScale = 12 / fmaxAll; // the largest force of the run drawn 12 m long
@@ -42,7 +48,7 @@
             fmax: fmaxAll, awa: S.awa ? S.awa[i] : 0.5, tackSign: D.tack_sign};
   }
 
-  // --- time series panels -------------------------------------------------------------
+  // --- time series panels (built after the page is interactive) ----------------------
   const tt = Array.from(t);
   const panels = [
     {title: "ride height [m]", lines: [["ride_height", 1, "ride height"],
@@ -53,10 +59,6 @@
     {title: "forces [kN]", forces: true},
     {title: "controls", controls: true},
   ];
-  const traces = [], forceTraces = [];
-  const np_ = panels.length, gap = 0.035, h = (1 - gap * (np_ - 1)) / np_;
-  const layout = {margin: {l: 52, r: 120, t: 8, b: 30}, shapes: [], annotations: [],
-                  paper_bgcolor: "#f4f6f8", plot_bgcolor: "#fff", hovermode: "x"};
   // min-max decimation to at most 2 * NB points per trace (the panel is a few hundred px wide)
   const NB = 800;
   function decimate(y) {
@@ -75,73 +77,87 @@
     for (let i = 0; i < n; i++) y[i] = arr[i * stride + off] * scale;
     return y;
   }
-  // controls shown: those that move during the run, and the first channel of each kind
-  const shownCtrl = [], kindSeen = {};
-  for (let c = 0; c < nc; c++) {
-    const kind = D.controls[c].split(".").pop();
-    let moves = false;
-    for (let i = 1; i < n && !moves; i++) moves = ctrl[i * nc + c] !== ctrl[c];
-    if (moves || (!kindSeen[kind] && kind !== "reef" && kind !== "extension")) shownCtrl.push(c);
-    kindSeen[kind] = true;
-  }
-  panels.forEach((p, k) => {
-    const ax = k === 0 ? "" : String(k + 1);
-    const y0 = 1 - (k + 1) * h - k * gap;
-    layout["yaxis" + ax] = {domain: [y0, y0 + h], title: {text: p.title, font: {size: 10}},
-                            tickfont: {size: 9}, zeroline: false};
-    layout["xaxis" + ax] = {anchor: "y" + ax, matches: k ? "x" : undefined,
-                            showticklabels: k === np_ - 1, tickfont: {size: 9}};
-    layout["legend" + ax] = {x: 1.01, y: y0 + h, yanchor: "top", font: {size: 8},
-                             bgcolor: "rgba(255,255,255,0.5)", tracegroupgap: 0};
-    const add = (y, name) => {
-      const d = decimate(y);
-      traces.push({x: d.x, y: d.y, name: name, type: "scatter", mode: "lines",
-                   line: {width: 1.2}, xaxis: "x" + ax, yaxis: "y" + ax, legend: "legend" + ax});
-    };
-    if (p.lines) for (const [key, sc, name] of p.lines)
-      if (S[key]) add(S[key].map(v => v * sc), name);
-    if (p.forces) for (let e = 0; e < ne; e++) {
-      if (["hull", "appendage"].indexOf(D.element_kinds[e]) < 0) continue;
-      forceTraces.push([traces.length, e]);
-      add(column(force, ne * 3, e * 3 + 2, 1e-3), D.elements[e]);
+  function buildSeries() {
+    const traces = [], fc = parseInt(document.getElementById("fcomp").value, 10);
+    const np_ = panels.length, gap = 0.035, h = (1 - gap * (np_ - 1)) / np_;
+    const layout = {margin: {l: 52, r: 120, t: 8, b: 30}, shapes: [], annotations: [],
+                    paper_bgcolor: "#f4f6f8", plot_bgcolor: "#fff", hovermode: "x"};
+    // controls shown: those that move during the run, and the first channel of each kind
+    const shownCtrl = [], kindSeen = {};
+    for (let c = 0; c < nc; c++) {
+      const kind = D.controls[c].split(".").pop();
+      let moves = false;
+      for (let i = 1; i < n && !moves; i++) moves = ctrl[i * nc + c] !== ctrl[c];
+      if (moves || (!kindSeen[kind] && kind !== "reef" && kind !== "extension")) shownCtrl.push(c);
+      kindSeen[kind] = true;
     }
-    if (p.controls) for (const c of shownCtrl) {
-      const name = D.controls[c], unit = /\.(rake|rudder_angle)$/.test(name) ? DEG : 1;
-      add(column(ctrl, nc, c, unit), name);
+    panels.forEach((p, k) => {
+      const ax = k === 0 ? "" : String(k + 1);
+      const y0 = 1 - (k + 1) * h - k * gap;
+      layout["yaxis" + ax] = {domain: [y0, y0 + h], title: {text: p.title, font: {size: 10}},
+                              tickfont: {size: 9}, zeroline: false};
+      layout["xaxis" + ax] = {anchor: "y" + ax, matches: k ? "x" : undefined,
+                              showticklabels: k === np_ - 1, tickfont: {size: 9}};
+      layout["legend" + ax] = {x: 1.01, y: y0 + h, yanchor: "top", font: {size: 8},
+                               bgcolor: "rgba(255,255,255,0.5)", tracegroupgap: 0};
+      const add = (y, name) => {
+        const d = decimate(y);
+        traces.push({x: d.x, y: d.y, name: name, type: "scatter", mode: "lines",
+                     line: {width: 1.2}, xaxis: "x" + ax, yaxis: "y" + ax, legend: "legend" + ax});
+      };
+      if (p.lines) for (const [key, sc, name] of p.lines)
+        if (S[key]) add(S[key].map(v => v * sc), name);
+      if (p.forces) for (let e = 0; e < ne; e++) {
+        if (["hull", "appendage"].indexOf(D.element_kinds[e]) < 0) continue;
+        forceTraces.push([traces.length, e]);
+        add(column(force, ne * 3, e * 3 + fc, 1e-3), D.elements[e]);
+      }
+      if (p.controls) for (const c of shownCtrl) {
+        const name = D.controls[c], unit = /\.(rake|rudder_angle)$/.test(name) ? DEG : 1;
+        add(column(ctrl, nc, c, unit), name);
+      }
+    });
+    layout.shapes.push({type: "line", xref: "x", yref: "paper", x0: t[0], x1: t[0], y0: 0, y1: 1,
+                        line: {color: "#d62728", width: 1.5}});
+    for (const ev of D.events.slice(0, 300)) {
+      layout.shapes.push({type: "line", xref: "x", yref: "paper", x0: ev.time_s, x1: ev.time_s,
+                          y0: 0, y1: 1, line: {color: "#7f7f7f", width: 1, dash: "dot"}});
+      layout.annotations.push({x: ev.time_s, y: 1, xref: "x", yref: "paper", showarrow: false,
+                               text: `${ev.type}${ev.element ? " " + ev.element : ""}`,
+                               textangle: -90, xanchor: "left", yanchor: "top",
+                               font: {size: 8, color: "#555"}});
     }
-  });
-  layout.shapes.push({type: "line", xref: "x", yref: "paper", x0: t[0], x1: t[0], y0: 0, y1: 1,
-                      line: {color: "#d62728", width: 1.5}});
-  for (const ev of D.events.slice(0, 300)) {
-    layout.shapes.push({type: "line", xref: "x", yref: "paper", x0: ev.time_s, x1: ev.time_s,
-                        y0: 0, y1: 1, line: {color: "#7f7f7f", width: 1, dash: "dot"}});
-    layout.annotations.push({x: ev.time_s, y: 1, xref: "x", yref: "paper", showarrow: false,
-                             text: `${ev.type}${ev.element ? " " + ev.element : ""}`,
-                             textangle: -90, xanchor: "left", yanchor: "top",
-                             font: {size: 8, color: "#555"}});
+    layout.shapes[0].x0 = layout.shapes[0].x1 = t[api.frame];  // the frame shown meanwhile
+    return Plotly.newPlot(series, traces, layout, {displaylogo: false});
   }
   const series = document.getElementById("series");
+  let seriesOn = false;  // the panels are drawn (after ready)
+  const forceTraces = [];
 
   // --- frame control ---------------------------------------------------------------------
   const slider = document.getElementById("slider");
   slider.max = String(n - 1);
   const readout = document.getElementById("readout");
-  const api = {ready: false, n: n, frame: 0, errors: []};
+  const api = {ready: false, complete: false, n: n, frame: 0, errors: []};
   window.dvpp = api;
   let pending = null, drawing = false;
-
-  function draw(i) {
-    if (drawing) { pending = i; return Promise.resolve(); }
-    drawing = true;
-    const st = state(i);
+  function show(i, st) {  // frame number, slider and readout
     api.frame = i; api.lastState = st;
     slider.value = String(i);
     readout.textContent = `t ${st.t.toFixed(2)} s | speed ${(S.boat_speed[i] * KN).toFixed(2)}` +
       ` kn | heel ${(S.heel[i] * DEG).toFixed(2)} deg | trim ${(S.trim[i] * DEG).toFixed(2)} deg` +
       ` | leeway ${(S.leeway[i] * DEG).toFixed(2)} deg | ride height ${S.ride_height[i].toFixed(3)} m` +
       (S.awa ? ` | AWA ${(S.awa[i] * DEG).toFixed(1)} deg` : "");
+  }
+
+  function draw(i) {
+    if (drawing) { pending = i; return Promise.resolve(); }
+    drawing = true;
+    const st = state(i);
+    show(i, st);
     const p1 = view.update(st);
-    const p2 = Plotly.relayout(series, {"shapes[0].x0": st.t, "shapes[0].x1": st.t});
+    const p2 = seriesOn ? Plotly.relayout(series, {"shapes[0].x0": st.t, "shapes[0].x1": st.t})
+                        : null;
     return Promise.all([p1, p2]).then(() => {
       drawing = false;
       if (pending !== null) { const j = pending; pending = null; return draw(j); }
@@ -200,6 +216,7 @@
   document.getElementById("colour").onchange = ev => {
     view.colourMode = ev.target.value; draw(api.frame); };
   document.getElementById("fcomp").onchange = ev => {
+    if (!seriesOn) return;  // buildSeries reads the choice
     const c = parseInt(ev.target.value, 10);
     const ds = forceTraces.map(([, e]) => decimate(column(force, ne * 3, e * 3 + c, 1e-3)));
     Plotly.restyle(series, {x: ds.map(d => d.x), y: ds.map(d => d.y)},
@@ -213,15 +230,25 @@
     arrows.appendChild(l);
   }
 
-  Plotly.newPlot(series, traces, layout, {displaylogo: false})
-    .then(() => { timing.series_ms = performance.now() - T0; return view.plot(); })
-    .then(() => { timing.plot3d_ms = performance.now() - T0; })
+  // --- load: the 3D view at frame 0 first, then the panels ------------------------------
+  const nextFrame = () => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
+  const st0 = state(0);
+  show(0, st0);
+  view.pose(st0);
+  view.plot()
+    .then(() => { timing.plot3d_ms = performance.now(); return nextFrame(); })
     .then(() => {
+      timing.ready_ms = performance.now(); api.timing = timing; api.ready = true;
+      return new Promise(r => setTimeout(r, 0));
+    })
+    .then(() => buildSeries())
+    .then(() => {
+      seriesOn = true;
       series.on("plotly_click", ev => {
         if (ev.points && ev.points.length) { setPlaying(false); draw(frameAt(ev.points[0].x)); }
       });
-      return draw(0);
+      // a frame drawn while the panels were being built: the cursor follows
+      return Plotly.relayout(series, {"shapes[0].x0": t[api.frame], "shapes[0].x1": t[api.frame]});
     })
-    .then(() => {
-      timing.ready_ms = performance.now() - T0; api.timing = timing; api.ready = true; });
+    .then(() => { timing.complete_ms = performance.now(); api.complete = true; });
 })();

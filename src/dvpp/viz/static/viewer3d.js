@@ -122,7 +122,16 @@ class DvppScene {
             flatshading: true, lighting: {ambient: 0.6, diffuse: 0.6}};
   }
 
-  plot() { return Plotly.newPlot(this.div, this.traces, this.layout, {displaylogo: false}); }
+  // The WebGL canvas at the screen's pixel ratio (plotly's default plotGlPixelRatio is 2: a
+  // 1x screen would render four times its pixels, the costliest part of a software-rendered
+  // first frame), at most 2.
+  static config() {
+    return {displaylogo: false,
+            plotGlPixelRatio: Math.min(2, Math.max(1, window.devicePixelRatio || 1))};
+  }
+
+  // first drawing (of the pose set by the last update or pose call, if any)
+  plot() { return Plotly.newPlot(this.div, this.traces, this.layout, DvppScene.config()); }
 
   setCamera(name) {
     const cam = DvppScene.cameras[name];
@@ -130,8 +139,16 @@ class DvppScene {
                                       "scene.dragmode": name === "orbit" ? "orbit" : "turntable"});
   }
 
-  // st: {t, x0, y0, z0, phi, theta, psi, ctrl (array), force (n_elem x 3, Rb), awa, fmax}
+  // st: {t, x0, y0, z0, phi, theta, psi, ctrl (array), force (n_elem x 3, Rb), awa, fmax}:
+  // the traces posed and redrawn
   update(st) {
+    this.pose(st);
+    this.layout.datarevision = (this.layout.datarevision || 0) + 1;
+    return Plotly.react(this.div, this.traces, this.layout, DvppScene.config());
+  }
+
+  // the traces posed at st (see update), not drawn: before plot, the first drawing is st's
+  pose(st) {
     const M = dvppRot(st.phi, st.theta, st.psi - this.psiRef);
     const cps = Math.cos(this.psiRef), sps = Math.sin(this.psiRef);
     const eta = (X, Y) => this.eta(st.x0 + cps * X - sps * Y, st.y0 + sps * X + cps * Y, st.t);
@@ -223,8 +240,6 @@ class DvppScene {
       const d = dvppMul(M, f).map(c => c * this.forceScale);
       tr.x = [o[0], o[0] + d[0]]; tr.y = [o[1], o[1] + d[1]]; tr.z = [o[2], o[2] + d[2]];
     });
-    this.layout.datarevision = (this.layout.datarevision || 0) + 1;
-    return Plotly.react(this.div, this.traces, this.layout);
   }
 
   _setXYZ(tr, P) {
