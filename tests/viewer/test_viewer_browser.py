@@ -2,8 +2,9 @@
 
 The page exposes ``window.dvpp`` (src/dvpp/viz/static/replay.js): ``ready`` (the 3D view
 drawn at frame 0 and shown, the slider wired), ``complete`` (the time-series panels drawn
-too), ``frame``, ``setFrame(i)``, ``pose()`` (the frame's state and the drawn first vertex of
-every appendage and hull, read back from the plotly traces) and ``seaAt(X, Y)``. The expected drawing is
+too), ``frame``, ``setFrame(i)``, ``pose()`` (the frame's state, the drawn first vertex of
+every appendage and hull and each appendage's colour intensity there, read back from the
+plotly traces: one mesh3d per kind of element) and ``seaAt(X, Y)``. The expected drawing is
 computed here from the netCDF and dvpp.viz.scene with dvpp.core.frames.rotation_matrix.
 """
 
@@ -140,8 +141,7 @@ def test_force_arrows_and_load_colours(short_run, browser_context, artefacts):
     np.testing.assert_allclose(got, want, atol=1e-3)
     page.select_option("#colour", "load")
     page.wait_for_timeout(500)
-    intensity = page.evaluate("""() => { const gd = document.getElementById('view3d');
-        return gd.data.find(t => t.name === 'foil_starboard').intensity[0]; }""")
+    intensity = page.evaluate("window.dvpp.pose().appendage_intensity.foil_starboard")
     assert intensity == pytest.approx(2 * min(1.0, np.linalg.norm(f) / fmax) - 1, abs=1e-3)
     page.screenshot(path=str(artefacts / "replay_arrows.png"))
     assert log.errors == []
@@ -161,7 +161,7 @@ def test_replay_page_plays(short_run, browser_context, artefacts):
 
 
 def test_wave_page_surface_at_the_cg_is_the_netcdf(wave_run, browser_context, artefacts):
-    """In a regular wave the page's sea at the CG (and the drawn surface's centre node) equals
+    """In a regular wave the page's sea at the CG (and the drawn sea grid's centre node) equals
     the netCDF's wave_elevation_cg at several frames, within 1 mm."""
     out, _ = wave_run
     page, log, _ = _open(browser_context, build_view(out, out=artefacts / "replay_waves.html"))
@@ -174,8 +174,8 @@ def test_wave_page_surface_at_the_cg_is_the_netcdf(wave_run, browser_context, ar
         page.wait_for_timeout(200)
         assert page.evaluate("window.dvpp.seaAt(0, 0)") == pytest.approx(eta[k], abs=1e-3)
         centre = page.evaluate("""() => { const gd = document.getElementById('view3d');
-                                  const z = gd.data[0].z; const c = (z.length - 1) / 2;
-                                  return z[c][c]; }""")
+                                  const z = gd.data[0].z, n = Math.round(Math.sqrt(z.length));
+                                  const c = (n - 1) / 2; return z[c * n + c]; }""")
         assert centre == pytest.approx(eta[k], abs=1e-3)
     page.screenshot(path=str(artefacts / "replay_waves.png"))
     docs_figure(page, "viewer_replay_waves.png")

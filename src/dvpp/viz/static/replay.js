@@ -167,12 +167,13 @@
   api.pose = function () {
     // what is drawn: the state of the frame and the drawn coordinates of the first vertex
     // of every appendage and hull (display frame, see viewer3d.js)
-    const gd = view.div, st = api.lastState;
-    const first = idx => [gd.data[idx].x[0], gd.data[idx].y[0], gd.data[idx].z[0]];
+    const st = api.lastState;
+    const first = kind => D.scene[kind].map((e, k) => view.drawn(kind, k).slice(0, 3));
     return {frame: api.frame, t: st.t, x0: st.x0, y0: st.y0, z0: st.z0, phi: st.phi,
             theta: st.theta, psi: st.psi, psi_ref: view.psiRef,
-            appendages: view.idx.apps.map(first), hulls: view.idx.hulls.map(first),
-            controls: st.ctrl};
+            appendages: first("appendages"), hulls: first("hulls"), controls: st.ctrl,
+            appendage_intensity: Object.fromEntries(D.scene.appendages.map(
+              (a, k) => [a.name, view.drawn("appendages", k)[3]]))};
   };
   api.seaAt = (X, Y) => {
     const st = api.lastState, c = Math.cos(view.psiRef), s = Math.sin(view.psiRef);

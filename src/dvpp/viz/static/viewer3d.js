@@ -79,20 +79,47 @@ class DvppScene {
     this.gx = []; for (let i = 0; i < n; i++) this.gx.push(-this.R + 2 * this.R * i / (n - 1));
     this.traces = []; this.idx = {};
     const T = this.traces;
+    // the sea: an n x n grid, node (a, b) at (X, Y) = (gx[b], gx[a]) is vertex a n + b, coloured
+    // by its elevation; a mesh3d rather than a surface trace, whose WebGL programs (about half
+    // the programs linked for the first drawing) the boat's meshes do not share
     this.idx.sea = T.length;
-    T.push({type: "surface", x: this.gx, y: this.gx, z: this.gx.map(() => this.gx.map(() => 0)),
-            colorscale: [[0, "#0b3d6b"], [1, "#5fa8d3"]], cmin: -2, cmax: 2, showscale: false,
-            opacity: 0.85, hoverinfo: "skip", name: "sea", lighting: {specular: 0.2}});
-    this.idx.hulls = scene.hulls.map(h => {
-      T.push(this._mesh(h, "#f2f2f2", h.name)); return T.length - 1; });
-    this.idx.apps = scene.appendages.map(a => {
-      const m = this._mesh(a, "#999", a.name);
-      m.intensity = a.verts.map(() => 0); m.intensitymode = "vertex";
-      m.colorscale = [[0, "#e4572e"], [0.5, "#f3d34a"], [0.5001, "#76c7f0"], [1, "#08306b"]];
-      m.cmin = -1; m.cmax = 1; m.showscale = false; m.flatshading = true;
-      T.push(m); return T.length - 1; });
-    this.idx.sails = scene.sails.map(s => {
-      const m = this._mesh(s, "#fafafa", s.name); m.opacity = 0.8; T.push(m); return T.length - 1; });
+    const grid = {type: "mesh3d", x: [], y: [], z: [], i: [], j: [], k: [], intensity: [],
+                 intensitymode: "vertex", colorscale: [[0, "#1f5a8f"], [1, "#7fbfe6"]],
+                 cmin: -2, cmax: 2, showscale: false, opacity: 0.85, hoverinfo: "skip",
+                 name: "sea", lighting: {ambient: 1, diffuse: 0.5, specular: 0.2}};
+    for (let a = 0; a < n; a++) for (let b = 0; b < n; b++) {
+      grid.x.push(this.gx[b]); grid.y.push(this.gx[a]); grid.z.push(0); grid.intensity.push(0);
+      if (a + 1 < n && b + 1 < n) {
+        const v = a * n + b;
+        grid.i.push(v, v + 1); grid.j.push(v + 1, v + n + 1); grid.k.push(v + n, v + n);
+      }
+    }
+    T.push(grid);
+    // One mesh3d trace per kind, every element's vertices at its offset (this.mesh[kind]):
+    // plotly links about eight WebGL programs per mesh3d trace, which made the eleven traces
+    // of one per element the costliest part of a software-rendered first drawing.
+    this.mesh = {};
+    const group = (kind, elems, colour, extra) => {
+      const tr = {type: "mesh3d", x: [], y: [], z: [], i: [], j: [], k: [], text: [],
+                  color: colour, name: kind, hoverinfo: "text", flatshading: true,
+                  lighting: {ambient: 0.6, diffuse: 0.6}, ...extra};
+      const offsets = [];
+      for (const e of elems) {
+        const o = tr.x.length;
+        offsets.push(o);
+        for (const v of e.verts) {
+          tr.x.push(v[0]); tr.y.push(v[1]); tr.z.push(v[2]); tr.text.push(e.name); }
+        for (const f of e.faces) { tr.i.push(o + f[0]); tr.j.push(o + f[1]); tr.k.push(o + f[2]); }
+      }
+      this.mesh[kind] = {trace: elems.length ? T.length : -1, offsets: offsets};
+      if (elems.length) T.push(tr);
+    };
+    group("hulls", scene.hulls, "#f2f2f2", {});
+    const nApp = scene.appendages.reduce((s, a) => s + a.verts.length, 0);
+    group("appendages", scene.appendages, "#999", {
+      intensity: new Array(nApp).fill(0), intensitymode: "vertex", cmin: -1, cmax: 1,
+      colorscale: DvppScene.immersionColours, showscale: false});
+    group("sails", scene.sails, "#fafafa", {opacity: 0.8});
     this.idx.waterline = T.length;
     T.push({type: "scatter3d", mode: "lines", x: [], y: [], z: [], name: "waterline",
             line: {color: "#ffffff", width: 5}, hoverinfo: "skip", connectgaps: false});
@@ -113,13 +140,6 @@ class DvppScene {
               aspectmode: "manual",
               aspectratio: {x: 1, y: 1, z: (this.zRange[1] - this.zRange[0]) / (2 * this.R)},
               camera: DvppScene.cameras.front, dragmode: "turntable"}};
-  }
-
-  _mesh(e, colour, name) {
-    return {type: "mesh3d", x: e.verts.map(v => v[0]), y: e.verts.map(v => v[1]),
-            z: e.verts.map(v => v[2]), i: e.faces.map(f => f[0]), j: e.faces.map(f => f[1]),
-            k: e.faces.map(f => f[2]), color: colour, name: name, hoverinfo: "name",
-            flatshading: true, lighting: {ambient: 0.6, diffuse: 0.6}};
   }
 
   // The WebGL canvas at the screen's pixel ratio (plotly's default plotGlPixelRatio is 2: a
@@ -155,13 +175,13 @@ class DvppScene {
     const place = v => { const p = dvppMul(M, v); p[2] += st.z0; return p; };
     const T = this.traces;
     // sea surface
-    const z = T[this.idx.sea].z;
-    for (let a = 0; a < this.gridN; a++) for (let b = 0; b < this.gridN; b++)
-      z[a][b] = eta(this.gx[b], this.gx[a]);
+    const sea = T[this.idx.sea], n = this.gridN;
+    for (let a = 0; a < n; a++) for (let b = 0; b < n; b++)
+      sea.z[a * n + b] = sea.intensity[a * n + b] = eta(this.gx[b], this.gx[a]);
     // hulls and waterline
     const wl = {x: [], y: [], z: []};
     this.scene.hulls.forEach((h, k) => {
-      const P = h.verts.map(place); this._setXYZ(T[this.idx.hulls[k]], P);
+      const P = h.verts.map(place); this._put("hulls", k, P);
       for (const side of [-1, 1]) {
         for (const ring of h.rings) {
           let best = null;
@@ -195,19 +215,21 @@ class DvppScene {
         return place([a.root[0] + r[0] - ret * ca[0], a.root[1] + r[1] - ret * ca[1],
                       a.root[2] + r[2] - ret * ca[2]]);
       });
-      const tr = T[this.idx.apps[k]];
-      this._setXYZ(tr, P);
+      this._put("appendages", k, P);
+      const tr = T[this.mesh.appendages.trace], o = this.mesh.appendages.offsets[k];
       const e = this.elemIdx[a.name];
       if (this.colourMode === "load" && st.force && e !== undefined) {
         const f = st.force[e], mag = Math.hypot(f[0], f[1], f[2]) / (st.fmax || 1);
-        tr.intensity = P.map(() => Math.min(1, mag) * 2 - 1);
-        tr.colorscale = [[0, "#fff5eb"], [0.5, "#fd8d3c"], [1, "#7f2704"]];
+        for (let q = 0; q < P.length; q++) tr.intensity[o + q] = Math.min(1, mag) * 2 - 1;
       } else {
-        tr.intensity = P.map(p => Math.max(-1, Math.min(1, (eta(p[0], p[1]) - p[2]))));
-        tr.colorscale = [[0, "#e4572e"], [0.5, "#f3d34a"], [0.5001, "#76c7f0"], [1, "#08306b"]];
+        for (let q = 0; q < P.length; q++)
+          tr.intensity[o + q] = Math.max(-1, Math.min(1, eta(P[q][0], P[q][1]) - P[q][2]));
       }
       return P;
     });
+    if (this.mesh.appendages.trace >= 0)
+      T[this.mesh.appendages.trace].colorscale = this.colourMode === "load" ?
+        DvppScene.loadColours : DvppScene.immersionColours;
     // sails: sheeted about the luff by half the apparent wind angle, to leeward
     this.scene.sails.forEach((s, k) => {
       const awa = st.awa || 0.5, tack = st.tackSign || 1;
@@ -217,7 +239,7 @@ class DvppScene {
         const dx = v[0] - l[0], dy = v[1] - l[1];
         return place([l[0] + c * dx - sn * dy, l[1] + sn * dx + c * dy, v[2]]);
       });
-      this._setXYZ(T[this.idx.sails[k]], P);
+      this._put("sails", k, P);
     });
     // force arrows (Rb force turned into the display frame, forceScale [m/N])
     this.arrowElems.forEach((e, k) => {
@@ -242,10 +264,23 @@ class DvppScene {
     });
   }
 
-  _setXYZ(tr, P) {
-    tr.x = P.map(p => p[0]); tr.y = P.map(p => p[1]); tr.z = P.map(p => p[2]);
+  // element k of a kind's trace drawn at the points P (display frame)
+  _put(kind, k, P) {
+    const tr = this.traces[this.mesh[kind].trace], o = this.mesh[kind].offsets[k];
+    for (let q = 0; q < P.length; q++) {
+      tr.x[o + q] = P[q][0]; tr.y[o + q] = P[q][1]; tr.z[o + q] = P[q][2]; }
+  }
+
+  // vertex q of element k of a kind as plotly holds it (what is drawn): [x, y, z, intensity]
+  drawn(kind, k, q) {
+    const tr = this.div.data[this.mesh[kind].trace], i = this.mesh[kind].offsets[k] + (q || 0);
+    return [tr.x[i], tr.y[i], tr.z[i], tr.intensity ? tr.intensity[i] : null];
   }
 }
+
+DvppScene.immersionColours = [[0, "#e4572e"], [0.5, "#f3d34a"], [0.5001, "#76c7f0"],
+                              [1, "#08306b"]];
+DvppScene.loadColours = [[0, "#fff5eb"], [0.5, "#fd8d3c"], [1, "#7f2704"]];
 
 DvppScene.cameras = {
   front: {eye: {x: 1.5, y: 0.0, z: 0.2}, up: {x: 0, y: 0, z: 1}, center: {x: 0, y: 0, z: 0}},
