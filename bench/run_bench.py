@@ -60,6 +60,10 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
                       checkout's src), measured interleaved with this tree's
   first_output_wall_s time to the first byte `dvpp equilibrium` writes to a terminal (a pty; the
                       status line shown while it loads), and first_output_total_s its whole run
+  view_*, play_realtime_margin
+                      the visual interface (issue 22): the demo's replay page (size, build time,
+                      time to interactive in headless chromium) and dvpp play's real-time
+                      margin, defined in bench/bench_viewer.py (--only-viewer runs them alone)
 Shared machines are noisy: compare ratios measured in one run.
 """
 
@@ -523,12 +527,16 @@ def main():
                         help="run only the runs in waves (from the demo's trim; merged into --out)")
     parser.add_argument("--only-cli", action="store_true",
                         help="run only the command-line start-up figures (merged into --out)")
+    parser.add_argument("--only-viewer", action="store_true",
+                        help="run only the viewer figures (bench/bench_viewer.py; merged into --out)")
     parser.add_argument("--other-src", default=None,
                         help="another tree's src directory whose CLI figures are measured too")
     args = parser.parse_args()
-    if args.only_study or args.only_waves or args.only_cli:
+    if args.only_study or args.only_waves or args.only_cli or args.only_viewer:
         old = json.loads(Path(args.out).read_text()) if Path(args.out).exists() else {}
-        if args.only_cli:
+        if args.only_viewer:
+            old.update(__import__("bench_viewer").viewer_figures())
+        elif args.only_cli:
             old.update(cli_figures(args.repeat, args.other_src))
         elif args.only_study:
             old.update(study_figures())

@@ -146,6 +146,21 @@ FIGURES = [
             ("study_case_responses_median_s", "responses", "s"))),
 ]
 
+# the visual interface (issue 22; bench/bench_viewer.py)
+FIGURES += [
+    Figure("view_html_mb", "MB", "the replay page of the demo run (`dvpp view`, 300 s at "
+           "20 fps)", Goal("<=", 15, "issue 22"), (("view_page_plotly", "inlines", ""),)),
+    Figure("view_html_build_s", "s", "building that page (warm imports)"),
+    Figure("view_page_ready_s", "s", "that page until it is interactive (its 3D view drawn "
+           "at frame 0 and shown, the slider wired: `window.dvpp.ready`) in headless Chromium, "
+           "software WebGL, median of fresh browsers", Goal("<=", 3, "issue 22"),
+           (("view_page_ready_runs_s", "runs", "s"),)),
+    Figure("view_page_complete_s", "s", "the same until its time-series panels are drawn too "
+           "(`window.dvpp.complete`)", None, (("view_page_complete_runs_s", "runs", "s"),)),
+    Figure("play_realtime_margin", "-", "`dvpp play`: integration wall time per simulated "
+           "second while one page is served", Goal("<=", 0.1, "issue 22")),
+]
+
 # keys that are context, not figures (shown elsewhere or not at all)
 CONTEXT_KEYS = {"machine", "dt_s", "date", "commit", "study_failed_case_ids"}
 
