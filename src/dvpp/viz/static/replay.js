@@ -240,7 +240,9 @@
     .then(() => { timing.plot3d_ms = performance.now(); return nextFrame(); })
     .then(() => {
       timing.ready_ms = performance.now(); api.timing = timing; api.ready = true;
-      return new Promise(r => setTimeout(r, 0));
+      // the panels' drawing is one long task: started a frame later, so that what waits for
+      // ready in an animation frame (a test, the bench) sees it before that task, not after
+      return new Promise(r => requestAnimationFrame(() => setTimeout(r, 0)));
     })
     .then(() => buildSeries())
     .then(() => {
