@@ -14,8 +14,8 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 # The replay and play pages inline plotly.js. The plotly package ships the full bundle (4.8 MB,
-# about 1.2 s to evaluate in a browser); the pages need only scatter, scatter3d, surface and
-# mesh3d, all in the gl3d partial bundle (1.75 MB), fetched here from the npm registry at the
+# about 1.2 s to evaluate in a browser); the pages need only scatter, scatter3d and mesh3d,
+# all in the gl3d partial bundle (1.75 MB), fetched here from the npm registry at the
 # version of the plotly package's bundle (plotly.offline.get_plotlyjs_version(); a test checks
 # the pin), its sha512 checked against the pinned one. Not in git (.gitignore): without npm the
 # pages inline the full bundle (dvpp view says which); a checksum mismatch stops make.

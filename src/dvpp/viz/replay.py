@@ -185,7 +185,7 @@ def _controls(values):
 def plotly_bundle():
     """(label, plotly.js source) of the bundle the pages inline: the gl3d partial bundle of
     the plotly package's plotly.js version when ``make install`` fetched it into
-    :data:`VENDOR` (scatter, scatter3d, surface and mesh3d, all the pages draw: 1.75 MB
+    :data:`VENDOR` (scatter, scatter3d and mesh3d, all the pages draw, are in it: 1.75 MB
     against 4.8 MB, docs/viewer.md), otherwise the plotly package's full bundle."""
     from plotly.offline import get_plotlyjs, get_plotlyjs_version
 
