@@ -80,8 +80,8 @@ class DvppScene {
     this.traces = []; this.idx = {};
     const T = this.traces;
     // the sea: an n x n grid, node (a, b) at (X, Y) = (gx[b], gx[a]) is vertex a n + b, coloured
-    // by its elevation; a mesh3d rather than a surface trace, whose WebGL programs (about half
-    // the programs linked for the first drawing) the boat's meshes do not share
+    // by its elevation; a mesh3d rather than a surface trace, whose own shaders (which the
+    // boat's meshes do not share) took about half the time spent linking for the first drawing
     this.idx.sea = T.length;
     const grid = {type: "mesh3d", x: [], y: [], z: [], i: [], j: [], k: [], intensity: [],
                  intensitymode: "vertex", colorscale: [[0, "#1f5a8f"], [1, "#7fbfe6"]],
