@@ -1,5 +1,5 @@
 """dvpp command line: ``simulate``, ``equilibrium``, ``modes``, ``indices``, ``loads``,
-``check``, ``study``, ``seakeeping``.
+``check``, ``study``, ``polar``, ``seakeeping``.
 
 A thin shell over dvpp.run: configuration errors print one line each and exit with code 2,
 a missing equilibrium exits with code 1, never with a traceback.
@@ -608,6 +608,117 @@ def study(study_file: Path,
                   f"(cluster start-up {summary['startup_s']:.1f} s)")
     console.print("outputs: " + ", ".join(summary["outputs"]))
 
+
+# --- polar (issue 19 item 4): a TWS x TWA grid of equilibria, routing formats, figures ------
+
+@app.command()
+def polar(boat: Path,
+          tws: str = typer.Option("6:30:2", help="true wind speeds [kn]: start:stop:step, a "
+                                  "comma list or one value (a unit may be given: 3m/s)"),
+          twa: str = typer.Option("30:180:5", help="true wind angles [deg] of the course "
+                                  "through the water, 0-180: start:stop:step or a list"),
+          sail_sets: str = typer.Option("all", help="all (each of the boat's sail sets, the "
+                                        "fastest kept per point) or comma-separated names"),
+          rule: str = typer.Option("fastest", help="fastest (stability reported, never used "
+                                   "to discard) or fastest_stable"),
+          out: Optional[Path] = typer.Option(None, help="polar file (default "
+                                             "<boat>_polar.<format's suffix>)"),
+          fmt: Optional[str] = typer.Option(None, "--format", help="json, netcdf, csv, opencpn, "
+                                            "qtvlm or expedition (default: from --out's "
+                                            "suffix, else json)"),
+          workers: int = typer.Option(1, min=1, max=256, help="processes: 1 solves in this "
+                                      "process, more on a local dask cluster (one TWS row each)"),
+          scheduler: Optional[str] = typer.Option(None, help="address of an existing dask "
+                                                  "scheduler (e.g. tcp://host:8786) instead"),
+          resume: bool = typer.Option(False, "--resume", help="continue an interrupted polar "
+                                      "from its store (OUT.store)"),
+          plots: bool = typer.Option(True, "--plots/--no-plots", help="write the four PNGs "
+                                     "beside OUT"),
+          full_every: int = typer.Option(6, min=1, max=10000, help="full search at every N-th "
+                                         "TWA of a row (1: at every point); continuation between")):
+    """Compute the polar of BOAT over TWS x TWA and write it for routing (docs/polars.md).
+
+    Each TWS row is one task (continuation along its TWA); rows are committed to OUT.store as
+    they finish, so that an interrupted polar continues with --resume. SIGINT or SIGTERM stops
+    between rows of the dask run (exit 130 or 143), the store keeping every finished row.
+    """
+    print(f"dvpp polar {boat}: TWS {tws} kn, TWA {twa} deg, sail sets {sail_sets}, rule "
+          f"{rule} (loading)", file=sys.stderr, flush=True)
+    with _starting(f"loading dvpp for {boat} ..."):
+        from dvpp.config import ConfigError
+        from dvpp.config import units as u
+        from dvpp.interrupt import Interrupted
+        from dvpp.polar.driver import (PolarError, compute, make_spec, parse_values,
+                                       resolve_output, store_dir_for, write_outputs)
+        from dvpp.studies.runner import SchedulerError, check_scheduler_address
+        from dvpp.studies.store import StoreError
+
+    try:
+        tws_kn = parse_values(tws, "--tws", u.SPEED, KN)
+        twa_deg = parse_values(twa, "--twa", u.ANGLE, math.pi / 180.0)
+        path, fmt = resolve_output(boat, out, fmt)
+        if scheduler is not None:
+            check_scheduler_address(scheduler)
+        spec = make_spec(boat, tws_kn, twa_deg, sail_sets, rule, full_every)
+    except (PolarError, SchedulerError) as exc:
+        print(str(exc), file=sys.stderr)
+        raise typer.Exit(2)
+    except ConfigError as exc:
+        _config_fail(exc)
+    n_pts = len(spec.tws_kn) * len(spec.twa_deg)
+    where = (f"dask at {scheduler}" if scheduler else
+             f"{workers} dask workers" if workers > 1 else "this process")
+    print(f"{len(spec.tws_kn)} TWS x {len(spec.twa_deg)} TWA = {n_pts} points, sail sets "
+          f"{', '.join(spec.sail_sets)}, on {where}", file=sys.stderr)
+    store = store_dir_for(path)
+    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
+                               TimeElapsedColumn, TimeRemainingColumn)
+
+    bar = Progress(TextColumn("TWS rows"), BarColumn(), MofNCompleteColumn(),
+                   TextColumn("[red]{task.fields[failed]} failed"), TimeElapsedColumn(),
+                   TextColumn("ETA"), TimeRemainingColumn(), console=err_console,
+                   transient=False, disable=not err_console.is_terminal)
+    task = bar.add_task("rows", total=max(len(spec.tws_kn), 1), failed=0)
+
+    def progress(done, failed, total):
+        bar.update(task, completed=done + failed, total=max(total, 1), failed=failed)
+
+    try:
+        with bar:
+            ds = compute(spec, None, None, workers=workers, scheduler=scheduler,
+                         store_dir=store, resume=resume, progress=progress)
+    except (StoreError, SchedulerError, PolarError) as exc:
+        print(f"error: {exc}" if not str(exc).startswith("<command line>") else str(exc),
+              file=sys.stderr)
+        raise typer.Exit(2)
+    except ConfigError as exc:
+        _config_fail(exc)
+    except (KeyboardInterrupt, Interrupted) as exc:
+        print(f"interrupted: the finished TWS rows are in {store} (continue with --resume)",
+              file=sys.stderr)
+        raise typer.Exit(exc.exit_code if isinstance(exc, Interrupted) else 130)
+    try:
+        paths = write_outputs(ds, path, fmt, plots=plots)
+    except OSError as exc:
+        print(f"{path}: the polar could not be written ({exc.strerror or exc}); its rows stay "
+              f"in {store} (write them with --resume)", file=sys.stderr)
+        raise typer.Exit(1) from None
+    import shutil
+
+    shutil.rmtree(store, ignore_errors=True)  # complete: the outputs hold every row
+    valid = int(ds["valid"].values.sum())
+    console.print(f"{valid} of {n_pts} points valid ({n_pts - valid} invalid, each with its "
+                  f"reason); {ds.attrs['rows_computed']} TWS rows computed, "
+                  f"{ds.attrs['rows_resumed']} resumed, in {ds.attrs['wall_s']:.1f} s")
+    for i, t in enumerate(ds["tws_kn"].values):
+        up, dn = ds["best_vmg_upwind_vmg_kn"].values[i], ds["best_vmg_downwind_vmg_kn"].values[i]
+        console.print(f"  TWS {t:g} kn: best VMG upwind "
+                      + ("-" if math.isnan(up) else
+                         f"{up:.2f} kn at {ds['best_vmg_upwind_twa_deg'].values[i]:g} deg")
+                      + ", downwind "
+                      + ("-" if math.isnan(dn) else
+                         f"{-dn:.2f} kn at {ds['best_vmg_downwind_twa_deg'].values[i]:g} deg"))
+    console.print("outputs: " + ", ".join(str(p) for p in paths))
 
 # --------------------------------------------------------------------------- seakeeping (waves)
 

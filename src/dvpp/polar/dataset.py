@@ -37,8 +37,8 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-__all__ = ["FLOAT_VARS", "STR_VARS", "GRID_VARS", "BEST_VARS", "polar_dataset", "best_vmg",
-           "check_polar"]
+__all__ = ["FLOAT_VARS", "STR_VARS", "GRID_VARS", "BEST_VARS", "EXTRA_VARS", "polar_dataset",
+           "best_vmg", "check_polar"]
 
 FLOAT_VARS = ("boat_speed_kn", "vmg_kn", "heel_deg", "leeway_deg", "ride_height_m")
 STR_VARS = ("branch", "sail_set", "reason", "active_limits")
@@ -47,6 +47,13 @@ GRID_VARS = FLOAT_VARS + ("branch", "sail_set", "valid", "reason", "active_limit
 BEST_VARS = ("best_vmg_upwind_twa_deg", "best_vmg_upwind_vmg_kn",
              "best_vmg_downwind_twa_deg", "best_vmg_downwind_vmg_kn")
 DIMS = ("tws_kn", "twa_deg")
+#: Optional TWS x TWA variables a computed polar also holds (dvpp.polar.compute; NaN / "" at an
+#: invalid point): the trim, apparent wind, the heading TWA the state was solved at (the course
+#: TWA minus the leeway), the crew's settings, the hulls in the water and the state's residual.
+EXTRA_FLOAT_VARS = ("trim_deg", "awa_deg", "aws_kn", "heading_twa_deg", "flat", "reef",
+                    "rudder_angle_deg", "residual")
+EXTRA_STR_VARS = ("hulls_in_water",)
+EXTRA_VARS = EXTRA_FLOAT_VARS + EXTRA_STR_VARS
 
 
 def best_vmg(tws_kn, twa_deg, boat_speed_kn, valid):
@@ -70,7 +77,7 @@ def best_vmg(tws_kn, twa_deg, boat_speed_kn, valid):
 
 def polar_dataset(tws_kn, twa_deg, boat_speed_kn, valid=None, *, heel_deg=None, leeway_deg=None,
                   ride_height_m=None, branch=None, sail_set=None, reason=None, active_limits=None,
-                  stable_fixed_controls=None, attrs=None):
+                  stable_fixed_controls=None, attrs=None, extra=None):
     """Build a polar Dataset (module docstring) from TWS x TWA arrays.
 
     Missing optional arrays are NaN / empty / -1. ``valid`` defaults to finite, positive boat
@@ -112,6 +119,10 @@ def polar_dataset(tws_kn, twa_deg, boat_speed_kn, valid=None, *, heel_deg=None, 
         "active_limits": txt(active_limits),
         "stable_fixed_controls": stable,
     }
+    for k, a in (extra or {}).items():
+        if k not in EXTRA_VARS:
+            raise ValueError(f"unknown polar variable {k!r}: extra variables are {EXTRA_VARS}")
+        data[k] = flt(a) if k in EXTRA_FLOAT_VARS else txt(a)
     ds = xr.Dataset({k: (DIMS, v) for k, v in data.items()},
                     coords={"tws_kn": tws, "twa_deg": twa}, attrs=dict(attrs or {}))
     for name, arr in zip(BEST_VARS, best_vmg(tws, twa, bsp, valid)):
@@ -124,7 +135,9 @@ def _set_units(ds):
     units = {"tws_kn": "kn", "twa_deg": "deg", "boat_speed_kn": "kn", "vmg_kn": "kn",
              "heel_deg": "deg", "leeway_deg": "deg", "ride_height_m": "m",
              "best_vmg_upwind_twa_deg": "deg", "best_vmg_upwind_vmg_kn": "kn",
-             "best_vmg_downwind_twa_deg": "deg", "best_vmg_downwind_vmg_kn": "kn"}
+             "best_vmg_downwind_twa_deg": "deg", "best_vmg_downwind_vmg_kn": "kn",
+             "trim_deg": "deg", "awa_deg": "deg", "aws_kn": "kn", "heading_twa_deg": "deg",
+             "flat": "1", "reef": "1", "rudder_angle_deg": "deg", "residual": "1"}
     for k, u in units.items():
         if k in ds.variables:
             ds[k].attrs["units"] = u

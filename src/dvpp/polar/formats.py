@@ -33,7 +33,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from .dataset import BEST_VARS, FLOAT_VARS, GRID_VARS, STR_VARS, check_polar, polar_dataset
+from .dataset import (BEST_VARS, EXTRA_FLOAT_VARS, EXTRA_STR_VARS, EXTRA_VARS, FLOAT_VARS,
+                      GRID_VARS, STR_VARS, check_polar, polar_dataset)
 
 __all__ = ["FORMATS", "write", "read"]
 
@@ -123,10 +124,15 @@ def _read_expedition(path):
 _CSV_COLS = ("tws_kn", "twa_deg") + GRID_VARS + BEST_VARS
 
 
+def _extras(ds):
+    return tuple(k for k in EXTRA_VARS if k in ds.variables)
+
+
 def _write_csv(ds, path):
+    extras = _extras(ds)
     with open(path, "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
-        w.writerow(_CSV_COLS)
+        w.writerow(_CSV_COLS + extras)
         for i, tws in enumerate(ds["tws_kn"].values):
             best = ["" if math.isnan(ds[k].values[i]) else _fmt(ds[k].values[i]) for k in BEST_VARS]
             for j, twa in enumerate(ds["twa_deg"].values):
@@ -139,6 +145,10 @@ def _write_csv(ds, path):
                         row.append(str(int(v)))
                     else:
                         row.append(str(v))
+                for k in extras:
+                    v = ds[k].values[i, j]
+                    row.append(("" if math.isnan(v) else repr(float(v))) if k in EXTRA_FLOAT_VARS
+                               else str(v))
                 w.writerow(row + best)
 
 
@@ -152,6 +162,9 @@ def _read_csv(path):
     shape = (tws.size, twa.size)
     arr = {k: np.full(shape, np.nan) for k in FLOAT_VARS}
     arr.update({k: np.full(shape, "", dtype=object) for k in STR_VARS})
+    extras = [k for k in EXTRA_VARS if k in rows[0]]
+    ext = {k: (np.full(shape, np.nan) if k in EXTRA_FLOAT_VARS else np.full(shape, "", dtype=object))
+           for k in extras}
     valid = np.zeros(shape, dtype=bool)
     stable = np.full(shape, -1, dtype=np.int8)
     for r in rows:
@@ -163,10 +176,13 @@ def _read_csv(path):
             arr[k][i, j] = r[k]
         valid[i, j] = r["valid"] == "1"
         stable[i, j] = int(r["stable_fixed_controls"])
+        for k in extras:
+            ext[k][i, j] = (float(r[k]) if r[k] != "" else np.nan) if k in EXTRA_FLOAT_VARS else r[k]
     return polar_dataset(tws, twa, arr["boat_speed_kn"], valid, heel_deg=arr["heel_deg"],
                          leeway_deg=arr["leeway_deg"], ride_height_m=arr["ride_height_m"],
                          branch=arr["branch"], sail_set=arr["sail_set"], reason=arr["reason"],
-                         active_limits=arr["active_limits"], stable_fixed_controls=stable)
+                         active_limits=arr["active_limits"], stable_fixed_controls=stable,
+                         extra=ext)
 
 
 def _jsonable(a):
@@ -179,7 +195,7 @@ def _jsonable(a):
 
 def _write_json(ds, path):
     out = {"tws_kn": ds["tws_kn"].values.tolist(), "twa_deg": ds["twa_deg"].values.tolist()}
-    for k in GRID_VARS:
+    for k in GRID_VARS + _extras(ds):
         if k == "stable_fixed_controls":
             out[k] = [[None if x < 0 else bool(x) for x in row] for row in ds[k].values]
         else:
@@ -205,12 +221,16 @@ def _read_json(path):
                          heel_deg=f["heel_deg"], leeway_deg=f["leeway_deg"],
                          ride_height_m=f["ride_height_m"], branch=d["branch"], sail_set=d["sail_set"],
                          reason=d["reason"], active_limits=d["active_limits"],
-                         stable_fixed_controls=stable, attrs=d.get("attrs"))
+                         stable_fixed_controls=stable, attrs=d.get("attrs"),
+                         extra={k: (np.array([[np.nan if x is None else x for x in row]
+                                              for row in d[k]], dtype=np.float64)
+                                    if k in EXTRA_FLOAT_VARS else d[k])
+                                for k in EXTRA_VARS if k in d})
 
 
 def _write_netcdf(ds, path):
     out = ds.copy()
-    for k in STR_VARS:
+    for k in STR_VARS + tuple(k for k in EXTRA_STR_VARS if k in ds.variables):
         out[k] = out[k].astype(object)
     out["valid"] = out["valid"].astype(np.int8)
     out["valid"].attrs["flag_values"] = "0: no valid state, 1: valid"
@@ -221,7 +241,7 @@ def _read_netcdf(path):
     with xr.open_dataset(path, engine="netcdf4") as src:
         ds = src.load()
     ds["valid"] = ds["valid"].astype(bool)
-    for k in STR_VARS:
+    for k in STR_VARS + tuple(k for k in EXTRA_STR_VARS if k in ds.variables):
         ds[k] = ds[k].fillna("").astype(str)
     ds["stable_fixed_controls"] = ds["stable_fixed_controls"].astype(np.int8)
     return ds

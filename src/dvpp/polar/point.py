@@ -1,0 +1,359 @@
+"""One polar point: the state a crew would sail at one (TWS, TWA) with one sail set.
+
+:func:`solve_point` is the only place where the polar driver (dvpp.polar.compute) asks how a
+point is solved; it returns a :class:`PointResult` (plain data, JSON-able) whatever solver is
+behind it. Today it is the branch search and the depowering of dvpp.equilibrium.search
+(``find_equilibria`` from the standard starts and from the neighbours' states, over the sail
+settings of ``solve_depowered``); the constrained trim optimiser of issue 19 item 1 will replace
+the inside of :func:`solve_point` without the driver changing.
+
+**The TWA is the course's.** A polar's ``twa_deg`` is the angle between the true wind and the
+course through the water (routing programmes, python-vpp; docs/polars.md "TWA conventions
+differ"); a dvpp scenario's TWA is measured from the heading, and the boat sails
+heading TWA + leeway off the wind. Each candidate state is therefore re-solved, from itself, at
+the heading TWA ``twa - leeway`` until its course angle is within ``COURSE_TOL_DEG`` of the
+point's (:func:`_on_course`; two or three continuation solves of a few evaluations each).
+
+**Search** (``search``):
+
+* ``"full"``: the standard starts of dvpp.equilibrium.search and the ``extra_starts`` at full
+  sail, then every depowering setting of ``solve_depowered`` (flat 0.9 ... 0.2, then reef 0.8,
+  0.6 at the smallest flat), each from the previous setting's states (the standard starts where
+  there are none, and the flying starts on a boat with L-foils), and the flats that put the
+  L-foil tips 0.1 and 0.2 m deep (foilers only);
+* ``"continuation"``: only the ``extra_starts`` (the neighbouring point's states, each at its
+  own sail setting, the chosen one also at the neighbouring settings of the depowering grid);
+  when none of them converges the point falls back to ``"full"``.
+
+**Rule** (``rule``): ``"fastest"`` keeps the fastest state found, whatever its stability with
+fixed controls, which is assessed and reported (``stable_fixed_controls``): real foilers are
+flown, a state unstable with fixed controls is sailed with the crew's controls. ``"fastest_stable"``
+keeps the fastest state that is stable with fixed controls; a point without one is invalid.
+
+The three fastest candidates are put on the course angle (and, for ``fastest_stable``, the
+next ones as long as none of them is stable), and the fastest of them is kept: a candidate
+further down the list is slower by more than the few percent a heading change of a few degrees
+makes.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from dvpp.core import layout as L
+from dvpp.equilibrium.problem import DEG, KN, SteadyProblem
+from dvpp.equilibrium.search import (DEPOWER_MIN_FLAT, DEPOWER_MIN_REEF, TIP_TRIM_DEPTHS,
+                                     _base_at, _lifting_depth, _not_found, _settings,
+                                     _tip_trim_states, assess_stability, find_equilibria,
+                                     standard_starts, state_start)
+from dvpp.simulation.model import with_true_wind
+
+__all__ = ["PointResult", "solve_point", "point_residual", "RULES", "SEARCHES",
+           "COURSE_TOL_DEG"]
+
+RULES = ("fastest", "fastest_stable")
+SEARCHES = ("full", "continuation")
+#: A state is on the point's course angle when heading TWA + leeway is within this [deg].
+COURSE_TOL_DEG = 0.01
+#: Re-solves of one state towards the course angle before it is given up.
+COURSE_ITERATIONS = 6
+#: Candidates put on the course angle for the rule (module docstring).
+COURSE_CANDIDATES = 3
+#: A rudder angle this close to the solver's +-15 deg bound is reported as an active limit.
+RUDDER_BOUND_DEG = 15.0
+#: States kept as starts of the next point: the chosen one and the fastest of each branch.
+MAX_CONTINUATION = 4
+
+
+@dataclass
+class PointResult:
+    """One solved polar point (SI inside the solver, edge units here; NaN / "" when invalid).
+
+    ``twa_deg`` is the course angle (the polar's), ``heading_twa_deg`` the scenario TWA the
+    state was solved at (``twa_deg - leeway_deg``). ``settings``: the crew's settings of the
+    state (``flat``, ``reef``, ``rudder_angle_deg``, ``rake_deg``; None where the boat or today's
+    solver has none). ``starts``: the states handed to the next point (continuation), with their
+    controls; not part of the polar.
+    """
+
+    tws_kn: float
+    twa_deg: float
+    sail_set: str = ""
+    valid: bool = False
+    reason: str = ""
+    boat_speed_kn: float = math.nan
+    vmg_kn: float = math.nan
+    heel_deg: float = math.nan
+    leeway_deg: float = math.nan
+    trim_deg: float = math.nan
+    ride_height_m: float = math.nan
+    awa_deg: float = math.nan
+    aws_kn: float = math.nan
+    heading_twa_deg: float = math.nan
+    branch: str = ""
+    hulls_in_water: list = field(default_factory=list)
+    settings: dict = field(default_factory=dict)
+    active_limits: list = field(default_factory=list)
+    stable_fixed_controls: bool | None = None
+    residual: float = math.nan  # max |scaled residual| (acceleration / g) at the state
+    z0_m: float = math.nan  # CG height of the state (to re-evaluate its residual)
+    controls: list = field(default_factory=list)  # every control channel's value
+    evaluations: int = 0
+    search: str = ""
+    starts: list = field(default_factory=list)
+
+    def to_dict(self):
+        d = asdict(self)
+        return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
+                for k, v in d.items()}
+
+    @classmethod
+    def from_dict(cls, d):
+        d = dict(d)
+        for k, f in cls.__dataclass_fields__.items():
+            if f.type in ("float", float) and d.get(k) is None:
+                d[k] = math.nan
+        return cls(**d)
+
+
+class _Candidate:
+    """A converged state with the sail setting it was solved at and its heading TWA [rad]."""
+
+    def __init__(self, eq, base, heading_twa, setting):
+        self.eq, self.base, self.heading_twa, self.setting = eq, base, heading_twa, setting
+
+    @property
+    def speed(self):
+        return self.eq.quantities["boat_speed"]
+
+
+def _has_foils(built):
+    return any(a.kind == "l_foil" for a in built.boat.appendages) and \
+        _lifting_depth(built, foils_only=True) > 0.0
+
+
+def _start_of(c):
+    """A continuation start (JSON-able dict) of candidate ``c``."""
+    s = {k: float(v) for k, v in state_start(c.eq).items()}
+    return {"start": s, "controls": [float(v) for v in c.base], "setting": c.setting,
+            "heading_twa": float(c.heading_twa), "branch": c.eq.branch}
+
+
+def _solve_from(case, base, starts, allow_windward):
+    states, best, n = find_equilibria(case, base, starts, allow_windward=allow_windward,
+                                      stability=False, standard=False)
+    return states, best, n
+
+
+def _on_course(built, tws, course, c, allow_windward):
+    """Candidate ``c`` re-solved until heading TWA + leeway is the ``course`` [rad]; (candidate
+    or None, evaluations)."""
+    n_total = 0
+    for _ in range(COURSE_ITERATIONS):
+        leeway = c.eq.quantities["leeway"]
+        if abs(c.heading_twa + leeway - course) < COURSE_TOL_DEG * DEG:
+            return c, n_total
+        heading = course - leeway
+        case = with_true_wind(built, tws, heading)
+        states, _, n = _solve_from(case, c.base, [state_start(c.eq)], allow_windward)
+        n_total += n
+        if not states:
+            return None, n_total
+        near = min(states, key=lambda s: abs(s.quantities["boat_speed"] - c.speed))
+        c = _Candidate(near, c.base, heading, c.setting)
+    leeway = c.eq.quantities["leeway"]
+    ok = abs(c.heading_twa + leeway - course) < COURSE_TOL_DEG * DEG
+    return (c if ok else None), n_total
+
+
+def _full_search(built, case, heading, extra, allow_windward):
+    """Candidates of the full search (module docstring); (candidates, best residual, evals)."""
+    out, best, n_total = [], None, 0
+    settings = _settings(built)
+    foils = _has_foils(built)
+    flying = ([st for label, st in standard_starts(case, SteadyProblem(case))
+               if label in ("flying_high", "flying_on_tips")] if foils else [])
+    previous = []
+    for k, (flat, reef) in enumerate(settings):
+        base = _base_at(built, flat, reef)
+        mine = [e["start"] for e in extra if e["setting"] == k]
+        if k == 0:
+            starts, standard = mine, True
+        else:
+            starts = [state_start(c.eq) for c in previous] + mine + (flying if previous else [])
+            standard = not previous
+        states, b, n = find_equilibria(case, base, starts, allow_windward=allow_windward,
+                                       stability=False, standard=standard)
+        n_total += n
+        if b is not None and (best is None or b[0] < best[0] or len(b) > 2):
+            best = b
+        cands = [_Candidate(st, base, heading, k) for st in states]
+        out += cands
+        previous = cands or previous
+    if foils:
+        for depth in TIP_TRIM_DEPTHS:
+            states, n = _tip_trim_states(case, depth, None, allow_windward)
+            n_total += n
+            out += [_Candidate(st, st.controls.copy(), heading, -1) for st in states]
+    return out, best, n_total
+
+
+def _continuation_search(built, case, heading, extra, allow_windward):
+    """Candidates from the neighbour's states, each at its setting (the first, the neighbour's
+    chosen state, also at the adjacent settings of the grid); (candidates, best, evals)."""
+    out, best, n_total = [], None, 0
+    settings = _settings(built)
+    jobs = []  # (base, setting, [starts])
+    for i, e in enumerate(extra):
+        k = e["setting"]
+        if k >= 0:
+            ks = [k] + ([k - 1, k + 1] if i == 0 else [])
+            for kk in ks:
+                if 0 <= kk < len(settings):
+                    jobs.append((_base_at(built, *settings[kk]), kk, e["start"]))
+        else:
+            jobs.append((np.asarray(e["controls"], dtype=float), -1, e["start"]))
+    for base, k, start in jobs:
+        states, b, n = _solve_from(case, base, [start], allow_windward)
+        n_total += n
+        if b is not None and (best is None or b[0] < best[0]):
+            best = b
+        for st in states:
+            if not any(_same_candidate(st, c) for c in out):
+                out.append(_Candidate(st, base, heading, k))
+    return out, best, n_total
+
+
+def _same_candidate(eq, c):
+    q, r = eq.quantities, c.eq.quantities
+    return (abs(q["boat_speed"] - r["boat_speed"]) < 0.01 and abs(q["heel"] - r["heel"]) < 0.05 * DEG
+            and np.allclose(eq.controls, c.eq.controls))
+
+
+def _active_limits(eq):
+    """The control ranges and bounds the state sits at (today's solver has no sailing limits:
+    issue 19 item 1 declares them in the boat file)."""
+    out = []
+    if np.isfinite(eq.flat) and eq.flat <= DEPOWER_MIN_FLAT + 1e-9:
+        out.append("flat_min")
+    if np.isfinite(eq.reef) and eq.reef <= DEPOWER_MIN_REEF + 1e-9:
+        out.append("reef_min")
+    if np.isfinite(eq.rudder_angle) and abs(eq.rudder_angle) >= (RUDDER_BOUND_DEG - 0.01) * DEG:
+        out.append("rudder_angle")
+    return out
+
+
+def _result(tws_kn, twa_deg, sail_set, c, search, n_eval):
+    eq = c.eq
+    q = eq.quantities
+    v = q["boat_speed"] / KN
+    return PointResult(
+        tws_kn=float(tws_kn), twa_deg=float(twa_deg), sail_set=sail_set, valid=True,
+        boat_speed_kn=v, vmg_kn=v * math.cos(math.radians(twa_deg)),
+        heel_deg=q["heel"] / DEG, leeway_deg=q["leeway"] / DEG, trim_deg=q["trim"] / DEG,
+        ride_height_m=q["ride_height"], awa_deg=q["awa"] / DEG, aws_kn=q["aws"] / KN,
+        heading_twa_deg=c.heading_twa / DEG, branch=eq.branch,
+        hulls_in_water=list(eq.hulls_in_water),
+        settings={"flat": None if not np.isfinite(eq.flat) else float(eq.flat),
+                  "reef": None if not np.isfinite(eq.reef) else float(eq.reef),
+                  "rudder_angle_deg": (None if not np.isfinite(eq.rudder_angle)
+                                       else float(eq.rudder_angle / DEG)),
+                  "rake_deg": None},
+        active_limits=_active_limits(eq), stable_fixed_controls=bool(eq.stable),
+        z0_m=float(eq.state[L.Z0]), controls=[float(x) for x in eq.controls],
+        evaluations=int(n_eval), search=search)
+
+
+def solve_point(built, tws_kn, twa_deg, sail_set, rule="fastest", extra_starts=(),
+                search="full", allow_windward=True):
+    """The state sailed at true wind ``tws_kn`` [kn], course angle ``twa_deg`` [deg] with the
+    sail set of ``built`` (a BuiltModel of that sail set, any wind), by ``rule``.
+
+    ``extra_starts``: the ``starts`` of a neighbouring PointResult (continuation). Windward heel
+    is kept by default (a monohull's crew heels it to windward deep downwind; a trimaran is
+    sailed so with a float flying); the solver's bounds keep heel within the capsize limit.
+    Never raises for a point without a state: the result is invalid with the reason.
+    """
+    if rule not in RULES:
+        raise ValueError(f"rule must be one of {', '.join(RULES)}, got {rule!r}")
+    if search not in SEARCHES:
+        raise ValueError(f"search must be one of {', '.join(SEARCHES)}, got {search!r}")
+    tws = float(tws_kn) * KN
+    course = math.radians(float(twa_deg))
+    extra = list(extra_starts)
+    leeway0 = extra[0]["start"]["leeway"] if extra else 0.0
+    heading = course - leeway0
+    case = with_true_wind(built, tws, heading)
+    n_total, used = 0, search
+    cands, best = [], None
+    if search == "continuation" and extra:
+        cands, best, n = _continuation_search(built, case, heading, extra, allow_windward)
+        n_total += n
+    if not cands:
+        used = "full"
+        cands, best_f, n = _full_search(built, case, heading, extra, allow_windward)
+        n_total += n
+        best = best_f if best_f is not None else best
+    cands.sort(key=lambda c: -c.speed)
+    chosen, on_course, tried = None, [], 0
+    for c in cands:
+        if rule == "fastest" and tried >= COURSE_CANDIDATES:
+            break
+        tried += 1
+        cc, n = _on_course(built, tws, course, c, allow_windward)
+        n_total += n
+        if cc is None:
+            continue
+        on_course.append(cc)
+        if rule == "fastest_stable":
+            assess_stability(built, cc.eq)
+            if cc.eq.stable and (chosen is None or cc.speed > chosen.speed):
+                chosen = cc
+            if chosen is not None and tried >= COURSE_CANDIDATES:
+                break
+    if rule == "fastest" and on_course:
+        chosen = max(on_course, key=lambda c: c.speed)
+        assess_stability(built, chosen.eq)
+    if chosen is None:
+        if rule == "fastest_stable" and on_course:
+            reason = (f"no state stable with fixed controls ({len(on_course)} found on the "
+                      f"course angle, the fastest {on_course[0].speed / KN:.2f} kn)")
+        elif cands:
+            reason = (f"{len(cands)} states found at the heading TWA, none on the course "
+                      f"angle {twa_deg:g} deg")
+        else:
+            reason = str(_not_found(built, best, "fastest"))
+        return PointResult(tws_kn=float(tws_kn), twa_deg=float(twa_deg), sail_set=sail_set,
+                           reason=reason, evaluations=n_total, search=used,
+                           starts=[])
+    res = _result(tws_kn, twa_deg, sail_set, chosen, used, n_total)
+    # continuation: the chosen state first, then the fastest of every other branch
+    keep = [chosen]
+    for c in on_course + cands:
+        if len(keep) >= MAX_CONTINUATION:
+            break
+        if all(c.eq.branch != k.eq.branch for k in keep):
+            keep.append(c)
+    res.starts = [_start_of(c) for c in keep]
+    res.residual = point_residual(built, res)
+    return res
+
+
+def point_residual(built, point):
+    """max |scaled residual| of the steady equations at a PointResult's state (its heading
+    TWA, attitude, CG height and controls): below dvpp.equilibrium.RESIDUAL_TOL for a converged
+    equilibrium."""
+    case = with_true_wind(built, float(point.tws_kn) * KN, math.radians(point.heading_twa_deg))
+    problem = SteadyProblem(case, np.asarray(point.controls, dtype=float))
+    vals = {"boat_speed": point.boat_speed_kn * KN, "leeway": point.leeway_deg * DEG,
+            "heel": point.heel_deg * DEG, "trim": point.trim_deg * DEG, "z0": point.z0_m}
+    problem.fixed = dict(vals)
+    if "rudder" in problem.names:
+        ch = problem.rudder_channels
+        vals["rudder"] = float(point.controls[ch[0]]) if ch else 0.0
+    u = np.array([vals[n] for n in problem.names])
+    return float(np.max(np.abs(problem.residual(u))))
+
