@@ -60,6 +60,16 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
                       checkout's src), measured interleaved with this tree's
   first_output_wall_s time to the first byte `dvpp equilibrium` writes to a terminal (a pty; the
                       status line shown while it loads), and first_output_total_s its whole run
+  polar_yd41_wall_s, polar_yd41_ms_per_point, polar_yd41_points
+                      dvpp.polar.compute on boats/yd41.yaml over the python-vpp comparison grid
+                      of bench/peers (TWS 6-20 kn step 2 x TWA 30-180 deg in 31 steps: 248
+                      points), both sail sets, rule fastest, one worker (in process), warm
+                      caches and the models built before the clock starts; polar_yd41_valid
+                      the points with a state
+  polar_ultime32_wall_s, polar_ultime32_points, polar_ultime32_valid
+                      the same on boats/ultime32.yaml, TWS 6-30 kn step 2 x TWA 45-175 deg step
+                      5 (13 x 27 = 351 points), on a 2-worker dask LocalCluster (start-up
+                      included: polar_ultime32_startup_s apart; issue 19's goal <= 60 s)
 Shared machines are noisy: compare ratios measured in one run.
 """
 
@@ -453,6 +463,43 @@ def study_figures():
     }
 
 
+# --- polars (issue 19 item 4) ----------------------------------------------------------------
+
+def polar_figures():
+    """polar_yd41_* (one worker, the peers' grid) and polar_ultime32_* (2 dask workers)."""
+    from dvpp.polar.driver import _built, compute, make_spec
+
+    out = {}
+    yd41 = make_spec(ROOT / "boats" / "yd41.yaml", list(np.arange(6.0, 20.0 + 1e-9, 2.0)),
+                     list(np.linspace(30.0, 180.0, 31)))
+    for s in yd41.sail_sets:  # model build and the kernels' first call: not the polar's time
+        _built(yd41, s)
+    t = time.perf_counter()
+    ds = compute(yd41, None, None, workers=1)
+    wall = time.perf_counter() - t
+    n = ds["valid"].size
+    out.update(polar_yd41_wall_s=wall, polar_yd41_ms_per_point=1000.0 * wall / n,
+               polar_yd41_points=n, polar_yd41_valid=int(ds["valid"].values.sum()),
+               polar_yd41_loads_evaluations=ds.attrs["loads_evaluations"])
+    ult = make_spec(ROOT / "boats" / "ultime32.yaml", list(np.arange(6.0, 30.0 + 1e-9, 2.0)),
+                    list(np.arange(45.0, 175.0 + 1e-9, 5.0)))
+    from dvpp.studies.runner import open_client
+
+    client, cluster, startup = open_client(2)
+    try:
+        t = time.perf_counter()
+        ds = compute(ult, None, None, scheduler=client.scheduler.address)
+        wall = time.perf_counter() - t
+    finally:
+        client.close()
+        cluster.close()
+    n = ds["valid"].size
+    out.update(polar_ultime32_wall_s=wall, polar_ultime32_startup_s=startup,
+               polar_ultime32_points=n, polar_ultime32_valid=int(ds["valid"].values.sum()),
+               polar_ultime32_ms_per_point=1000.0 * wall / n)
+    return out
+
+
 # --- command-line start-up (issue 18 item 5, issue 23) ------------------------------------------
 
 def _cli_wall(args, src, repeat):
@@ -523,12 +570,16 @@ def main():
                         help="run only the runs in waves (from the demo's trim; merged into --out)")
     parser.add_argument("--only-cli", action="store_true",
                         help="run only the command-line start-up figures (merged into --out)")
+    parser.add_argument("--only-polar", action="store_true",
+                        help="run only the polar benchmarks (merged into --out)")
     parser.add_argument("--other-src", default=None,
                         help="another tree's src directory whose CLI figures are measured too")
     args = parser.parse_args()
-    if args.only_study or args.only_waves or args.only_cli:
+    if args.only_study or args.only_waves or args.only_cli or args.only_polar:
         old = json.loads(Path(args.out).read_text()) if Path(args.out).exists() else {}
-        if args.only_cli:
+        if args.only_polar:
+            old.update(polar_figures())
+        elif args.only_cli:
             old.update(cli_figures(args.repeat, args.other_src))
         elif args.only_study:
             old.update(study_figures())
@@ -582,6 +633,7 @@ def main():
         **seaway_kernel_figures(args.repeat),
         **bem_figures(),
         **study_figures(),
+        **polar_figures(),
         **cli_figures(args.repeat, args.other_src),
         **__import__("bench_viewer").viewer_figures(),  # bench/bench_viewer.py (issue 22)
         "machine": {"python": platform.python_version(), "processor": platform.machine(),

@@ -634,8 +634,10 @@ def polar(boat: Path,
                                       "from its store (OUT.store)"),
           plots: bool = typer.Option(True, "--plots/--no-plots", help="write the four PNGs "
                                      "beside OUT"),
-          full_every: int = typer.Option(6, min=1, max=10000, help="full search at every N-th "
-                                         "TWA of a row (1: at every point); continuation between")):
+          full_every: int = typer.Option(6, min=0, max=10000, help="full search at every N-th "
+                                         "TWA of a row (1: at every point, 0: the first only)"),
+          refresh_every: int = typer.Option(3, min=1, max=10000, help="refresh search "
+                                            "(continuation + standard starts) at every N-th TWA")):
     """Compute the polar of BOAT over TWS x TWA and write it for routing (docs/polars.md).
 
     Each TWS row is one task (continuation along its TWA); rows are committed to OUT.store as
@@ -659,7 +661,7 @@ def polar(boat: Path,
         path, fmt = resolve_output(boat, out, fmt)
         if scheduler is not None:
             check_scheduler_address(scheduler)
-        spec = make_spec(boat, tws_kn, twa_deg, sail_sets, rule, full_every)
+        spec = make_spec(boat, tws_kn, twa_deg, sail_sets, rule, full_every, refresh_every)
     except (PolarError, SchedulerError) as exc:
         print(str(exc), file=sys.stderr)
         raise typer.Exit(2)

@@ -46,7 +46,7 @@ def test_help_imports_nothing_heavy():
     assert imported == set(), imported
 
 
-@pytest.mark.parametrize("command", ["simulate", "study", "loads", "seakeeping"])
+@pytest.mark.parametrize("command", ["simulate", "study", "polar", "loads", "seakeeping"])
 def test_command_help_imports_nothing_heavy(command):
     imported, proc = _imported(command, "--help")
     assert "Usage" in proc.stdout

@@ -4,7 +4,9 @@ A polar is a grid of TWS rows; each row is one task (continuation runs along the
 so a row is solved in one process, in order): for each sail set, a forward pass over the TWA
 (increasing) hands every point's states to the next one (dvpp.polar.point.solve_point with
 ``extra_starts``), with the full search at the row's first TWA, every ``full_every``-th TWA and
-wherever continuation finds nothing; then a backward pass (decreasing TWA, continuation from the
+wherever continuation finds nothing after a valid point, the refresh search (continuation plus
+the standard and tip-trim starts) at every ``refresh_every``-th TWA and after an invalid point,
+continuation alone elsewhere; then a backward pass (decreasing TWA, continuation from the
 point after and from the forward pass's own states) extends to lower angles a branch the forward
 pass found late (a take-off found at a full-search point). Each point keeps, by the rule, the
 better of its two passes and then the best of its sail sets.
@@ -36,8 +38,13 @@ from dvpp.polar.point import RULES, PointResult, solve_point
 __all__ = ["PolarError", "PolarSpec", "compute", "parse_values", "check_grid", "solve_row",
            "FULL_EVERY", "MAX_POINTS"]
 
-#: Default: the full search at every FULL_EVERY-th TWA of a row (and at its first).
+#: Default: the full search at a row's first TWA, at every FULL_EVERY-th (0: only the first)
+#: and where continuation finds nothing after a valid point. On ultime32 at 16 kn (TWA 45-175
+#: step 5) every 6th keeps the flying branch from 65 to 140 deg; refreshes alone lose it.
 FULL_EVERY = 6
+#: Default: the refresh search (dvpp.polar.point) at every REFRESH_EVERY-th TWA of a row, and
+#: after an invalid point.
+REFRESH_EVERY = 3
 #: Largest grid computed (TWS x TWA points).
 MAX_POINTS = 20000
 
@@ -58,6 +65,7 @@ class PolarSpec:
     sail_sets: tuple
     rule: str = "fastest"
     full_every: int = FULL_EVERY
+    refresh_every: int = REFRESH_EVERY
     tack: str = "port"
 
     def text(self):
@@ -149,21 +157,24 @@ def _sail_sets(boat_cfg, sail_sets):
     return tuple(dict.fromkeys(names))
 
 
-def make_spec(boat, tws_kn, twa_deg, sail_sets="all", rule="fastest", full_every=FULL_EVERY):
+def make_spec(boat, tws_kn, twa_deg, sail_sets="all", rule="fastest", full_every=FULL_EVERY,
+              refresh_every=REFRESH_EVERY):
     """A validated PolarSpec (PolarError or dvpp.config.ConfigError, one line each)."""
     from dvpp.config import load_boat
 
     if rule not in RULES:
         raise PolarError(f"<command line>: --rule: expected one of {', '.join(RULES)}, got "
                          f"{rule!r}")
-    if int(full_every) < 1:
-        raise PolarError(f"<command line>: --full-every: must be >= 1, got {full_every}")
+    if int(full_every) < 0:
+        raise PolarError(f"<command line>: --full-every: must be >= 0, got {full_every}")
+    if int(refresh_every) < 1:
+        raise PolarError(f"<command line>: --refresh-every: must be >= 1, got {refresh_every}")
     tws, twa = check_grid(tws_kn, twa_deg)
     path = Path(boat).resolve()
     cfg = load_boat(path)
     sets = _sail_sets(cfg, sail_sets)
     sha = hashlib.sha256(path.read_bytes()).hexdigest()
-    return PolarSpec(str(path), sha, tws, twa, sets, rule, int(full_every))
+    return PolarSpec(str(path), sha, tws, twa, sets, rule, int(full_every), int(refresh_every))
 
 
 # --- one row (runs in a worker) -------------------------------------------------------------
@@ -203,12 +214,17 @@ def _row_for_sail_set(spec, built, sail_set, tws):
     n = len(spec.twa_deg)
     fw, prev = [None] * n, []
     for j, twa in enumerate(spec.twa_deg):
-        search = "full" if (j % spec.full_every == 0 or not prev) else "continuation"
+        if j == 0 or not prev or (spec.full_every and j % spec.full_every == 0):
+            search = "full"
+        elif j % spec.refresh_every == 0 or (j > 0 and not fw[j - 1].valid):
+            search = "refresh"
+        else:
+            search = "continuation"
         r = solve_point(built, tws, twa, sail_set, spec.rule, prev, search)
         fw[j] = r
         if r.valid:
             prev = r.starts
-    if spec.full_every == 1:
+    if spec.full_every == 1:  # the full search everywhere: nothing to carry back
         return fw
     out, prev = [None] * n, []
     for j in range(n - 1, -1, -1):
@@ -273,12 +289,11 @@ def _rows_in_process(spec, todo, write, progress, counts):
             progress(counts["done"], counts["failed"], counts["total"])
 
 
-def _rows_on_dask(spec, todo, write, progress, counts, workers, scheduler):
+def _rows_on_dask(spec, todo, write, progress, counts, workers, remote):
     from dask.distributed import as_completed
 
-    from dvpp.studies.runner import connect_scheduler, open_client
+    from dvpp.studies.runner import open_client
 
-    remote = connect_scheduler(scheduler) if scheduler else None
     client, cluster, _ = open_client(workers, remote)
     try:
         [spec_f] = client.scatter([spec], broadcast=True)
@@ -301,13 +316,14 @@ def _rows_on_dask(spec, todo, write, progress, counts, workers, scheduler):
             client.cancel(list(futures))
             raise
     finally:
-        client.close()
-        if cluster is not None:
+        if cluster is not None:  # a given scheduler's client is closed by compute
+            client.close()
             cluster.close()
 
 
 def compute(boat, tws_kn, twa_deg, sail_sets="all", rule="fastest", workers=1, scheduler=None,
-            store_dir=None, resume=False, progress=None, full_every=FULL_EVERY):
+            store_dir=None, resume=False, progress=None, full_every=FULL_EVERY,
+            refresh_every=REFRESH_EVERY):
     """The polar of ``boat`` (a boat file) over ``tws_kn`` x ``twa_deg`` (course angles).
 
     ``sail_sets``: 'all' (each of the boat's sets, the best kept per point) or names; ``rule``:
@@ -320,11 +336,13 @@ def compute(boat, tws_kn, twa_deg, sail_sets="all", rule="fastest", workers=1, s
     bad input, dvpp.studies.store errors for an unusable store, SchedulerError.
     """
     spec = boat if isinstance(boat, PolarSpec) else make_spec(
-        boat, tws_kn, twa_deg, sail_sets, rule, full_every)
-    if scheduler is not None:
-        from dvpp.studies.runner import check_scheduler_address
+        boat, tws_kn, twa_deg, sail_sets, rule, full_every, refresh_every)
+    remote = None
+    if scheduler is not None:  # reached first: a wrong address fails before a store is made
+        from dvpp.studies.runner import check_scheduler_address, connect_scheduler
 
         check_scheduler_address(scheduler)
+        remote = connect_scheduler(scheduler)
     n = len(spec.tws_kn)
     rows, store, lock = {}, None, None
     t0 = time.perf_counter()
@@ -361,12 +379,14 @@ def compute(boat, tws_kn, twa_deg, sail_sets="all", rule="fastest", workers=1, s
             if scheduler is None and int(workers) <= 1:
                 _rows_in_process(spec, todo, write, progress, counts)
             else:
-                _rows_on_dask(spec, todo, write, progress, counts, int(workers), scheduler)
+                _rows_on_dask(spec, todo, write, progress, counts, int(workers), remote)
     finally:
         if store is not None:
             store.close()
         if lock is not None:
             lock.release()
+        if remote is not None:
+            remote.close()
     ds = dataset_from_rows(spec, rows)
     ds.attrs.update(wall_s=time.perf_counter() - t0, rows_computed=counts["done"] + counts["failed"],
                     rows_resumed=counts["skipped"], rows_failed=sum(
@@ -412,7 +432,8 @@ def dataset_from_rows(spec, rows):
         stable_fixed_controls=stable, extra=extra,
         attrs={"boat": Path(spec.boat).name, "boat_file": spec.boat,
                "boat_sha256": spec.boat_sha256, "sail_sets": ",".join(spec.sail_sets),
-               "rule": spec.rule, "full_every": spec.full_every, "tack": spec.tack,
+               "rule": spec.rule, "full_every": spec.full_every,
+               "refresh_every": spec.refresh_every, "tack": spec.tack,
                "twa_convention": "course through the water (heading TWA + leeway)",
                "dvpp_version": dvpp.__version__,
                "loads_evaluations": int(evals.sum())})

@@ -145,11 +145,12 @@ def _write_csv(ds, path):
                         row.append(str(int(v)))
                     else:
                         row.append(str(v))
+                more = []
                 for k in extras:
                     v = ds[k].values[i, j]
-                    row.append(("" if math.isnan(v) else repr(float(v))) if k in EXTRA_FLOAT_VARS
-                               else str(v))
-                w.writerow(row + best)
+                    more.append(("" if math.isnan(v) else repr(float(v))) if k in EXTRA_FLOAT_VARS
+                                else str(v))
+                w.writerow(row + best + more)
 
 
 def _read_csv(path):

@@ -21,6 +21,9 @@ point's (:func:`_on_course`; two or three continuation solves of a few evaluatio
   0.6 at the smallest flat), each from the previous setting's states (the standard starts where
   there are none, and the flying starts on a boat with L-foils), and the flats that put the
   L-foil tips 0.1 and 0.2 m deep (foilers only);
+* ``"refresh"``: the ``extra_starts`` as for ``"continuation"``, plus the standard starts at
+  the sail setting of the first of them and, on a boat with L-foils, the tip-depth flats: the
+  branches that appear along a row (a take-off) at a fraction of the full search's cost;
 * ``"continuation"``: only the ``extra_starts`` (the neighbouring point's states, each at its
   own sail setting, the chosen one also at the neighbouring settings of the depowering grid);
   when none of them converges the point falls back to ``"full"``.
@@ -38,6 +41,7 @@ makes.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import asdict, dataclass, field
 
@@ -55,7 +59,7 @@ __all__ = ["PointResult", "solve_point", "point_residual", "RULES", "SEARCHES",
            "COURSE_TOL_DEG"]
 
 RULES = ("fastest", "fastest_stable")
-SEARCHES = ("full", "continuation")
+SEARCHES = ("full", "refresh", "continuation")
 #: A state is on the point's course angle when heading TWA + leeway is within this [deg].
 COURSE_TOL_DEG = 0.01
 #: Re-solves of one state towards the course angle before it is given up.
@@ -130,6 +134,30 @@ class _Candidate:
         return self.eq.quantities["boat_speed"]
 
 
+def _tip_setting(i):
+    """Setting code of the i-th tip depth of TIP_TRIM_DEPTHS (grid settings are >= 0)."""
+    return -1 - i
+
+
+def _tip_continuation(case, i, start, allow_windward):
+    """States continued from ``start`` with the flat solved for the ride height that puts the
+    L-foil tips TIP_TRIM_DEPTHS[i] deep (as dvpp.equilibrium.search's tip trims: the crew
+    holding the ride height with the mainsail); (states, best, evaluations)."""
+    ride = _lifting_depth(case, foils_only=True) - TIP_TRIM_DEPTHS[i]
+    if ride <= 0.0:
+        return [], None, 0
+    sc = case.scenario
+    eq_cfg = sc.equilibrium.model_copy(update={"adjust": "flat_for_ride_height",
+                                               "target_ride_height": float(ride)})
+    trimmed = dataclasses.replace(case, scenario=sc.model_copy(update={"equilibrium": eq_cfg}))
+    states, best, n = find_equilibria(trimmed, extra_starts=[start], allow_windward=allow_windward,
+                                      stability=False, standard=False)
+    states = [st for st in states if DEPOWER_MIN_FLAT - 1e-9 <= st.flat < 1.0]
+    for st in states:
+        st.depowered = True
+    return states, best, n
+
+
 def _has_foils(built):
     return any(a.kind == "l_foil" for a in built.boat.appendages) and \
         _lifting_depth(built, foils_only=True) > 0.0
@@ -194,10 +222,10 @@ def _full_search(built, case, heading, extra, allow_windward):
         out += cands
         previous = cands or previous
     if foils:
-        for depth in TIP_TRIM_DEPTHS:
+        for i, depth in enumerate(TIP_TRIM_DEPTHS):
             states, n = _tip_trim_states(case, depth, None, allow_windward)
             n_total += n
-            out += [_Candidate(st, st.controls.copy(), heading, -1) for st in states]
+            out += [_Candidate(st, st.controls.copy(), heading, _tip_setting(i)) for st in states]
     return out, best, n_total
 
 
@@ -206,24 +234,54 @@ def _continuation_search(built, case, heading, extra, allow_windward):
     chosen state, also at the adjacent settings of the grid); (candidates, best, evals)."""
     out, best, n_total = [], None, 0
     settings = _settings(built)
-    jobs = []  # (base, setting, [starts])
+    jobs = []  # (base, setting, start)
     for i, e in enumerate(extra):
         k = e["setting"]
-        if k >= 0:
+        if k is None:  # a state at a setting of its own: continued at its controls
+            jobs.append((np.asarray(e["controls"], dtype=float), None, e["start"]))
+        elif k >= 0:
             ks = [k] + ([k - 1, k + 1] if i == 0 else [])
             for kk in ks:
                 if 0 <= kk < len(settings):
                     jobs.append((_base_at(built, *settings[kk]), kk, e["start"]))
-        else:
-            jobs.append((np.asarray(e["controls"], dtype=float), -1, e["start"]))
+        else:  # a tip-depth trim: continued as one (the flat holds the ride height) and at
+            # its flat (a fixed setting off the grid, which may reach further)
+            jobs.append((None, k, e["start"]))
+            jobs.append((np.asarray(e["controls"], dtype=float), None, e["start"]))
     for base, k, start in jobs:
-        states, b, n = _solve_from(case, base, [start], allow_windward)
+        if base is None:
+            states, b, n = _tip_continuation(case, -1 - k, start, allow_windward)
+        else:
+            states, b, n = _solve_from(case, base, [start], allow_windward)
         n_total += n
         if b is not None and (best is None or b[0] < best[0]):
             best = b
         for st in states:
             if not any(_same_candidate(st, c) for c in out):
-                out.append(_Candidate(st, base, heading, k))
+                out.append(_Candidate(st, st.controls.copy() if base is None else base,
+                                      heading, k))
+    return out, best, n_total
+
+
+def _refresh_search(built, case, heading, extra, allow_windward):
+    """The standard starts at the setting of the neighbour's chosen state and, on a boat with
+    L-foils, the tip-depth flats: the branches continuation cannot reach (a take-off) without
+    the whole depowering walk; (candidates, best, evals)."""
+    settings = _settings(built)
+    k = extra[0]["setting"]
+    if k is None or k < 0:  # the standard starts at its own flat
+        base = np.asarray(extra[0]["controls"], dtype=float)
+        k = None
+    else:
+        base = _base_at(built, *settings[k])
+    states, best, n_total = find_equilibria(case, base, allow_windward=allow_windward,
+                                            stability=False, standard=True)
+    out = [_Candidate(st, base, heading, k) for st in states]
+    if _has_foils(built):
+        for i, depth in enumerate(TIP_TRIM_DEPTHS):
+            tips, n = _tip_trim_states(case, depth, None, allow_windward)
+            n_total += n
+            out += [_Candidate(st, st.controls.copy(), heading, _tip_setting(i)) for st in tips]
     return out, best, n_total
 
 
@@ -289,9 +347,14 @@ def solve_point(built, tws_kn, twa_deg, sail_set, rule="fastest", extra_starts=(
     case = with_true_wind(built, tws, heading)
     n_total, used = 0, search
     cands, best = [], None
-    if search == "continuation" and extra:
+    if search in ("continuation", "refresh") and extra:
         cands, best, n = _continuation_search(built, case, heading, extra, allow_windward)
         n_total += n
+    if search == "refresh" and extra:
+        more, b, n = _refresh_search(built, case, heading, extra, allow_windward)
+        n_total += n
+        cands += [c for c in more if not any(_same_candidate(c.eq, o) for o in cands)]
+        best = b if best is None or (b is not None and b[0] < best[0]) else best
     if not cands:
         used = "full"
         cands, best_f, n = _full_search(built, case, heading, extra, allow_windward)
