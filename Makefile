@@ -46,6 +46,8 @@ perf-doc: bench
 # all: about 1 s per point with run_peers.py's default rule heel_limited), 0 skips the dvpp side.
 PEERS_VENV := bench/peers/.venv
 PEERS_DVPP_POINTS ?= all
+# PEERS_RULE=polar runs the dvpp side through dvpp.polar.compute (course angles, rule fastest)
+PEERS_RULE ?= heel_limited
 bench-peers: $(STAMP)
 	test -x $(PEERS_VENV)/bin/python || $(PYTHON) -m venv $(PEERS_VENV)
 	$(PEERS_VENV)/bin/python -m pip install --quiet python-vpp==1.0.0
@@ -53,7 +55,7 @@ bench-peers: $(STAMP)
 	@if [ "$(PEERS_DVPP_POINTS)" = "0" ]; then \
 	  $(PY) bench/peers/run_peers.py merge bench/peers/python_vpp.json --out bench/peers_results.json; \
 	else \
-	  $(PY) bench/peers/run_peers.py dvpp --out bench/peers/dvpp.json \
+	  $(PY) bench/peers/run_peers.py dvpp --out bench/peers/dvpp.json --rule $(PEERS_RULE) \
 	    $$( [ "$(PEERS_DVPP_POINTS)" = "all" ] || echo --points $(PEERS_DVPP_POINTS) ) && \
 	  $(PY) bench/peers/run_peers.py merge bench/peers/python_vpp.json bench/peers/dvpp.json \
 	    --out bench/peers_results.json; \

@@ -70,6 +70,9 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
                       the same on boats/ultime32.yaml, TWS 6-30 kn step 2 x TWA 45-175 deg step
                       5 (13 x 27 = 351 points), on a 2-worker dask LocalCluster (start-up
                       included: polar_ultime32_startup_s apart; issue 19's goal <= 60 s)
+  polar_first_output_s, polar_one_point_cli_total_s
+                      time to the first byte `dvpp polar` writes to a terminal (a pty) and its
+                      whole run, one yd41 point (the CLI's start-up, model build, one solve)
 Shared machines are noisy: compare ratios measured in one run.
 """
 
@@ -493,6 +496,11 @@ def polar_figures():
     finally:
         client.close()
         cluster.close()
+    with tempfile.TemporaryDirectory() as tmp:
+        first, total = _first_output(["polar", str(ROOT / "boats" / "yd41.yaml"), "--tws", "10",
+                                      "--twa", "90", "--out", str(Path(tmp) / "p.json"),
+                                      "--no-plots"])
+    out.update(polar_first_output_s=first, polar_one_point_cli_total_s=total)
     n = ds["valid"].size
     out.update(polar_ultime32_wall_s=wall, polar_ultime32_startup_s=startup,
                polar_ultime32_points=n, polar_ultime32_valid=int(ds["valid"].values.sum()),

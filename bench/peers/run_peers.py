@@ -9,7 +9,8 @@
 virtual environment, never dvpp's); the dvpp side in dvpp's. Each side is a function
 ``run_<side>(grid) -> dict`` returning the wall time and per point (TWS x TWA) boat speed [kn],
 heel [deg], VMG [kn] (V cos TWA) and sail set, ``null`` where the programme found no state; a
-faster dvpp driver (dvpp.polar.compute, when it exists) plugs in as another ``run_dvpp``.
+faster dvpp driver plugs in as another ``run_dvpp``: ``--rule polar`` runs dvpp.polar.compute
+(:func:`run_dvpp_polar`, whose TWA are already course angles).
 
 Grid (issue 19): TWS 6-20 kn step 2 x TWA 30-180 deg in 31 steps; sails main + jib + kite.
 The YD-41 input is python-vpp's own runVPP.py (shared/reference/08_yd41) with its A2 kite only.
@@ -177,6 +178,35 @@ def run_dvpp(g, boat=ROOT / "boats" / "yd41.yaml", points=None, rule="heel_limit
             **_point_table(g, speed, heel, sail)}
 
 
+def run_dvpp_polar(g, boat=ROOT / "boats" / "yd41.yaml", workers=1):
+    """dvpp.polar.compute on boats/yd41.yaml (rule ``polar``): the grid's TWA are course angles
+    (the polar's convention, as python-vpp's), so no re-gridding is needed; rule fastest, both
+    sail sets, ``workers`` processes. The models are built and the kernels loaded before the
+    clock starts (reported as ``first_point_s``: the set-up)."""
+    from dvpp import __version__
+    from dvpp.polar.driver import _built, compute, make_spec
+
+    t0 = time.perf_counter()
+    spec = make_spec(boat, g["tws_kn"], g["twa_deg"])
+    for s in spec.sail_sets:
+        _built(spec, s)
+    setup = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    ds = compute(spec, None, None, workers=workers)
+    wall = time.perf_counter() - t0
+    valid = ds["valid"].values
+    speed = np.where(valid, ds["boat_speed_kn"].values, np.nan)
+    heel = np.abs(np.where(valid, ds["heel_deg"].values, np.nan))
+    sail = [[s or None for s in row] for row in ds["sail_set"].values.tolist()]
+    n = speed.size
+    return {"programme": f"dvpp {__version__} (dvpp.polar.compute, rule fastest)",
+            "rule": "polar", "wall_s": wall, "points": n, "first_point_s": setup,
+            "s_per_point": wall / n, "course_angles": True,
+            "errors": {f"{ds.tws_kn.values[i]:g}/{ds.twa_deg.values[j]:g}": str(ds.reason.values[i, j])
+                       for i, j in zip(*np.nonzero(~valid))},
+            **_point_table(g, speed, heel, sail)}
+
+
 def _nulls(a):
     return [[None if not np.isfinite(x) else round(float(x), 4) for x in row] for row in a]
 
@@ -246,16 +276,18 @@ def main(argv=None):
     ap.add_argument("inputs", nargs="*", help="merge: python-vpp JSON [dvpp JSON]")
     ap.add_argument("--out", required=True)
     ap.add_argument("--points", type=int, default=None, help="dvpp: only the first N points")
-    ap.add_argument("--rule", choices=["heel_limited", "fastest", "dvpp_default"],
+    ap.add_argument("--rule", choices=["heel_limited", "fastest", "dvpp_default", "polar"],
                     default="heel_limited",
                     help="dvpp: python-vpp's heel limits with depowering, the fastest converged "
-                         "full-sail state, or dvpp equilibrium's own rule")
+                         "full-sail state, dvpp equilibrium's own rule, or dvpp.polar.compute "
+                         "(course angles, rule fastest)")
     a = ap.parse_args(argv)
     g = grid()
     if a.side == "python-vpp":
         res = {"grid": g, **run_python_vpp(g)}
     elif a.side == "dvpp":
-        res = {"grid": g, **run_dvpp(g, points=a.points, rule=a.rule)}
+        res = {"grid": g, **(run_dvpp_polar(g) if a.rule == "polar" else
+                             run_dvpp(g, points=a.points, rule=a.rule))}
     else:
         peer = json.loads(Path(a.inputs[0]).read_text())
         dv = json.loads(Path(a.inputs[1]).read_text()) if len(a.inputs) > 1 else None

@@ -14,11 +14,14 @@ import pytest
 
 from dvpp import polar
 from dvpp.config import units as u
-from dvpp.equilibrium import RESIDUAL_TOL
+from dvpp.equilibrium import DEG, KN, RESIDUAL_TOL
 from dvpp.polar.dataset import EXTRA_VARS, GRID_VARS
 from dvpp.polar.driver import (PolarError, _built, check_grid, compute, make_spec,
                                parse_values, row_case_id)
 from dvpp.polar.point import COURSE_TOL_DEG, PointResult, point_residual, solve_point
+from dvpp.simulation.model import with_true_wind
+from dvpp.simulation.state import state_from_attitude
+from dvpp.stability import is_stable, linearize
 from dvpp.studies.store import Store, StoreMismatch
 
 REPO = Path(__file__).resolve().parents[2]
@@ -80,7 +83,14 @@ def test_every_valid_point_is_a_converged_equilibrium_on_the_course_angle(straig
             assert point_residual(_built(spec, p.sail_set), p) < RESIDUAL_TOL
             assert p.sail_set in ("upwind", "downwind") and p.branch == "displacement"
             assert p.hulls_in_water  # a monohull: its canoe body
-            assert p.stable_fixed_controls in (True, False)
+            # the stability reported is the linearisation's at the point's own wind
+            built = _built(spec, p.sail_set)
+            case = with_true_wind(built, p.tws_kn * KN, math.radians(p.heading_twa_deg))
+            x = state_from_attitude(p.boat_speed_kn * KN, p.leeway_deg * DEG, p.heel_deg * DEG,
+                                    p.trim_deg * DEG, p.z0_m, case.scenario.heading,
+                                    case.tack_sign)
+            lin = linearize(case, x, np.asarray(p.controls), controls=False)
+            assert p.stable_fixed_controls is bool(is_stable(lin.eigenvalues))
             assert p.settings["flat"] is not None and p.settings["rake_deg"] is None
     v = ds["boat_speed_kn"].values
     np.testing.assert_allclose(ds["vmg_kn"].values, v * np.cos(np.radians(TWA))[None, :])

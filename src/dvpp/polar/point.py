@@ -372,14 +372,14 @@ def solve_point(built, tws_kn, twa_deg, sail_set, rule="fastest", extra_starts=(
             continue
         on_course.append(cc)
         if rule == "fastest_stable":
-            assess_stability(built, cc.eq)
+            assess_stability(with_true_wind(built, tws, cc.heading_twa), cc.eq)
             if cc.eq.stable and (chosen is None or cc.speed > chosen.speed):
                 chosen = cc
             if chosen is not None and tried >= COURSE_CANDIDATES:
                 break
     if rule == "fastest" and on_course:
         chosen = max(on_course, key=lambda c: c.speed)
-        assess_stability(built, chosen.eq)
+        assess_stability(with_true_wind(built, tws, chosen.heading_twa), chosen.eq)
     if chosen is None:
         if rule == "fastest_stable" and on_course:
             reason = (f"no state stable with fixed controls ({len(on_course)} found on the "
