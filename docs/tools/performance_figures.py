@@ -144,6 +144,21 @@ FIGURES = [
             ("study_case_build_median_s", "build", "s"),
             ("study_case_trim_median_s", "trim", "s"),
             ("study_case_responses_median_s", "responses", "s"))),
+    # polars (issue 19 item 4)
+    Figure("polar_yd41_wall_s", "s", "dvpp.polar.compute on boats/yd41.yaml over the python-vpp "
+           "grid (TWS 6-20 kn step 2 x TWA 30-180 deg step 5, both sail sets, rule fastest), one "
+           "process, models built before the clock", None,
+           (("polar_yd41_points", "points", ""), ("polar_yd41_valid", "valid", ""),
+            ("polar_yd41_loads_evaluations", "loads evaluations", ""))),
+    Figure("polar_yd41_ms_per_point", "ms", "the same per point (python-vpp 1.0.0: about 900 ms)",
+           Goal("<=", 18, "issue 19: 50 x faster than python-vpp")),
+    Figure("polar_ultime32_wall_s", "s", "the polar of boats/ultime32.yaml, TWS 6-30 kn step 2 x "
+           "TWA 45-175 deg step 5 (351 points), 2 dask workers", Goal("<=", 60, "issue 19"),
+           (("polar_ultime32_startup_s", "cluster start-up", "s"),
+            ("polar_ultime32_points", "points", ""), ("polar_ultime32_valid", "valid", ""),
+            ("polar_ultime32_ms_per_point", "per point", "ms"))),
+    Figure("polar_first_output_s", "s", "`dvpp polar`: time to its first byte on a terminal",
+           Goal("<=", 1, "issue 19"), (("polar_one_point_cli_total_s", "one-point run", "s"),)),
 ]
 
 # keys that are context, not figures (shown elsewhere or not at all)
