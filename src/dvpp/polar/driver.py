@@ -210,6 +210,17 @@ def _better(a, b):
     return b if b.boat_speed_kn > a.boat_speed_kn + 1e-9 else a
 
 
+def _news(here, fw_next, out_next):
+    """Whether the backward pass may improve ``here`` from the point after it: that point was
+    improved by the backward pass, or found by a search wider than continuation, or on another
+    branch than ``here`` (the forward pass carried ``here``'s states there, not back)."""
+    if out_next is not fw_next:
+        return True
+    if not fw_next.valid:
+        return False
+    return fw_next.search != "continuation" or not here.valid or fw_next.branch != here.branch
+
+
 def _row_for_sail_set(spec, built, sail_set, tws):
     n = len(spec.twa_deg)
     fw, prev = [None] * n, []
@@ -229,7 +240,9 @@ def _row_for_sail_set(spec, built, sail_set, tws):
     out, prev = [None] * n, []
     for j in range(n - 1, -1, -1):
         extra = prev + [s for s in fw[j].starts]
-        if extra:
+        if j == n - 1 or not _news(fw[j], fw[j + 1], out[j + 1]):
+            b = None  # nothing learnt at j + 1 that the forward pass did not carry
+        elif extra:
             b = solve_point(built, tws, spec.twa_deg[j], sail_set, spec.rule, extra[:6],
                             "continuation")
             b.evaluations += fw[j].evaluations

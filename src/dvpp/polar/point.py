@@ -16,8 +16,8 @@ point's (:func:`_on_course`; two or three continuation solves of a few evaluatio
 
 **Search** (``search``):
 
-* ``"full"``: the standard starts of dvpp.equilibrium.search and the ``extra_starts`` at full
-  sail, then every depowering setting of ``solve_depowered`` (flat 0.9 ... 0.2, then reef 0.8,
+* ``"full"``: the ``extra_starts`` as for ``"continuation"``, the standard starts of
+  dvpp.equilibrium.search at full sail, then every depowering setting of ``solve_depowered`` (flat 0.9 ... 0.2, then reef 0.8,
   0.6 at the smallest flat), each from the previous setting's states (the standard starts where
   there are none, and the flying starts on a boat with L-foils), and the flats that put the
   L-foil tips 0.1 and 0.2 m deep (foilers only);
@@ -27,6 +27,9 @@ point's (:func:`_on_course`; two or three continuation solves of a few evaluatio
 * ``"continuation"``: only the ``extra_starts`` (the neighbouring point's states, each at its
   own sail setting, the chosen one also at the neighbouring settings of the depowering grid);
   when none of them converges the point falls back to ``"full"``.
+
+Each wider search adds to the candidates of the narrower one, so that a point's choice is never
+worse than continuation's.
 
 **Rule** (``rule``): ``"fastest"`` keeps the fastest state found, whatever its stability with
 fixed controls, which is assessed and reported (``stable_fixed_controls``): real foilers are
@@ -347,7 +350,7 @@ def solve_point(built, tws_kn, twa_deg, sail_set, rule="fastest", extra_starts=(
     case = with_true_wind(built, tws, heading)
     n_total, used = 0, search
     cands, best = [], None
-    if search in ("continuation", "refresh") and extra:
+    if extra:  # the neighbour's states, whatever the search (a wider one only adds to them)
         cands, best, n = _continuation_search(built, case, heading, extra, allow_windward)
         n_total += n
     if search == "refresh" and extra:
@@ -355,10 +358,11 @@ def solve_point(built, tws_kn, twa_deg, sail_set, rule="fastest", extra_starts=(
         n_total += n
         cands += [c for c in more if not any(_same_candidate(c.eq, o) for o in cands)]
         best = b if best is None or (b is not None and b[0] < best[0]) else best
-    if not cands:
+    if search == "full" or not cands:
         used = "full"
-        cands, best_f, n = _full_search(built, case, heading, extra, allow_windward)
+        more, best_f, n = _full_search(built, case, heading, extra, allow_windward)
         n_total += n
+        cands += [c for c in more if not any(_same_candidate(c.eq, o) for o in cands)]
         best = best_f if best_f is not None else best
     cands.sort(key=lambda c: -c.speed)
     chosen, on_course, tried = None, [], 0
