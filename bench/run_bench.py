@@ -502,6 +502,7 @@ def polar_figures():
                                       "--no-plots"])
     out.update(polar_first_output_s=first, polar_one_point_cli_total_s=total)
     n = ds["valid"].size
+    out.update(polar_ultime32_loads_evaluations=ds.attrs["loads_evaluations"])
     out.update(polar_ultime32_wall_s=wall, polar_ultime32_startup_s=startup,
                polar_ultime32_points=n, polar_ultime32_valid=int(ds["valid"].values.sum()),
                polar_ultime32_ms_per_point=1000.0 * wall / n)

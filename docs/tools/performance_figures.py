@@ -156,7 +156,8 @@ FIGURES = [
            "TWA 45-175 deg step 5 (351 points), 2 dask workers", Goal("<=", 60, "issue 19"),
            (("polar_ultime32_startup_s", "cluster start-up", "s"),
             ("polar_ultime32_points", "points", ""), ("polar_ultime32_valid", "valid", ""),
-            ("polar_ultime32_ms_per_point", "per point", "ms"))),
+            ("polar_ultime32_ms_per_point", "per point", "ms"),
+            ("polar_ultime32_loads_evaluations", "loads evaluations", ""))),
     Figure("polar_first_output_s", "s", "`dvpp polar`: time to its first byte on a terminal",
            Goal("<=", 1, "issue 19"), (("polar_one_point_cli_total_s", "one-point run", "s"),)),
 ]

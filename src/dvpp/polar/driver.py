@@ -8,8 +8,9 @@ wherever continuation finds nothing after a valid point, the refresh search (con
 the standard and tip-trim starts) at every ``refresh_every``-th TWA and after an invalid point,
 continuation alone elsewhere; then a backward pass (decreasing TWA, continuation from the
 point after and from the forward pass's own states) extends to lower angles a branch the forward
-pass found late (a take-off found at a full-search point). Each point keeps, by the rule, the
-better of its two passes and then the best of its sail sets.
+pass found late (a take-off found at a full-search point), at the points where the point after
+holds something the forward pass did not carry there (:func:`_news`). Each point keeps, by the
+rule, the better of its two passes and then the best of its sail sets.
 
 Rows run in this process (``workers=1`` without a scheduler) or on dask through the machinery
 of ``dvpp study`` (dvpp.studies.runner.open_client: a LocalCluster of ``workers`` processes, or

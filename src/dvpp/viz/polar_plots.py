@@ -84,7 +84,10 @@ def _category_chart(ds, var, order, path, plt, what, mark_unstable=False):
     for k, n in enumerate(names):
         code[vals == n] = k
     fig, ax = plt.subplots(figsize=(8.0, 4.8))
-    cmap = plt.get_cmap("tab10", max(len(names), 1))
+    from matplotlib.colors import ListedColormap
+
+    palette = plt.get_cmap("tab10").colors
+    cmap = ListedColormap([palette[k % len(palette)] for k in range(max(len(names), 1))])
     twa, tws = ds["twa_deg"].values, ds["tws_kn"].values
     mesh = ax.pcolormesh(_edges(twa), _edges(tws), np.ma.masked_invalid(code), cmap=cmap,
                          vmin=-0.5, vmax=len(names) - 0.5, shading="flat")
