@@ -123,12 +123,12 @@ limits:
   pitchpole_trim: "30 deg"
 
 # How the crew sails her (dvpp.equilibrium.trim, `--adjust crew`; docs/models.md "Trim like a
-# crew"): heel held at 25 deg at most (an assumption of this file: a cruiser-racer's crew
-# depowers rather than sail her further over), the sheets (flat, one value for every sail)
-# and the mainsail's reef trimmed within the ranges python-vpp 1.0 searches (flat 0.3-1 here:
-# below a third of its lift a sail is luffing, not trimmed).
+# crew"): heel held at 35 deg at most, python-vpp 1.0's own limit (VPPMod.set_analysis,
+# phi_max = 35 deg), so that the two programmes' polars compare like with like; the sheets
+# (flat, one value for every sail) and the mainsail's reef trimmed (flat 0.3-1 here: below a
+# third of its lift a sail is luffing, not trimmed).
 sailing:
-  max_heel: "25 deg"
+  max_heel: "35 deg"
   trim:
     - {name: flat, controls: [main.flat, jib.flat, kite.flat], min: 0.3, max: 1.0}
     - {name: reef, controls: [main.reef], min: 0.6, max: 1.0}

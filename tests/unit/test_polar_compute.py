@@ -91,7 +91,10 @@ def test_every_valid_point_is_a_converged_equilibrium_on_the_course_angle(straig
                                     case.tack_sign)
             lin = linearize(case, x, np.asarray(p.controls), controls=False)
             assert p.stable_fixed_controls is bool(is_stable(lin.eigenvalues))
-            assert p.settings["flat"] is not None and p.settings["rake_deg"] is None
+            # the YD-41's crew trims its flat and reef (boats/yd41.yaml sailing:) within its
+            # 35 deg heel limit
+            assert p.settings["flat"] is not None and p.settings["reef"] is not None
+            assert p.heel_deg <= 35.0 + 0.02
     v = ds["boat_speed_kn"].values
     np.testing.assert_allclose(ds["vmg_kn"].values, v * np.cos(np.radians(TWA))[None, :])
     assert (ds["aws_kn"].values > 0).all() and (ds["awa_deg"].values > 0).all()

@@ -31,8 +31,14 @@ DEG = math.pi / 180.0
 YD41 = REPO / "boats" / "yd41.yaml"
 
 
+#: The heel limit of these tests (the YD-41 file's own is python-vpp's 35 deg): at 25 deg the
+#: limit is active upwind from about 12 kn, which is what the tests exercise.
+MAX_HEEL = 25.0 * DEG
+
+
 def _built(boat_path, tws, twa, **eq):
     boat = load_boat(boat_path)
+    boat.sailing = boat.sailing.model_copy(update={"max_heel": MAX_HEEL})
     data = {"name": "trim", "wind": {"tws": tws, "twa": twa},
             "equilibrium": {"adjust": "crew", **eq}}
     return build_model(boat, scenario_from_dict(data))
@@ -175,9 +181,10 @@ def test_the_reaching_trimaran_flies_within_its_limits(ultime32_reaching):
 
 
 def test_the_command_line_path_reports_settings_and_limits():
-    _, eq = equilibrium_case(YD41, "16 kn", "45 deg", adjust="crew")
+    """The boat file's own limits (35 deg, python-vpp's) through dvpp.run.equilibrium_case."""
+    _, eq = equilibrium_case(YD41, "20 kn", "45 deg", adjust="crew")
     assert set(eq.settings) == {"flat", "reef"}
-    assert "max_heel" in eq.active_limits
+    assert eq.quantities["heel"] <= 35.0 * DEG + LIMIT_TOL["angle"]
     assert eq.stable is not None and eq.eigenvalues is not None
 
 
@@ -214,13 +221,14 @@ def test_dvpp_equilibrium_adjust_crew_prints_the_settings_and_active_limits():
 
     from dvpp.cli import app
 
-    result = CliRunner().invoke(app, ["equilibrium", str(YD41), "--tws", "16kn", "--twa", "45deg",
+    result = CliRunner().invoke(app, ["equilibrium", str(YD41), "--tws", "20kn", "--twa", "45deg",
                                       "--adjust", "crew", "--json"])
     assert result.exit_code == 0, result.output
     out = json.loads(result.output)
     assert set(out["settings"]) == {"flat", "reef"}
-    assert "max_heel" in out["active_limits"]
-    assert out["heel_deg"] == pytest.approx(25.0, abs=0.1)
+    # in 20 kn the crew reefs to the deepest reef and eases the sheets, below 35 deg of heel
+    assert "reef:min" in out["active_limits"] and out["settings"]["flat"] < 1.0
+    assert out["heel_deg"] <= 35.0 + 0.02
     assert out["lock_loads"] and set(out["lock_loads"]) == {"yaw_N_m"}
 
 

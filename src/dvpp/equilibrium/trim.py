@@ -331,26 +331,37 @@ class _ForwardJacobian:
 
 
 def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
-                     initial_guess=None, allow_windward=False):
+                     initial_guess=None, allow_windward=False, standard=True):
     """The state a crew would sail (module docstring): a :class:`TrimResult`.
 
     ``extra_starts``: further starts (dicts as dvpp.equilibrium.search's); one made by
-    :func:`trim_start` also carries its settings, and is optimised from them directly.
+    :func:`trim_start` also carries its settings, and is optimised from them directly. With
+    ``standard`` False and some ``extra_starts`` (continuation along a polar) only those are
+    used, and the full set of starts only when they give no candidate.
 
     Raises EquilibriumNotFound (with the reason) when no candidate meets the limits, or when
     ``rule`` is 'fastest_stable' and none of them is stable with fixed controls.
     """
     if rule not in RULES:
         raise ValueError(f"rule must be one of {', '.join(RULES)}, got {rule!r}")
+    if standard is False and extra_starts:
+        try:
+            return trim_like_a_crew(built, rule, branch, extra_starts, initial_guess,
+                                    allow_windward, standard=None)
+        except EquilibriumNotFound:
+            pass  # continuation lost the branch: the full set of starts
+    only_extra = standard is None
     crew = CrewTrim(built)
     plain = [{k: v for k, v in st.items() if k != "settings"} for st in extra_starts]
     states, best, n_search = find_equilibria(built, extra_starts=plain,
                                              initial_guess=initial_guess,
-                                             allow_windward=allow_windward, stability=False)
+                                             allow_windward=allow_windward, stability=False,
+                                             standard=not only_extra)
     starts = [_start_of(e) for e in states]
-    starts += [_with_z0(built, crew.problem, st) for label, st in
-               standard_starts(built, SteadyProblem(built), initial_guess)
-               if label in FLYING_STARTS]
+    if not only_extra:
+        starts += [_with_z0(built, crew.problem, st) for label, st in
+                   standard_starts(built, SteadyProblem(built), initial_guess)
+                   if label in FLYING_STARTS]
     settings0 = np.array([float(np.mean(crew.base[ch])) for ch in crew.setting_channels])
     settings0 = np.clip(settings0, [s.min for s in crew.settings], [s.max for s in crew.settings])
     lo = np.array([s.min for s in crew.settings])
@@ -373,7 +384,7 @@ def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
         found = crew.optimise(st, np.asarray(values, dtype=float))
         if found is not None:
             candidates.append(found)
-    if not candidates:  # nothing converged near those: every start of the branch search
+    if not candidates and not only_extra:  # nothing converged: every start of the search
         for label, st in standard_starts(built, SteadyProblem(built), initial_guess):
             if label not in FLYING_STARTS:
                 found = crew.optimise(_with_z0(built, crew.problem, st), settings0)

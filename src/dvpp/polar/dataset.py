@@ -138,6 +138,9 @@ def _set_units(ds):
              "best_vmg_downwind_twa_deg": "deg", "best_vmg_downwind_vmg_kn": "kn",
              "trim_deg": "deg", "awa_deg": "deg", "aws_kn": "kn", "heading_twa_deg": "deg",
              "flat": "1", "reef": "1", "rudder_angle_deg": "deg", "residual": "1"}
+    for k in ds.variables:  # crew settings (dvpp.polar.driver): setting_<name>[_deg]
+        if str(k).startswith("setting_"):
+            units[k] = "deg" if str(k).endswith("_deg") else "1"
     for k, u in units.items():
         if k in ds.variables:
             ds[k].attrs["units"] = u

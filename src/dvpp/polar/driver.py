@@ -256,7 +256,18 @@ def _row_for_sail_set(spec, built, sail_set, tws):
 
 
 def solve_row(spec, i):
-    """The PointResults of TWS row ``i`` (best sail set per point by the rule)."""
+    """The PointResults of TWS row ``i`` (best sail set per point by the rule).
+
+    BLAS runs on one thread here, as in a dask worker (dvpp.studies.runner): the trim
+    optimiser's linear algebra rounds differently on two threads (1e-15 kn), and a polar must
+    be the same numbers whether its rows run in this process or on workers."""
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(limits=1):
+        return _solve_row(spec, i)
+
+
+def _solve_row(spec, i):
     tws = spec.tws_kn[i]
     per_set = [_row_for_sail_set(spec, _built(spec, s), s, tws) for s in spec.sail_sets]
     row = []
@@ -433,8 +444,13 @@ def dataset_from_rows(spec, rows):
     for k, key in settings.items():
         extra[k] = grid(lambda p, key=key: np.nan if p.settings.get(key) is None
                         else p.settings[key], np.float64)
+    assert set(extra) == set(EXTRA_FLOAT_VARS)
+    # the other crew settings of a boat with sailing.trim (dvpp.polar.point): setting_<name>
+    crew = sorted({k for r in pts for p in r for k in p.settings} - set(settings))
+    for key in crew:
+        extra["setting_" + key] = grid(lambda p, key=key: np.nan if p.settings.get(key) is None
+                                       else p.settings[key], np.float64)
     extra["hulls_in_water"] = grid(lambda p: ",".join(p.hulls_in_water))
-    assert set(extra) - {"hulls_in_water"} == set(EXTRA_FLOAT_VARS)
     stable = grid(lambda p: -1 if p.stable_fixed_controls is None else int(p.stable_fixed_controls),
                   np.int8)
     evals = grid(lambda p: p.evaluations, np.int64)

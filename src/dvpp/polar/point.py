@@ -2,10 +2,11 @@
 
 :func:`solve_point` is the only place where the polar driver (dvpp.polar.compute) asks how a
 point is solved; it returns a :class:`PointResult` (plain data, JSON-able) whatever solver is
-behind it. Today it is the branch search and the depowering of dvpp.equilibrium.search
-(``find_equilibria`` from the standard starts and from the neighbours' states, over the sail
-settings of ``solve_depowered``); the constrained trim optimiser of issue 19 item 1 will replace
-the inside of :func:`solve_point` without the driver changing.
+behind it. For a boat whose file declares the crew's settings (``sailing.trim``) it is the
+constrained trim optimiser of dvpp.equilibrium.trim (:func:`_solve_point_crew`); otherwise
+the branch search and the depowering of dvpp.equilibrium.search (``find_equilibria`` from
+the standard starts and from the neighbours' states, over the sail settings of
+``solve_depowered``), described below.
 
 **The TWA is the course's.** A polar's ``twa_deg`` is the angle between the true wind and the
 course through the water (routing programmes, python-vpp; docs/polars.md "TWA conventions
@@ -348,6 +349,9 @@ def solve_point(built, tws_kn, twa_deg, sail_set, rule="fastest", extra_starts=(
     leeway0 = extra[0]["start"]["leeway"] if extra else 0.0
     heading = course - leeway0
     case = with_true_wind(built, tws, heading)
+    if built.boat.sailing.trim:
+        return _solve_point_crew(built, case, tws_kn, twa_deg, sail_set, rule, extra,
+                                 search, allow_windward)
     n_total, used = 0, search
     cands, best = [], None
     if extra:  # the neighbour's states, whatever the search (a wider one only adds to them)
@@ -424,3 +428,72 @@ def point_residual(built, point):
     u = np.array([vals[n] for n in problem.names])
     return float(np.max(np.abs(problem.residual(u))))
 
+
+
+def _crew_result(tws_kn, twa_deg, sail_set, c, built, n_eval, search):
+    """The PointResult of a crew-trimmed candidate ``c`` (settings in edge units)."""
+    res = _result(tws_kn, twa_deg, sail_set, c, search, n_eval)
+    eq = c.eq
+    settings = {}
+    for setting in built.boat.sailing.trim:
+        if setting.name in eq.settings:
+            angle = setting.controls[0].partition(".")[2] in ("rake", "rudder_angle")
+            value = eq.settings[setting.name]
+            settings[setting.name + ("_deg" if angle else "")] = (
+                float(value / DEG) if angle else float(value))
+    settings["rudder_angle_deg"] = (None if not np.isfinite(eq.rudder_angle)
+                                    else float(eq.rudder_angle / DEG))
+    res.settings = settings
+    res.active_limits = list(eq.active_limits)
+    return res
+
+
+def _solve_point_crew(built, case, tws_kn, twa_deg, sail_set, rule, extra, search,
+                      allow_windward):
+    """solve_point for a boat whose file declares the crew's settings (``sailing.trim``): the
+    constrained trim optimiser of dvpp.equilibrium.trim (its rule, its sailing limits), at the
+    heading TWA ``twa - leeway``, the leeway taken from the previous solve until the course
+    angle is within ``COURSE_TOL_DEG`` (each solve continued from the previous trim, with its
+    settings: a heading change moves the optimum, so the trim is solved again rather than the
+    state at fixed settings). ``search`` 'continuation' and 'refresh' start from the
+    neighbour's trims only (the full set of starts when they give nothing); 'full' adds the
+    branch search's starts."""
+    from dvpp.equilibrium.problem import EquilibriumNotFound
+    from dvpp.equilibrium.trim import trim_like_a_crew, trim_start
+
+    tws = float(tws_kn) * KN
+    course = math.radians(float(twa_deg))
+    heading = course - (extra[0]["start"]["leeway"] if extra else 0.0)
+    starts = [e["start"] for e in extra]
+    used = "full" if search == "full" or not extra else search
+    n_total, chosen, others = 0, None, []
+    for k in range(COURSE_ITERATIONS + 1):
+        case = with_true_wind(built, tws, heading)
+        try:
+            trimmed = trim_like_a_crew(case, rule=rule, extra_starts=starts,
+                                       allow_windward=allow_windward,
+                                       standard=(used == "full" and k == 0) or not starts)
+        except EquilibriumNotFound as exc:
+            return PointResult(tws_kn=float(tws_kn), twa_deg=float(twa_deg),
+                               sail_set=sail_set, reason=str(exc), evaluations=n_total,
+                               search=used, starts=[])
+        n_total += trimmed.evaluations
+        chosen = trimmed.chosen
+        others = [c for c in trimmed.candidates if c is not chosen]
+        miss = heading + chosen.quantities["leeway"] - course
+        if abs(miss) < COURSE_TOL_DEG * DEG:
+            break
+        heading = course - chosen.quantities["leeway"]
+        starts = [trim_start(chosen)] + [trim_start(c) for c in others[:MAX_CONTINUATION - 1]]
+    else:
+        return PointResult(tws_kn=float(tws_kn), twa_deg=float(twa_deg), sail_set=sail_set,
+                           reason=f"the trim did not settle on the course angle {twa_deg:g} "
+                                  f"deg within {COURSE_ITERATIONS} heading corrections",
+                           evaluations=n_total, search=used, starts=[])
+    c = _Candidate(chosen, chosen.controls.copy(), heading, None)
+    res = _crew_result(tws_kn, twa_deg, sail_set, c, built, n_total, used)
+    keep = [chosen] + others[:MAX_CONTINUATION - 1]
+    res.starts = [dict(_start_of(_Candidate(e, e.controls.copy(), heading, None)),
+                       start=trim_start(e)) for e in keep]
+    res.residual = point_residual(built, res)
+    return res
