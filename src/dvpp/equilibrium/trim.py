@@ -48,7 +48,6 @@ in calm water); the settings are continuous (the sail set is chosen by the polar
 solve).
 """
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -57,12 +56,11 @@ from scipy.optimize import minimize
 from dvpp.core import layout as L
 from dvpp.equilibrium.problem import (DEG, KN, RESIDUAL_TOL, EquilibriumNotFound, SteadyProblem,
                                       _SCALE)
-from dvpp.equilibrium.search import (_at_bound, _with_z0, WINDWARD_HEEL, assess_stability,
-                                     classify, find_equilibria, standard_starts)
+from dvpp.equilibrium.search import (_at_bound, _earth_z_row, _with_z0, WINDWARD_HEEL,
+                                     assess_stability, classify, find_equilibria,
+                                     standard_starts)
 
 RULES = ("fastest", "fastest_stable")
-#: The DOFs in the order of the residual's first six rows.
-DOF_ORDER = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 #: A limit holds when its margin is above -LIMIT_TOL (angles [rad], depths [chords]); it is
 #: active (reported) when its margin is below LIMIT_ACTIVE.
 LIMIT_TOL = {"angle": 0.02 * DEG, "depth": 0.01, "range": 1e-6}
@@ -109,7 +107,7 @@ class CrewTrim:
         # the equations of the free DOFs: a locked DOF's residual is a combination of the
         # others (its constraint force absorbs it), which SLSQP's subproblem cannot take
         locked = set(built.scenario.dofs.locked)
-        self.free_rows = [i for i, dof in enumerate(DOF_ORDER) if dof not in locked]
+        self.free_rows = [i for i, dof in enumerate(L.DOF_NAMES) if dof not in locked]
         self._strip_sets()
         self._cache_key = None
         self._cache = None
@@ -131,9 +129,7 @@ class CrewTrim:
     def _depths(self):
         """Depth [m] under the calm surface of every strip centre at the last evaluation."""
         x, geo = self.problem._x, self.problem.scr.strip_geo
-        phi, theta = x[L.PHI], x[L.THETA]
-        e = np.array([-math.sin(theta), math.cos(theta) * math.sin(phi),
-                      math.cos(theta) * math.cos(phi)])
+        e = _earth_z_row(x)  # the earth's z axis in Rb
         return -(x[L.Z0] + geo[:, L.G_RX] * e[0] + geo[:, L.G_RY] * e[1] + geo[:, L.G_RZ] * e[2])
 
     # ------------------------------------------------------------------ evaluation
