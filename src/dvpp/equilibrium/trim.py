@@ -58,7 +58,7 @@ from dvpp.equilibrium.problem import (DEG, KN, RESIDUAL_TOL, EquilibriumNotFound
                                       _SCALE)
 from dvpp.equilibrium.search import (_at_bound, _earth_z_row, _with_z0, WINDWARD_HEEL,
                                      assess_stability, classify, find_equilibria,
-                                     standard_starts)
+                                     standard_starts, state_start)
 
 RULES = ("fastest", "fastest_stable")
 #: A limit holds when its margin is above -LIMIT_TOL (angles [rad], depths [chords]); it is
@@ -353,7 +353,7 @@ def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
                                              initial_guess=initial_guess,
                                              allow_windward=allow_windward, stability=False,
                                              standard=not only_extra)
-    starts = [_start_of(e) for e in states]
+    starts = [state_start(e) for e in states]
     if not only_extra:
         starts += [_with_z0(built, crew.problem, st) for label, st in
                    standard_starts(built, SteadyProblem(built), initial_guess)
@@ -370,8 +370,8 @@ def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
            for st in extra_starts if isinstance(st, dict) and st.get("settings")]
     candidates = []
     for eq in states:  # the search's own states, where they already meet the limits
-        u = np.concatenate([[_start_of(eq)[n] for n in crew.problem.names], settings0])
-        crew.problem.fixed = {n: _start_of(eq)[n] for n in
+        u = np.concatenate([[state_start(eq)[n] for n in crew.problem.names], settings0])
+        crew.problem.fixed = {n: state_start(eq)[n] for n in
                               ("boat_speed", "leeway", "z0", "heel", "trim")}
         polished = crew.polish(u)
         if polished is not None:
@@ -420,15 +420,7 @@ def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
 def trim_start(eq):
     """A start of :func:`trim_like_a_crew` (for ``extra_starts``) at the trimmed state ``eq``,
     with its settings (continuation along a polar)."""
-    return dict(_start_of(eq), settings=dict(eq.settings))
-
-
-def _start_of(eq):
-    q = eq.quantities
-    return {"boat_speed": q["boat_speed"], "leeway": q["leeway"], "heel": q["heel"],
-            "trim": q["trim"], "ride_height": q["ride_height"], "z0": float(eq.state[L.Z0]),
-            "flat": eq.flat if np.isfinite(eq.flat) else 0.7,
-            "rudder": eq.rudder_angle if np.isfinite(eq.rudder_angle) else 0.0}
+    return dict(state_start(eq), settings=dict(eq.settings))
 
 
 def _distinct(states):
