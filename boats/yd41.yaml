@@ -129,6 +129,7 @@ limits:
 # third of its lift a sail is luffing, not trimmed).
 sailing:
   max_heel: "35 deg"
+  max_windward_heel: "10 deg"   # deep downwind under the kite she is sailed a little to windward
   trim:
     - {name: flat, controls: [main.flat, jib.flat, kite.flat], min: 0.3, max: 1.0}
     - {name: reef, controls: [main.reef], min: 0.6, max: 1.0}

@@ -154,3 +154,15 @@ def test_library_write_read_round_trip(straight, tmp_path):
         polar.write(ds, path, fmt)
         back = polar.read(path, fmt)
         _assert_same_polar(ds, back)
+
+
+def test_a_point_invalid_with_every_sail_set_stays_a_point():
+    """dvpp.polar.driver._better keeps an invalid result when there is nothing better (a row
+    whose point had no state with any set failed with AttributeError before)."""
+    from dvpp.polar.driver import _better
+
+    bad = PointResult(tws_kn=6.0, twa_deg=180.0, reason="none")
+    assert _better(None, bad) is bad
+    assert _better(bad, None) is bad
+    good = PointResult(tws_kn=6.0, twa_deg=180.0, valid=True, boat_speed_kn=3.0)
+    assert _better(bad, good) is good and _better(good, bad) is good

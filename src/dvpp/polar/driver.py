@@ -203,9 +203,10 @@ def _built(spec, sail_set):
 
 
 def _better(a, b):
-    """The better of two PointResults (a valid one, then the faster; ``a`` on a tie)."""
+    """The better of two PointResults (a valid one, then the faster; ``a`` on a tie; of two
+    invalid ones ``a``, or ``b`` when there is no ``a``)."""
     if b is None or not b.valid:
-        return a
+        return a if a is not None else b
     if a is None or not a.valid:
         return b
     return b if b.boat_speed_kn > a.boat_speed_kn + 1e-9 else a
