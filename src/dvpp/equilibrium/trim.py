@@ -349,10 +349,15 @@ def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
     only_extra = standard is None
     crew = CrewTrim(built)
     plain = [{k: v for k, v in st.items() if k != "settings"} for st in extra_starts]
-    states, best, n_search = find_equilibria(built, extra_starts=plain,
-                                             initial_guess=initial_guess,
-                                             allow_windward=allow_windward, stability=False,
-                                             standard=not only_extra)
+    if only_extra and all(st.get("settings") for st in extra_starts):
+        # continuation from trims that carry their settings: optimised from those directly
+        # (below); converging them at the boat's own settings first would add nothing
+        states, n_search = [], 0
+    else:
+        states, _, n_search = find_equilibria(built, extra_starts=plain,
+                                              initial_guess=initial_guess,
+                                              allow_windward=allow_windward, stability=False,
+                                              standard=not only_extra)
     starts = [state_start(e) for e in states]
     if not only_extra:
         starts += [_with_z0(built, crew.problem, st) for label, st in
