@@ -347,10 +347,18 @@ class TrimSettingConfig(StrictModel):
         self.min, self.max = values
         return self
 
+    @property
+    def is_angle(self) -> bool:
+        """True when the setting's controls are angles [rad], False for fractions [-]."""
+        return _control_kind(self.controls[0]) == "angle"
+
 
 def _control_kind(target: str) -> str:
-    control = target.partition(".")[2]
-    return "angle" if control in ("rake", "rudder_angle") else "fraction"
+    """'angle' or 'fraction': the kind of the control of ``target`` in the one table of the
+    controls (dvpp.config.control_schema.CONTROLS)."""
+    from .control_schema import CONTROLS
+
+    return "angle" if CONTROLS[target.partition(".")[2]][0] is not None else "fraction"
 
 
 class SailingConfig(StrictModel):

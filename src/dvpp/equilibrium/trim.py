@@ -103,7 +103,7 @@ class CrewTrim:
         self.n_state = len(self.problem.names)
         self.names = list(self.problem.names) + [s.name for s in self.settings]
         self.scale = np.array([_SCALE[n] for n in self.problem.names]
-                              + [0.01 if _is_angle(s) else 0.1 for s in self.settings])
+                              + [0.01 if s.is_angle else 0.1 for s in self.settings])
         # the equations of the free DOFs: a locked DOF's residual is a combination of the
         # others (its constraint force absorbs it), which SLSQP's subproblem cannot take
         locked = set(built.scenario.dofs.locked)
@@ -285,10 +285,6 @@ class CrewTrim:
         eq.settings = {s.name: float(v) for s, v in zip(self.settings, values)}
         eq.active_limits = active
         return eq
-
-
-def _is_angle(setting):
-    return setting.controls[0].partition(".")[2] in ("rake", "rudder_angle")
 
 
 def _scaled_margin(kind, margin):

@@ -437,7 +437,7 @@ def _crew_result(tws_kn, twa_deg, sail_set, c, built, n_eval, search):
     settings = {}
     for setting in built.boat.sailing.trim:
         if setting.name in eq.settings:
-            angle = setting.controls[0].partition(".")[2] in ("rake", "rudder_angle")
+            angle = setting.is_angle
             value = eq.settings[setting.name]
             settings[setting.name + ("_deg" if angle else "")] = (
                 float(value / DEG) if angle else float(value))
