@@ -111,13 +111,15 @@ appendages:
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.0065, cd2: 0.3}
     shaft: {span: "4.0 m", chord_root: "0.95 m", chord_tip: "0.85 m", thickness_ratio: 0.14, n_strips: 6}
     tip: {span: "3.6 m", chord_root: "0.85 m", chord_tip: "0.45 m", thickness_ratio: 0.12, n_strips: 6, angle: "115 deg", direction: inboard}
-  # T-rudders: central one on the transom, one per float; elevators with 1 deg incidence.
+  # T-rudders: central one on the transom, one per float. Elevators with 2 deg incidence (was 1
+  # deg): with the crew's rudder rake of -2..4 deg the elevators reach their 4-6 deg of lift in
+  # flight at 25-30 kn without the hull pitching bow up for them (issue 19's redesign).
   - name: rudder_central
     kind: t_rudder
     root: ["0.4 m", "0 m", "-0.3 m"]
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
     blade: {span: "3.4 m", chord_root: "0.55 m", chord_tip: "0.45 m", thickness_ratio: 0.13, n_strips: 4}
-    elevator: {span: "2.0 m", chord_root: "0.42 m", chord_tip: "0.28 m", thickness_ratio: 0.12, n_strips: 4, incidence: "1 deg"}
+    elevator: {span: "2.0 m", chord_root: "0.42 m", chord_tip: "0.28 m", thickness_ratio: 0.12, n_strips: 4, incidence: "2 deg"}
   - name: rudder_port
     kind: t_rudder
     side: port
@@ -125,7 +127,7 @@ appendages:
     root: ["1.6 m", "10.3 m", "-0.1 m"]
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
     blade: {span: "3.0 m", chord_root: "0.5 m", chord_tip: "0.4 m", thickness_ratio: 0.13, n_strips: 4}
-    elevator: {span: "1.6 m", chord_root: "0.38 m", chord_tip: "0.25 m", thickness_ratio: 0.12, n_strips: 4, incidence: "1 deg"}
+    elevator: {span: "1.6 m", chord_root: "0.38 m", chord_tip: "0.25 m", thickness_ratio: 0.12, n_strips: 4, incidence: "2 deg"}
   - name: rudder_starboard
     kind: t_rudder
     side: starboard
@@ -133,7 +135,7 @@ appendages:
     root: ["1.6 m", "-10.3 m", "-0.1 m"]
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
     blade: {span: "3.0 m", chord_root: "0.5 m", chord_tip: "0.4 m", thickness_ratio: 0.13, n_strips: 4}
-    elevator: {span: "1.6 m", chord_root: "0.38 m", chord_tip: "0.25 m", thickness_ratio: 0.12, n_strips: 4, incidence: "1 deg"}
+    elevator: {span: "1.6 m", chord_root: "0.38 m", chord_tip: "0.25 m", thickness_ratio: 0.12, n_strips: 4, incidence: "2 deg"}
   # Centreboard in the central hull, 4.4 m below the hull: 4.9 m draught fully down (Table 1: 5 m).
   - name: board
     kind: board
@@ -146,6 +148,11 @@ sails:
   # 610 m2 upwind = 400 m2 mainsail + 210 m2 J2; 890 m2 downwind = main + 490 m2 gennaker
   # (Table 1). Centres of effort: main 40 % up a 33 m luff above a 2.5 m boom, headsails on the
   # forestay. ORC VPP 2013 coefficient tables (shared/reference/06).
+  # The J0 is the foilers' reaching and downwind headsail (a code zero on a furler at the bow):
+  # flying at 35-45 kn their apparent wind stays at AWA 15-35 deg even at TWA 150, where a
+  # gennaker's table has no lift (ORC's asymmetric spinnaker: c_l 0.03 at AWA 28 deg). 330 m2 is
+  # a plausible choice between the J2 and the gennaker (no public figure); its table is ORC
+  # 2013's code zero, valid from AWA 7 deg; CE at a third of a 34 m luff from the bow.
   - name: main
     kind: main
     area: "400 m^2"
@@ -160,6 +167,13 @@ sails:
     coefficients: data/orc2013_jib_high.csv
     effective_height: "24 m"
     fractionality: 1.0
+  - name: j0
+    kind: headsail
+    area: "330 m^2"
+    ce: ["23.5 m", "0 m", "12.5 m"]
+    coefficients: data/orc2013_code_zero.csv
+    effective_height: "30 m"
+    fractionality: 1.0
   - name: gennaker
     kind: downwind
     area: "490 m^2"
@@ -169,13 +183,20 @@ sails:
     fractionality: 1.0
 
 windage:
-  # Platform (three hulls above the water, beams, nets, crew): 30 m2 frontal, Cd 0.7.
-  - {name: platform, area: "30 m^2", cd: 0.7, position: ["14 m", "0 m", "2.5 m"]}
-  # Mast and rigging: 36 m x 0.45 m, Cd 0.9 (bluff section), centred at mid height.
-  - {name: rig, area: "16 m^2", cd: 0.9, position: ["16.5 m", "0 m", "19 m"]}
+  # Platform (three hulls' topsides, two beams, nets, crew pod): 28 m2 frontal with Cd 0.55, a
+  # mix of faired beams (streamlined sections, Cd ~0.3) and bluff topsides (Cd ~0.8; Hoerner,
+  # Fluid-Dynamic Drag, 1965, ch. 3 and 10). The Ultimes' platforms are faired for flight
+  # ("very carefully studied platform aerodynamics", Gitana 17). The previous bluff-body value
+  # (30 m2 x 0.7) made 40 % of the drag upwind, where the apparent wind is 35-40 kn.
+  - {name: platform, area: "28 m^2", cd: 0.55, position: ["14 m", "0 m", "2.5 m"]}
+  # Mast and rigging: 36 m x 0.45 m. The wing mast rotates into the flow (Cd ~0.2 as a thick
+  # streamlined section), plus shrouds and running rigging: Cd 0.5 on the whole frontal area
+  # (was 0.9, a fixed bluff section).
+  - {name: rig, area: "16 m^2", cd: 0.5, position: ["16.5 m", "0 m", "19 m"]}
 
 sail_sets:
   upwind: [main, j2]
+  reaching: [main, j0]
   downwind: [main, gennaker]
 
 limits:
@@ -184,19 +205,24 @@ limits:
 
 # How the crew sails her (dvpp.equilibrium.trim, `--adjust crew`; docs/models.md "Trim like a
 # crew"). The 32 m trimarans are sailed at 5-10 deg of heel, on the leeward float or flying:
-# 12 deg is the limit here; a float flying to windward is allowed 1 deg of windward heel; the
+# 10 deg is the limit here; a float flying to windward is allowed 1 deg of windward heel; the
 # leeward L-foil's tip and every wet elevator at least one chord under the surface (nearer,
-# a foil ventilates: issue 19). Trimmed: the L-foils' rake (one value for both, -1 to 6 deg:
-# the windward one is raised anyway), the three T-rudders' rake together (-2 to 4 deg), the
-# sheets (flat, one value for every sail of the set) and the mainsail's reef.
+# a foil ventilates: issue 19). Trimmed: the L-foils' rake (one value for both, -1 to 9 deg:
+# the windward one is raised anyway; 9 deg leaves 3 deg of margin to the section's 12 deg
+# stall, and upwind in 16 kn the foil needs 8 deg to fly at 25 kn), the three T-rudders' rake
+# together (-2 to 4 deg), the sheets (flat, one value for every sail of the set), the
+# mainsail's reef, and the centreboard's extension (the crew raises it in flight, so that the
+# leeward L-foil's shaft carries the side force: with the board fully down it took 39 kN of
+# the 70 kN at 47 kn; from 20 % down it is out of the water when flying).
 sailing:
-  max_heel: "12 deg"
+  max_heel: "10 deg"
   max_windward_heel: "1 deg"
   max_leeway: "8 deg"
   min_tip_depth: 1.0
   min_elevator_depth: 1.0
   trim:
-    - {name: foil_rake, controls: [foil_port.rake, foil_starboard.rake], min: "-1 deg", max: "6 deg"}
+    - {name: foil_rake, controls: [foil_port.rake, foil_starboard.rake], min: "-1 deg", max: "9 deg"}
     - {name: rudder_rake, controls: [rudder_central.rake, rudder_port.rake, rudder_starboard.rake], min: "-2 deg", max: "4 deg"}
-    - {name: flat, controls: [main.flat, j2.flat, gennaker.flat], min: 0.2, max: 1.0}
+    - {name: flat, controls: [main.flat, j2.flat, j0.flat, gennaker.flat], min: 0.2, max: 1.0}
     - {name: reef, controls: [main.reef], min: 0.6, max: 1.0}
+    - {name: board, controls: [board.extension], min: 0.2, max: 1.0}

@@ -9,7 +9,7 @@
   the deck. z is up from the design waterline, x forward from the transom.
 * Sail coefficient tables (awa_deg, cl, cd) copied from the ORC VPP 2013 tables transcribed in
   shared/reference/06_sail_coefficients (main "high", jib "high", asymmetric spinnaker on the
-  centreline, used here for the gennaker).
+  centreline, used here for the gennaker; code zero, used for the J0 of the foilers).
 """
 
 import csv
@@ -35,6 +35,7 @@ SAILS = {
     "orc2013_main_high.csv": "ORC2013_main_high",
     "orc2013_jib_high.csv": "ORC2013_jib_high",
     "orc2013_asym_spinnaker_centreline.csv": "ORC2013_asym_spinnaker_centreline",
+    "orc2013_code_zero.csv": "ORC2013_code_zero",
 }
 
 
