@@ -37,7 +37,8 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-__all__ = ["FLOAT_VARS", "STR_VARS", "GRID_VARS", "BEST_VARS", "EXTRA_VARS", "polar_dataset",
+__all__ = ["FLOAT_VARS", "STR_VARS", "GRID_VARS", "BEST_VARS", "EXTRA_VARS", "extra_names",
+           "is_float_extra", "polar_dataset",
            "best_vmg", "check_polar"]
 
 FLOAT_VARS = ("boat_speed_kn", "vmg_kn", "heel_deg", "leeway_deg", "ride_height_m")
@@ -54,6 +55,28 @@ EXTRA_FLOAT_VARS = ("trim_deg", "awa_deg", "aws_kn", "heading_twa_deg", "flat", 
                     "rudder_angle_deg", "residual")
 EXTRA_STR_VARS = ("hulls_in_water",)
 EXTRA_VARS = EXTRA_FLOAT_VARS + EXTRA_STR_VARS
+#: prefix of the float variables of the boat's own crew settings (``sailing.trim``, named by
+#: the boat file: ``setting_<name>``, ``_deg`` appended for an angle)
+SETTING_PREFIX = "setting_"
+
+
+def extra_names(names):
+    """The optional variables among ``names`` (a Dataset's variables, a CSV header, JSON keys),
+    in a fixed order: :data:`EXTRA_VARS` first, then the crew settings ``setting_<name>``."""
+    names = list(names)
+    return (tuple(k for k in EXTRA_VARS if k in names)
+            + tuple(sorted(k for k in names if is_setting(k))))
+
+
+def is_setting(name):
+    """Whether ``name`` is a crew setting's variable (``setting_<name>``)."""
+    name = str(name)
+    return name.startswith(SETTING_PREFIX) and len(name) > len(SETTING_PREFIX)
+
+
+def is_float_extra(name):
+    """Whether the optional variable ``name`` holds floats (NaN at an invalid point)."""
+    return name in EXTRA_FLOAT_VARS or is_setting(name)
 
 
 def best_vmg(tws_kn, twa_deg, boat_speed_kn, valid):
@@ -120,9 +143,10 @@ def polar_dataset(tws_kn, twa_deg, boat_speed_kn, valid=None, *, heel_deg=None, 
         "stable_fixed_controls": stable,
     }
     for k, a in (extra or {}).items():
-        if k not in EXTRA_VARS:
-            raise ValueError(f"unknown polar variable {k!r}: extra variables are {EXTRA_VARS}")
-        data[k] = flt(a) if k in EXTRA_FLOAT_VARS else txt(a)
+        if k not in EXTRA_VARS and not is_setting(k):
+            raise ValueError(f"unknown polar variable {k!r}: extra variables are {EXTRA_VARS} "
+                             f"and {SETTING_PREFIX}<name>")
+        data[k] = flt(a) if is_float_extra(k) else txt(a)
     ds = xr.Dataset({k: (DIMS, v) for k, v in data.items()},
                     coords={"tws_kn": tws, "twa_deg": twa}, attrs=dict(attrs or {}))
     for name, arr in zip(BEST_VARS, best_vmg(tws, twa, bsp, valid)):
@@ -139,7 +163,7 @@ def _set_units(ds):
              "trim_deg": "deg", "awa_deg": "deg", "aws_kn": "kn", "heading_twa_deg": "deg",
              "flat": "1", "reef": "1", "rudder_angle_deg": "deg", "residual": "1"}
     for k in ds.variables:  # crew settings (dvpp.polar.driver): setting_<name>[_deg]
-        if str(k).startswith("setting_"):
+        if is_setting(k):
             units[k] = "deg" if str(k).endswith("_deg") else "1"
     for k, u in units.items():
         if k in ds.variables:

@@ -33,8 +33,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from .dataset import (BEST_VARS, EXTRA_FLOAT_VARS, EXTRA_STR_VARS, EXTRA_VARS, FLOAT_VARS,
-                      GRID_VARS, STR_VARS, check_polar, polar_dataset)
+from .dataset import (BEST_VARS, EXTRA_STR_VARS, FLOAT_VARS, GRID_VARS, STR_VARS, check_polar,
+                      extra_names, is_float_extra, polar_dataset)
 
 __all__ = ["FORMATS", "write", "read"]
 
@@ -125,7 +125,7 @@ _CSV_COLS = ("tws_kn", "twa_deg") + GRID_VARS + BEST_VARS
 
 
 def _extras(ds):
-    return tuple(k for k in EXTRA_VARS if k in ds.variables)
+    return extra_names(ds.variables)
 
 
 def _write_csv(ds, path):
@@ -148,7 +148,7 @@ def _write_csv(ds, path):
                 more = []
                 for k in extras:
                     v = ds[k].values[i, j]
-                    more.append(("" if math.isnan(v) else repr(float(v))) if k in EXTRA_FLOAT_VARS
+                    more.append(("" if math.isnan(v) else repr(float(v))) if is_float_extra(k)
                                 else str(v))
                 w.writerow(row + best + more)
 
@@ -163,8 +163,8 @@ def _read_csv(path):
     shape = (tws.size, twa.size)
     arr = {k: np.full(shape, np.nan) for k in FLOAT_VARS}
     arr.update({k: np.full(shape, "", dtype=object) for k in STR_VARS})
-    extras = [k for k in EXTRA_VARS if k in rows[0]]
-    ext = {k: (np.full(shape, np.nan) if k in EXTRA_FLOAT_VARS else np.full(shape, "", dtype=object))
+    extras = extra_names(rows[0])
+    ext = {k: (np.full(shape, np.nan) if is_float_extra(k) else np.full(shape, "", dtype=object))
            for k in extras}
     valid = np.zeros(shape, dtype=bool)
     stable = np.full(shape, -1, dtype=np.int8)
@@ -178,7 +178,7 @@ def _read_csv(path):
         valid[i, j] = r["valid"] == "1"
         stable[i, j] = int(r["stable_fixed_controls"])
         for k in extras:
-            ext[k][i, j] = (float(r[k]) if r[k] != "" else np.nan) if k in EXTRA_FLOAT_VARS else r[k]
+            ext[k][i, j] = (float(r[k]) if r[k] != "" else np.nan) if is_float_extra(k) else r[k]
     return polar_dataset(tws, twa, arr["boat_speed_kn"], valid, heel_deg=arr["heel_deg"],
                          leeway_deg=arr["leeway_deg"], ride_height_m=arr["ride_height_m"],
                          branch=arr["branch"], sail_set=arr["sail_set"], reason=arr["reason"],
@@ -225,8 +225,8 @@ def _read_json(path):
                          stable_fixed_controls=stable, attrs=d.get("attrs"),
                          extra={k: (np.array([[np.nan if x is None else x for x in row]
                                               for row in d[k]], dtype=np.float64)
-                                    if k in EXTRA_FLOAT_VARS else d[k])
-                                for k in EXTRA_VARS if k in d})
+                                    if is_float_extra(k) else d[k])
+                                for k in extra_names(d)})
 
 
 def _write_netcdf(ds, path):
