@@ -372,6 +372,11 @@ class SailingConfig(StrictModel):
     * ``min_tip_depth``: every strip of a deployed L-foil's tip at least this many of its
       chords under the calm surface (a tip nearer the surface ventilates);
     * ``min_elevator_depth``: the same for the elevator of every T-rudder in the water;
+    * ``min_ride_height``: in flight, the central hull's lowest point at least this high
+      above the calm surface (a state with that hull in the water is not constrained);
+    * ``min_cavitation_margin``: every wet strip of every deployed appendage keeps its
+      cavitation number at least this far above its inception number (sigma - sigma_i,
+      dvpp.equilibrium.cavitation; 0: no strip cavitates);
     * ``trim``: the settings searched (besides the rudder angle, which balances the yaw
       moment whenever yaw is free); the sail set is searched by the polar.
     """
@@ -381,6 +386,8 @@ class SailingConfig(StrictModel):
     max_leeway: Optional[u.quantity(u.ANGLE, gt="0 deg", lt="45 deg")] = None
     min_tip_depth: Optional[u.bounded(ge=0.0, le=20.0)] = None
     min_elevator_depth: Optional[u.bounded(ge=0.0, le=20.0)] = None
+    min_ride_height: Optional[u.quantity(u.LENGTH, gt="0 m", lt="20 m")] = None
+    min_cavitation_margin: Optional[u.bounded(ge=-1.0, le=10.0)] = None
     trim: list[TrimSettingConfig] = Field(default_factory=list)
 
 

@@ -62,6 +62,8 @@ class Equilibrium:
     lock_loads: dict = field(default_factory=dict)
     settings: dict = field(default_factory=dict)  # crew settings trimmed (dvpp.equilibrium.trim)
     active_limits: list = field(default_factory=list)  # sailing limits at their bound (trim)
+    # boat speed [m/s] (or the reason there is none) of each sail set tried (dvpp.run.best_sail_set)
+    sail_set_speeds: dict = field(default_factory=dict)
 
     def summary(self):
         """The designer's summary in edge units (knots, degrees, metres)."""
@@ -135,10 +137,24 @@ class SteadyProblem:
         self.capsize = float(built.boat.limits.capsize_heel)
         self.pitchpole = float(built.boat.limits.pitchpole_trim)
         self.fixed = {}
+        #: hold the course (heading + leeway) at the scenario's TWA instead of the heading: the
+        #: boat's heading turns with the leeway, so the TWA of the course through the water is
+        #: the scenario's (a polar's angle, dvpp.polar; :meth:`heading`)
+        self.hold_course = False
         self._ctrl = self.base.copy()  # work arrays of residual()
         self._x = np.zeros(L.N_STATE)
         self._out = np.zeros(7)
         self.points_b = np.ascontiguousarray(built.main_hull_points_b, dtype=float)
+
+    def heading(self, vals):
+        """The boat's heading [rad, R0] at the values ``vals``: the scenario's, or with
+        :attr:`hold_course` the scenario's turned by the leeway towards the wind (the wind comes
+        from heading + tack_sign * twa, so the heading TWA is then twa - leeway and the course's
+        TWA is twa)."""
+        b = self.built
+        if self.hold_course:
+            return b.scenario.heading + b.tack_sign * vals["leeway"]
+        return b.scenario.heading
 
     def unpack(self, u):
         """(state (12), controls, dict of the named values) of the unknown vector ``u``."""
@@ -148,7 +164,7 @@ class SteadyProblem:
             vals["boat_speed"] = self.target_speed
         b = self.built
         x = state_from_attitude(vals["boat_speed"], vals["leeway"], vals["heel"], vals["trim"],
-                                vals["z0"], b.scenario.heading, b.tack_sign)
+                                vals["z0"], self.heading(vals), b.tack_sign)
         ctrl = self.base.copy()
         if "flat" in vals:
             ctrl[self.flat_channels] = vals["flat"]
@@ -173,7 +189,7 @@ class SteadyProblem:
         b = self.built
         out = self._out
         steady_residual(T_STEADY, vals["boat_speed"], vals["leeway"], vals["heel"], vals["trim"],
-                        vals["z0"], b.scenario.heading, b.tack_sign, ctrl, self.model, self.scr,
+                        vals["z0"], self.heading(vals), b.tack_sign, ctrl, self.model, self.scr,
                         self.g, self.l_ref, self.points_b, self._x, out)
         if self.adjust == "flat_for_ride_height":
             r = out.copy()

@@ -29,7 +29,11 @@ does not declare it:
 * ``min_elevator_depth``: the same for the elevator strips of every deployed T-rudder that is
   in the water at the start (a float rudder lifted clear with its float is not constrained
   while it stays clear: the check of the final state requires each elevator either clear of
-  the water or deep enough, never skimming).
+  the water or deep enough, never skimming);
+* ``min_ride_height``: in flight the central hull's lowest point at least that above the calm
+  surface, as max(h - h_min, -h) >= 0: a state with the hull in the water (h <= 0) is free;
+* ``min_cavitation_margin``: on every deployed appendage, the smallest sigma - sigma_i of its
+  wet strips (dvpp.equilibrium.cavitation) at least that: no strip cavitates at 0.
 
 Starts: the states of the branch search (dvpp.equilibrium.search.find_equilibria at the boat's
 own settings, continuation starts included) and the search's two flying starts; when none of
@@ -54,6 +58,7 @@ import numpy as np
 from scipy.optimize import minimize
 
 from dvpp.core import layout as L
+from dvpp.equilibrium.cavitation import appendage_margins
 from dvpp.equilibrium.problem import (DEG, KN, RESIDUAL_TOL, EquilibriumNotFound, SteadyProblem,
                                       _SCALE)
 from dvpp.equilibrium.search import (_at_bound, _earth_z_row, _with_z0, WINDWARD_HEEL,
@@ -63,11 +68,15 @@ from dvpp.equilibrium.search import (_at_bound, _earth_z_row, _with_z0, WINDWARD
 RULES = ("fastest", "fastest_stable")
 #: A limit holds when its margin is above -LIMIT_TOL (angles [rad], depths [chords]); it is
 #: active (reported) when its margin is below LIMIT_ACTIVE.
-LIMIT_TOL = {"angle": 0.02 * DEG, "depth": 0.01, "range": 1e-6}
-LIMIT_ACTIVE = {"angle": 0.1 * DEG, "depth": 0.05, "range": 1e-3}
+LIMIT_TOL = {"angle": 0.02 * DEG, "depth": 0.01, "range": 1e-6, "cavitation": 0.002,
+             "length": 0.005}
+LIMIT_ACTIVE = {"angle": 0.1 * DEG, "depth": 0.05, "range": 1e-3, "cavitation": 0.01,
+                "length": 0.02}
+#: scale of each kind of margin in the optimiser's inequality constraints
+MARGIN_SCALE = {"angle": DEG, "depth": 0.1, "cavitation": 0.01, "length": 0.1}
 #: SLSQP: iterations, tolerance on the objective, finite-difference step (scaled unknowns).
 SLSQP_MAXITER = 120
-SLSQP_FTOL = 1e-9
+SLSQP_FTOL = 1e-6
 FD_STEP = 1e-6
 #: The flying starts of the branch search also started from (their labels).
 FLYING_STARTS = ("flying_high", "flying_on_tips")
@@ -86,9 +95,11 @@ class TrimResult:
 class CrewTrim:
     """The crew-trim problem of one built model (module docstring)."""
 
-    def __init__(self, built, control_base=None):
+    def __init__(self, built, control_base=None, hold_course=False, allow_windward=False):
         self.built = built
         self.problem = SteadyProblem(built, control_base)
+        self.problem.hold_course = hold_course
+        self.allow_windward = allow_windward  # no windward-heel limit
         if "boat_speed" not in self.problem.names:
             raise EquilibriumNotFound("trimming like a crew maximises the boat speed: surge "
                                       "must be free and no target boat speed set")
@@ -163,7 +174,8 @@ class CrewTrim:
         if heel is not None:
             if s.max_heel is not None:
                 out.append(("max_heel", "angle", s.max_heel - heel))
-            out.append(("max_windward_heel", "angle", heel + s.max_windward_heel))
+            if not self.allow_windward:
+                out.append(("max_windward_heel", "angle", heel + s.max_windward_heel))
         if s.max_leeway is not None and "leeway" in vals:
             out.append(("max_leeway", "angle", s.max_leeway - vals["leeway"]))
         chord = self.built.model.strip[:, L.S_CHORD]
@@ -176,6 +188,15 @@ class CrewTrim:
                 if name in wet_elevators:
                     out.append((f"min_elevator_depth:{name}", "depth",
                                 float(np.min(depths[rows] / chord[rows])) - s.min_elevator_depth))
+        if s.min_ride_height is not None:
+            # either the central hull in the water (its lowest point at or below the surface)
+            # or flying at least min_ride_height clear: max(h - h_min, -h), continuous in h
+            h = float(self.problem._out[6])
+            out.append(("min_ride_height", "length", max(h - s.min_ride_height, -h)))
+        if s.min_cavitation_margin is not None:
+            p = self.problem
+            for name, m in appendage_margins(self.built, p._x, p.scr.strip_work):
+                out.append((f"cavitation:{name}", "cavitation", m - s.min_cavitation_margin))
         return out
 
     def limit_margins(self, eq):
@@ -269,7 +290,8 @@ class CrewTrim:
         vals.update(zip(p.names, us))
         self.evaluate(np.concatenate([us, values]), ())  # geometry of this state
         depths = self._depths()
-        if eq.quantities["heel"] < -max(WINDWARD_HEEL, self.sailing.max_windward_heel):
+        if (not self.allow_windward
+                and eq.quantities["heel"] < -max(WINDWARD_HEEL, self.sailing.max_windward_heel)):
             return None
         wet = tuple(name for name, rows in self.elevators if np.any(depths[rows] > 0.0))
         margins = self.margins(vals, depths, wet)
@@ -288,7 +310,7 @@ class CrewTrim:
 
 
 def _scaled_margin(kind, margin):
-    return margin / (DEG if kind == "angle" else 0.1)
+    return margin / MARGIN_SCALE[kind]
 
 
 class _ForwardJacobian:
@@ -323,8 +345,13 @@ class _ForwardJacobian:
 
 
 def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
-                     initial_guess=None, allow_windward=False, standard=True):
+                     initial_guess=None, allow_windward=False, standard=True,
+                     hold_course=False):
     """The state a crew would sail (module docstring): a :class:`TrimResult`.
+
+    ``hold_course``: the scenario's TWA is the course's (heading + leeway), the heading an
+    unknown through the leeway (SteadyProblem.hold_course): a polar's point in one solve.
+    ``allow_windward``: no limit on the heel to windward (``max_windward_heel`` ignored).
 
     ``extra_starts``: further starts (dicts as dvpp.equilibrium.search's); one made by
     :func:`trim_start` also carries its settings, and is optimised from them directly. With
@@ -339,20 +366,22 @@ def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
     if standard is False and extra_starts:
         try:
             return trim_like_a_crew(built, rule, branch, extra_starts, initial_guess,
-                                    allow_windward, standard=None)
+                                    allow_windward, standard=None, hold_course=hold_course)
         except EquilibriumNotFound:
             pass  # continuation lost the branch: the full set of starts
     only_extra = standard is None
-    crew = CrewTrim(built)
+    crew = CrewTrim(built, hold_course=hold_course, allow_windward=allow_windward)
     plain = [{k: v for k, v in st.items() if k != "settings"} for st in extra_starts]
     if only_extra and all(st.get("settings") for st in extra_starts):
         # continuation from trims that carry their settings: optimised from those directly
         # (below); converging them at the boat's own settings first would add nothing
         states, n_search = [], 0
     else:
+        # windward-heeled states are kept as starts: the sailing limit (max_windward_heel),
+        # not the search's filter, decides whether the trimmed state may heel to windward
         states, _, n_search = find_equilibria(built, extra_starts=plain,
                                               initial_guess=initial_guess,
-                                              allow_windward=allow_windward, stability=False,
+                                              allow_windward=True, stability=False,
                                               standard=not only_extra)
     starts = [state_start(e) for e in states]
     if not only_extra:

@@ -11,9 +11,11 @@ the standard starts and from the neighbours' states, over the sail settings of
 **The TWA is the course's.** A polar's ``twa_deg`` is the angle between the true wind and the
 course through the water (routing programmes, python-vpp; docs/polars.md "TWA conventions
 differ"); a dvpp scenario's TWA is measured from the heading, and the boat sails
-heading TWA + leeway off the wind. Each candidate state is therefore re-solved, from itself, at
-the heading TWA ``twa - leeway`` until its course angle is within ``COURSE_TOL_DEG`` of the
-point's (:func:`_on_course`; two or three continuation solves of a few evaluations each).
+heading TWA + leeway off the wind. For a crew-trimmed boat the course is held in the solve
+itself (the heading turns with the leeway, SteadyProblem.hold_course); otherwise each
+candidate state is re-solved, from itself, at the heading TWA ``twa - leeway`` until its course
+angle is within ``COURSE_TOL_DEG`` of the point's (:func:`_on_course`; two or three
+continuation solves of a few evaluations each).
 
 **Search** (``search``):
 
@@ -350,8 +352,7 @@ def solve_point(built, tws_kn, twa_deg, sail_set, rule="fastest", extra_starts=(
     heading = course - leeway0
     case = with_true_wind(built, tws, heading)
     if built.boat.sailing.trim:
-        return _solve_point_crew(built, case, tws_kn, twa_deg, sail_set, rule, extra,
-                                 search, allow_windward)
+        return _solve_point_crew(built, case, tws_kn, twa_deg, sail_set, rule, extra, search)
     n_total, used = 0, search
     cands, best = [], None
     if extra:  # the neighbour's states, whatever the search (a wider one only adds to them)
@@ -448,48 +449,34 @@ def _crew_result(tws_kn, twa_deg, sail_set, c, built, n_eval, search):
     return res
 
 
-def _solve_point_crew(built, case, tws_kn, twa_deg, sail_set, rule, extra, search,
-                      allow_windward):
+def _solve_point_crew(built, case, tws_kn, twa_deg, sail_set, rule, extra, search):
     """solve_point for a boat whose file declares the crew's settings (``sailing.trim``): the
-    constrained trim optimiser of dvpp.equilibrium.trim (its rule, its sailing limits), at the
-    heading TWA ``twa - leeway``, the leeway taken from the previous solve until the course
-    angle is within ``COURSE_TOL_DEG`` (each solve continued from the previous trim, with its
-    settings: a heading change moves the optimum, so the trim is solved again rather than the
-    state at fixed settings). ``search`` 'continuation' and 'refresh' start from the
-    neighbour's trims only (the full set of starts when they give nothing); 'full' adds the
-    branch search's starts."""
+    constrained trim optimiser of dvpp.equilibrium.trim (its rule, its sailing limits), holding
+    the course at ``twa_deg`` (SteadyProblem.hold_course: the heading TWA is ``twa - leeway``
+    with the leeway an unknown of the same solve, so the course angle is met exactly, in one
+    optimisation). ``search`` 'continuation' and 'refresh' start from the neighbour's trims
+    only (the full set of starts when they give nothing); 'full' adds the branch search's
+    starts."""
     from dvpp.equilibrium.problem import EquilibriumNotFound
     from dvpp.equilibrium.trim import trim_like_a_crew, trim_start
 
     tws = float(tws_kn) * KN
     course = math.radians(float(twa_deg))
-    heading = course - (extra[0]["start"]["leeway"] if extra else 0.0)
     starts = [e["start"] for e in extra]
     used = "full" if search == "full" or not extra else search
-    n_total, chosen, others = 0, None, []
-    for k in range(COURSE_ITERATIONS + 1):
-        case = with_true_wind(built, tws, heading)
-        try:
-            trimmed = trim_like_a_crew(case, rule=rule, extra_starts=starts,
-                                       allow_windward=allow_windward,
-                                       standard=(used == "full" and k == 0) or not starts)
-        except EquilibriumNotFound as exc:
-            return PointResult(tws_kn=float(tws_kn), twa_deg=float(twa_deg),
-                               sail_set=sail_set, reason=str(exc), evaluations=n_total,
-                               search=used, starts=[])
-        n_total += trimmed.evaluations
-        chosen = trimmed.chosen
-        others = [c for c in trimmed.candidates if c is not chosen]
-        miss = heading + chosen.quantities["leeway"] - course
-        if abs(miss) < COURSE_TOL_DEG * DEG:
-            break
-        heading = course - chosen.quantities["leeway"]
-        starts = [trim_start(chosen)] + [trim_start(c) for c in others[:MAX_CONTINUATION - 1]]
-    else:
+    case = with_true_wind(built, tws, course)
+    try:
+        # the windward heel is the boat's sailing limit (max_windward_heel), whatever the
+        # polar's allow_windward for boats without sailing.trim
+        trimmed = trim_like_a_crew(case, rule=rule, extra_starts=starts, allow_windward=False,
+                                   standard=(used == "full") or not starts, hold_course=True)
+    except EquilibriumNotFound as exc:
         return PointResult(tws_kn=float(tws_kn), twa_deg=float(twa_deg), sail_set=sail_set,
-                           reason=f"the trim did not settle on the course angle {twa_deg:g} "
-                                  f"deg within {COURSE_ITERATIONS} heading corrections",
-                           evaluations=n_total, search=used, starts=[])
+                           reason=str(exc), evaluations=0, search=used, starts=[])
+    n_total = trimmed.evaluations
+    chosen = trimmed.chosen
+    others = [c for c in trimmed.candidates if c is not chosen]
+    heading = course - chosen.quantities["leeway"]
     c = _Candidate(chosen, chosen.controls.copy(), heading, None)
     res = _crew_result(tws_kn, twa_deg, sail_set, c, built, n_total, used)
     keep = [chosen] + others[:MAX_CONTINUATION - 1]

@@ -1,0 +1,93 @@
+"""Cavitation inception of the lifting strips (dvpp.equilibrium.cavitation) and the crew trim's
+cavitation limit (sailing.min_cavitation_margin).
+
+Sources:
+
+* Abbott & von Doenhoff, *Theory of Wing Sections* (1959) §4.4: the a = 1.0 mean line carries
+  a uniform chordwise load, Delta Cp = c_l, so each side's velocity changes by c_l / 4 of the
+  free stream and, on a thin section, the suction side's pressure coefficient is
+  -(1 + c_l/4)^2 + 1 ~ -c_l / 2 for small c_l;
+* potential flow past an ellipse of thickness ratio t/c at zero incidence: the largest surface
+  velocity is (1 + t/c) U (Milne-Thomson, *Theoretical Hydrodynamics*, §6.6), so -Cp_min =
+  (1 + t/c)^2 - 1;
+* the cavitation number sigma = (p_atm + rho g h - p_v) / (1/2 rho V^2) with inception at
+  sigma = -Cp_min (Franc & Michel, *Fundamentals of Cavitation*, 2004, §1.2).
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from box_boat import REPO
+from dvpp.config import load_boat
+from dvpp.equilibrium.cavitation import (P_ATMOSPHERE, P_VAPOUR, cavitation_number,
+                                         inception_number, strip_margins)
+from dvpp.equilibrium.problem import KN
+from dvpp.equilibrium.trim import LIMIT_TOL, trim_like_a_crew
+from dvpp.run import scenario_from_dict
+from dvpp.simulation.model import build_model
+
+ULTIME32 = REPO / "boats" / "ultime32.yaml"
+
+
+def test_thin_section_inception_is_the_uniform_loading_suction():
+    """t/c -> 0: sigma_i -> c_l / 2 + c_l^2 / 16 exactly, c_l / 2 to first order."""
+    for cl in (0.05, 0.2, 0.5):
+        assert inception_number(0.0, cl) == pytest.approx(cl / 2 + cl * cl / 16, rel=1e-14)
+        assert inception_number(0.0, cl) == pytest.approx(cl / 2, rel=cl / 8 + 1e-12)
+    assert inception_number(0.0, -0.3) == inception_number(0.0, 0.3)  # either side sucks
+
+
+def test_unloaded_section_inception_is_the_ellipses_peak_velocity():
+    for t_c in (0.06, 0.12, 0.14):
+        assert inception_number(t_c, 0.0) == pytest.approx((1 + t_c) ** 2 - 1, rel=1e-14)
+
+
+def test_the_cavitation_number_is_the_head_over_the_dynamic_pressure():
+    rho, g = 1025.0, 9.81
+    head = P_ATMOSPHERE + rho * g * 0.8 - P_VAPOUR
+    assert cavitation_number(0.8, 25.0, rho, g) == pytest.approx(head / (0.5 * rho * 625.0))
+    # a strip above the calm surface (a pierced strip's wet centre, within round-off) sees the
+    # atmosphere, not a negative head; a strip at rest cannot cavitate
+    assert cavitation_number(-0.1, 25.0, rho, g) == cavitation_number(0.0, 25.0, rho, g)
+    assert cavitation_number(0.5, 0.0, rho, g) == math.inf
+
+
+def _crew(boat, tws, twa):
+    data = {"name": "cav", "wind": {"tws": tws, "twa": twa}, "equilibrium": {"adjust": "crew"}}
+    return build_model(boat, scenario_from_dict(data))
+
+
+@pytest.fixture(scope="module")
+def reaching():
+    """ultime32 at 20 kn TWA 110 trimmed with and without the boat file's cavitation limit."""
+    boat = load_boat(ULTIME32)
+    free = boat.model_copy(update={"sailing": boat.sailing.model_copy(
+        update={"min_cavitation_margin": None})})
+    with_limit = _crew(boat, "20 kn", "110 deg")
+    return (with_limit, trim_like_a_crew(with_limit).chosen,
+            trim_like_a_crew(_crew(free, "20 kn", "110 deg")).chosen)
+
+
+def _margins_at(built, eq):
+    from dvpp.equilibrium.trim import CrewTrim
+
+    crew = CrewTrim(built)
+    crew.limit_margins(eq)  # evaluates the loads at the state
+    return strip_margins(built, crew.problem._x, crew.problem.scr.strip_work)
+
+
+def test_the_fast_reach_is_held_at_cavitation_inception(reaching):
+    """Without the limit the crew trim at 20 kn TWA 110 cavitates (a wet strip below its
+    inception number); with it, no wet strip does, a cavitation limit is named active, and the
+    boat is slower: the speed barrier of the foilers."""
+    built, limited, free = reaching
+    m_free = _margins_at(built, free)
+    m_lim = _margins_at(built, limited)
+    assert np.nanmin(m_free) < -0.02
+    assert np.nanmin(m_lim) >= -LIMIT_TOL["cavitation"]
+    assert any(name.startswith("cavitation:") for name in limited.active_limits)
+    assert limited.quantities["boat_speed"] < free.quantities["boat_speed"] - 0.5 * KN
+    # dry strips have no margin; the wet ones of the leeward foil have one
+    assert np.isnan(m_lim).any() and np.isfinite(m_lim).any()
