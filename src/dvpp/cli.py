@@ -120,7 +120,8 @@ BRANCH_OPTION = typer.Option("fastest", help="fastest (the fastest stable state 
                              "branch), flying, hybrid or displacement")
 GUESS_OPTION = typer.Option(None, help="extra start, e.g. speed=35kn,heel=10deg,trim=0.5deg,"
                             "ride_height=1m")
-SAIL_SET_OPTION = typer.Option(None, help="sail set of the boat file")
+SAIL_SET_OPTION = typer.Option(None, help="sail set of the boat file, or best (every set "
+                               "solved, the fastest kept)")
 WINDWARD_OPTION = typer.Option(False, help="keep states heeled to windward")
 JSON_OPTION = typer.Option(False, "--json", help="print JSON")
 
@@ -169,21 +170,29 @@ def equilibrium(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION,
                 sail_set: Optional[str] = SAIL_SET_OPTION,
                 allow_windward: bool = WINDWARD_OPTION, as_json: bool = JSON_OPTION):
     """Solve the steady equilibria of BOAT in the given true wind and print the chosen one."""
-    _, eq = _solve_cli(boat, tws, twa, tack, adjust, target, branch, initial_guess, sail_set,
-                       allow_windward)
+    built, eq = _solve_cli(boat, tws, twa, tack, adjust, target, branch, initial_guess, sail_set,
+                           allow_windward)
     out = _equilibrium_json(eq)
+    out["sail_set"] = built.scenario.sail_set
+    if eq.sail_set_speeds:
+        out["sail_set_speeds_kn"] = {name: (v / KN if isinstance(v, float) else v)
+                                     for name, v in eq.sail_set_speeds.items()}
     if as_json:
         out["branches"] = [_equilibrium_json(s) for s in eq.branches]
         print(json.dumps(out, indent=2))
         return
     table = {k: v for k, v in out.items()
              if k not in ("eigenvalues", "hulls_in_water", "branch", "stable", "settings",
-                          "active_limits", "lock_loads")}
+                          "active_limits", "lock_loads", "sail_set_speeds_kn")}
     table.update({f"setting {k}": v for k, v in eq.settings.items()})
     table.update({f"lock {k}": v for k, v in out["lock_loads"].items()})
     console.print(_equilibrium_table(table, f"equilibrium of {boat.name}"))
     if adjust == "crew":
         console.print(f"active limits: {', '.join(eq.active_limits) or 'none'}")
+    if eq.sail_set_speeds:
+        console.print("sail sets: " + "; ".join(
+            f"{name} {v:.1f} kn" if isinstance(v, float) else f"{name}: no state"
+            for name, v in out["sail_set_speeds_kn"].items()))
     console.print(f"branch: {eq.branch}; hulls in the water: "
                   f"{', '.join(eq.hulls_in_water) or 'none'}; stable with fixed controls: "
                   f"{'yes' if eq.stable else 'no'}")

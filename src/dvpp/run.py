@@ -59,8 +59,12 @@ def equilibrium_case(boat_path, tws, twa, tack="port", adjust="none", target=Non
     in its ``branches``. Without an ``adjust`` target the sail's flat and reef are searched too
     (dvpp.equilibrium.solve_depowered). ``initial_guess`` is a mapping of unit strings
     (boat_speed, heel, trim, leeway, ride_height) added as a first start; ``locked`` a list of
-    DOF names (default: none locked).
+    DOF names (default: none locked). ``sail_set`` 'best' solves every sail set of the boat and
+    returns the fastest state of them all (the crew's choice of sails, :func:`best_sail_set`).
     """
+    if sail_set == BEST_SAIL_SET:
+        return best_sail_set(boat_path, tws, twa, tack, adjust, target, branch, initial_guess,
+                             locked, allow_windward)
     boat = load_boat(boat_path)
     data = {"name": "equilibrium", "wind": {"tws": tws, "twa": twa, "tack": tack},
             "equilibrium": {"adjust": adjust, "branch": branch,
@@ -84,6 +88,39 @@ def equilibrium_case(boat_path, tws, twa, tack="port", adjust="none", target=Non
         raise ConfigError(lines)
     built = build_model(boat, scenario)
     return built, solve_case_equilibrium(built)
+
+
+#: the ``sail_set`` of :func:`equilibrium_case` that lets the crew choose among the boat's sets
+BEST_SAIL_SET = "best"
+
+
+def best_sail_set(boat_path, tws, twa, tack="port", adjust="none", target=None,
+                  branch="fastest", initial_guess=None, locked=None, allow_windward=False):
+    """(built, equilibrium) of the fastest sail set of the boat file at this wind.
+
+    Each set of ``sail_sets`` is solved as :func:`equilibrium_case` does (with the same rule);
+    the fastest state is returned, with ``sail_set_speeds`` on it: each set's boat speed [m/s],
+    or the reason it has no state (a string). EquilibriumNotFound when no set has a state.
+    """
+    from dvpp.equilibrium import EquilibriumNotFound
+
+    boat = load_boat(boat_path)
+    results, speeds = [], {}
+    for name in boat.sail_sets:
+        try:
+            built, eq = equilibrium_case(boat_path, tws, twa, tack, adjust, target, branch,
+                                         initial_guess, name, locked, allow_windward)
+        except EquilibriumNotFound as exc:
+            speeds[name] = str(exc)
+            continue
+        speeds[name] = float(eq.quantities["boat_speed"])
+        results.append((float(eq.quantities["boat_speed"]), name, built, eq))
+    if not results:
+        raise EquilibriumNotFound("no sail set has a state: " + "; ".join(
+            f"{name}: {reason}" for name, reason in speeds.items()))
+    _, _, built, eq = max(results, key=lambda r: r[0])
+    eq.sail_set_speeds = speeds
+    return built, eq
 
 
 def run_simulation(boat_path, scenario_path=None, progress=None, should_stop=None):

@@ -75,6 +75,7 @@ MAIN = REF["ORC2013_main_high"]
     ("orc2013_main_high.csv", "ORC2013_main_high"),
     ("orc2013_jib_high.csv", "ORC2013_jib_high"),
     ("orc2013_asym_spinnaker_centreline.csv", "ORC2013_asym_spinnaker_centreline"),
+    ("orc2013_code_zero.csv", "ORC2013_code_zero"),
 ])
 def test_boat_sail_tables_are_the_orc2013_tables(boat_file, ref_name):
     """The example boats' coefficient files (boats/data) hold the [ORC] tables node for node

@@ -232,6 +232,30 @@ def test_dvpp_equilibrium_adjust_crew_prints_the_settings_and_active_limits():
     assert out["lock_loads"] and set(out["lock_loads"]) == {"yaw_N_m"}
 
 
+def test_the_best_sail_set_is_the_fastest_of_every_set_solved_alone():
+    """``--sail-set best`` (dvpp.run.best_sail_set): the crew chooses the sails. At 12 kn TWA
+    150 the YD-41's kite beats main and jib; the state returned is the kite's own trim (the
+    same speed as that set solved alone) and the JSON lists each set's speed."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from dvpp.cli import app
+
+    args = ["equilibrium", str(YD41), "--tws", "12kn", "--twa", "150deg", "--adjust", "crew",
+            "--json"]
+    best = json.loads(CliRunner().invoke(app, args + ["--sail-set", "best"]).output)
+    alone = {s: json.loads(CliRunner().invoke(app, args + ["--sail-set", s]).output)
+             for s in ("upwind", "downwind")}
+    assert set(best["sail_set_speeds_kn"]) == {"upwind", "downwind"}
+    for s in ("upwind", "downwind"):
+        assert best["sail_set_speeds_kn"][s] == pytest.approx(alone[s]["boat_speed_kn"], rel=1e-9)
+        assert alone[s]["sail_set"] == s
+    assert best["sail_set"] == "downwind"
+    assert best["boat_speed_kn"] == pytest.approx(alone["downwind"]["boat_speed_kn"], rel=1e-9)
+    assert best["boat_speed_kn"] > alone["upwind"]["boat_speed_kn"]
+
+
 def test_continuation_from_a_neighbouring_trim_reaches_the_same_optimum(yd41_upwind):
     """Started only from its own trimmed state (with its settings, dvpp.equilibrium.trim.
     trim_start), the optimiser returns that optimum again: the continuation a polar uses."""
