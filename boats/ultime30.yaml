@@ -118,13 +118,13 @@ appendages:
     tip: {span: "3.4 m", chord_root: "0.80 m", chord_tip: "0.42 m", thickness_ratio: 0.12, n_strips: 6, angle: "115 deg", direction: inboard}
   # T-rudders: central one on the transom, one per float 0.6 m forward of the float's transom,
   # roots at ultime32's heights (z -0.3 m, -0.1 m: just below the transoms' bottoms); spans and
-  # chords ultime32's x 30/32; elevators with 1 deg incidence.
+  # chords ultime32's x 30/32; elevators with 2 deg incidence, as ultime32 (its comment says why).
   - name: rudder_central
     kind: t_rudder
     root: ["0.4 m", "0 m", "-0.3 m"]
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
     blade: {span: "3.2 m", chord_root: "0.52 m", chord_tip: "0.42 m", thickness_ratio: 0.13, n_strips: 4}
-    elevator: {span: "1.9 m", chord_root: "0.39 m", chord_tip: "0.26 m", thickness_ratio: 0.12, n_strips: 4, incidence: "1 deg"}
+    elevator: {span: "1.9 m", chord_root: "0.39 m", chord_tip: "0.26 m", thickness_ratio: 0.12, n_strips: 4, incidence: "2 deg"}
   - name: rudder_port
     kind: t_rudder
     side: port
@@ -132,7 +132,7 @@ appendages:
     root: ["1.6 m", "9.62 m", "-0.1 m"]
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
     blade: {span: "2.8 m", chord_root: "0.47 m", chord_tip: "0.38 m", thickness_ratio: 0.13, n_strips: 4}
-    elevator: {span: "1.5 m", chord_root: "0.36 m", chord_tip: "0.23 m", thickness_ratio: 0.12, n_strips: 4, incidence: "1 deg"}
+    elevator: {span: "1.5 m", chord_root: "0.36 m", chord_tip: "0.23 m", thickness_ratio: 0.12, n_strips: 4, incidence: "2 deg"}
   - name: rudder_starboard
     kind: t_rudder
     side: starboard
@@ -140,7 +140,7 @@ appendages:
     root: ["1.6 m", "-9.62 m", "-0.1 m"]
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
     blade: {span: "2.8 m", chord_root: "0.47 m", chord_tip: "0.38 m", thickness_ratio: 0.13, n_strips: 4}
-    elevator: {span: "1.5 m", chord_root: "0.36 m", chord_tip: "0.23 m", thickness_ratio: 0.12, n_strips: 4, incidence: "1 deg"}
+    elevator: {span: "1.5 m", chord_root: "0.36 m", chord_tip: "0.23 m", thickness_ratio: 0.12, n_strips: 4, incidence: "2 deg"}
   # Centreboard in the central hull, 1.6 m forward of the total CG (ultime32's 15.0 m x 30/32),
   # root 0.45 m below the DWL (inside the 0.62 m deep hull), 4.0 m blade: 4.45 m draught fully
   # down (Table 1: 4.5 m; ultime32's 4.4 m blade x 30/32 would give 4.6 m). Chords x 30/32.
@@ -171,6 +171,15 @@ sails:
     coefficients: data/orc2013_jib_high.csv
     effective_height: "22.1 m"
     fractionality: 1.0
+  # J0 (the foilers' reaching/downwind headsail, see ultime32): ultime32's 330 m2 x 430/610
+  # (the upwind areas), ORC 2013 code zero table, CE ultime32's scaled (x 30/32, z 35/38).
+  - name: j0
+    kind: headsail
+    area: "230 m^2"
+    ce: ["22.0 m", "0 m", "11.5 m"]
+    coefficients: data/orc2013_code_zero.csv
+    effective_height: "27.6 m"
+    fractionality: 1.0
   - name: gennaker
     kind: downwind
     area: "370 m^2"
@@ -180,18 +189,38 @@ sails:
     fractionality: 1.0
 
 windage:
-  # Platform (three hulls above the water, beams, nets, crew): ultime32's 30 m2 x 21/23 (beam)
-  # = 27 m2 frontal, Cd 0.7, at ultime32's position scaled (x 30/32, z x 35/38).
-  - {name: platform, area: "27 m^2", cd: 0.7, position: ["13.1 m", "0 m", "2.3 m"]}
+  # Platform (three hulls' topsides, faired beams, crew pod): ultime32's 34 m2 x 21/23 (beam)
+  # = 31 m2 frontal, with ultime32's Cd 0.33 (its comment builds it from the parts), at
+  # ultime32's position scaled (x 30/32, z x 35/38).
+  - {name: platform, area: "31 m^2", cd: 0.33, position: ["13.1 m", "0 m", "2.3 m"]}
   # Mast and rigging: 33 m x 0.42 m (ultime32's 36 m x 0.45 m scaled; masthead at ~34 m, under
-  # the 35 m air draught), Cd 0.9 (bluff section), centred at mid height (1 m base + 16.5 m) on
-  # the mast at x = 15.5 m (ultime32's 16.5 m x 30/32).
-  - {name: rig, area: "14 m^2", cd: 0.9, position: ["15.5 m", "0 m", "17.5 m"]}
+  # the 35 m air draught), Cd 0.45 (a rotating wing mast and its rigging, as ultime32),
+  # centred at mid height (1 m base + 16.5 m) on the mast at x = 15.5 m (ultime32's 16.5 m
+  # x 30/32).
+  - {name: rig, area: "14 m^2", cd: 0.45, position: ["15.5 m", "0 m", "17.5 m"]}
 
 sail_sets:
   upwind: [main, j2]
+  reaching: [main, j0]
   downwind: [main, gennaker]
 
 limits:
   capsize_heel: "45 deg"      # past this the windward float is far beyond recovery for a trimaran
   pitchpole_trim: "20 deg"
+
+# How the crew sails her: ultime32's sailing limits and trimmed settings (its comment explains
+# each), the rudders' and foils' ranges the same in degrees.
+sailing:
+  max_heel: "10 deg"
+  max_windward_heel: "1 deg"
+  max_leeway: "8 deg"
+  min_tip_depth: 1.0
+  min_elevator_depth: 1.0
+  min_ride_height: "0.5 m"
+  min_cavitation_margin: 0.0
+  trim:
+    - {name: foil_rake, controls: [foil_port.rake, foil_starboard.rake], min: "-1 deg", max: "9 deg"}
+    - {name: rudder_rake, controls: [rudder_central.rake, rudder_port.rake, rudder_starboard.rake], min: "-2 deg", max: "4 deg"}
+    - {name: flat, controls: [main.flat, j2.flat, j0.flat, gennaker.flat], min: 0.2, max: 1.0}
+    - {name: reef, controls: [main.reef], min: 0.6, max: 1.0}
+    - {name: board, controls: [board.extension], min: 0.0, max: 1.0}

@@ -183,16 +183,19 @@ sails:
     fractionality: 1.0
 
 windage:
-  # Platform (three hulls' topsides, two beams, nets, crew pod): 28 m2 frontal with Cd 0.55, a
-  # mix of faired beams (streamlined sections, Cd ~0.3) and bluff topsides (Cd ~0.8; Hoerner,
-  # Fluid-Dynamic Drag, 1965, ch. 3 and 10). The Ultimes' platforms are faired for flight
-  # ("very carefully studied platform aerodynamics", Gitana 17). The previous bluff-body value
-  # (30 m2 x 0.7) made 40 % of the drag upwind, where the apparent wind is 35-40 kn.
-  - {name: platform, area: "28 m^2", cd: 0.55, position: ["14 m", "0 m", "2.5 m"]}
-  # Mast and rigging: 36 m x 0.45 m. The wing mast rotates into the flow (Cd ~0.2 as a thick
-  # streamlined section), plus shrouds and running rigging: Cd 0.5 on the whole frontal area
+  # Platform, from its parts (frontal areas; drag coefficients from Hoerner, Fluid-Dynamic
+  # Drag, 1965, ch. 3 and 10): two beams, 2 x 21 m between the hulls x 0.5 m deep, faired
+  # (streamlined sections, Cd ~0.25: CdA 5.3 m2); the three hulls' topsides, 2.3 m x 2.2 m and
+  # 2 x 1.7 m x 2.3 m with the crew pod (rounded bluff bodies, Cd ~0.45: CdA 5.8 m2). 34 m2 at
+  # Cd 0.33 is that CdA of 11.1 m2. (The Ultimes' platforms are faired for flight: "very
+  # carefully studied platform aerodynamics", Gitana 17. The earlier bluff-body 30 m2 x Cd 0.7
+  # made 40 % of the drag upwind, where the apparent wind is 35-40 kn.)
+  - {name: platform, area: "34 m^2", cd: 0.33, position: ["14 m", "0 m", "2.5 m"]}
+  # Mast and rigging: 36 m x 0.45 m = 16 m2. The wing mast rotates into the flow (a thick
+  # streamlined section, Cd ~0.2: 3.2 m2) and the shrouds, stays and running backstays, about
+  # 3.2 m2 of 10-20 mm lines, add Cd 1.2 (3.9 m2): CdA 7.1 m2, Cd 0.45 on the mast's 16 m2
   # (was 0.9, a fixed bluff section).
-  - {name: rig, area: "16 m^2", cd: 0.5, position: ["16.5 m", "0 m", "19 m"]}
+  - {name: rig, area: "16 m^2", cd: 0.45, position: ["16.5 m", "0 m", "19 m"]}
 
 sail_sets:
   upwind: [main, j2]
@@ -207,22 +210,29 @@ limits:
 # crew"). The 32 m trimarans are sailed at 5-10 deg of heel, on the leeward float or flying:
 # 10 deg is the limit here; a float flying to windward is allowed 1 deg of windward heel; the
 # leeward L-foil's tip and every wet elevator at least one chord under the surface (nearer,
-# a foil ventilates: issue 19). Trimmed: the L-foils' rake (one value for both, -1 to 9 deg:
-# the windward one is raised anyway; 9 deg leaves 3 deg of margin to the section's 12 deg
+# a foil ventilates: issue 19), and no wet strip cavitating (its cavitation number above its
+# inception number: dvpp.equilibrium.cavitation; the 14 % shaft and 12 % tip reach inception
+# at 46-48 kn, the speed barrier of the foilers); in flight the central hull at least 0.5 m
+# clear of the water ("To fly 50 cm above the water is enough", S. Josse on Gitana 17, Yachting
+# World, January 2018: without it the optimum skims at 1-5 cm, deepest foils). Trimmed: the L-foils' rake (one value for
+# both, -1 to 9 deg: the windward one is raised anyway; 9 deg leaves 3 deg of margin to the
+# section's 12 deg
 # stall, and upwind in 16 kn the foil needs 8 deg to fly at 25 kn), the three T-rudders' rake
 # together (-2 to 4 deg), the sheets (flat, one value for every sail of the set), the
-# mainsail's reef, and the centreboard's extension (the crew raises it in flight, so that the
-# leeward L-foil's shaft carries the side force: with the board fully down it took 39 kN of
-# the 70 kN at 47 kn; from 20 % down it is out of the water when flying).
+# mainsail's reef, and the centreboard's extension (0: fully raised; the crew raises it in
+# flight, so that the leeward L-foil's shaft carries the side force: with the board fully
+# down it took 39 kN of the 70 kN at 47 kn).
 sailing:
   max_heel: "10 deg"
   max_windward_heel: "1 deg"
   max_leeway: "8 deg"
   min_tip_depth: 1.0
   min_elevator_depth: 1.0
+  min_ride_height: "0.5 m"
+  min_cavitation_margin: 0.0
   trim:
     - {name: foil_rake, controls: [foil_port.rake, foil_starboard.rake], min: "-1 deg", max: "9 deg"}
     - {name: rudder_rake, controls: [rudder_central.rake, rudder_port.rake, rudder_starboard.rake], min: "-2 deg", max: "4 deg"}
     - {name: flat, controls: [main.flat, j2.flat, j0.flat, gennaker.flat], min: 0.2, max: 1.0}
     - {name: reef, controls: [main.reef], min: 0.6, max: 1.0}
-    - {name: board, controls: [board.extension], min: 0.2, max: 1.0}
+    - {name: board, controls: [board.extension], min: 0.0, max: 1.0}

@@ -371,10 +371,10 @@ def test_python_m_dvpp_check_on_a_bad_boat(bad_boat):
 @pytest.mark.slow
 def test_readme_demo_in_python(tmp_path, monkeypatch):
     """README: ``run_simulation("boats/ultime32.yaml", "scenarios/heave_dirac.yaml")`` (the
-    300 s demo) completes from the fully flying trim (42.5 kn, heel 1.2 deg, ride height 2.8 m)
-    with a finite convergence time - docs/cli.md prints 10.8 s, a multiple of the 0.05 s
-    sampling (regression check of the documented figures; 9.4 s before the sails' added mass
-    in roll) - and ``write_outputs(result,
+    300 s demo) completes from the fully flying trim (42.1 kn, heel 3.5 deg, ride height 3.0 m
+    at TWA 140 since issue 19's redesign; 42.5 kn at TWA 120 before) with a finite convergence
+    time - docs/cli.md prints 7.4 s, a multiple of the 0.05 s sampling (regression check of the
+    documented figures) - and ``write_outputs(result,
     "out")`` writes the five files."""
     from dvpp.run import run_simulation, write_outputs
 
@@ -383,12 +383,12 @@ def test_readme_demo_in_python(tmp_path, monkeypatch):
     assert result.completed and result.events == []
     assert result.simulated_time == pytest.approx(300.0)
     eq = result.equilibrium.summary()
-    assert eq["boat_speed_kn"] == pytest.approx(42.5, abs=0.05)
-    assert eq["heel_deg"] == pytest.approx(1.2, abs=0.05)
-    assert eq["ride_height_m"] == pytest.approx(2.8, abs=1e-6)
+    assert eq["boat_speed_kn"] == pytest.approx(42.1, abs=0.05)
+    assert eq["heel_deg"] == pytest.approx(3.5, abs=0.05)
+    assert eq["ride_height_m"] == pytest.approx(3.0, abs=1e-6)
     conv = result.convergence_time
     assert conv is not None and math.isfinite(conv) and 0.0 < conv < 295.0
-    assert conv == pytest.approx(10.8, abs=0.5)
+    assert conv == pytest.approx(7.4, abs=0.5)
     # it did leave the band (the 20 cm Dirac is 20 x the 1 cm heave band) and came back
     ds = result.dataset
     z = ds["z0"].values - result.equilibrium.state[2]

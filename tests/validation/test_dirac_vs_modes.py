@@ -27,9 +27,16 @@ a 20 cm Dirac is not infinitesimal (the loads are piecewise smooth at this trim,
 docs/stability.md), and the fit runs over a window where the other modes still carry up to
 ``OTHERS_SHARE`` of the heave.
 
-The same window also gives the decay of the slowest mode's own modal coordinate in the
-non-linear run (the run's reduced state projected on the left eigenvector), which by the
-same theory decays at sigma whatever the other modes do.
+The same theory gives the decay of the slowest mode's own modal coordinate in the non-linear
+run (the run's reduced state projected on the left eigenvector), which decays at sigma
+whatever the other modes do: it is checked from 10 s after the Dirac to the floor.
+
+Since issue 19's redesign the demo trim (TWA 140, 3.0 m) has two heave-carrying pairs 0.04 1/s
+apart (-0.215 +- 0.12 i with 3 % of the Dirac's heave, -0.252 +- 1.19 i with 9 %): neither
+dominates the heave before the floor (the slower one would after about 90 s, at 1e-10 m). The
+envelope of the non-linear run is then compared with that of the linear superposition of the
+modes, sum c_k v_zk exp(lambda_k t) (same window, same 10 %); the description above applies
+when a mode dominates (the previous design's trim at TWA 120).
 """
 
 import math
@@ -70,16 +77,22 @@ def _envelope_rate(t, z):
     return np.polyfit(t[peaks], np.log(a[peaks]), 1)[0]
 
 
-def _dominance_delay(lam, vec, c, i_z, k_slow):
-    """Time [s] after the Dirac from which the other modes' heave parts (|c_k v_zk| e^{sigma_k t})
-    add up to at most OTHERS_SHARE of the slowest mode's, in the linear response."""
+def _dominance_window(lam, vec, c, i_z, k_mode):
+    """(first, last) time [s] after the Dirac of the first stretch where the other modes' heave
+    parts (|c_k v_zk| e^{sigma_k t}) add up to at most OTHERS_SHARE of mode ``k_mode``'s, in
+    the linear response; (inf, inf) when there is none within 600 s. A slower mode with a
+    small share ends the stretch when it has grown back to OTHERS_SHARE."""
     part = np.abs(c * vec[i_z])
-    others = [k for k in range(lam.size) if k != k_slow and part[k] > 0.0]
+    others = [k for k in range(lam.size) if k != k_mode and part[k] > 0.0]
+    first = math.inf
     for tau in np.arange(0.0, 600.0, 0.05):
-        rest = sum(part[k] * math.exp((lam[k].real - lam[k_slow].real) * tau) for k in others)
-        if rest <= OTHERS_SHARE * part[k_slow]:
-            return tau
-    return math.inf
+        rest = sum(part[k] * math.exp(min((lam[k].real - lam[k_mode].real) * tau, 700.0))
+                   for k in others)
+        if rest <= OTHERS_SHARE * part[k_mode]:
+            first = min(first, tau)
+        elif math.isfinite(first):
+            return first, tau
+    return (first, 600.0) if math.isfinite(first) else (math.inf, math.inf)
 
 
 @pytest.mark.slow
@@ -97,15 +110,12 @@ def test_demo_trim_is_fully_flying_and_stable(demo):
 def test_heave_dirac_decays_at_the_least_damped_heave_mode(demo):
     built, res = demo
     eq = res.equilibrium
-    heave_modes = [m for m in eq.modes if m["shape"].get("heave", 0.0) >= HEAVE_SHARE]
-    slowest = max(heave_modes, key=lambda m: m["real_1_s"])
-    sigma = slowest["real_1_s"]
+    heave_modes = sorted((m for m in eq.modes if m["shape"].get("heave", 0.0) >= HEAVE_SHARE),
+                         key=lambda m: -m["real_1_s"])
     # the linearisation of the equilibrium (the one eq.modes comes from) and the Dirac's
     # modal amplitudes
     lin = linearize(built, eq.state, eq.controls, controls=False)
     lam, vec = np.linalg.eig(lin.a)
-    k_slow = int(np.argmin(np.abs(lam - slowest["eigenvalue"])))
-    assert abs(lam[k_slow] - slowest["eigenvalue"]) < 1e-9
     system = ReducedSystem(built, eq.state)
     r_eq = system.reduce(eq.state)
     i_z = lin.state_names.index("heave")
@@ -119,16 +129,41 @@ def test_heave_dirac_decays_at_the_least_damped_heave_mode(demo):
     t = ds["time"].values
     z = ds["z0"].values - eq.state[2]
     floor = np.max(np.abs(z[t > t[-1] - 30.0]))
-    t_start = t_dirac + _dominance_delay(lam, vec, c, i_z, k_slow)
-    late = (t > t_start) & (np.abs(z) > FLOOR_FACTOR * floor)
-    late &= t < (t[late][-1] if late.any() else t[-1])
-    # at least two time constants of the slowest mode between the start and the floor
-    assert late.sum() > 20 and t[late][-1] - t[late][0] > 2.0 / abs(sigma), (t_start, floor)
-    rate = _envelope_rate(t[late], z[late])
-    assert math.isfinite(rate) and rate < 0.0
-    assert rate == pytest.approx(sigma, rel=0.10), (rate, sigma, slowest["name"], t_start)
-    # the slowest mode's modal coordinate in the non-linear run, on the same window
-    x_run = np.column_stack([ds[name].values for name, *_ in STATES])[late]
+    above = np.abs(z) > FLOOR_FACTOR * floor
+    t_floor = t[above][-1]
+    # the least-damped heave-carrying mode, if one dominates the heave over a stretch of the
+    # record (two time constants): the excursion's envelope decays at its rate
+    dominated = None
+    for mode in heave_modes:
+        k = int(np.argmin(np.abs(lam - mode["eigenvalue"])))
+        assert abs(lam[k] - mode["eigenvalue"]) < 1e-9
+        first, last = _dominance_window(lam, vec, c, i_z, k)
+        late = (t > t_dirac + first) & (t < min(t_dirac + last, t_floor))
+        if late.sum() > 20 and t[late][-1] - t[late][0] > 2.0 / abs(mode["real_1_s"]):
+            dominated = (mode, late)
+            break
+    if dominated is not None:
+        mode, late = dominated
+        rate = _envelope_rate(t[late], z[late])
+        assert math.isfinite(rate) and rate < 0.0
+        assert rate == pytest.approx(mode["real_1_s"], rel=0.10), (rate, mode["name"])
+    else:
+        # no single mode dominates before the floor (at the demo trim two heave-carrying pairs
+        # lie 0.04 1/s apart, -0.215 and -0.252): the envelope then decays as the linear
+        # superposition of the modes does, sum c_k v_zk exp(lambda_k t)
+        late = (t > t_dirac + 10.0) & (t < t_floor)
+        assert late.sum() > 20
+        z_lin = np.real(vec[i_z] @ (c[:, None] * np.exp(np.outer(lam, t[late] - t_dirac))))
+        rate_lin = _envelope_rate(t[late], z_lin)
+        rate = _envelope_rate(t[late], z[late])
+        assert rate_lin < 0.0 and rate == pytest.approx(rate_lin, rel=0.10), (rate, rate_lin)
+    # the slowest heave mode's modal coordinate (the state projected on its left eigenvector:
+    # no dominance needed) in the non-linear run decays at its eigenvalue's rate
+    slowest = heave_modes[0]
+    sigma = slowest["real_1_s"]
+    k_slow = int(np.argmin(np.abs(lam - slowest["eigenvalue"])))
+    window = (t > t_dirac + 10.0) & (t < t_floor)
+    x_run = np.column_stack([ds[name].values for name, *_ in STATES])[window]
     q = np.array([np.linalg.solve(vec, system.reduce(x) - r_eq)[k_slow] for x in x_run])
-    q_rate = np.polyfit(t[late], np.log(np.abs(q)), 1)[0]
+    q_rate = np.polyfit(t[window], np.log(np.abs(q)), 1)[0]
     assert q_rate == pytest.approx(sigma, rel=0.10), (q_rate, sigma)

@@ -197,5 +197,7 @@ def test_flying_equilibrium_at_20_kn(flying):
     assert elem[names.index("foil_port"), :3] @ ez == 0.0
     assert np.all(elem[names.index("rudder_port")] == 0.0)
     assert elem[names.index("foil_starboard"), :3] @ ez > 0.5 * weight
-    for rudder in ("rudder_central", "rudder_starboard"):
-        assert diag[names.index(rudder), 0] > 0.0  # wetted area [m^2]: the rudders are in
+    # wetted area [m^2]: the central rudder is in the water; since issue 19's redesign
+    # (elevators at 2 deg, faired windage) the trim is 0.5 deg bow down at this ride height and
+    # the leeward float's rudder, 3 m further up with the float, runs clear of it
+    assert diag[names.index("rudder_central"), 0] > 0.0

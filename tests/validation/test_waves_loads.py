@@ -59,13 +59,36 @@ def demo():
     return load_boat(REPO / "boats" / "ultime32.yaml")
 
 
+def _reference_design(demo):
+    """The demo boat as the reference was written for (tests/data/calm_loads): issue 19's
+    redesign faired the windage and set the elevators at 2 deg, deliberate design changes
+    checked elsewhere (tests/validation/test_foiler_polars.py); the identity checked here is
+    the code's, on the boat and wind of the reference."""
+    windage = {"platform": (30.0, 0.7), "rig": (16.0, 0.9)}
+    apps = []
+    for a in demo.appendages:
+        if a.kind == "t_rudder":
+            a = a.model_copy(update={"elevator": a.elevator.model_copy(
+                update={"incidence": math.radians(1.0)})})
+        apps.append(a)
+    return demo.model_copy(update={
+        "appendages": apps,
+        "windage": [w.model_copy(update=dict(zip(("area", "cd"), windage[w.name])))
+                    for w in demo.windage]})
+
+
 def test_calm_loads_bit_for_bit_as_before_the_waves(demo):
     ref = np.load(REF)
     # the reference predates the 2D+t hull lift (a deliberate model change, tested in
     # tests/unit/test_planing_hull.py): it is off here so that the comparison isolates the sea
+    demo = _reference_design(demo)
     boat = demo.model_copy(update={"hulls": [h.model_copy(update={"dynamic_lift": "none"})
                                              for h in demo.hulls]})
-    built = build_model(boat, _scenario())
+    scenario = _scenario()
+    # the reference's wind: the demo's TWA before the redesign moved it to 140 deg
+    scenario = scenario.model_copy(update={"wind": scenario.wind.model_copy(
+        update={"twa": math.radians(120.0)})})
+    built = build_model(boat, scenario)
     assert built.model.wave_par[3] == 0.0
     for i in range(ref["x"].shape[0]):
         tau, elem, _ = _loads(built, ref["t"][i], ref["x"][i], ref["ctrl"][i])
