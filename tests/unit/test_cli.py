@@ -35,7 +35,7 @@ EQ_KEYS = {"boat_speed_kn", "heel_deg", "trim_deg", "leeway_deg", "ride_height_m
            "aws_kn"}
 EXTRA_KEYS = {"flat", "reef", "depowered", "residual_force_N", "residual_moment_N_m", "branch",
               "hulls_in_water", "stable", "eigenvalues", "settings", "active_limits",
-              "lock_loads"}
+              "lock_loads", "sail_set"}
 PNG = b"\x89PNG\r\n\x1a\n"
 
 runner = CliRunner()
@@ -123,7 +123,7 @@ def test_summary_json_has_the_documented_keys(simulated):
         assert float(first["trim"]) / DEG == pytest.approx(eq["trim_deg"], rel=5e-6)
         assert float(first["leeway"]) / DEG == pytest.approx(eq["leeway_deg"], rel=5e-6)
         assert float(first["ride_height"]) == pytest.approx(eq["ride_height_m"], rel=5e-6)
-        assert eq["ride_height_m"] == pytest.approx(2.8, abs=1e-6)  # the scenario's target
+        assert eq["ride_height_m"] == pytest.approx(3.0, abs=1e-6)  # the scenario's target
 
 
 def test_netcdf_reopens_with_units_version_and_config_hash(simulated):
@@ -251,7 +251,8 @@ def test_equilibrium_json_is_valid_and_matches_the_documented_trim():
     assert set(eq) == EQ_KEYS | EXTRA_KEYS | {"branches"}
     assert eq.pop("depowered") is False
     branches = eq.pop("branches")
-    assert branches and all(set(b) == EQ_KEYS | EXTRA_KEYS for b in branches)
+    # every state found, of the same sail set (named once, on the chosen state)
+    assert branches and all(set(b) == EQ_KEYS | EXTRA_KEYS - {"sail_set"} for b in branches)
     assert eq["branch"] in ("displacement", "hybrid", "flying")
     assert isinstance(eq.pop("hulls_in_water"), list) and isinstance(eq.pop("stable"), bool)
     assert eq.pop("reef") == 1.0
@@ -261,6 +262,7 @@ def test_equilibrium_json_is_valid_and_matches_the_documented_trim():
     # not a crew trim (--adjust crew): no settings, no limits; the default scenario locks yaw
     assert eq.pop("settings") == {} and eq.pop("active_limits") == []
     assert set(eq.pop("lock_loads")) == {"yaw_N_m"}
+    assert eq.pop("sail_set") == "upwind"  # the default scenario's set
     # stable: every real part below -1e-3 1/s (dvpp.stability.modes.STABILITY_MARGIN)
     assert (max(p[0] for p in lam) < -1e-3) == stable
     assert all(isinstance(v, float) and math.isfinite(v) for v in eq.values())

@@ -63,12 +63,14 @@ def demo_displaced():
                                REPO / "scenarios" / "heave_dirac.yaml")
     built = build_model(boat, scenario)
     eq = solve_equilibrium(built)
-    # the central rudder ramps by 0.1 rad over 0-10 s: the derivative depends on time
+    # the leeward L-foil's rake ramps by 0.1 rad over 0-10 s: the derivative depends on time
+    # (the foil is the surface that stays wet after the 20 cm Dirac: at the demo trim the
+    # rudders' elevators are near the surface, and this displaced state lifts them out)
     n_ctrl = len(built.control_names)
     ctrl_t = np.zeros((n_ctrl, 2))
     ctrl_v = np.repeat(np.asarray(eq.controls, dtype=float)[:, None], 2, axis=1)
     ctrl_n = np.ones(n_ctrl)
-    c = built.control_names.index("rudder_central.rudder_angle")
+    c = built.control_names.index("foil_starboard.rake")
     ctrl_t[c] = 0.0, 10.0
     ctrl_v[c] = eq.controls[c] - 0.05, eq.controls[c] + 0.05
     ctrl_n[c] = 2

@@ -27,13 +27,13 @@ from dvpp.simulation.simulate import simulate
 
 KN = 1852.0 / 3600.0
 DEG = math.pi / 180.0
-TRIM = {
-    "adjust": "flat_for_ride_height", "target_ride_height": "2.8 m", "branch": "flying"}
+TRIM = {  # the demo's trim (scenarios/heave_dirac.yaml)
+    "adjust": "flat_for_ride_height", "target_ride_height": "3.0 m", "branch": "flying"}
 
 
 def _ultime_scenario(tack="port", duration=2.0, perturbations=()):
     return ScenarioConfig.model_validate({
-        "name": f"results_{tack}", "wind": {"tws": "20 kn", "twa": "120 deg", "tack": tack},
+        "name": f"results_{tack}", "wind": {"tws": "20 kn", "twa": "140 deg", "tack": tack},
         "dofs": {"locked": ["yaw"]}, "equilibrium": TRIM,
         "simulation": {"duration": f"{duration} s", "dt": "0.01 s", "record_every": "0.01 s"},
         "perturbations": list(perturbations)})
@@ -44,7 +44,7 @@ ROLL_DIRAC = {"type": "dirac", "at": "1 s", "dof": "roll", "amount": "1 deg"}
 
 @pytest.fixture(scope="module")
 def tack_runs(ultime32):
-    """The example trimaran trimmed at 20 kn TWA 120 deg on each tack, 2 s with a +1 deg roll
+    """The example trimaran trimmed at 20 kn TWA 140 deg on each tack, 2 s with a +1 deg roll
     Dirac at 1 s: {'port': (built, result), 'starboard': (built, result)}."""
     out = {}
     for tack in ("port", "starboard"):

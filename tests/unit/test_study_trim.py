@@ -1,7 +1,7 @@
 """A study case's trim: the dogbox fallback of one start and the fast path from the base trim.
 
 The cases are those of the 100-case benchmark study (bench/run_bench.py ``STUDY_100``):
-ultime32 in scenarios/heave_dirac.yaml (flying, flat adjusted for a 2.8 m ride height) with
+ultime32 in scenarios/heave_dirac.yaml (flying, flat adjusted for a 3.0 m ride height) with
 the L-foils' cant and the three elevators' span changed.
 """
 
@@ -64,7 +64,7 @@ def test_a_trf_stall_on_a_load_step_is_solved_by_the_dogbox_fallback(cases):
     assert [m for m, _ in P.SOLVER_METHODS] == ["trf", "dogbox"]
     eq = solve_case_equilibrium(built)
     assert eq.branch == "flying"
-    assert abs(eq.quantities["ride_height"] - 2.8) < 1e-3
+    assert abs(eq.quantities["ride_height"] - 3.0) < 1e-3
     err = np.max(np.abs(problem.residual(np.array(
         [eq.quantities["boat_speed"], eq.quantities["leeway"], eq.state[2],
          eq.quantities["heel"], eq.quantities["trim"], eq.flat]))))

@@ -12,12 +12,15 @@ Sources of the bands (issue 19 item 3, docs/models.md §8a "The redesigned foile
   speed between neighbouring TWAs on one branch.
 
 Each point is the crew trim of dvpp.polar (dvpp.equilibrium.trim, the course held, both the
-upwind and the reaching sail sets tried). Two bands are not met by the redesigned boat, and
-are marked as strict expected failures with what is measured (so that the test fails, and
-tells, the day they are met): the reaching speed (48.2-48.3 kn, above 46: the boat is held
-there by cavitation inception on its L-foil) and the take-off (the flying branch is the
-fastest from 8 kn). docs/models.md §8a explains both with the loads.
+upwind and the reaching sail sets tried). The bands the redesigned boats do not meet are
+marked, per boat, as strict expected failures with what is measured (so that the test fails,
+and tells, the day they are met): the reaching speed (48 kn, above 46: both boats are held
+there by cavitation inception on the L-foil), the take-off (the flying branch is the fastest
+from 8-9 kn) and, on ultime30, TWA 155 downwind (no flying state found). docs/models.md §8a
+explains them with the loads.
 """
+
+import functools
 
 import numpy as np
 import pytest
@@ -27,24 +30,40 @@ from dvpp.polar import compute
 
 pytestmark = pytest.mark.slow
 
-BOATS = {"ultime32": REPO / "boats" / "ultime32.yaml"}
-TWS_KN = [16.0, 20.0]
+BOATS = {"ultime32": REPO / "boats" / "ultime32.yaml", "ultime30": REPO / "boats" / "ultime30.yaml"}
 #: every 5 deg upwind, where the speed climbs fastest with the angle, every 10 deg beyond
 TWA_DEG = [45.0, 50.0, 55.0, 60.0, 70.0, 80.0, 90.0, 100.0, 110.0, 120.0, 130.0, 140.0, 150.0,
            155.0]
+TWS_KN = [16.0, 20.0]
 SETS = "upwind,reaching"
 #: a heel limit holds to the optimiser's tolerance (dvpp.equilibrium.trim.LIMIT_TOL: 0.02 deg)
 HEEL_TOL_DEG = 0.05
 JUMP = 0.15
 
 
+@functools.lru_cache(maxsize=None)
+def _polar(boat):
+    return compute(BOATS[boat], TWS_KN, TWA_DEG, sail_sets=SETS)
+
+
+@functools.lru_cache(maxsize=None)
+def _take_off(boat):
+    return compute(BOATS[boat], [9.0, 14.0], [120.0], sail_sets=SETS)
+
+
+def _miss(boat, reason):
+    """A band this boat is measured not to meet: a strict expected failure (docs/models.md
+    §8a), so that the test fails, and tells, the day it is met."""
+    return pytest.param(boat, marks=pytest.mark.xfail(strict=True, reason=reason))
+
+
 @pytest.fixture(scope="module", params=sorted(BOATS))
 def polar(request):
-    return request.param, compute(BOATS[request.param], TWS_KN, TWA_DEG, sail_sets=SETS)
+    return request.param, _polar(request.param)
 
 
 def _at(ds, tws, twa, name="boat_speed_kn"):
-    return float(ds[name].sel(tws_kn=tws, twa_deg=twa))
+    return ds[name].sel(tws_kn=tws, twa_deg=twa).item()
 
 
 def test_every_point_is_valid_and_within_the_sailing_limits(polar):
@@ -78,9 +97,12 @@ def test_upwind_at_25_knots_or_more_and_10_deg_or_less(polar):
             assert _at(ds, tws, twa, "branch") == "flying"
 
 
-def test_downwind_at_30_knots_or_more_in_20_knots(polar):
-    _, ds = polar
-    for twa in (140.0, 155.0):
+@pytest.mark.parametrize("boat", ["ultime32", _miss(
+    "ultime30", "measured: 47.2 and 44.0 kn at TWA 140 and 150, but no flying state found at 155 "
+    "(13.9 kn on its hulls)")])
+def test_downwind_at_30_knots_or_more_in_20_knots(boat):
+    ds = _polar(boat)
+    for twa in (140.0, 150.0, 155.0):
         assert _at(ds, 20.0, twa) >= 30.0, twa
 
 
@@ -99,25 +121,23 @@ def test_the_leeward_foils_shaft_carries_most_of_the_side_force_in_flight():
     assert max(fy[f] for f in foils) > sum(fy[r] for r in rudders)
 
 
-@pytest.mark.xfail(strict=True, reason="measured 48.2-48.3 kn at 20 kn TWA 110-130 (held at "
-                   "cavitation inception), above the band's 46 kn: docs/models.md §8a")
-def test_reaching_within_38_to_46_knots(polar):
-    _, ds = polar
+@pytest.mark.parametrize("boat", [
+    _miss("ultime32", "measured 47.9-48.3 kn at 20 kn TWA 110-130, held at cavitation inception"),
+    _miss("ultime30", "measured 48.0-48.2 kn at 20 kn TWA 110-130, held at cavitation inception")])
+def test_reaching_within_38_to_46_knots(boat):
+    ds = _polar(boat)
     for twa in (110.0, 120.0, 130.0):
         assert 38.0 <= _at(ds, 20.0, twa) <= 46.0, twa
 
 
-@pytest.fixture(scope="module")
-def take_off():
-    return compute(BOATS["ultime32"], [9.0, 14.0], [120.0], sail_sets=SETS)
+@pytest.mark.parametrize("boat", sorted(BOATS))
+def test_flying_is_the_fastest_in_14_knots_reaching(boat):
+    assert _at(_take_off(boat), 14.0, 120.0, "branch") == "flying"
 
 
-def test_flying_is_the_fastest_in_14_knots_reaching(take_off):
-    assert _at(take_off, 14.0, 120.0, "branch") == "flying"
-
-
-@pytest.mark.xfail(strict=True, reason="measured: the flying branch is the fastest from 8 kn "
-                   "(26.6 kn of boat speed at TWA 110), below the band's 10 kn: docs/models.md §8a")
-def test_no_take_off_below_10_knots(take_off):
-    assert _at(take_off, 9.0, 120.0, "branch") != "flying"
+@pytest.mark.parametrize("boat", [
+    _miss("ultime32", "measured: the flying branch is the fastest from 8 kn (26.6 kn at TWA 110)"),
+    _miss("ultime30", "measured: the flying branch is the fastest from 9 kn")])
+def test_no_take_off_below_10_knots(boat):
+    assert _at(_take_off(boat), 9.0, 120.0, "branch") != "flying"
 

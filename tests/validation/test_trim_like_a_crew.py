@@ -196,6 +196,8 @@ def _boat_text(sailing):
 
 @pytest.mark.parametrize("sailing, message", [
     ("sailing:\n  max_heel: 25\n", "sailing.max_heel"),
+    ("sailing:\n  min_ride_height: 0.5\n", "sailing.min_ride_height"),
+    ("sailing:\n  min_cavitation_margin: \"0.1 m\"\n", "sailing.min_cavitation_margin"),
     ("sailing:\n  trim:\n    - {name: f, controls: [main.flat], min: 0.3, max: 1.3}\n",
      "sailing.trim[0]: max"),
     ("sailing:\n  trim:\n    - {name: r, controls: [keel.rake], min: 1, max: 3}\n",
