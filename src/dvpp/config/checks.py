@@ -239,6 +239,39 @@ def check_trim_settings(boat: BoatConfig, rep: Report) -> None:
         rep.error("sailing.trim", f"setting name {name!r} is used twice")
 
 
+def check_actuators(boat: BoatConfig, rep: Report) -> None:
+    """``actuators``: every control names an element of the boat that has it, once; a range
+    within the control's own (dvpp.config.control_schema.CONTROLS)."""
+    from .control_schema import CONTROLS
+
+    elements = {s.name: s for s in boat.sails} | {a.name: a for a in boat.appendages}
+    seen = {}
+    for i, act in enumerate(boat.actuators):
+        for j, target in enumerate(act.controls):
+            path = f"actuators[{i}].controls[{j}]"
+            element_name, _, control = target.partition(".")
+            element = elements.get(element_name)
+            if element is None:
+                rep.error(path, f"unknown element {element_name!r} (sails and appendages: "
+                                f"{', '.join(elements)})")
+            elif control not in element.controls:
+                rep.error(path, f"{element_name!r} has no control {control!r} (allowed: "
+                                f"{', '.join(element.controls)})")
+            elif target in seen:
+                rep.error(path, f"{target!r} already has the actuator {seen[target]!r}")
+            seen.setdefault(target, act.name)
+        allowed = CONTROLS[act.controls[0].partition(".")[2]][1]
+        if act.range is not None and allowed:
+            lo, lo_incl, hi, hi_incl = allowed
+            a, b = act.range
+            if not ((a >= lo if lo_incl else a > lo) and (b <= hi if hi_incl else b < hi)):
+                rep.error(f"actuators[{i}].range", f"must be within {'[' if lo_incl else '('}"
+                                                   f"{lo:g}, {hi:g}], got [{a:g}, {b:g}]")
+    names = [a.name for a in boat.actuators]
+    for name in sorted({n for n in names if names.count(n) > 1}):
+        rep.error("actuators", f"actuator name {name!r} is used twice")
+
+
 def check_boat(boat: BoatConfig, rep: Report | None = None) -> Report:
     """All boat checks (element checks, names, sail sets, CG vs hulls, sanity)."""
     rep = rep or Report()
@@ -253,6 +286,7 @@ def check_boat(boat: BoatConfig, rep: Report | None = None) -> Report:
     check_names(list(_names(boat)), rep)
     check_sail_sets([x.name for x in boat.sails], boat.sail_sets, rep)
     check_trim_settings(boat, rep)
+    check_actuators(boat, rep)
 
     if all(h.stations for h in boat.hulls):
         xs = [h.position[0] + st.x for h in boat.hulls for st in h.stations]
@@ -426,7 +460,17 @@ def scenario_against_boat(boat: BoatConfig, scenario: ScenarioConfig, rep: Repor
 def _control_laws_against_boat(boat: BoatConfig, scenario: ScenarioConfig, sails: dict,
                                apps: dict, rep: Report) -> None:
     """The ``control:`` laws: a known element and control, a free DOF sensed, gains given."""
-    from .control_schema import SENSORS
+    from .control_schema import LQR_DOF, SENSORS
+
+    def channel(path, target):
+        element_name, _, control = target.partition(".")
+        element = sails.get(element_name) or apps.get(element_name)
+        if element is None:
+            rep.error(path, f"unknown element {element_name!r} (sails: "
+                            f"{', '.join(sails)}; appendages: {', '.join(apps) or 'none'})")
+        elif control not in element.controls:
+            rep.error(path, f"{element_name!r} has no control {control!r} "
+                            f"(allowed: {', '.join(element.controls)})")
 
     seen = set()
     for i, law in enumerate(scenario.control):
@@ -434,23 +478,40 @@ def _control_laws_against_boat(boat: BoatConfig, scenario: ScenarioConfig, sails
         if law.name in seen:
             rep.error(f"{path}.name", f"{law.name!r} is used by two laws (names must be unique)")
         seen.add(law.name)
-        element = sails.get(law.element) or apps.get(law.element)
-        if element is None:
-            rep.error(f"{path}.control", f"unknown element {law.element!r} (sails: "
-                                         f"{', '.join(sails)}; appendages: {', '.join(apps) or 'none'})")
-        elif law.control_name not in element.controls:
-            rep.error(f"{path}.control", f"{law.element!r} has no control {law.control_name!r} "
-                                         f"(allowed: {', '.join(element.controls)})")
+        if law.law == "lqr":
+            for k, (_, gains) in enumerate(law.points()):
+                where = f"{path}.gains" if law.gains is not None else f"{path}.schedule[{k}].gains"
+                for target, row in gains.items():
+                    channel(f"{where}.{target}", target)
+                    for coord in row:
+                        if LQR_DOF[coord] in scenario.dofs.locked:
+                            rep.error(f"{where}.{target}.{coord}",
+                                      f"{coord!r} measures the locked DOF {LQR_DOF[coord]!r} "
+                                      f"(dofs.locked); a law on it would act on nothing")
+            continue
+        channel(f"{path}.control", law.control)
         dof = SENSORS[law.sensor][1]
         if dof in scenario.dofs.locked:
             rep.error(f"{path}.sensor", f"{law.sensor!r} measures the locked DOF {dof!r} "
                                         f"(dofs.locked); a law on it would act on nothing")
         if law.gain is None:
             rep.error(f"{path}.gain", "required: a gain with units (e.g. '2 deg/m')")
-        if law.law == "pi" and law.integral_gain is None:
-            rep.error(f"{path}.integral_gain", "required by law 'pi' (e.g. '0.5 deg/m/s')")
+        if law.law in ("pi", "pid") and law.integral_gain is None:
+            rep.error(f"{path}.integral_gain", f"required by law {law.law!r} (e.g. '0.5 deg/m/s')")
         if law.law == "proportional" and law.integral_gain is not None:
-            rep.error(f"{path}.integral_gain", "only for law 'pi'")
+            rep.error(f"{path}.integral_gain", "only for laws 'pi' and 'pid'")
+        if law.law == "pid" and law.derivative_gain is None:
+            rep.error(f"{path}.derivative_gain", "required by law 'pid' (e.g. '0.5 deg s/m')")
+        if law.law != "pid":
+            for key in ("derivative_gain", "derivative_filter", "tracking_time"):
+                if getattr(law, key) is not None:
+                    rep.error(f"{path}.{key}", "only for law 'pid'")
+        elif (law.derivative_filter is None and law.gain is not None and law.gain == 0.0
+              and law.derivative_gain):
+            rep.error(f"{path}.derivative_filter", "required when gain is 0 (the default is "
+                                                   "a tenth of K_d / K_p)")
+        if law.noise_interval is not None and law.sensor_noise is None:
+            rep.error(f"{path}.noise_interval", "only with sensor_noise")
 
 
 def _radiation_against_boat(boat: BoatConfig, radiation, rep: Report) -> None:

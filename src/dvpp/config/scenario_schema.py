@@ -21,7 +21,7 @@ from pydantic_core import PydanticCustomError
 
 from . import units as u
 from .base import DOFS, ForceVec, MomentVec, Name, StrictModel
-from .control_schema import CONTROLS, ControlLawConfig, check_control_target  # noqa: F401
+from .control_schema import CONTROLS, ControlLaw, ControlLawConfig, check_control_target  # noqa: F401
 from .hydrodynamics_schema import HydrodynamicsConfig
 from .waves_schema import WavesConfig
 
@@ -301,7 +301,7 @@ class ScenarioConfig(StrictModel):
     simulation: SimulationConfig = Field(default_factory=SimulationConfig)
     perturbations: list[Perturbation] = Field(default_factory=list)
     #: feedback laws on the controls (dvpp.config.control_schema, dvpp.core.controllers)
-    control: list[ControlLawConfig] = Field(default_factory=list)
+    control: list[ControlLaw] = Field(default_factory=list)
     events: EventsConfig = Field(default_factory=EventsConfig)
     convergence: ConvergenceConfig = Field(default_factory=ConvergenceConfig)
     #: incident waves (dvpp.config.waves_schema); None = calm water

@@ -30,6 +30,7 @@ from pydantic import ValidationInfo
 
 from . import units as u
 from .base import DOFS, FileName, LengthVec, Name, StrictModel, dof_matrix_model, resolve_path, vec3
+from .control_schema import ActuatorConfig
 from .scenario_schema import (  # noqa: F401  (re-exported)
     ControlPerturbation, DiracPerturbation, ImpulsePerturbation, ScenarioConfig, default_scenario,
 )
@@ -401,6 +402,8 @@ class BoatConfig(StrictModel):
     sail_sets: dict[Name, list[str]]
     limits: LimitsConfig = Field(default_factory=LimitsConfig)
     sailing: SailingConfig = Field(default_factory=SailingConfig)
+    #: the servos of the control channels (dvpp.config.control_schema.ActuatorConfig)
+    actuators: list[ActuatorConfig] = Field(default_factory=list)
 
     _source: Optional[str] = PrivateAttr(default=None)
     _warnings: list[str] = PrivateAttr(default_factory=list)

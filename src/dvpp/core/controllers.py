@@ -1,63 +1,196 @@
 """The controller element: the control vector u of the right-hand side f(t, x, u) (numba).
 
-Every run's controls come from here: ``controls(t, x, model, u)`` writes u (one value per
-control channel, dvpp.simulation.model's ``control_names``) at time ``t`` [s] and state
-``x``. The default controller replays the schedule (the trimmed settings, with the scenario's
-control steps and ramps, ``model.ctrl_t``, ``ctrl_v``, ``ctrl_n``); each row of
-``model.ctrl_law`` (layout.CL_*) then adds a feedback law on one channel:
+Every run's controls come from here: ``controls(t, x, model, u, dz)`` writes u (one value per
+control channel, dvpp.simulation.model's ``control_names``) at time ``t`` [s] and state ``x``,
+and the time derivatives of the controller's own states into ``dz`` (indexed like ``x``). The
+default controller replays the schedule (the trimmed settings, with the scenario's control
+steps and ramps, ``model.ctrl_t``, ``ctrl_v``, ``ctrl_n``); each row of ``model.ctrl_law``
+(layout.CL_*) then adds, in row order, a feedback law on one channel, and the actuator rows
+(LAW_ACTUATOR, packed last) pass each actuated channel's command through its servo:
 
-* proportional: u_c = u_c,schedule - K_p (s y - y_ref)
-* PI: the same minus K_i z, with z = integral of (s y - y_ref) dt an internal state of the
-  controller, integrated with the body states (its index CL_STATE, after the element
-  states; ``controller_derivative``)
+* proportional: v = u_c - K_p e, with e = s y_m - y_ref the error of the measured state;
+* PI: the same minus K_i z, z = integral of e dt (a state, CL_STATE);
+* PID: v = u_c - K_p e - K_i z - K_d d, with d = (s y_m - f) / T_f the derivative of the
+  measurement through a first-order filter f' = (s y_m - f) / T_f (a state, CL_FSTATE;
+  the derivative acts on the measurement, not the error, so that a reference step gives no
+  derivative kick: Astrom & Hagglund, *Advanced PID Control*, 2006, §3.3-3.4), and
+  anti-windup by back-calculation: z' = e + (v - sat(v)) / (K_i T_t), which drives the
+  integral term back to the range with the tracking time T_t while the law saturates
+  (ibid. §3.5; Astrom & Murray, *Feedback Systems*, 2008, §10.4); T_t = 0 disables it.
 
-with y = x[CL_SENSOR] the measured state, s = CL_SIGN, and the result clamped to the
-channel's range [CL_LO, CL_HI]. Laws are applied in row order, so two laws on one channel
-add. The equilibrium solver and the linearisation do not call this: they pass u
-explicitly (open loop), as the right-hand side's u is an input there. This is the plug point
-of the flight and heading controllers (issue 20): a new law is a new ``LAW_*`` branch here
-and its schema and packer in dvpp.elements.controllers.
+Each law's result is clamped to its range [CL_LO, CL_HI] (the control's and its actuator's);
+two laws on one channel add. A gain may be scheduled on the surge velocity x[U] (CL_SROW:
+K_p interpolated linearly in a table of ``model.ctrl_tab``; the gain-scheduled LQR is a set
+of proportional rows, one per channel and reduced coordinate).
+
+The measured value y_m of a law: the state x[CL_SENSOR] (0..11), or for codes from
+layout.SENSOR_REDUCED on the reduced velocities of dvpp.stability.linearize (heading-aligned
+velocities, Tait-Bryan rates); plus, for t >= 0, seeded Gaussian noise (standard deviation
+CL_NOISE, samples in ``model.ctrl_tab`` row CL_NROW held for CL_NDT each); then delayed by
+CL_DELAY through a first-order Pade approximant, y_m = 2 q - y, q' = (2 / d)(y - q) (a
+state, CL_DSTATE), whose transfer function (1 - s d/2) / (1 + s d/2) has the delay's phase
+to second order in s d (Franklin, Powell & Emami-Naeini, *Feedback Control of Dynamic
+Systems*, §5.6.3).
+
+Actuator (LAW_ACTUATOR row, channel c, state a = x[CL_STATE]): the command c_u = u_c (the
+schedule plus the laws), clamped to the range, is followed by a first-order servo with a
+rate limit, a' = clamp((clamp(c_u) - a) / T, -r, r), T = CL_LAG, r = CL_RATE; the loads see
+u_c = clamp(a). A channel without an actuator row is ideal (u_c = its command).
+
+With ``actuate`` false the actuator rows are skipped and u holds the commands (used once, to
+start every actuator at its command). The equilibrium solver and the linearisation of the
+open loop do not call this: they pass u explicitly. This is the plug point of the flight and
+heading controllers (issue 20): a new law is a new ``LAW_*`` branch here and its schema and
+packer in dvpp.config.control_schema and dvpp.elements.controllers.
 """
 
-from .jit import hot_kernel
-from .layout import (CL_CHANNEL, CL_HI, CL_KI, CL_KIND, CL_KP, CL_LO, CL_REF, CL_SENSOR,
-                     CL_SIGN, CL_STATE, LAW_PI)
+import math
+
 from .interp import interp_row
+from .jit import hot_kernel
+from .layout import (CL_CHANNEL, CL_DELAY, CL_DSTATE, CL_FSTATE, CL_HI, CL_KD, CL_KI, CL_KIND,
+                     CL_KP, CL_LAG, CL_LO, CL_NDT, CL_NOISE, CL_NROW, CL_RATE, CL_REF,
+                     CL_SENSOR, CL_SIGN, CL_SN, CL_SROW, CL_STATE, CL_TF, CL_TT, LAW_ACTUATOR,
+                     LAW_PID, PHI, SENSOR_REDUCED, THETA, U)
 
 
 def n_law_states(ctrl_law):
-    """Number of controller states of the laws ``ctrl_law`` (one per PI law)."""
-    return int(sum(1 for row in ctrl_law if row[CL_KIND] == LAW_PI))
+    """Number of controller states of ``ctrl_law``: every state index its rows name (integral,
+    derivative filter, sensor delay, actuator)."""
+    n = 0
+    for row in ctrl_law:
+        for col in (CL_STATE, CL_FSTATE, CL_DSTATE):
+            if row[col] >= 0:
+                n += 1
+    return n
 
 
 @hot_kernel(inline=True)
-def controls(t, x, model, u):
-    """The control vector ``u`` [rad or -] at time ``t`` [s] and state ``x`` (module doc): tuple
-    glue, inlined; the work is :func:`control_vector`, a called kernel."""
-    control_vector(t, x, model.ctrl_t, model.ctrl_v, model.ctrl_n, model.ctrl_law, u)
+def controls(t, x, model, u, dz):
+    """The control vector ``u`` [rad or -] at time ``t`` [s] and state ``x``, and the
+    controller states' derivatives into ``dz`` (module doc): tuple glue, inlined; the work is
+    :func:`control_vector`, a called kernel."""
+    control_vector(t, x, model.ctrl_t, model.ctrl_v, model.ctrl_n, model.ctrl_law,
+                   model.ctrl_tab, True, u, dz)
 
 
 @hot_kernel
-def control_vector(t, x, ctrl_t, ctrl_v, ctrl_n, law, u):
-    """The schedule at ``t`` [s] plus the laws ``law`` at the state ``x`` into ``u``."""
+def sensed(code, x):
+    """The value of sensor ``code`` (layout.CL_SENSOR) at the state ``x``: x[code] [SI] for
+    code < SENSOR_REDUCED, else the reduced velocity SENSOR_REDUCED + k (layout)."""
+    if code < SENSOR_REDUCED:
+        return x[code]
+    k = code - SENSOR_REDUCED
+    phi, theta = x[PHI], x[THETA]
+    cf, sf = math.cos(phi), math.sin(phi)
+    ct, st = math.cos(theta), math.sin(theta)
+    if k < 3:
+        u, v, w = x[U], x[U + 1], x[U + 2]
+        v1 = cf * v - sf * w  # Rx(phi) v_b
+        w1 = sf * v + cf * w
+        if k == 0:
+            return ct * u + st * w1
+        if k == 1:
+            return v1
+        return -st * u + ct * w1
+    p, q, r = x[U + 3], x[U + 4], x[U + 5]
+    if k == 3:
+        return p + (q * sf + r * cf) * st / ct
+    if k == 4:
+        return q * cf - r * sf
+    return (q * sf + r * cf) / ct
+
+
+@hot_kernel
+def measured(t, x, law, tab, j):
+    """What law ``j``'s sensor reads at (t, x): sign times the sensed value, plus its noise
+    (t >= 0), through its delay (module doc)."""
+    y = law[j, CL_SIGN] * sensed(int(law[j, CL_SENSOR]), x)
+    row = int(law[j, CL_NROW])
+    if row >= 0 and t >= 0.0:
+        n = tab.shape[1]
+        k = min(int(t / law[j, CL_NDT]), n - 1)
+        y += law[j, CL_NOISE] * tab[row, k]
+    kd = int(law[j, CL_DSTATE])
+    if kd >= 0 and kd < x.shape[0]:
+        return 2.0 * x[kd] - y, y
+    return y, y
+
+
+@hot_kernel
+def control_vector(t, x, ctrl_t, ctrl_v, ctrl_n, law, tab, actuate, u, dz):
+    """The schedule at ``t`` [s] plus the laws ``law`` at the state ``x`` into ``u``, the
+    controller states' derivatives into ``dz`` (entries of a state ``x`` that carries them);
+    ``actuate`` false: the commands, actuators skipped."""
+    n_x = x.shape[0]
     for c in range(ctrl_t.shape[0]):
         u[c] = interp_row(ctrl_t, ctrl_v, c, int(ctrl_n[c]), t)
     for j in range(law.shape[0]):
+        kind = int(law[j, CL_KIND])
         c = int(law[j, CL_CHANNEL])
-        error = law[j, CL_SIGN] * x[int(law[j, CL_SENSOR])] - law[j, CL_REF]
-        value = u[c] - law[j, CL_KP] * error
+        lo, hi = law[j, CL_LO], law[j, CL_HI]
+        if kind == LAW_ACTUATOR:
+            if not actuate:
+                continue
+            k = int(law[j, CL_STATE])
+            if k < 0 or k >= n_x:
+                continue  # a state vector without the controller's states: ideal
+            target = min(max(u[c], lo), hi)
+            rate = (target - x[k]) / law[j, CL_LAG]
+            r_max = law[j, CL_RATE]
+            dz[k] = min(max(rate, -r_max), r_max)
+            u[c] = min(max(x[k], lo), hi)
+            continue
+        y_m, y_in = measured(t, x, law, tab, j)
+        error = y_m - law[j, CL_REF]
+        kp = law[j, CL_KP]
+        srow = int(law[j, CL_SROW])
+        if srow >= 0:
+            kp = scheduled_gain(tab, srow, int(law[j, CL_SN]), x[U])
+        value = u[c] - kp * error
         k = int(law[j, CL_STATE])
-        if k >= 0 and k < x.shape[0]:
+        has_z = k >= 0 and k < n_x
+        if has_z:
             value -= law[j, CL_KI] * x[k]
-        u[c] = min(max(value, law[j, CL_LO]), law[j, CL_HI])
+        kf = int(law[j, CL_FSTATE])
+        if kind == LAW_PID and kf >= 0 and kf < n_x:
+            rate = (y_m - x[kf]) / law[j, CL_TF]
+            value -= law[j, CL_KD] * rate
+            dz[kf] = rate
+        out = min(max(value, lo), hi)
+        if has_z:
+            dz[k] = error
+            if kind == LAW_PID and law[j, CL_TT] > 0.0 and law[j, CL_KI] != 0.0:
+                dz[k] += (value - out) / (law[j, CL_KI] * law[j, CL_TT])
+        kd = int(law[j, CL_DSTATE])
+        if kd >= 0 and kd < n_x:
+            dz[kd] = 2.0 / law[j, CL_DELAY] * (y_in - x[kd])
+        u[c] = out
+
+
+@hot_kernel
+def scheduled_gain(tab, row, n, speed):
+    """A gain scheduled on the surge velocity ``speed`` [m/s]: speeds in ``tab[row]``, gains in
+    ``tab[row + 1]``, first ``n`` points, linear, held beyond the ends."""
+    if n == 1 or speed <= tab[row, 0]:
+        return tab[row + 1, 0]
+    if speed >= tab[row, n - 1]:
+        return tab[row + 1, n - 1]
+    i = 0
+    while tab[row, i + 1] < speed:
+        i += 1
+    f = (speed - tab[row, i]) / (tab[row, i + 1] - tab[row, i])
+    return tab[row + 1, i] + f * (tab[row + 1, i + 1] - tab[row + 1, i])
 
 
 @hot_kernel(inline=True)
-def controller_derivative(x, model, dx):
-    """Derivatives of the controllers' internal states of ``x`` into ``dx``: the measured error
-    of each PI law (nothing for a state vector without them)."""
+def controller_derivative(x, model, dz, dx):
+    """Derivatives of the controllers' states of ``x`` into ``dx``: those ``controls`` wrote
+    into ``dz`` at the same stage (nothing for a state vector without them)."""
     law = model.ctrl_law
+    n_x = x.shape[0]
     for j in range(law.shape[0]):
-        k = int(law[j, CL_STATE])
-        if k >= 0 and k < x.shape[0]:
-            dx[k] = law[j, CL_SIGN] * x[int(law[j, CL_SENSOR])] - law[j, CL_REF]
+        for col in (CL_STATE, CL_FSTATE, CL_DSTATE):
+            k = int(law[j, col])
+            if k >= 0 and k < n_x:
+                dx[k] = dz[k]

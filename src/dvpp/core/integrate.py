@@ -53,7 +53,7 @@ def rk4_step(t, dt, x, model, scr, k, k_sum, xt):
         k_sum[i] = 0.0
     for stage in range(4):
         c = 0.0 if stage == 0 else (1.0 if stage == 3 else 0.5)  # stage time fraction
-        controls(t + c * dt, xt, model, scr.ctrl)
+        controls(t + c * dt, xt, model, scr.ctrl, scr.ctrl_dz)
         state_derivative(t + c * dt, xt, scr.ctrl, model, scr, k)
         weight = 1.0 if stage == 0 or stage == 3 else 2.0
         c_next = 1.0 if stage == 2 else 0.5
@@ -71,7 +71,7 @@ def record(j, t, x, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag, rec_c
     """Store the state at time ``t`` and its loads, diagnostics and controls in row ``j``
     (inlined into :func:`integrate`, so that ``total_loads`` is linked into one compiled
     caller less)."""
-    controls(t, x, model, scr.ctrl)
+    controls(t, x, model, scr.ctrl, scr.ctrl_dz)
     total_loads(t, x, scr.ctrl, model, scr, runtime_value(True), scr.tau)
     rec_t[j] = t
     for i in range(x.shape[0]):
@@ -132,7 +132,7 @@ def integrate_steps(x_init, t0, n_steps, dt, record_every, model, scr,
                     rec_t[j] = t
                     for i in range(n):
                         rec_x[j, i] = x[i]
-                    controls(t, x, model, scr.ctrl)
+                    controls(t, x, model, scr.ctrl, scr.ctrl_dz)
                 else:
                     record(j, t, x, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag,
                            rec_ctrl)

@@ -164,7 +164,7 @@ def state_derivative(t, x, ctrl, model, scr, dx):
     if x.shape[0] > N_STATE:
         internal_derivative(x, model.lag_par, scr.lag_qs, dx)
         radiation_derivative(x, scr.rad_in, model.rad_pair, model.rad_a, model.rad_b, dx)
-        controller_derivative(x, model, dx)
+        controller_derivative(x, model, scr.ctrl_dz, dx)
 
 
 @hot_kernel

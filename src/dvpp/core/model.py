@@ -72,8 +72,9 @@ Model = namedtuple(
         # appendage load models (dvpp.core.appendage): None when no appendage is on the strip
         # model, else (1,) (its kernel is then compiled in)
         "strip_model",
-        # controllers (dvpp.core.controllers): one row per control law (layout.CL_*)
+        # controllers (dvpp.core.controllers): one row per control law or actuator (layout.CL_*)
         "ctrl_law",
+        "ctrl_tab",  # (n_tab, n_pts) the laws' seeded noise samples and gain schedules
     ],
 )
 
@@ -143,6 +144,7 @@ Scratch = namedtuple(
         # hull radiation (dvpp.core.radiation)
         "rad_in",  # (max(n_rad, 1), 6) each radiating hull's faded input velocities
         "rad_load",  # (6,) a radiating hull's load in Rb about the CG [N, N m]
+        "ctrl_dz",  # (n_states(model),) the controller states' derivatives (dvpp.core.controllers)
     ],
 )
 
@@ -232,4 +234,5 @@ def make_scratch(model):
         lag_qs=np.zeros((max(model.lag_par.shape[0], 1), 2)),
         rad_in=np.zeros((max(model.rad_hull.shape[0], 1), 6)),
         rad_load=np.zeros(6),
+        ctrl_dz=np.zeros(n_x),
     )

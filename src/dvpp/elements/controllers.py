@@ -1,11 +1,26 @@
-"""The scenario's control laws -> the packed table of dvpp.core.controllers (model.ctrl_law).
+"""The scenario's control laws and the boat's actuators -> the packed tables of
+dvpp.core.controllers (model.ctrl_law, model.ctrl_tab).
 
-Each law of ``scenario.control`` (dvpp.config.control_schema) becomes one row (layout.CL_*):
-its control channel, the state it measures and the sign (the tack's for heel and roll rate:
-heel is phi to leeward), the gains in SI, its integral state's index in the state vector
-(after the body states and the element states), and the range of the control it drives: the
-range its parameterisation allows (flat and extension [0, 1], reef (0, 1], angles within
-+/- 90 deg). Actuator limits (rate, lag, stroke) are not modelled here.
+Each law of ``scenario.control`` (dvpp.config.control_schema) becomes rows (layout.CL_*):
+
+* a proportional, PI or PID law one row: its control channel, the state it measures and the
+  sign (the tack's for heel and roll rate: heel is phi to leeward), the gains in SI, the
+  indices of its states in the state vector (after the body states and the element states:
+  the integral, the derivative filter, the sensor delay, in that order), its sensor noise
+  (a row of seeded standard-normal samples in ``ctrl_tab``, numpy's PCG64 generator seeded by
+  ``noise_seed``, one sample per ``noise_interval``, default the time step) and the range
+  of the control it drives: the range its parameterisation allows (flat and extension
+  [0, 1], reef (0, 1], angles within +/- 90 deg), narrowed to its actuator's;
+* an LQR law one proportional row per (channel, coordinate), the gain from its schedule
+  (two rows of ``ctrl_tab``, surge speeds and gains) when it has more than one point;
+
+then every actuator of the boat (``boat.actuators``) one LAW_ACTUATOR row per channel, with
+its actual-value state, packed after every law's states.
+
+The PID's defaults (Astrom & Hagglund, *Advanced PID Control*, 2006, §3.3 and §3.5): the
+derivative filter T_f = T_d / 10 (T_d = K_d / K_p; the filter constant N = 10 of their
+range 8-20), the tracking time T_t = sqrt(T_i T_d) (T_i = K_p / K_i), or T_i without a
+derivative.
 
 A law without a ``reference`` holds the sensed value of the state the run starts from: the
 reference is then filled in by :func:`with_references` once that state is known.
@@ -16,6 +31,7 @@ import math
 import numpy as np
 
 from dvpp.core import layout as L
+from dvpp.core.controllers import sensed
 
 #: sensor (dvpp.config.control_schema.SENSORS) -> (index of the state it reads, whether the
 #: tack signs it: heel and roll rate are phi and p to leeward)
@@ -23,33 +39,124 @@ SENSOR_STATE = {"heave": (L.Z0, False), "heel": (L.PHI, True), "trim": (L.THETA,
                 "heading": (L.PSI, False), "surge_velocity": (L.U, False),
                 "heave_velocity": (L.W, False), "roll_rate": (L.P, True),
                 "pitch_rate": (L.Q, False), "yaw_rate": (L.R, False)}
+#: LQR coordinate (dvpp.stability.linearize's reduced coordinates) -> sensor code
+LQR_SENSOR = {"heave": L.Z0, "heel": L.PHI, "trim": L.THETA, "heading": L.PSI,
+              "surge_velocity": L.SENSOR_REDUCED, "sway_velocity": L.SENSOR_REDUCED + 1,
+              "heave_velocity": L.SENSOR_REDUCED + 2, "roll_rate": L.SENSOR_REDUCED + 3,
+              "pitch_rate": L.SENSOR_REDUCED + 4, "yaw_rate": L.SENSOR_REDUCED + 5}
 #: [lo, hi] of each control's value
 CONTROL_RANGE = {"rake": (-0.5 * math.pi, 0.5 * math.pi),
                  "rudder_angle": (-0.5 * math.pi, 0.5 * math.pi),
                  "extension": (0.0, 1.0), "flat": (0.0, 1.0), "reef": (1e-3, 1.0)}
+#: the derivative filter's default T_d / N (module doc)
+DERIVATIVE_FILTER_N = 10.0
 
 
-def pack_control_laws(laws, control_names, tack_sign, first_state):
-    """(n_law, N_CL) rows of the laws ``laws`` (ControlLawConfig); ``control_names`` the
-    channels ('element.control'), ``first_state`` the index of the first controller state in
-    the state vector. A missing reference is NaN (see :func:`with_references`)."""
-    rows = np.zeros((len(laws), L.N_CL))
+def channel_ranges(control_names, actuators):
+    """{channel: (lo, hi)}: each channel's range, its actuator's where it has one."""
+    out = {c: CONTROL_RANGE[c.partition(".")[2]] for c in control_names}
+    for act in actuators:
+        for c in act.controls:
+            if c in out and act.range is not None:
+                lo, hi = out[c]
+                out[c] = (max(lo, act.range[0]), min(hi, act.range[1]))
+    return out
+
+
+def _pid_times(law):
+    """(T_f, T_t) [s] of a PID law (0, 0 for the others): defaults in the module doc."""
+    if law.law != "pid":
+        return 0.0, 0.0
+    kp, ki, kd = law.gain, law.integral_gain or 0.0, law.derivative_gain or 0.0
+    td = kd / kp if kp else 0.0
+    tf = law.derivative_filter or abs(td) / DERIVATIVE_FILTER_N
+    if law.anti_windup == "none" or ki == 0.0:
+        return tf, 0.0
+    ti = abs(kp / ki)
+    tt = law.tracking_time or (math.sqrt(ti * abs(td)) if td else ti)
+    return tf, tt
+
+
+def pack_control_laws(laws, control_names, tack_sign, first_state, actuators=(),
+                      duration=0.0, dt=0.01):
+    """(ctrl_law (n_row, N_CL), ctrl_tab (n_tab, n_pts)) of the laws ``laws`` and the
+    actuators ``actuators`` (module doc); ``control_names`` the channels
+    ('element.control'), ``first_state`` the index of the first controller state in the state
+    vector, ``duration`` and ``dt`` [s] the run's (the length of the noise tables). A missing
+    reference is NaN (see :func:`with_references`)."""
+    ranges = channel_ranges(control_names, actuators)
+    rows, tab = [], []
     k = first_state
-    for j, law in enumerate(laws):
+
+    def new_row(kind, channel):
+        row = np.zeros(L.N_CL)
+        row[L.CL_KIND] = kind
+        row[L.CL_CHANNEL] = control_names.index(channel)
+        for col in (L.CL_STATE, L.CL_FSTATE, L.CL_DSTATE, L.CL_NROW, L.CL_SROW):
+            row[col] = -1
+        row[L.CL_LO], row[L.CL_HI] = ranges[channel]
+        rows.append(row)
+        return row
+
+    for law in laws:
+        if law.law == "lqr":
+            points = law.points()
+            for channel in law.channels:
+                for coord in law.coordinates:
+                    row = new_row(L.LAW_PROPORTIONAL, channel)
+                    row[L.CL_SENSOR] = LQR_SENSOR[coord]
+                    row[L.CL_SIGN] = 1.0
+                    row[L.CL_REF] = law.reference.get(coord, np.nan)
+                    gains = [p[1][channel].get(coord, 0.0) for p in points]
+                    row[L.CL_KP] = gains[0]
+                    if len(points) > 1:
+                        row[L.CL_SROW] = len(tab)
+                        row[L.CL_SN] = len(points)
+                        tab += [np.array([p[0] for p in points]), np.array(gains)]
+            continue
         state, signed = SENSOR_STATE[law.sensor]
-        rows[j, L.CL_KIND] = L.LAW_PI if law.law == "pi" else L.LAW_PROPORTIONAL
-        rows[j, L.CL_CHANNEL] = control_names.index(law.control)
-        rows[j, L.CL_SENSOR] = state
-        rows[j, L.CL_SIGN] = tack_sign if signed else 1.0
-        rows[j, L.CL_REF] = np.nan if law.reference is None else law.reference
-        rows[j, L.CL_KP] = law.gain
-        rows[j, L.CL_KI] = law.integral_gain or 0.0
-        rows[j, L.CL_STATE] = -1
-        if law.law == "pi":
-            rows[j, L.CL_STATE] = k
+        kind = {"proportional": L.LAW_PROPORTIONAL, "pi": L.LAW_PI, "pid": L.LAW_PID}[law.law]
+        row = new_row(kind, law.control)
+        row[L.CL_SENSOR] = state
+        row[L.CL_SIGN] = tack_sign if signed else 1.0
+        row[L.CL_REF] = np.nan if law.reference is None else law.reference
+        row[L.CL_KP] = law.gain
+        row[L.CL_KI] = law.integral_gain or 0.0
+        row[L.CL_KD] = law.derivative_gain or 0.0
+        row[L.CL_TF], row[L.CL_TT] = _pid_times(law)
+        if law.law in ("pi", "pid"):
+            row[L.CL_STATE] = k
             k += 1
-        rows[j, L.CL_LO], rows[j, L.CL_HI] = CONTROL_RANGE[law.control_name]
-    return rows
+        if law.law == "pid" and row[L.CL_KD] != 0.0:
+            row[L.CL_FSTATE] = k
+            k += 1
+        if law.sensor_delay:
+            row[L.CL_DELAY] = law.sensor_delay
+            row[L.CL_DSTATE] = k
+            k += 1
+        if law.sensor_noise:
+            interval = law.noise_interval or dt
+            n = int(math.ceil(duration / interval)) + 1
+            row[L.CL_NOISE] = law.sensor_noise
+            row[L.CL_NROW] = len(tab)
+            row[L.CL_NDT] = interval
+            tab.append(np.random.default_rng(law.noise_seed).standard_normal(n))
+    for act in actuators:
+        for channel in act.controls:
+            if channel not in control_names:
+                continue
+            row = new_row(L.LAW_ACTUATOR, channel)
+            row[L.CL_STATE] = k
+            k += 1
+            row[L.CL_RATE] = act.rate
+            row[L.CL_LAG] = act.lag
+    n_pts = max((len(t) for t in tab), default=1)
+    ctrl_tab = np.zeros((max(len(tab), 1), n_pts))
+    for i, t in enumerate(tab):
+        ctrl_tab[i, :len(t)] = t
+        ctrl_tab[i, len(t):] = t[-1]
+    ctrl_law = np.array(rows).reshape(-1, L.N_CL)
+    return ctrl_law, ctrl_tab
 
 
 def with_references(ctrl_law, x):
@@ -57,11 +164,27 @@ def with_references(ctrl_law, x):
     state ``x``."""
     out = ctrl_law.copy()
     for row in out:
-        if np.isnan(row[L.CL_REF]):
-            row[L.CL_REF] = row[L.CL_SIGN] * x[int(row[L.CL_SENSOR])]
+        if row[L.CL_KIND] != L.LAW_ACTUATOR and np.isnan(row[L.CL_REF]):
+            row[L.CL_REF] = row[L.CL_SIGN] * sensed(int(row[L.CL_SENSOR]), np.asarray(
+                x, dtype=float))
     return out
 
 
-def law_state_names(laws):
-    """Names of the controllers' internal states ('law.integral'), in state-vector order."""
-    return [f"{law.name}.integral" for law in laws if law.law == "pi"]
+def law_state_names(laws, actuators=(), control_names=None):
+    """Names of the controller's states, in state-vector order: 'law.integral',
+    'law.derivative_filter', 'law.sensor_delay' of each law, then '<channel>.actual' of each
+    actuated channel (those of ``control_names`` when given)."""
+    out = []
+    for law in laws:
+        if law.law == "lqr":
+            continue
+        if law.law in ("pi", "pid"):
+            out.append(f"{law.name}.integral")
+        if law.law == "pid" and law.derivative_gain:
+            out.append(f"{law.name}.derivative_filter")
+        if law.sensor_delay:
+            out.append(f"{law.name}.sensor_delay")
+    for act in actuators:
+        out += [f"{c}.actual" for c in act.controls
+                if control_names is None or c in control_names]
+    return out

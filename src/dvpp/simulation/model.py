@@ -452,7 +452,9 @@ def _pack_internal_states(b, hull_rows, app_strip0, wave_par):
         "lag_par": lag_par, "rad_hull": radiation.rad_hull, "rad_pair": radiation.rad_pair,
         "rad_a": radiation.rad_a, "rad_b": radiation.rad_b, "rad_c": radiation.rad_c,
         "rad_mass": radiation.rad_mass, "rad_damp": radiation.rad_damp,
-        "ctrl_law": pack_control_laws(sc.control, b.control_names, b.tack, first),
+        **dict(zip(("ctrl_law", "ctrl_tab"), pack_control_laws(
+            sc.control, b.control_names, b.tack, first, boat.actuators,
+            sc.simulation.duration, sc.simulation.dt))),
     }
 
 
@@ -484,7 +486,8 @@ def build_model(boat, scenario):
         lag_names=lag_state_names(boat.appendages) if lag_on else [],
         radiation_state_names=radiation.state_names,
         radiation_hulls=[boat.hulls[h].name for h in radiation.hull_rows],
-        controller_state_names=law_state_names(scenario.control),
+        controller_state_names=law_state_names(scenario.control, boat.actuators,
+                                               b.control_names),
     )
 
 

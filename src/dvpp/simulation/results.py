@@ -110,9 +110,11 @@ def make_dataset(built, t, x, tau, elem, diag, ctrl, oob):
     if law_states and x.shape[1] >= L.N_STATE + len(law_states):
         data["controller_state_value"] = (
             ("time", "controller_state"), x[:, x.shape[1] - len(law_states):],
-            {"units": "SI of the sensed quantity times s", "frame": "none",
-             "long_name": "internal state of each PI control law: the time integral of its "
-                          "error (dvpp.core.controllers)"})
+            {"units": "SI: see the state's name", "frame": "none",
+             "long_name": "internal states of the controller (dvpp.core.controllers): a PI or "
+                          "PID law's '.integral' of its error [sensed unit s], a PID's "
+                          "'.derivative_filter' and a '.sensor_delay' [sensed unit], an "
+                          "actuator's '<channel>.actual' value [rad or 1]"})
     data["control_value"] = (("time", "control"), ctrl,
                              {"units": "see control_units", "frame": "none",
                               "long_name": "control values (rake, rudder angle [rad]; "
