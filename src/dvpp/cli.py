@@ -193,26 +193,24 @@ def equilibrium(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION,
         console.print(f"states found: {others}")
 
 
-@app.command()
-def modes(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION, tack: str = TACK_OPTION,
-          adjust: str = ADJUST_OPTION, target: Optional[str] = TARGET_OPTION,
-          branch: str = BRANCH_OPTION, initial_guess: Optional[str] = GUESS_OPTION,
-          sail_set: Optional[str] = SAIL_SET_OPTION, allow_windward: bool = WINDWARD_OPTION,
-          as_json: bool = JSON_OPTION):
-    """Eigenvalues and modes of the linearised motion of BOAT about its chosen equilibrium."""
-    _, eq = _solve_cli(boat, tws, twa, tack, adjust, target, branch, initial_guess, sail_set,
-                       allow_windward)
-    rows = [{"name": m["name"], "dominant_dofs": m["dominant_dofs"],
+MODES_TWS_OPTION = typer.Option(None, help="true wind speed, e.g. 20kn (required without "
+                                "--scenario; with it, replaces the scenario's)")
+MODES_TWA_OPTION = typer.Option(None, help="true wind angle, e.g. 120deg (as --tws)")
+SCENARIO_OPTION = typer.Option(None, "--scenario", help="scenario file: its trim, DOF locks "
+                               "and control laws (closed-loop eigenvalues beside the open "
+                               "loop's)")
+
+
+def _mode_rows(modes):
+    return [{"name": m["name"], "dominant_dofs": m["dominant_dofs"],
              "eigenvalue_1_s": [m["real_1_s"], m["imag_1_s"]],
              "damping_ratio": m["damping_ratio"], "period_s": m["period_s"],
              "time_constant_s": m["time_constant_s"], "stable": m["stable"],
-             "shape": m["shape"]} for m in eq.modes]
-    if as_json:
-        print(json.dumps({"equilibrium": _equilibrium_json(eq), "stable": eq.stable,
-                          "modes": rows}, indent=2))
-        return
-    table = Table(title=f"modes of {boat.name} ({eq.branch}, "
-                        f"{eq.quantities['boat_speed'] / KN:.1f} kn)")
+             "shape": m["shape"]} for m in modes]
+
+
+def _modes_table(rows, title):
+    table = Table(title=title)
     for col in ("mode", "real [1/s]", "imag [1/s]", "damping ratio", "period [s]",
                 "time constant [s]"):
         table.add_column(col, justify="right")
@@ -223,8 +221,123 @@ def modes(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION, tack: str = 
     for r in rows:
         table.add_row(r["name"], fmt(r["eigenvalue_1_s"][0]), fmt(r["eigenvalue_1_s"][1]),
                       fmt(r["damping_ratio"]), fmt(r["period_s"]), fmt(r["time_constant_s"]))
-    console.print(table)
+    return table
+
+
+def _scenario_solve_cli(boat, scenario, tws, twa):
+    with _starting(f"loading dvpp for {boat} ..."):
+        from dvpp.config import ConfigError
+        from dvpp.equilibrium import EquilibriumNotFound
+        from dvpp.run import scenario_equilibrium_case
+
+    try:
+        with _starting(f"solving the equilibrium of {scenario} ..."):
+            return scenario_equilibrium_case(boat, scenario, tws, twa)
+    except ConfigError as exc:
+        _config_fail(exc)
+    except EquilibriumNotFound as exc:
+        _equilibrium_fail(exc)
+
+
+@app.command()
+def modes(boat: Path, tws: Optional[str] = MODES_TWS_OPTION,
+          twa: Optional[str] = MODES_TWA_OPTION, tack: str = TACK_OPTION,
+          adjust: str = ADJUST_OPTION, target: Optional[str] = TARGET_OPTION,
+          branch: str = BRANCH_OPTION, initial_guess: Optional[str] = GUESS_OPTION,
+          sail_set: Optional[str] = SAIL_SET_OPTION, allow_windward: bool = WINDWARD_OPTION,
+          scenario: Optional[Path] = SCENARIO_OPTION, as_json: bool = JSON_OPTION):
+    """Eigenvalues and modes of the linearised motion of BOAT about its chosen equilibrium;
+    with --scenario, of the scenario's trim, and of its closed loop (control laws, actuators)."""
+    if scenario is None:
+        if tws is None or twa is None:
+            print("<command line>: --tws and --twa: required without --scenario",
+                  file=sys.stderr)
+            raise typer.Exit(2)
+        built, eq = _solve_cli(boat, tws, twa, tack, adjust, target, branch, initial_guess,
+                               sail_set, allow_windward)
+    else:
+        built, eq = _scenario_solve_cli(boat, scenario, tws, twa)
+    rows = _mode_rows(eq.modes)
+    out = {"equilibrium": _equilibrium_json(eq), "stable": eq.stable, "modes": rows}
+    if scenario is not None:
+        from dvpp.run import closed_loop_modes
+        from dvpp.stability.modes import is_stable
+
+        lin, cl_modes = closed_loop_modes(built, eq)
+        lam = lin.eigenvalues
+        out.update(open_loop_eigenvalues=_eigen_pairs(eq),
+                   closed_loop_eigenvalues=[[float(v.real), float(v.imag)] for v in lam],
+                   closed_loop_stable=is_stable(lam), closed_loop_states=lin.state_names,
+                   closed_loop_modes=_mode_rows(cl_modes))
+    if as_json:
+        print(json.dumps(out, indent=2))
+        return
+    title = f"{eq.branch}, {eq.quantities['boat_speed'] / KN:.1f} kn"
+    console.print(_modes_table(rows, f"modes of {boat.name} ({title}), fixed controls"))
     console.print(f"stable with fixed controls: {'yes' if eq.stable else 'no'}")
+    if scenario is not None:
+        console.print(_modes_table(out["closed_loop_modes"],
+                                   f"closed-loop modes ({scenario.name}: "
+                                   f"{len(built.scenario.control)} control law(s), "
+                                   f"{len(built.controller_state_names)} controller "
+                                   f"state(s))"))
+        console.print(f"stable in closed loop: {'yes' if out['closed_loop_stable'] else 'no'}")
+
+
+@app.command()
+def tune(boat: Path,
+         tws: Optional[str] = typer.Option(None, help="true wind speed(s), e.g. 20kn or "
+                                           "18kn,20kn,22kn (one design per speed: a gain "
+                                           "schedule on the surge speed)"),
+         twa: Optional[str] = MODES_TWA_OPTION, tack: str = TACK_OPTION,
+         adjust: str = ADJUST_OPTION, target: Optional[str] = TARGET_OPTION,
+         branch: str = BRANCH_OPTION, scenario: Optional[Path] = typer.Option(
+             None, "--scenario", help="scenario file whose trim (DOF locks, equilibrium "
+             "settings, wind unless given) the law is designed at"),
+         channels: Optional[str] = typer.Option(None, help="control channels, e.g. "
+                                                "foil_starboard.rake,rudder_central.rake "
+                                                "(default: every rake acting on the motion)"),
+         name: str = typer.Option("ride_height", help="name of the law"),
+         out: Optional[Path] = typer.Option(None, help="write the scenario snippet (YAML) "
+                                            "to this file"),
+         as_json: bool = JSON_OPTION):
+    """Design the LQR ride-height law of BOAT at a trim; print its gains as a scenario snippet."""
+    if scenario is None and (tws is None or twa is None):
+        print("<command line>: --tws and --twa: required without --scenario", file=sys.stderr)
+        raise typer.Exit(2)
+    with _starting(f"loading dvpp for {boat} ..."):
+        import yaml
+
+        from dvpp.config import ConfigError
+        from dvpp.equilibrium import EquilibriumNotFound
+        from dvpp.run import tune_case
+    speeds = [v.strip() for v in tws.split(",")] if tws else None
+    try:
+        with _starting(f"designing the ride-height law of {boat} ..."):
+            designs, eqs, snippet = tune_case(
+                boat, speeds, twa, scenario_path=scenario, tack=tack, adjust=adjust,
+                target=target, branch=branch, name=name,
+                channels=[c.strip() for c in channels.split(",")] if channels else None)
+    except ConfigError as exc:
+        _config_fail(exc)
+    except EquilibriumNotFound as exc:
+        _equilibrium_fail(exc)
+    text = yaml.safe_dump(snippet, sort_keys=False)
+    if out is not None:
+        out.write_text(text)
+    if as_json:
+        print(json.dumps({
+            "snippet": snippet,
+            "designs": [{"boat_speed_kn": e.quantities["boat_speed"] / KN,
+                         "surge_speed_m_s": d.surge_speed, "channels": d.channels,
+                         "coordinates": d.coordinates, "gain_si": d.gain.tolist(),
+                         "open_loop_eigenvalues": [[float(v.real), float(v.imag)]
+                                                   for v in d.open_loop_eigenvalues],
+                         "design_eigenvalues": [[float(v.real), float(v.imag)]
+                                                for v in d.design_eigenvalues]}
+                        for d, e in zip(designs, eqs)]}, indent=2))
+        return
+    print(text, end="")
 
 
 def _simulate_report(result, s, paths):

@@ -10,6 +10,7 @@ import math
 import shutil
 from pathlib import Path
 
+import numpy as np
 from pydantic import ValidationError
 
 from dvpp.config import ConfigError, check_scenario_against_boat, default_scenario, load_boat
@@ -237,6 +238,67 @@ def indices_case(boat_path, tws, twa, tack="port", adjust="none", target=None, b
                              heel_step=HEEL_STEP if heel_step is None else heel_step,
                              pitch_step=PITCH_STEP if pitch_step is None else pitch_step)
     return built, eq, indices
+
+
+# --- flight control (issue 20): dvpp modes --scenario, dvpp tune ------------------------------
+
+def scenario_equilibrium_case(boat_path, scenario_path, tws=None, twa=None):
+    """(BuiltModel, Equilibrium) of a scenario file as its run starts: its equilibrium (in calm
+    water), optionally at another true wind ``tws`` / ``twa`` (unit strings) on its tack."""
+    from dvpp.config import units as u
+    from dvpp.simulation.model import calm_copy, with_true_wind
+
+    boat, scenario = load_case(boat_path, scenario_path)
+    built = build_model(boat, scenario)
+    if tws is not None or twa is not None:
+        wind = scenario.wind
+        try:
+            tws_si = wind.tws if tws is None else u.parse_quantity(tws, u.SPEED)
+            twa_si = wind.twa if twa is None else u.parse_quantity(twa, u.ANGLE)
+        except u.UnitError as err:
+            raise ConfigError([f"<command line>: --tws/--twa: {err}"]) from None
+        if twa_si is None:
+            raise ConfigError(["<command line>: --tws: the scenario gives twd, not twa: give "
+                               "--twa too"])
+        built = with_true_wind(built, tws_si, twa_si)
+    return built, solve_case_equilibrium(calm_copy(built))
+
+
+def closed_loop_modes(built, eq):
+    """(Linearisation, mode table) of the closed loop of ``built``'s scenario laws and boat
+    actuators about ``eq`` (dvpp.stability.closed_loop)."""
+    from dvpp.stability.closed_loop import linearize_closed_loop
+    from dvpp.stability.modes import mode_table
+
+    lin = linearize_closed_loop(built, eq.state, eq.controls)
+    mp = built.mass
+    l_ref = math.sqrt(max(float(np.trace(mp.inertia)) / (3.0 * mp.mass), 1e-6))
+    return lin, mode_table(lin, l_ref)
+
+
+def tune_case(boat_path, tws_list, twa, scenario_path=None, tack="port", adjust="none",
+              target=None, branch="fastest", channels=None, name="ride_height"):
+    """LQR ride-height designs (dvpp.stability.lqr) at the equilibrium of each true wind speed
+    of ``tws_list`` (unit strings), and the scenario snippet of the law: a gain schedule on
+    the surge speed when there are several. With ``scenario_path`` the trims are the
+    scenario's (its DOF locks, equilibrium settings, wind unless given); else those of
+    :func:`equilibrium_case` with every DOF free. Returns (designs, equilibria, snippet)."""
+    from dvpp.stability.lqr import design_ride_height, scenario_snippet
+
+    designs, eqs = [], []
+    for tws in tws_list or [None]:
+        if scenario_path is not None:
+            built, eq = scenario_equilibrium_case(boat_path, scenario_path, tws, twa)
+        else:
+            built, eq = equilibrium_case(boat_path, tws, twa, tack, adjust, target,
+                                         branch=branch)
+        try:
+            designs.append(design_ride_height(built, eq.state, eq.controls, channels=channels))
+            channels = designs[0].channels  # one set of channels along a schedule
+        except ValueError as err:
+            raise ConfigError([f"<command line>: --channels: {err}"]) from None
+        eqs.append(eq)
+    return designs, eqs, scenario_snippet(designs, name)
 
 
 # --- studies (issue 7): dvpp study STUDY.yaml --out DIR -----------------------------------------

@@ -95,10 +95,11 @@ def _union_members(tp: Any) -> list[Any]:
 def _tag_member(tp: Any, key: Any) -> Any:
     """If ``tp`` is a discriminated union and ``key`` one of its tags, the member."""
     for m in _union_members(tp):
-        if _is_model(m) and "type" in m.model_fields:
-            ann = _unwrap(m.model_fields["type"].annotation)
-            if get_origin(ann) is Literal and key in get_args(ann):
-                return m
+        for tag in ("type", "law"):  # the discriminators: perturbations, control laws
+            if _is_model(m) and tag in m.model_fields:
+                ann = _unwrap(m.model_fields[tag].annotation)
+                if get_origin(ann) is Literal and key in get_args(ann):
+                    return m
     return None
 
 

@@ -153,6 +153,17 @@ def initial_state(built, equilibrium):
     return x, built.control_base.copy()
 
 
+def run_model(built, x0, base):
+    """The model of a run of ``built`` from the state ``x0`` (12) with the control baseline
+    ``base``: this run's schedule, around the trimmed controls, in a copy of the model tuple,
+    and the control laws' references left to the start state (dvpp.elements.controllers)."""
+    sc = built.scenario
+    ctrl_t, ctrl_v, ctrl_n = control_schedule(base, built.control_names, sc.perturbations,
+                                              sc.simulation.duration)
+    return built.model._replace(ctrl_t=ctrl_t, ctrl_v=ctrl_v, ctrl_n=ctrl_n,
+                                ctrl_law=with_references(built.model.ctrl_law, x0))
+
+
 def simulate(built, equilibrium=None, progress=None, should_stop=None, started=None):
     """Run the scenario of ``built`` (a BuiltModel); ``progress(fraction)`` is called per chunk.
 
@@ -175,12 +186,7 @@ def simulate(built, equilibrium=None, progress=None, should_stop=None, started=N
         equilibrium = solve(calm_copy(built), branch=sc.equilibrium.branch,
                             allow_windward=sc.equilibrium.allow_windward)
     x0, base = initial_state(built, equilibrium)
-    ctrl_t, ctrl_v, ctrl_n = control_schedule(base, built.control_names, sc.perturbations,
-                                              sim.duration)
-    # this run's schedule, around the trimmed controls, in a copy of the model tuple
-    # and the control laws' references left to the start state (dvpp.elements.controllers)
-    model = model._replace(ctrl_t=ctrl_t, ctrl_v=ctrl_v, ctrl_n=ctrl_n,
-                           ctrl_law=with_references(model.ctrl_law, x0))
+    model = run_model(built, x0, base)
     x0 = with_internal_states(model, x0)  # the lag states at the start's alpha_qs
     dt = sim.dt
     n_steps = int(round(sim.duration / dt))

@@ -68,8 +68,8 @@ def _mode(lam, v, names, l_ref):
     if not any(w > 0 for w in weight.values()):
         # a mode with no velocity part (lambda = 0): use the positions instead
         for name, comp in zip(names, v):
-            if name in VELOCITY_COORDINATES:
-                continue
+            if name in VELOCITY_COORDINATES or name not in DOF_OF_COORDINATE:
+                continue  # a velocity, or a controller's state (dvpp.stability.closed_loop)
             scale = 1.0 if name == "heave" else l_ref
             weight[DOF_OF_COORDINATE[name]] = abs(comp) * scale
     top = max(weight.values()) if weight else 1.0
