@@ -71,8 +71,8 @@ def test_every_model_declares_schema_packer_kernel_docs_and_tests(model):
 
 @pytest.mark.parametrize("law", R.CONTROLLERS, ids=lambda c: c.name)
 def test_every_control_law_declares_schema_packer_kernel_docs_and_tests(law):
-    assert law.name in control_schema.ControlLawConfig.model_fields["law"].annotation.__args__
     cls = getattr(control_schema, law.schema[0])
+    assert law.name in cls.model_fields["law"].annotation.__args__
     for f in law.schema[1]:
         assert f in cls.model_fields
     assert callable(R.resolve(law.packer))

@@ -78,12 +78,17 @@ def controls(t, x, model, u, dz):
 def sensed(code, x):
     """The value of sensor ``code`` (layout.CL_SENSOR) at the state ``x``: x[code] [SI] for
     code < SENSOR_REDUCED, else the reduced velocity SENSOR_REDUCED + k (layout)."""
+    phi, theta = x[PHI], x[THETA]
+    return sensed_at(code, x, math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta))
+
+
+@hot_kernel
+def sensed_at(code, x, cf, sf, ct, st):
+    """:func:`sensed` with the cosines and sines of heel and trim given (computed once per
+    evaluation of the controller, not once per law)."""
     if code < SENSOR_REDUCED:
         return x[code]
     k = code - SENSOR_REDUCED
-    phi, theta = x[PHI], x[THETA]
-    cf, sf = math.cos(phi), math.sin(phi)
-    ct, st = math.cos(theta), math.sin(theta)
     if k < 3:
         u, v, w = x[U], x[U + 1], x[U + 2]
         v1 = cf * v - sf * w  # Rx(phi) v_b
@@ -102,10 +107,10 @@ def sensed(code, x):
 
 
 @hot_kernel
-def measured(t, x, law, tab, j):
+def measured(t, x, law, tab, j, cf, sf, ct, st):
     """What law ``j``'s sensor reads at (t, x): sign times the sensed value, plus its noise
-    (t >= 0), through its delay (module doc)."""
-    y = law[j, CL_SIGN] * sensed(int(law[j, CL_SENSOR]), x)
+    (t >= 0), through its delay (module doc); and the undelayed reading."""
+    y = law[j, CL_SIGN] * sensed_at(int(law[j, CL_SENSOR]), x, cf, sf, ct, st)
     row = int(law[j, CL_NROW])
     if row >= 0 and t >= 0.0:
         n = tab.shape[1]
@@ -125,6 +130,10 @@ def control_vector(t, x, ctrl_t, ctrl_v, ctrl_n, law, tab, actuate, u, dz):
     n_x = x.shape[0]
     for c in range(ctrl_t.shape[0]):
         u[c] = interp_row(ctrl_t, ctrl_v, c, int(ctrl_n[c]), t)
+    if law.shape[0] == 0:
+        return
+    cf, sf = math.cos(x[PHI]), math.sin(x[PHI])
+    ct, st = math.cos(x[THETA]), math.sin(x[THETA])
     for j in range(law.shape[0]):
         kind = int(law[j, CL_KIND])
         c = int(law[j, CL_CHANNEL])
@@ -141,7 +150,7 @@ def control_vector(t, x, ctrl_t, ctrl_v, ctrl_n, law, tab, actuate, u, dz):
             dz[k] = min(max(rate, -r_max), r_max)
             u[c] = min(max(x[k], lo), hi)
             continue
-        y_m, y_in = measured(t, x, law, tab, j)
+        y_m, y_in = measured(t, x, law, tab, j, cf, sf, ct, st)
         error = y_m - law[j, CL_REF]
         kp = law[j, CL_KP]
         srow = int(law[j, CL_SROW])

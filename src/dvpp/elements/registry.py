@@ -239,6 +239,20 @@ CONTROLLERS = (
         "dvpp.core.controllers:controller_derivative",
         "docs/models.md#9b. Controls and control laws",
         ("tests/validation/test_controller_hook_closed_form.py",)),
+    ControllerModel(
+        "pid", "PI plus a filtered derivative of the measurement, anti-windup by "
+        "back-calculation", ("ControlLawConfig", ("control", "sensor", "gain", "integral_gain",
+                                                  "derivative_gain", "derivative_filter",
+                                                  "anti_windup", "tracking_time")),
+        "dvpp.elements.controllers:pack_control_laws", "dvpp.core.controllers:control_vector",
+        "docs/control.md#PID",
+        ("tests/validation/test_pid_closed_form.py",)),
+    ControllerModel(
+        "lqr", "full-state feedback on the reduced coordinates, gains scheduled on the surge "
+        "speed (designed by dvpp tune)", ("LqrLawConfig", ("gains", "schedule", "reference")),
+        "dvpp.elements.controllers:pack_control_laws", "dvpp.core.controllers:control_vector",
+        "docs/control.md#LQR ride height",
+        ("tests/validation/test_lqr_ride_height.py",)),
 )
 
 

@@ -103,9 +103,15 @@ def design_ride_height(built, state, controls, channels=None, max_excursion=None
 
 
 def gain_text(value, channel, coordinate):
-    """A gain [SI] as a unit string of the scenario file ('0.25 rad/m')."""
-    c_unit = "rad" if channel.partition(".")[2] in ("rake", "rudder_angle") else "1"
-    return f"{value:.10g} {c_unit}{_SI[coordinate]}"
+    """A gain [SI] as a unit string of the scenario file ('0.25 rad/m'; '0.1 m^-1' for a
+    fraction's control)."""
+    unit = _SI[coordinate]
+    if channel.partition(".")[2] in ("rake", "rudder_angle"):
+        return f"{value:.10g} rad{unit}"
+    per = unit.strip().replace("/", "").replace("s", "s ").split()
+    if unit.startswith("/"):
+        return f"{value:.10g} {unit[1:]}^-1"
+    return f"{value:.10g} s {per[-1]}^-1"
 
 
 def scenario_snippet(designs, name="ride_height"):
