@@ -159,3 +159,54 @@ def test_closed_loop_eigenvalues_give_the_decay_of_a_heave_dirac():
         tw, a = tw[peaks], a[peaks]
     rate = np.polyfit(tw, np.log(a), 1)[0]
     assert rate == pytest.approx(sigma, rel=0.10), (rate, sigma, lam)
+
+
+def test_an_idle_actuator_leaves_the_run_bit_for_bit():
+    """An actuator starts at its command: without a scheduled change or a law its state's
+    derivative is exactly 0, so the run is the run without it (issue 20: runs stay
+    bit-identical when no controller acts)."""
+    boat = _boat()
+    speed = _trim_speed(boat)
+    data = {"name": "idle", "wind": {"tws": "0 kn", "twa": "90 deg"},
+            "dofs": {"locked": ["surge", "sway", "roll", "pitch", "yaw"]},
+            "simulation": {"duration": "1 s", "dt": "0.002 s", "record_every": "0.01 s",
+                           "start": "state",
+                           "initial_state": {"boat_speed": f"{speed} m/s",
+                                             "ride_height": "0.5 m"}},
+            "perturbations": [{"type": "dirac", "at": "0.2 s", "dof": "heave",
+                               "amount": "0.01 m"}]}
+    scenario = scenario_from_dict(data)
+    with_act = simulate(build_model(boat, scenario)).dataset
+    without = simulate(build_model(load_boat(TOY), scenario)).dataset
+    for name in ("z0", "w", "theta"):
+        np.testing.assert_array_equal(with_act[name].values, without[name].values)
+    np.testing.assert_array_equal(with_act["control_value"].values,
+                                  without["control_value"].values)
+
+
+def test_seeded_sensor_noise_is_reproducible_and_held_between_samples():
+    def run(seed):
+        boat = _boat(rate="20 deg/s", lag="0.05 s")
+        data = {"name": "noisy", "wind": {"tws": "0 kn", "twa": "90 deg"},
+                "dofs": {"locked": ["surge", "sway", "heave", "roll", "pitch"]},
+                "simulation": {"duration": "1 s", "dt": "0.01 s", "record_every": "0.01 s",
+                               "start": "state",
+                               "initial_state": {"boat_speed": f"{_trim_speed(boat)} m/s",
+                                                 "ride_height": "0.5 m"}},
+                "control": [{"name": "hold", "law": "proportional", "control": "rear.rake",
+                             "sensor": "heading", "gain": "1 rad/rad",
+                             "sensor_noise": "0.01 rad", "noise_seed": seed,
+                             "noise_interval": "0.1 s"}]}
+        scenario = scenario_from_dict(data)
+        assert check_scenario_against_boat(boat, scenario) == []
+        built = build_model(boat, scenario)
+        return simulate(built).dataset["control_value"].sel(control="rear.rake").values
+
+    a, b, c = run(3), run(3), run(4)
+    np.testing.assert_array_equal(a, b)
+    assert np.max(np.abs(a - c)) > 1e-3
+    # the heading does not move (no yaw moment on the centre line): the control is -K_p
+    # times the noise, each sample held for 0.1 s (10 records)
+    samples = np.random.default_rng(3).standard_normal(11)
+    np.testing.assert_allclose(a[1:10], -0.01 * samples[0], rtol=1e-12)
+    np.testing.assert_allclose(a[11:20], -0.01 * samples[1], rtol=1e-12)
