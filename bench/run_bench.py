@@ -77,6 +77,10 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
   polar_first_output_s, polar_one_point_cli_total_s
                       time to the first byte `dvpp polar` writes to a terminal (a pty) and its
                       whole run, one yd41 point (the CLI's start-up, model build, one solve)
+  sim_300s_controlled_wall_s, controlled_over_uncontrolled
+                      the demo flown by the LQR ride-height law of scenarios/heave_dirac_lqr.yaml
+                      (issue 20; from the same trim), interleaved with the demo without it
+                      (sim_300s_uncontrolled_interleaved_wall_s), and their ratio
 Shared machines are noisy: compare ratios measured in one run.
 """
 
@@ -228,6 +232,27 @@ def output_figures(built, eq, repeat):
         "sim_300s_wall_stop_check_s": med(stop_walls),
         "stop_check_over_none": med(stop_walls) / med(walls),
     }
+
+
+# --- flight control (issue 20: scenarios/heave_dirac_lqr.yaml) ----------------------------
+
+def controlled_figures(boat, built, eq, repeat):
+    """The demo with and without the LQR ride-height law, interleaved, from the trim ``eq``."""
+    from dvpp.run import load_case
+    from dvpp.simulation.model import build_model
+    from dvpp.simulation.simulate import simulate
+
+    _, sc = load_case(BOAT, ROOT / "scenarios" / "heave_dirac_lqr.yaml")
+    controlled = build_model(boat, sc)
+    simulate(controlled, equilibrium=eq)  # warm
+    with_law, without = [], []
+    for _ in range(repeat):
+        with_law.append(simulate(controlled, equilibrium=eq).wall_time)
+        without.append(simulate(built, equilibrium=eq).wall_time)
+    med = statistics.median
+    return {"sim_300s_controlled_wall_s": med(with_law),
+            "sim_300s_uncontrolled_interleaved_wall_s": med(without),
+            "controlled_over_uncontrolled": med(with_law) / med(without)}
 
 
 # --- waves (scenarios/head_seas.yaml, scenarios/jonswap.yaml) ------------------------------
@@ -587,13 +612,24 @@ def main():
                         help="run only the viewer figures (bench/bench_viewer.py; merged into --out)")
     parser.add_argument("--only-polar", action="store_true",
                         help="run only the polar benchmarks (merged into --out)")
+    parser.add_argument("--only-control", action="store_true",
+                        help="run only the controlled demo figures (merged into --out)")
     parser.add_argument("--other-src", default=None,
                         help="another tree's src directory whose CLI figures are measured too")
     args = parser.parse_args()
     if (args.only_study or args.only_waves or args.only_cli or args.only_viewer
-            or args.only_polar):
+            or args.only_polar or args.only_control):
         old = json.loads(Path(args.out).read_text()) if Path(args.out).exists() else {}
-        if args.only_viewer:
+        if args.only_control:
+            from dvpp.run import load_case
+            from dvpp.simulation.model import build_model
+            from dvpp.simulation.simulate import simulate
+
+            boat, scenario = load_case(BOAT, SCENARIO)
+            built = build_model(boat, scenario)
+            old.update(controlled_figures(boat, built, simulate(built).equilibrium,
+                                          args.repeat))
+        elif args.only_viewer:
             old.update(__import__("bench_viewer").viewer_figures())
         elif args.only_polar:
             old.update(polar_figures())
@@ -646,6 +682,7 @@ def main():
         **appendage_model_figures(boat, scenario, args.repeat),
         **indices_figures(built, eq, args.repeat),
         **output_figures(built, eq, args.repeat),
+        **controlled_figures(boat, built, eq, args.repeat),
         **wave_figures(boat, eq, args.repeat),
         **dict(zip(("compile_cold_s", "compile_cold_wall_s"), cold_compile_seconds())),
         **seaway_kernel_figures(args.repeat),
