@@ -110,7 +110,7 @@ def test_several_errors_in_one_file_all_at_once(folder):
         "bad.yaml: sails[0].effective_height: missing (required)",
         "bad.yaml: sails[0].flat: 2 is out of range (allowed 0 to 1)",
         "bad.yaml: name_typo: unknown key (allowed: name, description, environment, mass, point_masses, "
-        "hulls, appendages, sails, windage, sail_sets, limits, sailing)",
+        "hulls, appendages, sails, windage, sail_sets, limits, sailing, actuators)",
         "bad.yaml: hulls[0].offsets: data/box_offsets.csv has 1 station(s); at least 2 stations "
         "(distinct x_m) are needed",
         "bad.yaml: sails[0].name: duplicate name 'main' (already used by hulls[0].name); "
