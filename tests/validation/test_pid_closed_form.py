@@ -41,6 +41,7 @@ from dvpp.core.controllers import control_vector
 from dvpp.elements.controllers import pack_control_laws
 
 DT = 1e-3
+WIND_PAR, ZERO = np.zeros(L.N_WIND_PAR), np.zeros(1)  # no wind (no TWA sensor here)
 #: the reference step [m]: small enough that the controls stay inside the rake's range
 #: (+/- 90 deg, dvpp.elements.controllers.CONTROL_RANGE) where the law is linear
 REF = 0.1
@@ -77,7 +78,8 @@ def _run(rows, tab, plant, n_plant, t_end, y0=0.0):
         x[L.Z0] = xp[0]
         x[L.N_STATE:] = xc
         dz[:] = 0.0
-        control_vector(0.0, x, ctrl_t, ctrl_v, ctrl_n, rows, tab, True, u, dz)
+        control_vector(0.0, x, ctrl_t, ctrl_v, ctrl_n, rows, tab, WIND_PAR, ZERO, ZERO, ZERO,
+                       True, u, dz)
         return plant(xp, u[0]), dz[L.N_STATE:].copy(), u[0]
 
     # the derivative filter starts at its measurement (dvpp.simulation.internal)

@@ -54,6 +54,7 @@ SENSORS: dict[str, tuple[u.Kind, str]] = {
     "roll_rate": (_RATE, "roll"),
     "pitch_rate": (_RATE, "pitch"),
     "yaw_rate": (_RATE, "yaw"),
+    "twa": (u.ANGLE, "yaw"),
 }
 #: a sensor's SI unit as it enters a gain's unit
 _SENSOR_SI = {"m": "m", "rad": "rad", "m/s": "(m/s)", "rad/s": "(rad/s)"}
@@ -133,7 +134,7 @@ class ControlLawConfig(StrictModel):
     law: Literal["proportional", "pi", "pid"]
     control: str
     sensor: Literal["heave", "heel", "trim", "heading", "surge_velocity", "heave_velocity",
-                    "roll_rate", "pitch_rate", "yaw_rate"]
+                    "roll_rate", "pitch_rate", "yaw_rate", "twa"]
     reference: Optional[Any] = None
     gain: Any
     integral_gain: Optional[Any] = None

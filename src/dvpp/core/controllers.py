@@ -25,7 +25,9 @@ of proportional rows, one per channel and reduced coordinate).
 
 The measured value y_m of a law: the state x[CL_SENSOR] (0..11), or for codes from
 layout.SENSOR_REDUCED on the reduced velocities of dvpp.stability.linearize (heading-aligned
-velocities, Tait-Bryan rates); plus, for t >= 0, seeded Gaussian noise (standard deviation
+velocities, Tait-Bryan rates), or (layout.SENSOR_TWA) the true wind angle, the angle from the
+heading psi to the direction chi(t) + pi the true wind comes from (dvpp.core.wind; signed by
+the tack through CL_SIGN, so positive on either tack); plus, for t >= 0, seeded Gaussian noise (standard deviation
 CL_NOISE, samples in ``model.ctrl_tab`` row CL_NROW held for CL_NDT each); then delayed by
 CL_DELAY through a first-order Pade approximant, y_m = 2 q - y, q' = (2 / d)(y - q) (a
 state, CL_DSTATE), whose transfer function (1 - s d/2) / (1 + s d/2) has the delay's phase
@@ -51,7 +53,8 @@ from .jit import hot_kernel
 from .layout import (CL_CHANNEL, CL_DELAY, CL_DSTATE, CL_FSTATE, CL_HI, CL_KD, CL_KI, CL_KIND,
                      CL_KP, CL_LAG, CL_LO, CL_NDT, CL_NOISE, CL_NROW, CL_RATE, CL_REF,
                      CL_SENSOR, CL_SIGN, CL_SN, CL_SROW, CL_STATE, CL_TF, CL_TT, LAW_ACTUATOR,
-                     LAW_PID, PHI, SENSOR_REDUCED, THETA, U)
+                     LAW_PID, PHI, PSI, SENSOR_REDUCED, SENSOR_TWA, THETA, U, W_CHI)
+from .wind import time_factors
 
 
 def n_law_states(ctrl_law):
@@ -71,7 +74,8 @@ def controls(t, x, model, u, dz):
     controller states' derivatives into ``dz`` (module doc): tuple glue, inlined; the work is
     :func:`control_vector`, a called kernel."""
     control_vector(t, x, model.ctrl_t, model.ctrl_v, model.ctrl_n, model.ctrl_law,
-                   model.ctrl_tab, True, u, dz)
+                   model.ctrl_tab, model.wind_par, model.wind_t, model.wind_f, model.wind_d,
+                   True, u, dz)
 
 
 @hot_kernel
@@ -107,10 +111,33 @@ def sensed_at(code, x, cf, sf, ct, st):
 
 
 @hot_kernel
-def measured(t, x, law, tab, j, cf, sf, ct, st):
+def true_wind_angle(t, x, wind_par, wind_t, wind_f, wind_d):
+    """The angle [rad] from the heading x[PSI] to the direction the true wind comes from at
+    time ``t`` [s], in [-pi, pi) (unsigned by the tack)."""
+    _, change = time_factors(t, wind_par, wind_t, wind_f, wind_d)
+    a = wind_par[W_CHI] + change + math.pi - x[PSI]
+    return a - 2.0 * math.pi * math.floor((a + math.pi) / (2.0 * math.pi))
+
+
+@hot_kernel
+def sensor_value(t, x, law, j, wind_par, wind_t, wind_f, wind_d):
+    """Law ``j``'s sign times the value its sensor measures at (t, x), without noise or
+    delay (module doc)."""
+    code = int(law[j, CL_SENSOR])
+    if code == SENSOR_TWA:
+        return law[j, CL_SIGN] * true_wind_angle(t, x, wind_par, wind_t, wind_f, wind_d)
+    return law[j, CL_SIGN] * sensed(code, x)
+
+
+@hot_kernel
+def measured(t, x, law, tab, j, cf, sf, ct, st, wind_par, wind_t, wind_f, wind_d):
     """What law ``j``'s sensor reads at (t, x): sign times the sensed value, plus its noise
     (t >= 0), through its delay (module doc); and the undelayed reading."""
-    y = law[j, CL_SIGN] * sensed_at(int(law[j, CL_SENSOR]), x, cf, sf, ct, st)
+    code = int(law[j, CL_SENSOR])
+    if code == SENSOR_TWA:
+        y = law[j, CL_SIGN] * true_wind_angle(t, x, wind_par, wind_t, wind_f, wind_d)
+    else:
+        y = law[j, CL_SIGN] * sensed_at(code, x, cf, sf, ct, st)
     row = int(law[j, CL_NROW])
     if row >= 0 and t >= 0.0:
         n = tab.shape[1]
@@ -123,7 +150,8 @@ def measured(t, x, law, tab, j, cf, sf, ct, st):
 
 
 @hot_kernel
-def control_vector(t, x, ctrl_t, ctrl_v, ctrl_n, law, tab, actuate, u, dz):
+def control_vector(t, x, ctrl_t, ctrl_v, ctrl_n, law, tab, wind_par, wind_t, wind_f, wind_d,
+                   actuate, u, dz):
     """The schedule at ``t`` [s] plus the laws ``law`` at the state ``x`` into ``u``, the
     controller states' derivatives into ``dz`` (entries of a state ``x`` that carries them);
     ``actuate`` false: the commands, actuators skipped."""
@@ -150,7 +178,8 @@ def control_vector(t, x, ctrl_t, ctrl_v, ctrl_n, law, tab, actuate, u, dz):
             dz[k] = min(max(rate, -r_max), r_max)
             u[c] = min(max(x[k], lo), hi)
             continue
-        y_m, y_in = measured(t, x, law, tab, j, cf, sf, ct, st)
+        y_m, y_in = measured(t, x, law, tab, j, cf, sf, ct, st, wind_par, wind_t, wind_f,
+                             wind_d)
         error = y_m - law[j, CL_REF]
         kp = law[j, CL_KP]
         srow = int(law[j, CL_SROW])

@@ -236,3 +236,6 @@ LAW_PROPORTIONAL, LAW_PI, LAW_PID, LAW_ACTUATOR = 0, 1, 2, 3
 # and heave velocities in the heading-aligned frame Ry(theta) Rx(phi) v_b [m/s] (k = 2 is
 # dz0/dt), k = 3, 4, 5 the Tait-Bryan rates phi_dot, theta_dot, psi_dot [rad/s]
 SENSOR_REDUCED = 12
+# the true wind angle [rad]: the tack's sign times the angle from the heading to the direction
+# the true wind comes from (at the reference height, at time t), in (-pi, pi]
+SENSOR_TWA = 18

@@ -31,14 +31,15 @@ import math
 import numpy as np
 
 from dvpp.core import layout as L
-from dvpp.core.controllers import sensed
+from dvpp.core.controllers import sensor_value
 
 #: sensor (dvpp.config.control_schema.SENSORS) -> (index of the state it reads, whether the
 #: tack signs it: heel and roll rate are phi and p to leeward)
 SENSOR_STATE = {"heave": (L.Z0, False), "heel": (L.PHI, True), "trim": (L.THETA, False),
                 "heading": (L.PSI, False), "surge_velocity": (L.U, False),
                 "heave_velocity": (L.W, False), "roll_rate": (L.P, True),
-                "pitch_rate": (L.Q, False), "yaw_rate": (L.R, False)}
+                "pitch_rate": (L.Q, False), "yaw_rate": (L.R, False),
+                "twa": (L.SENSOR_TWA, True)}
 #: LQR coordinate (dvpp.stability.linearize's reduced coordinates) -> sensor code
 LQR_SENSOR = {"heave": L.Z0, "heel": L.PHI, "trim": L.THETA, "heading": L.PSI,
               "surge_velocity": L.SENSOR_REDUCED, "sway_velocity": L.SENSOR_REDUCED + 1,
@@ -159,14 +160,15 @@ def pack_control_laws(laws, control_names, tack_sign, first_state, actuators=(),
     return ctrl_law, ctrl_tab
 
 
-def with_references(ctrl_law, x):
+def with_references(ctrl_law, x, model, t=0.0):
     """A copy of ``ctrl_law`` whose missing references (NaN) hold the sensed value at the
-    state ``x``."""
+    state ``x`` and time ``t`` [s] (the wind of the Model ``model`` for a TWA sensor)."""
     out = ctrl_law.copy()
-    for row in out:
+    x = np.asarray(x, dtype=float)
+    for j, row in enumerate(out):
         if row[L.CL_KIND] != L.LAW_ACTUATOR and np.isnan(row[L.CL_REF]):
-            row[L.CL_REF] = row[L.CL_SIGN] * sensed(int(row[L.CL_SENSOR]), np.asarray(
-                x, dtype=float))
+            row[L.CL_REF] = sensor_value(t, x, out, j, model.wind_par, model.wind_t,
+                                         model.wind_f, model.wind_d)
     return out
 
 

@@ -11,7 +11,7 @@ linearisation holds the lag states at their equilibrium values (docs/models.md Â
 import numpy as np
 
 from dvpp.core import layout as L
-from dvpp.core.controllers import control_vector, sensed
+from dvpp.core.controllers import control_vector, sensor_value
 from dvpp.core.loads import loads
 from dvpp.core.model import make_scratch, n_internal, n_states
 from dvpp.core.unsteady_lift import N_LAG_STATES
@@ -27,7 +27,7 @@ def with_internal_states(model, x_body, t=0.0):
     scr = make_scratch(model)
     # the controls the run starts with: the schedule and the control laws at this state
     control_vector(t, x_body, model.ctrl_t, model.ctrl_v, model.ctrl_n, model.ctrl_law,
-                   model.ctrl_tab, False, scr.ctrl, scr.ctrl_dz)
+                   model.ctrl_tab, *wind_of(model), False, scr.ctrl, scr.ctrl_dz)
     loads(t, x_body, scr.ctrl, model, scr, False, scr.tau)
     x = np.zeros(n_states(model))
     x[:L.N_STATE] = x_body
@@ -37,16 +37,21 @@ def with_internal_states(model, x_body, t=0.0):
     return controller_start(model, x, t)
 
 
+def wind_of(model):
+    """The wind arrays a TWA sensor reads (dvpp.core.controllers.control_vector's)."""
+    return model.wind_par, model.wind_t, model.wind_f, model.wind_d
+
+
 def controller_start(model, x, t=0.0):
     """``x`` with the controller's states of a steady start: integrals 0, each derivative
     filter and sensor delay at its noise-free measurement, each actuator at its command
     (clamped to its range) at time ``t`` [s] (dvpp.core.controllers)."""
     x = np.array(x, dtype=float)
     law = model.ctrl_law
-    for row in law:
+    for j, row in enumerate(law):
         if row[L.CL_KIND] == L.LAW_ACTUATOR:
             continue
-        y = row[L.CL_SIGN] * sensed(int(row[L.CL_SENSOR]), x)
+        y = sensor_value(t, x, law, j, *wind_of(model))
         if row[L.CL_STATE] >= 0:
             x[int(row[L.CL_STATE])] = 0.0
         for col in (L.CL_FSTATE, L.CL_DSTATE):
@@ -55,7 +60,7 @@ def controller_start(model, x, t=0.0):
     if np.any(law[:, L.CL_KIND] == L.LAW_ACTUATOR):
         cmd = np.zeros(max(model.ctrl_t.shape[0], 1))
         control_vector(t, x, model.ctrl_t, model.ctrl_v, model.ctrl_n, law, model.ctrl_tab,
-                       False, cmd, np.zeros(x.shape[0]))
+                       *wind_of(model), False, cmd, np.zeros(x.shape[0]))
         for row in law:
             if row[L.CL_KIND] == L.LAW_ACTUATOR and row[L.CL_STATE] >= 0:
                 c = int(row[L.CL_CHANNEL])

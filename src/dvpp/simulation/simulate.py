@@ -161,7 +161,8 @@ def run_model(built, x0, base):
     ctrl_t, ctrl_v, ctrl_n = control_schedule(base, built.control_names, sc.perturbations,
                                               sc.simulation.duration)
     return built.model._replace(ctrl_t=ctrl_t, ctrl_v=ctrl_v, ctrl_n=ctrl_n,
-                                ctrl_law=with_references(built.model.ctrl_law, x0))
+                                ctrl_law=with_references(built.model.ctrl_law, x0,
+                                                         built.model))
 
 
 def simulate(built, equilibrium=None, progress=None, should_stop=None, started=None):

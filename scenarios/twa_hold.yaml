@@ -1,0 +1,37 @@
+# The demo's trim (scenarios/heave_dirac.yaml: 20 kn TWA 120 deg, port tack, 2.8 m ride height)
+# with every DOF free: with fixed controls a yaw-sway oscillation grows (0.079 +- 0.72i 1/s,
+# dvpp modes). A PID law on the central T-rudder's angle holds the true wind angle; its gains
+# are negative on port tack, where a larger heading is a smaller TWA and a positive rudder
+# angle turns the bow to port (docs/conventions.md); on starboard they change sign. A 2 deg
+# yaw Dirac at 5 s is taken back (docs/control.md). The gains were chosen from the closed-loop
+# eigenvalues (`dvpp modes ... --scenario`), slowest -0.072 1/s.
+name: twa_hold
+description: TWA held by a PID on the central rudder, every DOF free, 2 deg yaw Dirac
+wind:
+  tws: "20 kn"
+  twa: "120 deg"
+  tack: port
+sail_set: upwind
+dofs:
+  locked: []
+equilibrium:
+  adjust: flat_for_ride_height
+  target_ride_height: "2.8 m"
+  branch: flying
+simulation:
+  duration: "120 s"
+  dt: "0.01 s"
+  record_every: "0.05 s"
+  start: equilibrium
+perturbations:
+  - {type: dirac, at: "5 s", dof: yaw, amount: "2 deg"}
+control:
+  - name: twa_hold
+    law: pid
+    control: rudder_central.rudder_angle
+    sensor: twa
+    gain: "-2 deg/deg"
+    integral_gain: "-0.2 deg/deg/s"
+    derivative_gain: "-2 deg s/deg"
+convergence:
+  band: {heave: "0.01 m", heel: "0.2 deg", trim: "0.1 deg", boat_speed: "0.1 kn", leeway: "0.2 deg"}
