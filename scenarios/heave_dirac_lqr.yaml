@@ -31,102 +31,64 @@ control:
 - name: ride_height
   law: lqr
   schedule:
-  - surge_speed: 20.6633 m/s
+  - surge_speed: 21.6354 m/s
     gains:
       foil_starboard.rake:
-        heave: 0.1008398597 rad/m
-        heel: 0.04480786428 rad/rad
-        trim: -1.193591468 rad/rad
-        surge_velocity: -0.0002675747161 rad s/m
-        sway_velocity: 0.004193296889 rad s/m
-        heave_velocity: 0.04554910656 rad s/m
-        roll_rate: -0.03655233666 rad s/rad
-        pitch_rate: -0.4163092898 rad s/rad
+        heave: 0.1463214534 rad/m
+        heel: -0.4261385258 rad/rad
+        trim: -1.496910236 rad/rad
+        surge_velocity: -0.01196794478 rad s/m
+        sway_velocity: 0.006767078971 rad s/m
+        heave_velocity: 0.0436922842 rad s/m
+        roll_rate: -0.1145106971 rad s/rad
+        pitch_rate: -0.4404315231 rad s/rad
       rudder_central.rake:
-        heave: 0.04545485133 rad/m
-        heel: 0.2037870963 rad/rad
-        trim: 0.6490517633 rad/rad
-        surge_velocity: 0.01499581665 rad s/m
-        sway_velocity: -0.01809132766 rad s/m
-        heave_velocity: 0.02382657242 rad s/m
-        roll_rate: 0.2639035725 rad s/rad
-        pitch_rate: 0.3867238251 rad s/rad
+        heave: 0.03486148593 rad/m
+        heel: 0.3244089918 rad/rad
+        trim: 0.5943548111 rad/rad
+        surge_velocity: 0.01680105692 rad s/m
+        sway_velocity: -0.01920073476 rad s/m
+        heave_velocity: 0.02581661919 rad s/m
+        roll_rate: 0.2974595288 rad s/rad
+        pitch_rate: 0.3682584927 rad s/rad
       rudder_starboard.rake:
-        heave: 0.03197527283 rad/m
-        heel: -0.7045454769 rad/rad
-        trim: 0.7968289066 rad/rad
-        surge_velocity: -0.02755716824 rad s/m
-        sway_velocity: 0.03516547106 rad s/m
-        heave_velocity: -0.01663506875 rad s/m
-        roll_rate: -0.5310465983 rad s/rad
-        pitch_rate: 0.2934383374 rad s/rad
+        heave: 0.03665742602 rad/m
+        heel: -0.7354678555 rad/rad
+        trim: 0.8453471149 rad/rad
+        surge_velocity: -0.03027159514 rad s/m
+        sway_velocity: 0.03645955271 rad s/m
+        heave_velocity: -0.0147467796 rad s/m
+        roll_rate: -0.542689944 rad s/rad
+        pitch_rate: 0.3166586253 rad s/rad
       board.rake:
-        heave: 3.483828728e-07 rad/m
-        heel: -0.003878053344 rad/rad
-        trim: 0.001970929611 rad/rad
-        surge_velocity: -5.005563973e-05 rad s/m
-        sway_velocity: 0.0001354919466 rad s/m
-        heave_velocity: -0.0001675859029 rad s/m
-        roll_rate: -0.002885828494 rad s/rad
-        pitch_rate: 0.0002293222734 rad s/rad
-  - surge_speed: 21.8238 m/s
+        heave: -0.0001431549912 rad/m
+        heel: -0.001700032919 rad/rad
+        trim: 0.0006138548701 rad/rad
+        surge_velocity: -0.0001856016991 rad s/m
+        sway_velocity: 0.0001440131923 rad s/m
+        heave_velocity: -0.0001109455013 rad s/m
+        roll_rate: -0.001685417038 rad s/rad
+        pitch_rate: -0.0002084059581 rad s/rad
+  - surge_speed: 22.9176 m/s
     gains:
       foil_starboard.rake:
-        heave: 0.1810390447 rad/m
-        heel: -0.7112877297 rad/rad
-        trim: -0.2085947292 rad/rad
-        surge_velocity: 0.01255282946 rad s/m
-        sway_velocity: -0.01570623226 rad s/m
-        heave_velocity: 0.06025791493 rad s/m
-        roll_rate: 0.1618704361 rad s/rad
-        pitch_rate: -0.4243209548 rad s/rad
+        heave: 0.2390531282 rad/m
+        heel: 0.211400692 rad/rad
+        trim: -1.771402258 rad/rad
+        surge_velocity: 0.2819809006 rad s/m
+        sway_velocity: -0.03599450586 rad s/m
+        heave_velocity: 0.07064031763 rad s/m
+        roll_rate: 0.3461494618 rad s/rad
+        pitch_rate: -0.500246916 rad s/rad
       rudder_central.rake:
-        heave: 0.02410442857 rad/m
-        heel: 0.3056673666 rad/rad
-        trim: 0.4788912063 rad/rad
-        surge_velocity: 0.007210147079 rad s/m
-        sway_velocity: -0.01690644144 rad s/m
-        heave_velocity: 0.02785292165 rad s/m
-        roll_rate: 0.2492875814 rad s/rad
-        pitch_rate: 0.4120933708 rad s/rad
-      rudder_starboard.rake:
-        heave: -0.008195169933 rad/m
-        heel: 0.01034122144 rad/rad
-        trim: 0.05881307462 rad/rad
-        surge_velocity: 0.001953517621 rad s/m
-        sway_velocity: 0.001961226138 rad s/m
-        heave_velocity: -0.001389294065 rad s/m
-        roll_rate: -0.07744300801 rad s/rad
-        pitch_rate: 0.101178169 rad s/rad
-      board.rake:
-        heave: -0.0002639559274 rad/m
-        heel: -0.001512297308 rad/rad
-        trim: -0.0003639655841 rad/rad
-        surge_velocity: 1.218167124e-05 rad s/m
-        sway_velocity: 5.213913257e-05 rad s/m
-        heave_velocity: -0.000170324225 rad s/m
-        roll_rate: -0.002164786571 rad s/rad
-        pitch_rate: 0.0002446086899 rad s/rad
-  - surge_speed: 22.8852 m/s
-    gains:
-      foil_starboard.rake:
-        heave: 0.009541969018 rad/m
-        heel: -1.118382718 rad/rad
-        trim: -0.1159440921 rad/rad
-        surge_velocity: -0.2451507476 rad s/m
-        sway_velocity: 0.148562184 rad s/m
-        heave_velocity: -0.02235076273 rad s/m
-        roll_rate: -1.796570127 rad s/rad
-        pitch_rate: 0.006370025368 rad s/rad
-      rudder_central.rake:
-        heave: 0.04501140264 rad/m
-        heel: -0.7295464053 rad/rad
-        trim: 1.466312704 rad/rad
-        surge_velocity: -0.07216846041 rad s/m
-        sway_velocity: 0.05488870865 rad s/m
-        heave_velocity: -0.008296293837 rad s/m
-        roll_rate: -0.752225293 rad s/rad
-        pitch_rate: 0.7505749487 rad s/rad
+        heave: -0.1366948342 rad/m
+        heel: -1.237110478 rad/rad
+        trim: 2.622908766 rad/rad
+        surge_velocity: -0.4433886261 rad s/m
+        sway_velocity: 0.1813056587 rad s/m
+        heave_velocity: -0.06739137483 rad s/m
+        roll_rate: -2.118832526 rad s/rad
+        pitch_rate: 1.072759216 rad s/rad
       rudder_starboard.rake:
         heave: 0 rad/m
         heel: 0 rad/rad
@@ -137,11 +99,49 @@ control:
         roll_rate: 0 rad s/rad
         pitch_rate: 0 rad s/rad
       board.rake:
-        heave: -0.002681737042 rad/m
-        heel: -0.04513937612 rad/rad
-        trim: 0.03638271567 rad/rad
-        surge_velocity: -0.007865351077 rad s/m
-        sway_velocity: 0.005206135296 rad s/m
-        heave_velocity: -0.002562868035 rad s/m
-        roll_rate: -0.06349525418 rad s/rad
-        pitch_rate: 0.01414057351 rad s/rad
+        heave: -0.02062381164 rad/m
+        heel: -0.1021698572 rad/rad
+        trim: 0.1541120475 rad/rad
+        surge_velocity: -0.04629125274 rad s/m
+        sway_velocity: 0.0179696148 rad s/m
+        heave_velocity: -0.008698864214 rad s/m
+        roll_rate: -0.2014084235 rad s/rad
+        pitch_rate: 0.04625764904 rad s/rad
+  - surge_speed: 24.1504 m/s
+    gains:
+      foil_starboard.rake:
+        heave: 0.2557664278 rad/m
+        heel: 0.4333087277 rad/rad
+        trim: -2.118692669 rad/rad
+        surge_velocity: 0.3213171459 rad s/m
+        sway_velocity: -0.08156046808 rad s/m
+        heave_velocity: 0.09084150018 rad s/m
+        roll_rate: 0.8615525572 rad s/rad
+        pitch_rate: -0.6155175321 rad s/rad
+      rudder_central.rake:
+        heave: -0.1067175515 rad/m
+        heel: -1.28105469 rad/rad
+        trim: 2.636284681 rad/rad
+        surge_velocity: -0.3891109765 rad s/m
+        sway_velocity: 0.1916178867 rad s/m
+        heave_velocity: -0.0697677199 rad s/m
+        roll_rate: -2.247658792 rad s/rad
+        pitch_rate: 1.106899693 rad s/rad
+      rudder_starboard.rake:
+        heave: 0 rad/m
+        heel: 0 rad/rad
+        trim: 0 rad/rad
+        surge_velocity: 0 rad s/m
+        sway_velocity: 0 rad s/m
+        heave_velocity: 0 rad s/m
+        roll_rate: 0 rad s/rad
+        pitch_rate: 0 rad s/rad
+      board.rake:
+        heave: -0.02374214678 rad/m
+        heel: -0.1368864158 rad/rad
+        trim: 0.2018105059 rad/rad
+        surge_velocity: -0.05433374956 rad s/m
+        sway_velocity: 0.02473895524 rad s/m
+        heave_velocity: -0.01170421251 rad s/m
+        roll_rate: -0.2782027009 rad s/rad
+        pitch_rate: 0.0632642528 rad s/rad

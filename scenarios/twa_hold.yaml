@@ -1,10 +1,11 @@
 # The demo's trim (scenarios/heave_dirac.yaml: 20 kn TWA 120 deg, port tack, 2.8 m ride height)
-# with every DOF free: with fixed controls a yaw-sway oscillation grows (0.079 +- 0.72i 1/s,
+# with every DOF free: with fixed controls a yaw-sway oscillation grows (+0.29 +- 0.59i 1/s,
 # dvpp modes). A PID law on the central T-rudder's angle holds the true wind angle; its gains
 # are negative on port tack, where a larger heading is a smaller TWA and a positive rudder
 # angle turns the bow to port (docs/conventions.md); on starboard they change sign. A 2 deg
 # yaw Dirac at 5 s is taken back (docs/control.md). The gains were chosen from the closed-loop
-# eigenvalues (`dvpp modes ... --scenario`), slowest -0.072 1/s.
+# eigenvalues (`dvpp modes ... --scenario`): heading modes -0.105 +- 0.099i 1/s and faster; a
+# sway-surge mode without yaw stays at -0.001 1/s (the ride-height law's business).
 name: twa_hold
 description: TWA held by a PID on the central rudder, every DOF free, 2 deg yaw Dirac
 wind:

@@ -5,9 +5,9 @@ yaw-sway oscillation with fixed controls (the open loop's eigenvalues); a PID la
 central T-rudder's angle measuring the true wind angle (docs/control.md) makes every
 closed-loop eigenvalue negative (dvpp.stability.closed_loop), and in the time domain takes
 a 2 deg yaw Dirac back: the heading returns to within 0.01 deg of its trim within 45 s
-(the slowest closed-loop mode, about -0.07 1/s, divides an error by 20 in 43 s; the
-Dirac's error is 2 deg, so 0.01 deg is a decay of 200, reached earlier because that mode
-carries little of the heading), while with fixed controls the same Dirac grows.
+(the closed-loop heading modes, -0.105 +- 0.099i 1/s and faster, divide the Dirac's 2 deg by
+more than 100 in 45 s; the slower sway-surge mode, -0.001 1/s, has no yaw in it; measured
+0.0044 deg after 55 s), while with fixed controls the same Dirac grows.
 
 The TWA sensor (dvpp.core.controllers.true_wind_angle) is checked against the scenario's
 own definition: at any heading and on either tack, the sensed TWA of the start state is the

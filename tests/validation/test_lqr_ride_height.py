@@ -20,9 +20,9 @@
    at least PRESENT of the largest modal heave amplitude into; the method and its reference
    are those of tests/validation/test_dirac_vs_modes.py: the window starts when the slowest
    mode dominates the heave 10:1 in the linear response to the same Dirac, and ends two
-   decades above the settled residual). On this trim that mode is the surge mode
-   (-0.133 1/s): the law trades a slower speed recovery for the heave and pitch, and the
-   ride height follows the speed. Tolerance 10 %.
+   decades above the settled residual). On this trim (unstable with fixed controls) that mode
+   is a sway-surge pair (-0.085 +- 0.050i 1/s): the ride height follows the leeway and the
+   speed. Tolerance 10 %; measured -0.090 1/s (6 %).
 """
 
 import math
