@@ -4,7 +4,8 @@
 # at 18, 20 and 22 kn TWS (docs/control.md). Made by:
 #   dvpp tune boats/ultime32.yaml --scenario scenarios/heave_dirac.yaml --tws 18kn,20kn,22kn
 # `dvpp modes boats/ultime32.yaml --scenario scenarios/heave_dirac_lqr.yaml` prints the
-# closed-loop eigenvalues beside the fixed-control ones.
+# closed-loop eigenvalues beside the fixed-control ones. The gains belong to the boat (here
+# main a71c707, whose trim is unstable with fixed controls): re-run the command when it changes.
 name: heave_dirac_lqr
 description: the 20 cm heave Dirac of the demo with the LQR ride-height law on the rakes
 wind:
