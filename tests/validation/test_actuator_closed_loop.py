@@ -87,6 +87,8 @@ def test_rate_limited_lagged_actuator_follows_its_closed_form():
     a = ds["controller_state_value"].sel(controller_state="front.rake.actual").values
     seen = ds["control_value"].sel(control="front.rake").values
     np.testing.assert_array_equal(seen, a)  # the loads see the actuator's actual value
+    command = ds["control_command"].sel(control="front.rake").values
+    np.testing.assert_allclose(command, np.where(t < 0.5 + 1e-6, 0.0, STEP), atol=1e-12)
     a0 = a[0]
     assert a0 == pytest.approx(0.0)  # started at its command (the boat's rake)
     # RK4 samples the command step at its stages: in the step from 0.5 s the first stage (of

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from dvpp.core import layout as L
+from dvpp.core.controllers import control_vector
 from dvpp.core.integrate import integrate
 from dvpp.elements.controllers import with_references
 from dvpp.equilibrium import solve_depowered, solve_equilibrium
@@ -165,6 +166,19 @@ def run_model(built, x0, base):
                                                          built.model))
 
 
+def commands(model, t, x):
+    """The command of every control channel (the schedule plus the laws, before the
+    actuators) at each recorded time ``t`` [s] and state ``x`` of a run of ``model``: the
+    controller is a function of (t, x), so this is what the actuators received."""
+    out = np.zeros((len(t), model.ctrl_t.shape[0]))
+    dz = np.zeros(x.shape[1])
+    for i in range(len(t)):
+        control_vector(float(t[i]), x[i], model.ctrl_t, model.ctrl_v, model.ctrl_n,
+                       model.ctrl_law, model.ctrl_tab, model.wind_par, model.wind_t,
+                       model.wind_f, model.wind_d, False, out[i], dz)
+    return out
+
+
 def simulate(built, equilibrium=None, progress=None, should_stop=None, started=None):
     """Run the scenario of ``built`` (a BuiltModel); ``progress(fraction)`` is called per chunk.
 
@@ -240,6 +254,12 @@ def simulate(built, equilibrium=None, progress=None, should_stop=None, started=N
     wall = time.perf_counter() - wall0
     ds = make_dataset(built, rec_t[:j], rec_x[:j], rec_tau[:j], rec_elem[:j], rec_diag[:j],
                       rec_ctrl[:j], scr.oob)
+    if np.any(model.ctrl_law[:, L.CL_KIND] == L.LAW_ACTUATOR):
+        ds["control_command"] = (("time", "control"), commands(model, rec_t[:j], rec_x[:j]),
+                                 {"units": "see control_units", "frame": "none",
+                                  "long_name": "the commands the actuators received (the "
+                                               "schedule plus the laws; control_value is "
+                                               "what they delivered)"})
     status_name = "interrupted" if interrupted else L.STATUS_NAMES[status]
     events = []
     if status != L.ST_OK:
