@@ -267,10 +267,12 @@ def scenario_equilibrium_case(boat_path, scenario_path, tws=None, twa=None):
 def closed_loop_modes(built, eq):
     """(Linearisation, mode table) of the closed loop of ``built``'s scenario laws and boat
     actuators about ``eq`` (dvpp.stability.closed_loop)."""
+    from dvpp.simulation.model import calm_copy
     from dvpp.stability.closed_loop import linearize_closed_loop
     from dvpp.stability.modes import mode_table
 
-    lin = linearize_closed_loop(built, eq.state, eq.controls)
+    # in calm water, as the equilibrium and its open-loop modes (a run in waves starts there)
+    lin = linearize_closed_loop(calm_copy(built), eq.state, eq.controls)
     mp = built.mass
     l_ref = math.sqrt(max(float(np.trace(mp.inertia)) / (3.0 * mp.mass), 1e-6))
     return lin, mode_table(lin, l_ref)
