@@ -216,5 +216,26 @@ CL_KP = 5  # proportional gain [control unit per measured unit]
 CL_KI = 6  # integral gain [control unit per measured unit and second]
 CL_STATE = 7  # index of its integral state in x (-1: none)
 CL_LO, CL_HI = 8, 9  # range of the control it drives [rad or -]
-N_CL = 10
-LAW_PROPORTIONAL, LAW_PI = 0, 1
+CL_KD = 10  # PID: derivative gain [control unit per measured unit per (1/s)]
+CL_TF = 11  # PID: time constant of the derivative's first-order filter [s]
+CL_TT = 12  # PID: back-calculation tracking time [s] (0: no anti-windup)
+CL_FSTATE = 13  # PID: index of its derivative-filter state in x (-1: none)
+CL_DELAY = 14  # sensor delay [s] (0: none), a Pade (1, 1) state
+CL_DSTATE = 15  # index of the sensor-delay state in x (-1: none)
+CL_NOISE = 16  # sensor noise: standard deviation [measured unit] (0: none)
+CL_NROW = 17  # its row of seeded samples in model.ctrl_tab (-1: none)
+CL_NDT = 18  # sample interval of the noise (zero-order hold) [s]
+CL_RATE = 19  # actuator: rate limit [rad/s or 1/s]
+CL_LAG = 20  # actuator: first-order servo lag time constant [s]
+CL_SROW = 21  # gain schedule: row of its surge speeds in model.ctrl_tab, gains next (-1: none)
+CL_SN = 22  # gain schedule: number of points
+N_CL = 23
+LAW_PROPORTIONAL, LAW_PI, LAW_PID, LAW_ACTUATOR = 0, 1, 2, 3
+# sensor codes (CL_SENSOR) from SENSOR_REDUCED on: the velocities of the linearisation's reduced
+# coordinates (dvpp.stability.linearize): SENSOR_REDUCED + k for k = 0, 1, 2 the surge, sway
+# and heave velocities in the heading-aligned frame Ry(theta) Rx(phi) v_b [m/s] (k = 2 is
+# dz0/dt), k = 3, 4, 5 the Tait-Bryan rates phi_dot, theta_dot, psi_dot [rad/s]
+SENSOR_REDUCED = 12
+# the true wind angle [rad]: the tack's sign times the angle from the heading to the direction
+# the true wind comes from (at the reference height, at time t), in (-pi, pi]
+SENSOR_TWA = 18
