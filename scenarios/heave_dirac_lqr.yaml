@@ -1,11 +1,13 @@
-# The demo's heave Dirac (scenarios/heave_dirac.yaml: 20 cm at 5 s, 20 kn TWA 120, heading
-# fixed, trimmed at 2.8 m ride height) flown by the LQR ride-height law that `dvpp tune`
+# The previous demo's heave Dirac (20 cm at 5 s, 20 kn TWA 120, heading fixed, trimmed at 2.8 m
+# ride height: scenarios/heave_dirac.yaml before issue 19's redesign moved the fixed-control demo
+# to TWA 140) flown by the LQR ride-height law that `dvpp tune`
 # designs on the foil and rudder rakes, gain-scheduled on the surge speed between the trims
 # at 18, 20 and 22 kn TWS (docs/control.md). Made by:
-#   dvpp tune boats/ultime32.yaml --scenario scenarios/heave_dirac.yaml --tws 18kn,20kn,22kn
+#   dvpp tune boats/ultime32.yaml --scenario scenarios/heave_dirac_lqr.yaml --tws 18kn,20kn,22kn
 # `dvpp modes boats/ultime32.yaml --scenario scenarios/heave_dirac_lqr.yaml` prints the
-# closed-loop eigenvalues beside the fixed-control ones. The gains belong to the boat (here
-# main a71c707, whose trim is unstable with fixed controls): re-run the command when it changes.
+# closed-loop eigenvalues beside the fixed-control ones. The gains belong to the boat (here the
+# redesigned ultime32 of issue 19, whose trim at TWA 120 and 2.8 m is unstable with fixed
+# controls: a sway-surge divergence): re-run the command when it changes.
 name: heave_dirac_lqr
 description: the 20 cm heave Dirac of the demo with the LQR ride-height law on the rakes
 wind:
@@ -32,102 +34,64 @@ control:
 - name: ride_height
   law: lqr
   schedule:
-  - surge_speed: 21.6354 m/s
+  - surge_speed: 22.0285 m/s
     gains:
       foil_starboard.rake:
-        heave: 0.1463214534 rad/m
-        heel: -0.4261385258 rad/rad
-        trim: -1.496910236 rad/rad
-        surge_velocity: -0.01196794478 rad s/m
-        sway_velocity: 0.006767078971 rad s/m
-        heave_velocity: 0.0436922842 rad s/m
-        roll_rate: -0.1145106971 rad s/rad
-        pitch_rate: -0.4404315231 rad s/rad
+        heave: 0.3448406748 rad/m
+        heel: -3.328273994 rad/rad
+        trim: 0.6386597197 rad/rad
+        surge_velocity: -0.01627411742 rad s/m
+        sway_velocity: 0.04212162897 rad s/m
+        heave_velocity: 0.02971537038 rad s/m
+        roll_rate: -0.8578468677 rad s/rad
+        pitch_rate: -0.1363714164 rad s/rad
       rudder_central.rake:
-        heave: 0.03486148593 rad/m
-        heel: 0.3244089918 rad/rad
-        trim: 0.5943548111 rad/rad
-        surge_velocity: 0.01680105692 rad s/m
-        sway_velocity: -0.01920073476 rad s/m
-        heave_velocity: 0.02581661919 rad s/m
-        roll_rate: 0.2974595288 rad s/rad
-        pitch_rate: 0.3682584927 rad s/rad
+        heave: 0.2476185456 rad/m
+        heel: -2.479949392 rad/rad
+        trim: 2.729353726 rad/rad
+        surge_velocity: -0.009557410816 rad s/m
+        sway_velocity: 0.01257048636 rad s/m
+        heave_velocity: 0.01589368138 rad s/m
+        roll_rate: -0.3146014171 rad s/rad
+        pitch_rate: 0.6247992381 rad s/rad
       rudder_starboard.rake:
-        heave: 0.03665742602 rad/m
-        heel: -0.7354678555 rad/rad
-        trim: 0.8453471149 rad/rad
-        surge_velocity: -0.03027159514 rad s/m
-        sway_velocity: 0.03645955271 rad s/m
-        heave_velocity: -0.0147467796 rad s/m
-        roll_rate: -0.542689944 rad s/rad
-        pitch_rate: 0.3166586253 rad s/rad
+        heave: 0.3384964808 rad/m
+        heel: -4.517424002 rad/rad
+        trim: 3.512394449 rad/rad
+        surge_velocity: -0.02116190664 rad s/m
+        sway_velocity: 0.05655874036 rad s/m
+        heave_velocity: -0.01983531032 rad s/m
+        roll_rate: -1.165729935 rad s/rad
+        pitch_rate: 0.6047104426 rad s/rad
       board.rake:
-        heave: -0.0001431549912 rad/m
-        heel: -0.001700032919 rad/rad
-        trim: 0.0006138548701 rad/rad
-        surge_velocity: -0.0001856016991 rad s/m
-        sway_velocity: 0.0001440131923 rad s/m
-        heave_velocity: -0.0001109455013 rad s/m
-        roll_rate: -0.001685417038 rad s/rad
-        pitch_rate: -0.0002084059581 rad s/rad
-  - surge_speed: 22.9176 m/s
+        heave: -0.0003034992268 rad/m
+        heel: 0.001816042215 rad/rad
+        trim: -0.002018200059 rad/rad
+        surge_velocity: 2.258846136e-06 rad s/m
+        sway_velocity: 4.151815808e-05 rad s/m
+        heave_velocity: -6.588794811e-05 rad s/m
+        roll_rate: -0.0002622743898 rad s/rad
+        pitch_rate: -0.0005328653393 rad s/rad
+  - surge_speed: 23.4191 m/s
     gains:
       foil_starboard.rake:
-        heave: 0.2390531282 rad/m
-        heel: 0.211400692 rad/rad
-        trim: -1.771402258 rad/rad
-        surge_velocity: 0.2819809006 rad s/m
-        sway_velocity: -0.03599450586 rad s/m
-        heave_velocity: 0.07064031763 rad s/m
-        roll_rate: 0.3461494618 rad s/rad
-        pitch_rate: -0.500246916 rad s/rad
+        heave: 0.2617352702 rad/m
+        heel: 0.3817399816 rad/rad
+        trim: -2.003056344 rad/rad
+        surge_velocity: 0.3367767991 rad s/m
+        sway_velocity: -0.0667779009 rad s/m
+        heave_velocity: 0.08509618696 rad s/m
+        roll_rate: 0.6935366082 rad s/rad
+        pitch_rate: -0.5778641048 rad s/rad
       rudder_central.rake:
-        heave: -0.1366948342 rad/m
-        heel: -1.237110478 rad/rad
-        trim: 2.622908766 rad/rad
-        surge_velocity: -0.4433886261 rad s/m
-        sway_velocity: 0.1813056587 rad s/m
-        heave_velocity: -0.06739137483 rad s/m
-        roll_rate: -2.118832526 rad s/rad
-        pitch_rate: 1.072759216 rad s/rad
-      rudder_starboard.rake:
-        heave: 0 rad/m
-        heel: 0 rad/rad
-        trim: 0 rad/rad
-        surge_velocity: 0 rad s/m
-        sway_velocity: 0 rad s/m
-        heave_velocity: 0 rad s/m
-        roll_rate: 0 rad s/rad
-        pitch_rate: 0 rad s/rad
-      board.rake:
-        heave: -0.02062381164 rad/m
-        heel: -0.1021698572 rad/rad
-        trim: 0.1541120475 rad/rad
-        surge_velocity: -0.04629125274 rad s/m
-        sway_velocity: 0.0179696148 rad s/m
-        heave_velocity: -0.008698864214 rad s/m
-        roll_rate: -0.2014084235 rad s/rad
-        pitch_rate: 0.04625764904 rad s/rad
-  - surge_speed: 24.1504 m/s
-    gains:
-      foil_starboard.rake:
-        heave: 0.2557664278 rad/m
-        heel: 0.4333087277 rad/rad
-        trim: -2.118692669 rad/rad
-        surge_velocity: 0.3213171459 rad s/m
-        sway_velocity: -0.08156046808 rad s/m
-        heave_velocity: 0.09084150018 rad s/m
-        roll_rate: 0.8615525572 rad s/rad
-        pitch_rate: -0.6155175321 rad s/rad
-      rudder_central.rake:
-        heave: -0.1067175515 rad/m
-        heel: -1.28105469 rad/rad
-        trim: 2.636284681 rad/rad
-        surge_velocity: -0.3891109765 rad s/m
-        sway_velocity: 0.1916178867 rad s/m
-        heave_velocity: -0.0697677199 rad s/m
-        roll_rate: -2.247658792 rad s/rad
-        pitch_rate: 1.106899693 rad s/rad
+        heave: -0.1730259008 rad/m
+        heel: -1.477336505 rad/rad
+        trim: 2.937745197 rad/rad
+        surge_velocity: -0.5315228406 rad s/m
+        sway_velocity: 0.2241932635 rad s/m
+        heave_velocity: -0.0876675266 rad s/m
+        roll_rate: -2.603889861 rad s/rad
+        pitch_rate: 1.184060999 rad s/rad
       rudder_starboard.rake:
         heave: 0 rad/m
         heel: 0 rad/rad
@@ -138,11 +102,49 @@ control:
         roll_rate: 0 rad s/rad
         pitch_rate: 0 rad s/rad
       board.rake:
-        heave: -0.02374214678 rad/m
-        heel: -0.1368864158 rad/rad
-        trim: 0.2018105059 rad/rad
-        surge_velocity: -0.05433374956 rad s/m
-        sway_velocity: 0.02473895524 rad s/m
-        heave_velocity: -0.01170421251 rad s/m
-        roll_rate: -0.2782027009 rad s/rad
-        pitch_rate: 0.0632642528 rad s/rad
+        heave: -0.03097023917 rad/m
+        heel: -0.1575662056 rad/rad
+        trim: 0.2338082276 rad/rad
+        surge_velocity: -0.07012957638 rad s/m
+        sway_velocity: 0.02800445943 rad s/m
+        heave_velocity: -0.01350456784 rad s/m
+        roll_rate: -0.3139510558 rad s/rad
+        pitch_rate: 0.07171625784 rad s/rad
+  - surge_speed: 24.6645 m/s
+    gains:
+      foil_starboard.rake:
+        heave: 0.2756147431 rad/m
+        heel: 0.5968986247 rad/rad
+        trim: -2.337966773 rad/rad
+        surge_velocity: 0.3700555888 rad s/m
+        sway_velocity: -0.1127880001 rad s/m
+        heave_velocity: 0.1054063771 rad s/m
+        roll_rate: 1.212579336 rad s/rad
+        pitch_rate: -0.6932522865 rad s/rad
+      rudder_central.rake:
+        heave: -0.1202023683 rad/m
+        heel: -1.41135365 rad/rad
+        trim: 2.790468575 rad/rad
+        surge_velocity: -0.4253205251 rad s/m
+        sway_velocity: 0.2160927655 rad s/m
+        heave_velocity: -0.08107462755 rad s/m
+        roll_rate: -2.525716396 rad s/rad
+        pitch_rate: 1.170694224 rad s/rad
+      rudder_starboard.rake:
+        heave: 0 rad/m
+        heel: 0 rad/rad
+        trim: 0 rad/rad
+        surge_velocity: 0 rad s/m
+        sway_velocity: 0 rad s/m
+        heave_velocity: 0 rad s/m
+        roll_rate: 0 rad s/rad
+        pitch_rate: 0 rad s/rad
+      board.rake:
+        heave: -0.03083955243 rad/m
+        heel: -0.183363958 rad/rad
+        trim: 0.2662820309 rad/rad
+        surge_velocity: -0.07115619747 rad s/m
+        sway_velocity: 0.03354018432 rad s/m
+        heave_velocity: -0.01582324509 rad s/m
+        roll_rate: -0.3772485148 rad s/rad
+        pitch_rate: 0.08532270797 rad s/rad

@@ -1,23 +1,25 @@
-# The demo's trim (scenarios/heave_dirac.yaml: 20 kn TWA 120 deg, port tack, 2.8 m ride height)
-# with every DOF free: with fixed controls a yaw-sway oscillation grows (+0.29 +- 0.59i 1/s,
+# The demo's trim (scenarios/heave_dirac.yaml: 20 kn TWA 140 deg, port tack, 3.0 m ride height)
+# with every DOF free: with fixed controls a yaw-sway oscillation grows (+0.109 +- 0.53i 1/s,
 # dvpp modes). A PID law on the central T-rudder's angle holds the true wind angle; its gains
 # are negative on port tack, where a larger heading is a smaller TWA and a positive rudder
 # angle turns the bow to port (docs/conventions.md); on starboard they change sign. A 2 deg
 # yaw Dirac at 5 s is taken back (docs/control.md). The gains were chosen from the closed-loop
-# eigenvalues (`dvpp modes ... --scenario`): heading modes -0.105 +- 0.099i 1/s and faster; a
-# sway-surge mode without yaw stays at -0.001 1/s (the ride-height law's business).
+# eigenvalues (`dvpp modes ... --scenario`), on the previous design at TWA 120; on the
+# redesigned boat (issue 19) at this trim the heading mode is -0.100 +- 0.80i 1/s, and a sway
+# mode with 2 % of yaw -0.049 1/s. (At TWA 120 and 2.8 m the redesigned boat keeps a slow
+# sway-surge divergence, +0.008 1/s, that this law does not act on: the ride-height law's.)
 name: twa_hold
 description: TWA held by a PID on the central rudder, every DOF free, 2 deg yaw Dirac
 wind:
   tws: "20 kn"
-  twa: "120 deg"
+  twa: "140 deg"
   tack: port
 sail_set: upwind
 dofs:
   locked: []
 equilibrium:
   adjust: flat_for_ride_height
-  target_ride_height: "2.8 m"
+  target_ride_height: "3.0 m"
   branch: flying
 simulation:
   duration: "120 s"

@@ -1,13 +1,13 @@
 """A TWA law on the rudder with yaw free (scenarios/twa_hold.yaml), and the TWA sensor.
 
-With every DOF free, the demo's trim (20 kn TWA 120 deg, 2.8 m ride height) has a growing
-yaw-sway oscillation with fixed controls (the open loop's eigenvalues); a PID law on the
-central T-rudder's angle measuring the true wind angle (docs/control.md) makes every
-closed-loop eigenvalue negative (dvpp.stability.closed_loop), and in the time domain takes
-a 2 deg yaw Dirac back: the heading returns to within 0.01 deg of its trim within 45 s
-(the closed-loop heading modes, -0.105 +- 0.099i 1/s and faster, divide the Dirac's 2 deg by
-more than 100 in 45 s; the slower sway-surge mode, -0.001 1/s, has no yaw in it; measured
-0.0044 deg after 55 s), while with fixed controls the same Dirac grows.
+With every DOF free, the demo's trim (20 kn TWA 140 deg, 3.0 m ride height) has a growing
+yaw-sway oscillation with fixed controls (the open loop's eigenvalues: +0.109 +- 0.53i 1/s);
+a PID law on the central T-rudder's angle measuring the true wind angle (docs/control.md)
+makes every closed-loop eigenvalue negative (dvpp.stability.closed_loop), and in the time
+domain takes a 2 deg yaw Dirac back: the heading returns to within 0.01 deg of its trim
+within 60 s (the closed-loop heading mode, -0.100 +- 0.80i 1/s, divides the Dirac's 2 deg by
+400 in 60 s; the slower sway mode, -0.049 1/s, has 2 % of yaw), while with fixed controls
+the same Dirac grows.
 
 The TWA sensor (dvpp.core.controllers.true_wind_angle) is checked against the scenario's
 own definition: at any heading and on either tack, the sensed TWA of the start state is the
@@ -64,7 +64,8 @@ def test_twa_law_flies_the_yaw_free_demo_trim():
     ds = res.dataset
     t, psi = ds["time"].values, ds["psi"].values - eq.state[L.PSI]
     assert np.max(np.abs(psi)) <= math.radians(2.0) + 1e-9
-    assert np.max(np.abs(psi[t > 50.0])) < math.radians(0.01)
+    # 60 s after the Dirac: 2 deg x exp(-0.100 x 60) = 0.005 deg by the heading mode
+    assert np.max(np.abs(psi[t > 65.0])) < math.radians(0.01)
     fixed = build_model(boat, scenario.model_copy(update={"control": []}))
     ds0 = simulate(fixed, equilibrium=eq).dataset
     t0, psi0 = ds0["time"].values, ds0["psi"].values - eq.state[L.PSI]

@@ -33,6 +33,7 @@ import pytest
 import yaml
 from scipy.linalg import solve_continuous_are
 
+from dvpp.simulation.results import STATES
 from dvpp.run import load_case, scenario_from_dict, solve_case_equilibrium
 from dvpp.simulation.model import build_model
 from dvpp.simulation.simulate import simulate
@@ -127,8 +128,19 @@ def test_closed_loop_eigenvalues_give_the_decay_of_the_demo_dirac():
     assert window.sum() > 20, (delay, lam[k_slow])
     a = np.abs(z[window])
     tw = t[window]
+    peaks = None
     if abs(lam[k_slow].imag) > 1e-9:
         peaks = np.nonzero((a[1:-1] > a[:-2]) & (a[1:-1] >= a[2:]))[0] + 1
         tw, a = tw[peaks], a[peaks]
-    rate = np.polyfit(tw, np.log(a), 1)[0]
-    assert rate == pytest.approx(lam[k_slow].real, rel=0.10), (rate, lam[k_slow], delay)
+    if peaks is None or peaks.size >= 4:
+        rate = np.polyfit(tw, np.log(a), 1)[0]
+        assert rate == pytest.approx(lam[k_slow].real, rel=0.10), (rate, lam[k_slow], delay)
+    # the slow mode's own modal coordinate (the run's reduced state projected on its left
+    # eigenvector: no dominance or envelope needed, and a slow oscillation, a 161 s period on
+    # the redesigned boat, has too few peaks in the record for an envelope) decays at Re(lambda)
+    if z_eq.size == 0:
+        ys = np.array([system.body.reduce(x) - r_eq for x in
+                       np.column_stack([ds[n].values for n, *_ in STATES])[window]])
+        q = np.linalg.solve(vec, ys.T)[k_slow]
+        q_rate = np.polyfit(t[window], np.log(np.abs(q)), 1)[0]
+        assert q_rate == pytest.approx(lam[k_slow].real, rel=0.10), (q_rate, lam[k_slow])
