@@ -22,6 +22,7 @@ from dvpp.simulation.model import build_model
 from dvpp.simulation.output_set import OutputSet, check_output_dir
 from dvpp.simulation.results import write_csv, write_netcdf
 from dvpp.simulation.simulate import RecordTooLarge, output_size, simulate
+from dvpp.simulation.table_domain import TableDomainError
 
 
 def load_case(boat_path, scenario_path=None):
@@ -123,6 +124,8 @@ def simulate_case(boat, scenario, progress=None, should_stop=None, started=None,
     except RecordTooLarge as exc:
         raise ConfigError([f"{scenario.source or '<scenario>'}: simulation.duration: "
                            f"{exc}"]) from None
+    except TableDomainError as exc:
+        raise ConfigError([f"{boat.source or '<boat>'}: {exc}"]) from None
     result.dataset.attrs.update(source_files(boat, scenario))
     return built, result
 
@@ -168,6 +171,8 @@ def summary(result, warnings=()):
     if eq is not None:
         eq_out = _rounded(dict(eq.summary(), branch=eq.branch,
                                hulls_in_water=list(eq.hulls_in_water), stable=eq.stable))
+    tables = ({} if result.table_out_of_domain is None
+              else {"table_out_of_domain": result.table_out_of_domain})
     return {
         "status": result.run_status,
         "equilibrium": eq_out,
@@ -178,7 +183,8 @@ def summary(result, warnings=()):
         "simulated_time_s": _seconds(result.simulated_time),
         "duration_s": _seconds(result.duration),
         "wall_time_s": round(float(result.wall_time), 3),
-        "warnings": list(warnings),
+        "warnings": list(warnings) + list(result.table_warnings),
+        **tables,
     }
 
 

@@ -31,6 +31,7 @@ from .scenario_schema import (
     WindConfig,
 )
 from .tables import read_offsets, read_sail_coefficients
+from .table_file import CONTROL_INPUTS, TableFileError, read_table
 
 #: time steps of a run (duration / dt) above which it is refused: at the measured 10-30 us per
 #: RK4 step of the example boats, hours of computing (dt 1e-6 s over 300 s: 3e8 steps)
@@ -87,7 +88,10 @@ def check_mass(mass: MassConfig, rep: Report, path: str = "mass") -> None:
 
 def check_hull(hull: HullConfig, rep: Report, path: str) -> None:
     """Residuary table, offsets CSV (attached as ``hull.stations``)."""
+    check_table(hull, rep, path, "hull")
     res = hull.residuary
+    if res is None:
+        res = type("NoResiduary", (), {"froude": [0.0, 1.0], "rr_over_weight": [0.0, 0.0]})
     if len(res.froude) != len(res.rr_over_weight):
         rep.error(f"{path}.residuary.rr_over_weight",
                   f"has {len(res.rr_over_weight)} values but froude has {len(res.froude)}; "
@@ -132,8 +136,34 @@ def check_hull_geometry(stations, rep: Report, path: str) -> None:
         rep.error(f"{path}.offsets", "the hull has no displacement (zero volume fully immersed)")
 
 
+def check_table(element, rep: Report, path: str, kind: str) -> None:
+    """The response-surface table of an element on ``model: table`` (attached as
+    ``element.response_table``): one error line naming the file and what is wrong."""
+    if getattr(element, "model", None) != "table" or element.table is None:
+        return
+    try:
+        table = read_table(element.table, kind)
+    except TableFileError as exc:
+        rep.error(f"{path}.table", str(exc))
+        return
+    where = element.table.name
+    controls = getattr(element, "controls", ())
+    for name in table.axis_names:
+        if name in CONTROL_INPUTS and name not in controls:
+            rep.error(f"{path}.table", f"{where}: axis '{name}': this {kind} has no {name} "
+                                       f"control ({', '.join(controls) or 'none'})")
+            return
+    mirror = {"hull": ("leeway", "heel"), "sail": ("awa", "heel")}.get(kind, ())
+    if table.symmetric and not any(n in table.axis_names for n in mirror):
+        rep.error(f"{path}.table", f"{where}: symmetric, but no {' or '.join(mirror)} axis "
+                                   f"to mirror on")
+        return
+    element._response_table = table
+
+
 def check_appendage(app: AppendageConfig, rep: Report, path: str) -> None:
-    """Panels required / forbidden by kind; rudder_angle only on t_rudder."""
+    """Panels required / forbidden by kind; rudder_angle only on t_rudder; its table."""
+    check_table(app, rep, path, "appendage")
     needed = PANELS_BY_KIND[app.kind]
     uses = f"kind {app.kind!r} uses {' and '.join(needed)}"
     for panel in PANELS:
@@ -152,11 +182,13 @@ def check_appendage(app: AppendageConfig, rep: Report, path: str) -> None:
 
 def check_sail(sail: SailConfig, rep: Report, path: str) -> None:
     """Coefficient CSV (attached as ``sail.coefficient_table``); CE height."""
-    table, problems = read_sail_coefficients(sail.coefficients)
-    for problem in problems:
-        rep.error(f"{path}.coefficients", problem)
-    if table is not None:
-        sail._coefficient_table = table
+    check_table(sail, rep, path, "sail")
+    if sail.coefficients is not None:
+        table, problems = read_sail_coefficients(sail.coefficients)
+        for problem in problems:
+            rep.error(f"{path}.coefficients", problem)
+        if table is not None:
+            sail._coefficient_table = table
     if sail.ce[2] < 0.0:
         rep.warn(f"{path}.ce", f"CE z = {_m(sail.ce[2])} is below z = 0 m (the design waterline); "
                                f"a sail CE should be above the deck")

@@ -22,7 +22,7 @@ Arrays are read-only float64.  File paths (``offsets``, ``coefficients``) are
 
 import math
 from pathlib import Path
-from typing import ClassVar, Literal, NamedTuple, Optional
+from typing import Any, ClassVar, Literal, NamedTuple, Optional
 
 import numpy as np
 from pydantic import Field, PrivateAttr, field_validator, model_validator
@@ -124,6 +124,38 @@ class PointMassConfig(StrictModel):
 
 # --------------------------------------------------------------------------- hulls
 
+class TableModelFields(StrictModel):
+    """The fields of an element on a response-surface table (``model: table``; the file
+    formats: dvpp.config.table_file, docs/surfaces.md): the table file, its interpolation
+    and what happens outside its domain."""
+
+    #: table of the element's loads (netCDF written by dvpp, or CSV on a regular grid)
+    table: Optional[FileName] = None
+    interpolation: Literal["multilinear", "monotone_cubic"] = "multilinear"
+    out_of_domain: Literal["clamp", "extrapolate_linear", "error"] = "clamp"
+
+    _response_table: Any = PrivateAttr(default=None)
+
+    @field_validator("table", mode="after")
+    @classmethod
+    def _resolve_table(cls, value: Optional[Path], info: ValidationInfo) -> Optional[Path]:
+        return None if value is None else resolve_path(value, info)
+
+    @property
+    def response_table(self):
+        """The validated dvpp.config.table_file.ResponseTable (None until loaded)."""
+        return self._response_table
+
+    @model_validator(mode="after")
+    def _table_given(self):
+        on_table = getattr(self, "model", None) == "table"
+        if on_table and self.table is None:
+            raise ValueError("model 'table' needs 'table: FILE'")
+        if not on_table and self.table is not None:
+            raise ValueError("'table' is given but model is not 'table'")
+        return self
+
+
 class ResiduaryConfig(StrictModel):
     """Residuary resistance / displaced weight [-] vs Froude number [-]."""
 
@@ -131,15 +163,19 @@ class ResiduaryConfig(StrictModel):
     rr_over_weight: list[u.NonNegative] = Field(min_length=2)
 
 
-class HullConfig(StrictModel):
-    """A hull: offsets CSV (x_m,z_m,half_breadth_m) placed at ``position`` [m]."""
+class HullConfig(TableModelFields):
+    """A hull: offsets CSV (x_m,z_m,half_breadth_m) placed at ``position`` [m]; on
+    ``model: table`` its hydrodynamic loads come from a table, its hydrostatics still from the
+    offsets (docs/surfaces.md)."""
 
     name: Name
     position: LengthVec
     offsets: FileName
     lwl: u.PositiveLength
     form_factor: u.Fraction = 0.1
-    residuary: ResiduaryConfig
+    residuary: Optional[ResiduaryConfig] = None
+    #: ``physical`` (friction, residuary table, side force) or ``table``
+    model: Literal["physical", "table"] = "physical"
     #: 2D+t dynamic lift and its state-dependent added mass when the hull touches the water
     #: (dvpp.core.planing_hull; docs/models.md "Planing"): ``planing`` or ``none``
     dynamic_lift: Literal["planing", "none"] = "planing"
@@ -153,6 +189,12 @@ class HullConfig(StrictModel):
     @classmethod
     def _resolve(cls, value: Path, info: ValidationInfo) -> Path:
         return resolve_path(value, info)
+
+    @model_validator(mode="after")
+    def _residuary_given(self) -> "HullConfig":
+        if self.model == "physical" and self.residuary is None:
+            raise ValueError("'residuary' is required (or model: table)")
+        return self
 
     @property
     def stations(self) -> tuple[Station, ...]:
@@ -206,7 +248,7 @@ PANELS_BY_KIND: dict[str, tuple[str, ...]] = {
 PANELS = ("shaft", "tip", "blade", "elevator")
 
 
-class AppendageConfig(StrictModel):
+class AppendageConfig(TableModelFields):
     """A foil, rudder or board; ``root`` [m] design frame, angles [rad]."""
 
     name: Name
@@ -222,7 +264,7 @@ class AppendageConfig(StrictModel):
     spray_drag_coefficient: u.NonNegative = 0.24
     section: SectionConfig = Field(default_factory=SectionConfig)
     #: load model: the coupled lifting line (default) or independent strips (docs/models.md §4)
-    model: Literal["lifting_line", "strip"] = "lifting_line"
+    model: Literal["lifting_line", "strip", "table"] = "lifting_line"
     #: image of the free surface in the lifting line: Froude blend, or a fixed choice
     free_surface: Literal["auto", "negative", "wall", "none"] = "auto"
     shaft: Optional[PanelConfig] = None
@@ -244,14 +286,17 @@ class AppendageConfig(StrictModel):
 
 # --------------------------------------------------------------------------- sails, windage
 
-class SailConfig(StrictModel):
-    """A sail: area [m^2], CE [m] at full hoist, coefficient CSV (awa_deg,cl,cd)."""
+class SailConfig(TableModelFields):
+    """A sail: area [m^2], CE [m] at full hoist, coefficient CSV (awa_deg,cl,cd); or on
+    ``model: table`` a table of its loads (docs/surfaces.md)."""
 
     name: Name
     kind: Literal["main", "headsail", "downwind"]
     area: u.PositiveArea
     ce: LengthVec
-    coefficients: FileName
+    coefficients: Optional[FileName] = None
+    #: ``coefficients`` (the ORC-style lift/drag table) or ``table``
+    model: Literal["coefficients", "table"] = "coefficients"
     effective_height: u.PositiveLength
     fractionality: u.Fraction = 1.0
     flat: u.Fraction = 1.0
@@ -261,8 +306,14 @@ class SailConfig(StrictModel):
 
     @field_validator("coefficients", mode="after")
     @classmethod
-    def _resolve(cls, value: Path, info: ValidationInfo) -> Path:
-        return resolve_path(value, info)
+    def _resolve(cls, value: Optional[Path], info: ValidationInfo) -> Optional[Path]:
+        return None if value is None else resolve_path(value, info)
+
+    @model_validator(mode="after")
+    def _coefficients_given(self) -> "SailConfig":
+        if self.model == "coefficients" and self.coefficients is None:
+            raise ValueError("'coefficients: FILE' is required (or model: table)")
+        return self
 
     @property
     def coefficient_table(self) -> Optional[SailCoefficients]:

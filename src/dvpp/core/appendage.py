@@ -43,7 +43,7 @@ from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_D
                      DG_APP_IMMERSION, DG_APP_SIDESLIP, DG_APP_WETTED_AREA, G_CX, G_CY, G_CZ,
                      G_NX, G_NY, G_NZ, G_RX, G_SX, G_SY, G_SZ, LD_ALPHA, LD_CCN,
                      LD_GAMMA, LD_WET, LS_ALPHA, LS_DALPHA, LS_SPEED, LS_WEIGHT,
-                     MODEL_LIFTING_LINE, N_DIAG, N_STRIP_LOAD, S_AREA, S_CHORD, S_CX, S_CY,
+                     MODEL_LIFTING_LINE, MODEL_TABLE, N_DIAG, N_STRIP_LOAD, S_AREA, S_CHORD, S_CX, S_CY,
                      S_CZ, S_DS, S_KI, S_NX, S_NY, S_NZ, S_SLOPE, S_SX, S_SY, S_SZ, S_THICK,
                      S_X, S_Y, S_Z, SW_ALPHA, SW_AREA, SW_DEPTH, SW_FX, SW_FY, SW_FZ,
                      SW_PIERCE, SW_RX, SW_RY, SW_RZ, SW_SPEED, SW_VC, SW_VN, SW_VX, SW_VY,
@@ -410,6 +410,8 @@ def all_appendage_loads(x, r_0b, app, work, ctrl, rho, g, want_diag, tau, elem, 
     app_par = app.app_par
     lifting_lines(x, r_0b, app, work, ctrl, rho, g, want_diag, t, wave, sea)
     for a in range(app_par.shape[0]):
+        if app_par[a, A_MODEL] == MODEL_TABLE:
+            continue  # its loads come from dvpp.core.table
         if strip_model is not None and app_par[a, A_MODEL] != MODEL_LIFTING_LINE:
             strip_appendage_loads(a, x, r_0b, app, work, ctrl, rho, want_diag, tau, elem, diag,
                                   e0 + a, t, wave, sea)

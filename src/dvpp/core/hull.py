@@ -36,7 +36,7 @@ from .interp import interp_row, trilinear_row
 from .layout import (DG_HULL_ETA, DG_HULL_FROUDE, DG_HULL_IMMERSION, DG_HULL_VOLUME,
                      DG_HULL_WETTED_AREA, FKM_PRESSURE, H_FKM, H_FORM, H_LWL, H_NRR, H_OX, H_OY,
                      H_OZ, H_PLAN, H_PLO, H_PSTEP, H_RAD, H_TLO, H_TSTEP, H_ZLO, H_ZSTEP,
-                     HT_DEPTH, HT_MX, HT_MY, HT_MZ, HT_VOL, HT_WET, PHI, THETA, U, V, W, P, Q,
+                     H_TABLE, HT_DEPTH, HT_MX, HT_MY, HT_MZ, HT_VOL, HT_WET, PHI, THETA, U, V, W, P, Q,
                      R, Z0)
 from .planing_hull import hull_planing
 from .radiation import hull_radiation
@@ -122,13 +122,15 @@ def hull_loads(h, x, r_0b, hull, hwork, rho, g, nu, want_diag, tau, elem, diag, 
         wet = hyd[HT_WET] if hyd[HT_WET] > 0.0 else 0.0
         froude = speed / math.sqrt(g * lwl)
         rr = interp_row(hull.hull_rr_fn, hull.hull_rr, h, int(hull_par[h, H_NRR]), froude)
-        drag = 0.5 * rho * speed2 * wet * (1.0 + hull_par[h, H_FORM]) * cf + rho * g * vol * rr
-        fx += drag * ux / speed
-        fy += drag * uy / speed
-        fz += drag * uz / speed
-        depth = hyd[HT_DEPTH] if hyd[HT_DEPTH] > 0.0 else 0.0
-        fy += 0.5 * math.pi * rho * depth * depth * abs(ux) * uy
-        mz_munk = -rho * vol * ux * uy
+        if hull_par[h, H_TABLE] == 0.0:  # else a table gives them (dvpp.core.table)
+            drag = (0.5 * rho * speed2 * wet * (1.0 + hull_par[h, H_FORM]) * cf
+                    + rho * g * vol * rr)
+            fx += drag * ux / speed
+            fy += drag * uy / speed
+            fz += drag * uz / speed
+            depth = hyd[HT_DEPTH] if hyd[HT_DEPTH] > 0.0 else 0.0
+            fy += 0.5 * math.pi * rho * depth * depth * abs(ux) * uy
+            mz_munk = -rho * vol * ux * uy
         if want_diag:
             diag[e, DG_HULL_FROUDE] = froude
     mx = by * fz - bz * fy

@@ -68,7 +68,8 @@ H_FKM = 17  # Froude-Krylov method in waves: FKM_ADDED_VOLUME or FKM_PRESSURE
 H_NFK = 18  # number of its pressure panels (model.hull_fk)
 H_PDS = 19  # spacing [m] of its 2D+t sections along their keel's chord line (Rb)
 H_POFF = 20  # the keel's largest offset [m] from that chord line (Rb z)
-N_HULL_PAR = 21
+H_TABLE = 21  # 1 if a response-surface table gives its hydrodynamic loads (dvpp.core.table)
+N_HULL_PAR = 22
 # 2D+t sections of each hull, bow to transom: model.plan_sec[h, k, PS_*]
 PS_X, PS_Y, PS_Z = 0, 1, 2  # keel point (the section's lowest offset) in Rb [m]
 PS_DZ = 3  # immersion step of the half-breadth table [m]
@@ -110,7 +111,7 @@ A_A0 = 24  # 2-D section lift slope a0 [1/rad]
 A_CREF = 25  # root chord of the first panel: Froude length and wall-blend depth [m]
 A_NSNODE = 26  # number of s_start nodes of the lifting-line table (model.ll_s, model.ll_k)
 N_APP_PAR = 27
-MODEL_STRIP, MODEL_LIFTING_LINE = 0, 1
+MODEL_STRIP, MODEL_LIFTING_LINE, MODEL_TABLE = 0, 1, 2  # MODEL_TABLE: dvpp.core.table
 FS_AUTO, FS_NEGATIVE, FS_WALL, FS_NONE = 0, 1, 2, 3
 N_LL_K = 5  # image-factor nodes of the lifting-line table, uniform on [-1, +1]
 
@@ -218,3 +219,38 @@ CL_STATE = 7  # index of its integral state in x (-1: none)
 CL_LO, CL_HI = 8, 9  # range of the control it drives [rad or -]
 N_CL = 10
 LAW_PROPORTIONAL, LAW_PI = 0, 1
+
+# --- response-surface tables of element loads (dvpp.core.table; docs/surfaces.md): one row
+# per table element in model.tab_par, its axes in model.tab_ax[t, k, AX_*]
+TP_ELEM = 0  # element index (row of scr.elem)
+TP_KIND = 1  # TK_HULL, TK_APPENDAGE or TK_SAIL
+TP_ROW = 2  # row of the element in its kind's block (hull_par, app_par, sail_par)
+TP_NDIM = 3  # number of input axes (1..NAX_MAX)
+TP_METHOD = 4  # METHOD_LINEAR or METHOD_CUBIC
+TP_POLICY = 5  # out of the domain: POL_CLAMP, POL_EXTRAPOLATE or POL_ERROR
+TP_VOFF = 6  # offset of its node values in model.tab_val
+TP_RX, TP_RY, TP_RZ = 7, 8, 9  # reference point of the loads in Rb [m]
+TP_FRAME = 10  # frame of the outputs: FRAME_BODY (Rb) or FRAME_FLOW
+TP_COEF = 11  # 0: forces [N] and moments [N m]; 1: coefficients on q S and q S L
+TP_SREF, TP_LREF = 12, 13  # reference area [m^2] and length [m] of the coefficients
+TP_MIRROR = 14  # axis whose sign mirrors the table (one-sided data), -1: none
+TP_VREF = 15  # hull: reference immersed volume [m^3] (0: cancel only when dry)
+TP_PT0, TP_NPT = 16, 17  # appendage: its probe points in model.tab_pts
+TP_CX, TP_CY, TP_CZ = 18, 19, 20  # appendage: chord axis x_e in Rb at zero controls
+TP_NX, TP_NY, TP_NZ = 21, 22, 23  # appendage: section normal z_e in Rb at zero controls
+TP_ZMIN = 24  # appendage: lowest immersion node [m] (-1: no immersion axis)
+N_TP = 25
+AX_QTY = 0  # input quantity TQ_*
+AX_N = 1  # number of nodes
+AX_GOFF = 2  # offset of its nodes in model.tab_grid
+AX_STRIDE = 3  # stride of one node step in model.tab_val
+AX_CTRL = 4  # control channel (TQ_CONTROL), else -1
+N_AX = 5
+NAX_MAX = 6
+N_TABLE_OUT = 6  # fx, fy, fz, mx, my, mz
+TK_HULL, TK_APPENDAGE, TK_SAIL = 0, 1, 2
+METHOD_LINEAR, METHOD_CUBIC = 0, 1
+POL_CLAMP, POL_EXTRAPOLATE, POL_ERROR = 0, 1, 2
+FRAME_BODY, FRAME_FLOW = 0, 1
+(TQ_SPEED, TQ_LEEWAY, TQ_HEEL, TQ_TRIM, TQ_HEIGHT, TQ_SINKAGE, TQ_AOA, TQ_SIDESLIP,
+ TQ_IMMERSION, TQ_AWA, TQ_AWS, TQ_CONTROL) = range(12)

@@ -45,11 +45,13 @@ from .interp import interp_row
 from .jit import hot_kernel, runtime_value
 from .layout import (B_BAUMGARTE, B_G, B_MASS, B_NU_W, B_RHO_A, B_RHO_W, ES_FIRST, K_APPENDAGE,
                      K_HULL, K_SAIL, N_STATE, PHI, PSI, THETA, U, W_ZREF)
-from .model import AppendageData, AppendageWork, HullData, HullWork, SailData, SeaData
+from .model import (AppendageData, AppendageWork, HullData, HullWork, SailData, SeaData,
+                    TableData, TableWork)
 from .planing_hull import invert6
 from .radiation import radiation_derivative
 from .rigid_body import body_accelerations
 from .sail import all_sail_loads
+from .table import all_table_loads
 from .wind import time_factors, true_wind_velocity
 
 
@@ -72,13 +74,15 @@ def total_loads(t, x, ctrl, model, scr, want_diag, tau):
     sea and the strip model as arguments so that numba compiles their code out when they are
     None (calm water; no appendage on the strip model).
     """
-    loads_kernel(t, x, ctrl, model, scr, want_diag, tau, model.wave, model.strip_model)
+    loads_kernel(t, x, ctrl, model, scr, want_diag, tau, model.wave, model.strip_model,
+                 model.table_model)
 
 
 @hot_kernel
-def loads_kernel(t, x, ctrl, model, scr, want_diag, tau, wave, strip_model):
+def loads_kernel(t, x, ctrl, model, scr, want_diag, tau, wave, strip_model, table_model):
     """:func:`total_loads` with the sea's component table ``wave`` and the strip model's flag
-    ``strip_model`` as arguments (each None when the build does not use it). One compile unit:
+    ``strip_model`` and the tables' flag ``table_model`` as arguments (each None when the build
+    does not use it). One compile unit:
     every element kind's per-element body is inlined in its loop here (a call per element,
     its arrays passed flattened, was measured to cost as much as the lifting line itself)."""
     body = model.body
@@ -118,6 +122,14 @@ def loads_kernel(t, x, ctrl, model, scr, want_diag, tau, wave, strip_model):
     sail = SailData(model.sail_par, model.sail_awa, model.sail_cl, model.sail_cd)
     all_sail_loads(x, r_0b, sail, wind_par, ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag, tau,
                    elem, diag, e_sail)
+    if table_model is not None:  # response-surface elements (dvpp.core.table)
+        all_table_loads(x, r_0b, ctrl,
+                        TableData(model.tab_par, model.tab_ax, model.tab_grid, model.tab_val,
+                                  model.tab_pts),
+                        model.hull_par, model.hull_tab, wind_par, wind_ref_x, wind_ref_y,
+                        rho_w, rho_a, want_diag, tau, elem, diag,
+                        TableWork(scr.tab_q, scr.tab_out, scr.tab_buf, scr.tab_axw,
+                                  scr.tab_oob, scr.tab_rot, scr.tab_qlog), hwork)
     damp = model.damping
     for i in range(6):
         s = 0.0

@@ -74,6 +74,14 @@ Model = namedtuple(
         "strip_model",
         # controllers (dvpp.core.controllers): one row per control law (layout.CL_*)
         "ctrl_law",
+        # response-surface tables of element loads (dvpp.core.table, layout.TP_*, AX_*)
+        "tab_par",  # (n_tab, N_TP) one row per table element
+        "tab_ax",  # (n_tab, NAX_MAX, N_AX) its input axes
+        "tab_grid",  # (n_nodes,) the axes' nodes, concatenated [SI]
+        "tab_val",  # (n_values,) the node values, each table in C order, outputs last [SI]
+        "tab_pts",  # (n_pts, 4) appendage probe points (x, y, z [m] in Rb, weight [m^2])
+        # None when no element is on a table, else (1,) (dvpp.core.table is then compiled in)
+        "table_model",
     ],
 )
 
@@ -93,6 +101,12 @@ AppendageWork = namedtuple("AppendageWork", ["rot", "angle_work", "geo", "geo_ct
                                              "strip_work", "strip_load", "strip_lag", "lag_qs"])
 #: The packed sails and windage elements and their coefficient tables (dvpp.core.sail).
 SailData = namedtuple("SailData", ["sail_par", "sail_awa", "sail_cl", "sail_cd"])
+#: The packed table elements (dvpp.core.table.all_table_loads).
+TableData = namedtuple("TableData", ["tab_par", "tab_ax", "tab_grid", "tab_val", "tab_pts"])
+#: Their scratch: the query (NAX_MAX,), the outputs (6,), the stencil buffer, the per-axis
+#: stencil (NAX_MAX, 6), the out-of-domain counts (n_tab, NAX_MAX), a 3x3 work matrix and
+#: each table's last inputs (n_tab, NAX_MAX).
+TableWork = namedtuple("TableWork", ["q", "out", "buf", "axw", "oob", "rot", "qlog"])
 #: The sea's parameters (dvpp.core.waves WP_*), phase scratch and the elements' probes.
 SeaData = namedtuple("SeaData", ["wave_par", "cs", "strip_probe", "fk_probe", "plan_probe"])
 
@@ -143,6 +157,11 @@ Scratch = namedtuple(
         # hull radiation (dvpp.core.radiation)
         "rad_in",  # (max(n_rad, 1), 6) each radiating hull's faded input velocities
         "rad_load",  # (6,) a radiating hull's load in Rb about the CG [N, N m]
+        # response-surface tables (dvpp.core.table): dvpp.core.model.TableWork's arrays
+        "tab_q", "tab_out", "tab_buf", "tab_axw",
+        "tab_oob",  # (max(n_tab, 1), NAX_MAX) evaluations outside each table axis's domain
+        "tab_rot",
+        "tab_qlog",  # (max(n_tab, 1), NAX_MAX) each table's inputs at its last evaluation [SI]
     ],
 )
 
@@ -181,7 +200,7 @@ def n_states(model):
 
 def make_scratch(model):
     """Allocate the Scratch buffers matching ``model``."""
-    from .layout import N_DIAG, N_STRIP_LAG, N_STRIP_LOAD, N_STRIP_WORK
+    from .layout import N_DIAG, N_STRIP_LAG, N_STRIP_LOAD, N_STRIP_WORK, N_TABLE_OUT, NAX_MAX
     from .planing import N_PLANING_OUT
     from .planing_hull import N_PLAN_PROBE_COL, N_PLAN_WORK
     from .waves import N_PROBE_COL, phase_scratch
@@ -232,4 +251,11 @@ def make_scratch(model):
         lag_qs=np.zeros((max(model.lag_par.shape[0], 1), 2)),
         rad_in=np.zeros((max(model.rad_hull.shape[0], 1), 6)),
         rad_load=np.zeros(6),
+        tab_q=np.zeros(NAX_MAX),
+        tab_out=np.zeros(N_TABLE_OUT),
+        tab_buf=np.zeros(4 ** NAX_MAX * N_TABLE_OUT),
+        tab_axw=np.zeros((NAX_MAX, 6)),
+        tab_oob=np.zeros((max(model.tab_par.shape[0], 1), NAX_MAX)),
+        tab_rot=np.zeros((3, 3)),
+        tab_qlog=np.zeros((max(model.tab_par.shape[0], 1), NAX_MAX)),
     )

@@ -63,9 +63,12 @@ def pack_hull(hull, cg_design, z_range, grid, theta_max, phi_max):
     row[H_OX:H_OX + 3] = np.asarray(hull.position, dtype=float) + (x_mid, 0.0, 0.0) - cg_design
     row[H_LWL] = hull.lwl
     row[H_FORM] = hull.form_factor
-    row[H_NRR] = len(hull.residuary.froude)
     row[H_ZLO], row[H_TLO], row[H_PLO] = table.lo
     row[H_ZSTEP], row[H_TSTEP], row[H_PSTEP] = table.step
-    rr = (np.asarray(hull.residuary.froude, float),
-          np.asarray(hull.residuary.rr_over_weight, float))
+    if hull.residuary is None:  # a hull on a table (dvpp.elements.table): no residuary table
+        rr = (np.array([0.0, 1.0]), np.zeros(2))
+    else:
+        rr = (np.asarray(hull.residuary.froude, float),
+              np.asarray(hull.residuary.rr_over_weight, float))
+    row[H_NRR] = len(rr[0])
     return row, np.ascontiguousarray(table.table[..., list(RUNTIME_COLUMNS)]), rr

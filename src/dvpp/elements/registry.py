@@ -142,6 +142,19 @@ def _strip(app, boat, scenario):
     return app.model == "strip"
 
 
+def _table(element, boat, scenario):
+    return getattr(element, "model", None) == "table"
+
+
+def _sail_coefficients(sail, boat, scenario):
+    return sail.model != "table"
+
+
+_TABLE_FIELDS = ("model", "table", "interpolation", "out_of_domain")
+_TABLE_TESTS = ("tests/unit/test_table_interp.py", "tests/unit/test_table_elements.py",
+                "tests/validation/test_table_round_trip.py")
+
+
 MODELS = (
     ElementModel(
         "hull.hydrostatic", "hull",
@@ -194,11 +207,30 @@ MODELS = (
         "sail.coefficients", "sail",
         "lift and drag coefficient tables vs AWA (ORC VPP 2013 aero model): flat, reef, "
         "induced drag on the effective height, heel taken in the mast-normal plane",
-        _always, ("SailConfig", ("area", "ce", "coefficients", "effective_height",
+        _sail_coefficients, ("SailConfig", ("area", "ce", "coefficients", "effective_height",
                                  "fractionality", "flat", "reef")),
         "dvpp.elements.sail:pack_sail", "dvpp.core.sail:sail_loads",
         "docs/models.md#5. Sails",
         ("tests/validation/test_sail_orc_vpp_2013.py",)),
+    ElementModel(
+        "hull.table", "hull",
+        "response surface of the hydrodynamic loads (speed, leeway, heel, trim, height); the "
+        "hydrostatics stay the offsets'",
+        _table, ("HullConfig", _TABLE_FIELDS),
+        "dvpp.elements.table:pack_tables", "dvpp.core.table:all_table_loads",
+        "docs/models.md#14. Response-surface tables", _TABLE_TESTS),
+    ElementModel(
+        "appendage.table", "appendage",
+        "response surface of the loads (aoa, sideslip, immersion, speed, controls)",
+        _table, ("AppendageConfig", _TABLE_FIELDS),
+        "dvpp.elements.table:pack_tables", "dvpp.core.table:all_table_loads",
+        "docs/models.md#14. Response-surface tables", _TABLE_TESTS),
+    ElementModel(
+        "sail.table", "sail",
+        "response surface of the loads (AWA, AWS, heel, flat, reef)",
+        _table, ("SailConfig", _TABLE_FIELDS),
+        "dvpp.elements.table:pack_tables", "dvpp.core.table:all_table_loads",
+        "docs/models.md#14. Response-surface tables", _TABLE_TESTS),
     ElementModel(
         "windage.drag_area", "windage",
         "drag 1/2 rho_a |W| W Cd A along the 3-D apparent wind at its position",

@@ -12,6 +12,9 @@ def pack_sail(sail, cg_design, controls):
     ``controls`` maps 'flat' and 'reef' to control channel indices.
     """
     table = sail.coefficient_table
+    if table is None:  # a sail on a table (dvpp.elements.table): no lift/drag table
+        table = type("NoCoefficients", (), {"awa": [0.0, np.pi], "cl": [0.0, 0.0],
+                                            "cd": [0.0, 0.0]})
     row = np.zeros(N_SAIL_PAR)
     row[SL_X:SL_X + 3] = np.asarray(sail.ce, dtype=float) - cg_design
     row[SL_AREA] = sail.area

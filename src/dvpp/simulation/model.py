@@ -26,6 +26,7 @@ from dvpp.elements.registry import KINDS, ElementIndex
 from dvpp.elements.planing_hull import pack_planing
 from dvpp.elements.unsteady_lift import lag_state_names, lag_table
 from dvpp.elements.sail import pack_sail, pack_windage, sail_controls
+from dvpp.elements.table import pack_tables
 from dvpp.environment.waves import build_sea, calm_sea
 from dvpp.preprocess.cache import cached, geometry_key
 from dvpp.preprocess.lifting_line import circulation_table
@@ -241,7 +242,7 @@ def set_appendage_model(app, packed):
     row[L.A_A0] = app.section.lift_slope
     row[L.A_CREF] = strips[0, L.S_CHORD]
     row[L.A_FS] = FREE_SURFACE_CODES[app.free_surface]
-    if app.model == "strip":
+    if app.model in ("strip", "table"):  # a table's: dvpp.elements.table marks it
         row[L.A_MODEL] = L.MODEL_STRIP
         row[L.A_NSNODE] = 0
         return None
@@ -474,6 +475,7 @@ def build_model(boat, scenario):
     lag_on, radiation, internal = _pack_internal_states(b, hull_rows, app_strip0,
                                                         fields["wave_par"])
     fields.update(internal)
+    fields.update(pack_tables(b, fields, hull_rows))  # model: table (dvpp.elements.table)
     fields["hull_par"] = _pad(hull_rows, L.N_HULL_PAR)
     fields["elem_span"] = np.array([b.elements.span(kind.name) for kind in KINDS], dtype=float)
     return BuiltModel(

@@ -29,6 +29,7 @@ from dvpp.simulation.internal import with_internal_states
 from dvpp.simulation.model import calm_copy, control_schedule
 from dvpp.simulation.results import make_dataset
 from dvpp.simulation.state import lock_values, state_from_attitude, z0_for_ride_height
+from dvpp.simulation.table_domain import check_trim_in_domain, out_of_domain_report
 
 N_CHUNKS = 50
 CHUNK_WALL_S = 0.2  # [s] target wall time of one chunk (stop requests are seen between chunks)
@@ -127,6 +128,10 @@ class SimulationResult:
 
     duration: float = None  # [s] the scenario's duration
     interrupted: bool = False  # stopped on request (should_stop) before the end
+    # response-surface tables: evaluations outside each element's axes, and their warnings
+    # (dvpp.simulation.table_domain)
+    table_out_of_domain: dict = None  # None: the boat has no table element
+    table_warnings: list = field(default_factory=list)
 
     @property
     def completed(self):
@@ -175,6 +180,7 @@ def simulate(built, equilibrium=None, progress=None, should_stop=None, started=N
         equilibrium = solve(calm_copy(built), branch=sc.equilibrium.branch,
                             allow_windward=sc.equilibrium.allow_windward)
     x0, base = initial_state(built, equilibrium)
+    check_trim_in_domain(built, x0, base)  # a table's domain must contain the trim
     ctrl_t, ctrl_v, ctrl_n = control_schedule(base, built.control_names, sc.perturbations,
                                               sim.duration)
     # this run's schedule, around the trimmed controls, in a copy of the model tuple
@@ -201,6 +207,7 @@ def simulate(built, equilibrium=None, progress=None, should_stop=None, started=N
               rec_ctrl)
     if started is not None:
         started()
+    scr.tab_oob[:] = 0.0  # the run's own evaluations outside a table (dvpp.core.table)
     wall0 = time.perf_counter()
     chunk = max(every * int(math.ceil(n_steps / every / N_CHUNKS)), every)
     cap = max(every * (FIRST_CHUNK_STEPS // every), every)  # wall-time bound of a chunk
@@ -242,9 +249,11 @@ def simulate(built, equilibrium=None, progress=None, should_stop=None, started=N
     if status == L.ST_OK and not interrupted:
         by_state = convergence_times_by_state(ds, sc, equilibrium)
         t_conv = None if any(v is None for v in by_state.values()) else max(by_state.values())
+    table_oob, table_warnings = out_of_domain_report(built, scr.tab_oob)
     ds.attrs["status"] = status_name
     ds.attrs["convergence_time_s"] = np.nan if t_conv is None else t_conv
     return SimulationResult(dataset=ds, equilibrium=equilibrium, status=status_name,
                             events=events, simulated_time=float(rec_t[j - 1]), wall_time=wall,
                             convergence_time=t_conv, convergence_by_state=by_state,
-                            duration=float(sim.duration), interrupted=interrupted)
+                            duration=float(sim.duration), interrupted=interrupted,
+                            table_out_of_domain=table_oob, table_warnings=table_warnings)

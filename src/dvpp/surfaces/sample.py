@@ -1,0 +1,116 @@
+"""Tables sampled from dvpp's own physical element models (the round trip of docs/surfaces.md:
+a table of a model's loads must reproduce that model's loads and trim).
+
+A hull's table holds its *hydrodynamic* loads only (friction, residuary resistance, side force,
+Munk moment, 2D+t dynamic lift), in Rb about the design CG: the physical loads of the hull
+minus those of the same hull with its hydrodynamics off (``H_TABLE`` set, the hydrostatics
+alone), since on ``model: table`` the hydrostatics stay the offsets' (dvpp.elements.table).
+Each node is a steady state: the reference point at the given height, the attitude (heel,
+trim, heading 0), and the boat moving horizontally over calm water at the given speed and
+leeway (the heading-frame angle of dvpp.core.table's ``leeway``), no rotation.
+"""
+
+import itertools
+
+import numpy as np
+
+from dvpp.config.table_file import INPUTS, ResponseTable
+from dvpp.core import layout as L
+from dvpp.core.frames import rotation_zyx
+from dvpp.core.loads import loads
+
+
+def steady_state(speed, leeway, heel, trim, height, ref_b):
+    """State x (12) of a steady calm-water state: reference point ``ref_b`` (Rb) [m] at earth
+    height ``height`` [m], heel and trim [rad], heading 0, horizontal velocity ``speed`` [m/s]
+    at ``leeway`` [rad] from the heading (> 0 towards +y0)."""
+    x = np.zeros(L.N_STATE)
+    r = np.zeros((3, 3))
+    rotation_zyx(heel, trim, 0.0, r)
+    x[L.PHI], x[L.THETA] = heel, trim
+    x[L.Z0] = height - float(r[2] @ np.asarray(ref_b, float))
+    v0 = np.array([speed * np.cos(leeway), speed * np.sin(leeway), 0.0])
+    x[L.U:L.U + 3] = r.T @ v0
+    return x
+
+
+def hull_hydrodynamic_loads(built, hull, states, ctrl=None):
+    """(n, 6) hydrodynamic loads [N, N m] in Rb about the CG of hull row ``hull`` at each state
+    of ``states`` (n, 12): the physical loads minus the hydrostatics alone (module doc)."""
+    e = built.elements.span("hull")[0] + hull
+    hp = built.model.hull_par.copy()
+    hp[hull, L.H_TABLE] = 1.0
+    hp[hull, L.H_PLAN] = 0.0
+    static = built.model._replace(hull_par=hp)
+    ctrl = np.asarray(built.control_base if ctrl is None else ctrl, float)
+    scr = built.scratch()
+    tau = np.zeros(6)
+    out = np.zeros((len(states), 6))
+    for i, x in enumerate(states):
+        loads(0.0, x, ctrl, built.model, scr, False, tau)
+        full = scr.elem[e].copy()
+        loads(0.0, x, ctrl, static, scr, False, tau)
+        out[i] = full - scr.elem[e]
+    return out
+
+
+def sample_hull_table(built, hull_name, axes, source=""):
+    """A :class:`ResponseTable` of hull ``hull_name``'s hydrodynamic loads over ``axes``
+    ({name: nodes [SI]} with names among speed, leeway, heel, trim, height; the others are
+    held at 0, the height at the design CG's), in the body frame about the design CG."""
+    hull = [h.name for h in built.boat.hulls].index(hull_name)
+    names = list(axes)
+    bad = [n for n in names if n not in ("speed", "leeway", "heel", "trim", "height")]
+    if bad:
+        raise ValueError(f"cannot sample a hull over '{bad[0]}'")
+    nodes = [np.asarray(axes[n], float) for n in names]
+    ref_b = np.zeros(3)  # the design CG, Rb origin
+    states = []
+    for combo in itertools.product(*nodes):
+        v = dict(zip(names, combo))
+        states.append(steady_state(v.get("speed", 0.0), v.get("leeway", 0.0),
+                                   v.get("heel", 0.0), v.get("trim", 0.0),
+                                   v.get("height", 0.0), ref_b))
+    values = hull_hydrodynamic_loads(built, hull, states)
+    shape = tuple(n.size for n in nodes)
+    assert all(n in INPUTS["hull"] for n in names)
+    return ResponseTable(
+        "hull", list(zip(names, nodes)), values.reshape(shape + (6,)), "body",
+        tuple(float(c) for c in built.mass.cg_design), attrs={
+            "source": source or f"dvpp physical model of hull '{hull_name}' of boat "
+                                f"'{built.boat.name}' (dvpp.surfaces.sample)"})
+
+
+_FILE_KEYS = ("offsets", "coefficients", "table")
+
+
+def boat_with_tables(boat_path, tables, out_path, options=None):
+    """Write to ``out_path`` a copy of the boat file ``boat_path`` whose elements named in
+    ``tables`` ({element name: table file}) are on ``model: table`` (with ``options``
+    {element name: {interpolation, out_of_domain}}), every data file path made absolute so
+    that the copy loads from anywhere; return ``out_path``."""
+    from pathlib import Path
+
+    import yaml
+
+    boat_path = Path(boat_path)
+    data = yaml.safe_load(boat_path.read_text())
+    base = boat_path.resolve().parent
+    found = set()
+    for section in ("hulls", "appendages", "sails"):
+        for el in data.get(section) or []:
+            for key in _FILE_KEYS:
+                if key in el and not Path(str(el[key])).is_absolute():
+                    el[key] = str(base / el[key])
+            if el.get("name") in tables:
+                found.add(el["name"])
+                el["model"] = "table"
+                el["table"] = str(Path(tables[el["name"]]).resolve())
+                el.update((options or {}).get(el["name"], {}))
+                if section == "appendages":
+                    el.pop("free_surface", None)
+    missing = set(tables) - found
+    if missing:
+        raise ValueError(f"no hull, appendage or sail named {sorted(missing)[0]!r}")
+    Path(out_path).write_text(yaml.safe_dump(data, sort_keys=False))
+    return Path(out_path)
