@@ -891,3 +891,54 @@ def play(boat: Path,
         for line in getattr(exc, "lines", None) or [str(exc)]:
             print(f"play: {line}", file=sys.stderr)
         raise typer.Exit(2) from None
+
+
+surfaces_app = typer.Typer(no_args_is_help=True,
+                           help="Response surfaces of element loads (docs/surfaces.md).")
+app.add_typer(surfaces_app, name="surfaces")
+
+
+def _names(text):
+    return [s.strip() for s in text.split(",") if s.strip()]
+
+
+@surfaces_app.command("fit")
+def surfaces_fit(data: Path,
+                 element_kind: str = typer.Option(..., help="hull, appendage or sail"),
+                 inputs: str = typer.Option(..., help="input columns, e.g. speed,leeway,heel"),
+                 outputs: str = typer.Option(..., help="output columns, e.g. fx,fy,mz"),
+                 out: Path = typer.Option(..., help="table file to write (.nc)"),
+                 method: str = typer.Option("auto", help="auto, poly or rbf"),
+                 degree: Optional[int] = typer.Option(None, help="polynomial degree (poly)"),
+                 smoothing: Optional[float] = typer.Option(
+                     None, help="RBF smoothing (default: chosen by cross-validation)"),
+                 nodes: int = typer.Option(11, help="table nodes per input over its range"),
+                 frame: Optional[str] = typer.Option(None, help="body or flow (else the "
+                                                             "CSV's '# frame:')"),
+                 reference_point: Optional[str] = typer.Option(
+                     None, help="'x m, y m, z m' (else the CSV's '# reference_point:')"),
+                 symmetric: Optional[bool] = typer.Option(None, "--symmetric/--one-sided",
+                                                          help="mirror the table (one side "
+                                                               "given)")):
+    """Fit scattered CFD, tank or AVL runs (DATA.csv, units in the header) onto a table, with
+    its fit report (OUT.fit.json) and residual plot (OUT.fit.png) beside it."""
+    from dvpp.config.table_file import KINDS, TableFileError
+    from dvpp.surfaces.fit import FitError, fit_table
+
+    if element_kind not in KINDS:
+        print(f"surfaces fit: --element-kind: '{element_kind}' is not one of "
+              f"{', '.join(KINDS)}", file=sys.stderr)
+        raise typer.Exit(2)
+    try:
+        report = fit_table(data, element_kind, _names(inputs), _names(outputs), out, method,
+                           degree, smoothing, nodes, frame, reference_point, symmetric)
+    except (TableFileError, FitError) as exc:
+        print(f"surfaces fit: {exc}", file=sys.stderr)
+        raise typer.Exit(2) from None
+    for name, s in report["outputs"].items():
+        console.print(f"{name}: {s['method']}, R2 {s['r2']:.5f}, RMS {s['rms']:.4g}, max "
+                      f"{s['max_abs_error']:.4g}, {min(10, s['n_points'])}-fold CV RMS "
+                      f"{s['cv_rms']:.4g} ({s['n_points']} points)")
+    console.print(f"table nodes inside the data's convex hull: "
+                  f"{100 * report['table_nodes_inside_data_convex_hull']:.0f} %")
+    console.print(f"wrote {out}, {out.with_suffix('.fit.json')}, {out.with_suffix('.fit.png')}")
