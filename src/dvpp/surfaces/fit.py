@@ -16,7 +16,8 @@ Two methods, from scipy and numpy, chosen per case (``method='auto'``):
 The fit report (:func:`fit_report`): per output R^2, RMS and maximum error on the data,
 the k-fold (leave-one-out below K_FOLDS points) cross-validation RMS error, the fraction of
 the table's nodes inside the data's convex hull (outside it the table is an extrapolation),
-and a residual plot (PNG).
+and a residual plot (PNG). The hull fraction is measured on at most HULL_SAMPLE nodes (a
+seeded random sample of a larger grid).
 """
 
 import itertools
@@ -31,6 +32,7 @@ AUTO_RBF_POINTS = 200
 K_FOLDS = 10
 SMOOTHING_CANDIDATES = (0.0, 1e-4, 1e-3, 1e-2, 1e-1, 1.0)
 MAX_DEGREE = 3
+HULL_SAMPLE = 5000  # table nodes tested against the data's convex hull, at most
 
 
 class FitError(ValueError):
@@ -182,13 +184,17 @@ def hull_fraction(x, nodes):
     (a 1-D hull is the data's range)."""
     if x.shape[1] == 1:
         return float(np.mean((nodes[:, 0] >= x[:, 0].min()) & (nodes[:, 0] <= x[:, 0].max())))
-    from scipy.spatial import Delaunay, QhullError
+    from scipy.spatial import ConvexHull, QhullError
 
     try:
-        tri = Delaunay(x)
+        hull = ConvexHull(x)
     except QhullError:
         return 0.0  # the data is flat in some direction: no node is inside its hull
-    return float(np.mean(tri.find_simplex(nodes, tol=1e-9) >= 0))
+    a, b = hull.equations[:, :-1], hull.equations[:, -1]
+    tol = 1e-9 * max(1.0, float(np.abs(x).max()))
+    inside = np.concatenate([np.all(chunk @ a.T + b <= tol, axis=1)
+                             for chunk in np.array_split(nodes, max(1, len(nodes) // 1000))])
+    return float(np.mean(inside))
 
 
 @dataclass
@@ -223,6 +229,8 @@ def fit_points(x, ys, inputs, method="auto", degree=None, smoothing=None, grid=N
     if grid is None:
         grid = [np.linspace(x[:, k].min(), x[:, k].max(), n_nodes) for k in range(x.shape[1])]
     mesh = np.stack(np.meshgrid(*grid, indexing="ij"), axis=-1).reshape(-1, len(grid))
+    if mesh.shape[0] > HULL_SAMPLE:  # a seeded sample of the nodes is enough for a fraction
+        mesh = mesh[np.random.default_rng(0).choice(mesh.shape[0], HULL_SAMPLE, replace=False)]
     return FitResult(list(inputs), list(ys), surfaces, stats, [np.asarray(g) for g in grid],
                      hull_fraction(x, mesh), cvs)
 
