@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench perf-doc bench-peers install clean studies studies-fresh studies-report
+.PHONY: demo test bench perf-doc bench-peers install clean studies studies-fresh studies-report tables
 
 # (Re)create the virtual environment when it is missing or pyproject.toml changed.
 $(STAMP): pyproject.toml
@@ -62,6 +62,11 @@ test: $(STAMP) $(PLOTLY_GL3D)
 
 bench: $(STAMP) $(PLOTLY_GL3D)
 	$(PY) bench/run_bench.py --out bench/results.json
+
+# Response-surface tables of the example boats, rebuilt from their data (docs/surfaces.md):
+# boats/yd41_delft.yaml's canoe body from the Delft series tank data.
+tables: $(STAMP)
+	$(PY) boats/tools/yd41_delft.py
 
 # The "Current figures" table of docs/performance.md, from that bench/results.json.
 perf-doc: bench

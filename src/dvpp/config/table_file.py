@@ -307,8 +307,30 @@ def _fmt_si(value, unit):
     return f"{value!r} {unit}"
 
 
+def write_csv_table(table, path, attrs):
+    """Write ``table`` (SI) as a CSV on its grid: ``# key: value`` lines, then one row per
+    node (axes in SI units, outputs in N, N m or 1; those not provided left out)."""
+    names = table.axis_names
+    outs = [(m, n) for m, n in enumerate(table.outputs) if n not in table.not_provided]
+    units = {n: INPUTS[table.element_kind][n] for n in names}
+    head = [f"{n} [{units[n]}]" if units[n] != "1" else n for n in names]
+    head += [f"{n} [{'1' if table.load_type == 'coefficients' else OUTPUT_UNITS[n]}]"
+             for _, n in outs]
+    lines = [f"# {k}: {v}" for k, v in attrs.items()] + [",".join(head)]
+    mesh = np.meshgrid(*[v for _, v in table.axes], indexing="ij")
+    flat = [g.ravel() for g in mesh]
+    vals = table.values.reshape(-1, 6)
+    for i in range(vals.shape[0]):
+        lines.append(",".join([repr(float(f[i])) for f in flat]
+                              + [repr(float(vals[i, m])) for m, _ in outs]))
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    Path(path).write_text("\n".join(lines) + "\n")
+    return Path(path)
+
+
 def write_table(table, path, provenance=None):
-    """Write ``table`` (SI) to netCDF at ``path``: axes in SI units, provenance attributes."""
+    """Write ``table`` (SI) at ``path``: netCDF (axes in SI units, provenance attributes), or
+    a CSV on its grid when ``path`` ends in .csv."""
     import xarray as xr
 
     names = table.axis_names
@@ -333,6 +355,8 @@ def write_table(table, path, provenance=None):
         attrs["not_provided"] = " ".join(table.not_provided)
     attrs.update({k: str(v) for k, v in (table.attrs or {}).items()})
     attrs.update({k: str(v) for k, v in (provenance or {}).items()})
+    if Path(path).suffix.lower() == ".csv":
+        return write_csv_table(table, path, {k: v.replace("\n", " ") for k, v in attrs.items()})
     ds = xr.Dataset(data, coords=coords, attrs=attrs)
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     ds.to_netcdf(path)
