@@ -7,6 +7,11 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
   loads_eval_us_strip, loads_eval_us_lifting_line
                       the same with every appendage on the strip / lifting-line model (each at
                       its own equilibrium), measured in one run so that their ratio is fair
+  loads_eval_us_tables, loads_eval_us_tables_cubic
+                      the same with the demo's four wet appendages (starboard L-foil, central
+                      and starboard rudders, board) on response-surface tables sampled from
+                      their lifting lines (dvpp.surfaces.sample; 4 axes), multilinear / monotone
+                      cubic, at the demo's trim and controls (issue 21)
   rhs_eval_us         one state-derivative evaluation (loads + constrained dynamics)
   rk4_step_us         one RK4 step (4 derivative evaluations)
   equilibrium_wall_s  trimming the demo scenario (flat for ride height)
@@ -173,6 +178,40 @@ def appendage_model_figures(boat, scenario, repeat):
     finally:
         for a, m in zip(boat.appendages, saved):
             a.model = m
+    return out
+
+
+TABLE_APPENDAGES = ("foil_starboard", "rudder_central", "rudder_starboard", "board")
+
+
+def table_figures(boat_path, scenario, repeat):
+    """loads_eval_us with the demo's wet appendages on tables sampled from their lifting
+    lines (module doc), against the same build's lifting-line figure, at the demo's trim."""
+    import tempfile
+
+    from dvpp.config import load_boat
+    from dvpp.config.table_file import write_table
+    from dvpp.equilibrium import solve_equilibrium
+    from dvpp.simulation.model import build_model
+    from dvpp.surfaces.sample import boat_with_tables, sample_appendage_table
+
+    built = build_model(load_boat(boat_path), scenario)
+    eq = solve_equilibrium(built)
+    axes = {"speed": np.arange(18.0, 26.01, 1.0), "aoa": np.radians(np.arange(-2.0, 8.1, 1.0)),
+            "sideslip": np.radians(np.arange(-8.0, 8.1, 2.0)),
+            "immersion": np.arange(0.0, 3.01, 0.1)}
+    out = {"loads_eval_us_tables_reference": kernel_figures(built, eq, repeat)["loads_eval_us"]}
+    with tempfile.TemporaryDirectory() as tmp:
+        files = {}
+        for name in TABLE_APPENDAGES:
+            files[name] = Path(tmp) / f"{name}.nc"
+            write_table(sample_appendage_table(built, name, axes, eq.controls), files[name])
+        for method, key in (("multilinear", "loads_eval_us_tables"),
+                            ("monotone_cubic", "loads_eval_us_tables_cubic")):
+            path = boat_with_tables(boat_path, files, Path(tmp) / f"{method}.yaml",
+                                    {n: {"interpolation": method} for n in files})
+            tabled = build_model(load_boat(path), scenario)
+            out[key] = kernel_figures(tabled, eq, repeat)["loads_eval_us"]
     return out
 
 
@@ -587,16 +626,22 @@ def main():
                         help="run only the viewer figures (bench/bench_viewer.py; merged into --out)")
     parser.add_argument("--only-polar", action="store_true",
                         help="run only the polar benchmarks (merged into --out)")
+    parser.add_argument("--only-tables", action="store_true",
+                        help="run only the response-surface table figures (merged into --out)")
     parser.add_argument("--other-src", default=None,
                         help="another tree's src directory whose CLI figures are measured too")
     args = parser.parse_args()
     if (args.only_study or args.only_waves or args.only_cli or args.only_viewer
-            or args.only_polar):
+            or args.only_polar or args.only_tables):
         old = json.loads(Path(args.out).read_text()) if Path(args.out).exists() else {}
         if args.only_viewer:
             old.update(__import__("bench_viewer").viewer_figures())
         elif args.only_polar:
             old.update(polar_figures())
+        elif args.only_tables:
+            from dvpp.run import load_case
+
+            old.update(table_figures(BOAT, load_case(BOAT, SCENARIO)[1], args.repeat))
         elif args.only_cli:
             old.update(cli_figures(args.repeat, args.other_src))
         elif args.only_study:
@@ -644,6 +689,7 @@ def main():
         "build_model_s": build_s,
         **kernel_figures(built, eq, args.repeat),
         **appendage_model_figures(boat, scenario, args.repeat),
+        **table_figures(BOAT, scenario, args.repeat),
         **indices_figures(built, eq, args.repeat),
         **output_figures(built, eq, args.repeat),
         **wave_figures(boat, eq, args.repeat),

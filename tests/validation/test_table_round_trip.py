@@ -1,6 +1,7 @@
-"""Round trip of the hull response surfaces (issue 21, docs/surfaces.md): a table sampled from
-dvpp's own physical hull model (dvpp.surfaces.sample) and flown on ``model: table`` gives back
-that model's loads and trim.
+"""Round trip of the response surfaces (issue 21, docs/surfaces.md): a table sampled from
+dvpp's own physical hull model, or from its lifting-line appendages (dvpp.surfaces.sample),
+flown on ``model: table``, gives back that model's loads and trim: the YD-41's hull upwind,
+and the demo (ultime32, heave_dirac) with its four wet appendages on tables.
 
 Reference: the physical model itself (docs/models.md §3: ITTC-57 friction with form factor,
 the DSYHS residuary table, Jones side force and Munk moment; §12.3 2D+t lift), the table
@@ -77,3 +78,55 @@ def test_table_hull_reproduces_the_physical_trim(yd41, interpolation):
     assert abs(a["ride_height_m"] - b["ride_height_m"]) < 0.01, (a, b)
     assert abs(a["heel_deg"] - b["heel_deg"]) < 0.5 and abs(a["leeway_deg"] - b["leeway_deg"]) < 0.5
     assert a["boat_speed_kn"] > 5.0 and math.isfinite(b["boat_speed_kn"])  # a real trim
+
+
+ULTIME32 = ROOT / "boats" / "ultime32.yaml"
+DEMO = ROOT / "scenarios" / "heave_dirac.yaml"
+WET = ("foil_starboard", "rudder_central", "rudder_starboard", "board")
+
+
+@pytest.fixture(scope="module")
+def demo(tmp_path_factory):
+    """The demo's physical trim (ultime32, heave_dirac: flat for 2.8 m of ride height) and
+    the tables of its four wet appendages sampled from their lifting lines at its controls."""
+    from dvpp.equilibrium.search import solve_equilibrium
+    from dvpp.run import load_case
+    from dvpp.simulation.model import calm_copy
+    from dvpp.surfaces.sample import sample_appendage_table
+
+    tmp = tmp_path_factory.mktemp("demo_tables")
+    boat, sc = load_case(ULTIME32, DEMO)
+    built = build_model(boat, sc)
+    eq = solve_equilibrium(calm_copy(built), branch=sc.equilibrium.branch,
+                           allow_windward=sc.equilibrium.allow_windward)
+    axes = {"speed": np.arange(18.0, 26.01, 1.0), "aoa": np.radians(np.arange(-2.0, 8.1, 1.0)),
+            "sideslip": np.radians(np.arange(-8.0, 8.1, 2.0)),
+            "immersion": np.arange(0.0, 3.01, 0.1)}
+    files = {}
+    for name in WET:
+        files[name] = tmp / f"{name}.nc"
+        write_table(sample_appendage_table(built, name, axes, eq.controls), files[name])
+    return sc, eq, files, tmp
+
+
+@pytest.mark.parametrize("interpolation", ["multilinear", "monotone_cubic"])
+def test_appendage_tables_reproduce_the_demo_trim(demo, interpolation):
+    """The demo on lifting-line tables of its wet appendages (speed, aoa, sideslip, immersion;
+    sampled upright, the trim heeled 1.2 deg and trimmed -0.8 deg). Measured (2026-12-22):
+    42.524 kn physical, 42.569 kn multilinear, 42.573 kn cubic; the ride height is the
+    scenario's target (2.8 m) in both, the flat that holds it 0.324 against 0.314-0.317."""
+    from dvpp.equilibrium.search import solve_equilibrium
+    from dvpp.simulation.model import calm_copy
+
+    sc, eq, files, tmp = demo
+    path = boat_with_tables(ULTIME32, files, tmp / f"{interpolation}.yaml",
+                            {n: {"interpolation": interpolation} for n in files})
+    built = build_model(load_boat(path), sc)
+    assert all("appendage.table" in built.elements.models[built.element_names.index(n)]
+               for n in WET)
+    eq_t = solve_equilibrium(calm_copy(built), branch=sc.equilibrium.branch,
+                             allow_windward=sc.equilibrium.allow_windward)
+    a, b = eq.summary(), eq_t.summary()
+    assert abs(a["boat_speed_kn"] - b["boat_speed_kn"]) < 0.1, (a, b)
+    assert abs(a["ride_height_m"] - b["ride_height_m"]) < 0.01, (a, b)
+    assert abs(a["heel_deg"] - b["heel_deg"]) < 0.5 and abs(a["trim_deg"] - b["trim_deg"]) < 0.5

@@ -114,3 +114,59 @@ def boat_with_tables(boat_path, tables, out_path, options=None):
         raise ValueError(f"no hull, appendage or sail named {sorted(missing)[0]!r}")
     Path(out_path).write_text(yaml.safe_dump(data, sort_keys=False))
     return Path(out_path)
+
+
+def appendage_state(built, app, speed, aoa, sideslip, immersion):
+    """State x (12) at which appendage row ``app`` of ``built`` sees the table inputs
+    ``speed`` [m/s], ``aoa``, ``sideslip`` [rad] (eq. 53-57 in its axes at zero controls,
+    dvpp.core.table) and ``immersion`` [m] (its deepest probe point below the calm surface):
+    upright, heading 0, no rotation."""
+    strips = built.model.strip
+    a_row = built.model.app_par[app]
+    ref = int(a_row[L.A_REF])
+    c = strips[ref, L.S_CX:L.S_CX + 3]
+    n = strips[ref, L.S_NX:L.S_NX + 3]
+    y = np.cross(n, c)
+    v_e = speed * np.array([np.cos(sideslip) * np.cos(aoa), np.sin(sideslip) * np.cos(aoa),
+                            np.sin(aoa)])
+    water_b = v_e[0] * c + v_e[1] * y + v_e[2] * n
+    s0, ns = int(a_row[L.A_STRIP0]), int(a_row[L.A_NSTRIP])
+    ends = [strips[i, L.S_Z] + sgn * 0.5 * strips[i, L.S_DS] * strips[i, L.S_SZ]
+            for i in range(s0, s0 + ns) for sgn in (-1.0, 1.0)]
+    x = np.zeros(L.N_STATE)
+    x[L.Z0] = -immersion - min(ends)
+    x[L.U:L.U + 3] = -water_b
+    return x
+
+
+def sample_appendage_table(built, name, axes, ctrl=None):
+    """A :class:`ResponseTable` of appendage ``name``'s loads (its physical model: lifting line
+    or strips) over ``axes`` ({name: nodes [SI]} among speed, aoa, sideslip, immersion), the
+    controls at ``ctrl`` (default the build's base values), in the body frame about its root
+    (the boat file's design frame), from the states of :func:`appendage_state`."""
+    app = [a.name for a in built.boat.appendages].index(name)
+    names = list(axes)
+    bad = [n for n in names if n not in ("speed", "aoa", "sideslip", "immersion")]
+    if bad:
+        raise ValueError(f"cannot sample an appendage over '{bad[0]}'")
+    nodes = [np.asarray(axes[n], float) for n in names]
+    e = built.elements.span("appendage")[0] + app
+    root = np.asarray(built.boat.appendages[app].root, float)
+    r = root - built.mass.cg_design
+    ctrl = np.asarray(built.control_base if ctrl is None else ctrl, float)
+    scr = built.scratch()
+    tau = np.zeros(6)
+    out = []
+    for combo in itertools.product(*nodes):
+        v = dict(zip(names, combo))
+        x = appendage_state(built, app, v.get("speed", 0.0), v.get("aoa", 0.0),
+                            v.get("sideslip", 0.0), v.get("immersion", 0.0))
+        loads(0.0, x, ctrl, built.model, scr, False, tau)
+        f = scr.elem[e, :3].copy()
+        out.append(np.concatenate([f, scr.elem[e, 3:] - np.cross(r, f)]))
+    shape = tuple(n.size for n in nodes)
+    return ResponseTable(
+        "appendage", list(zip(names, nodes)), np.asarray(out).reshape(shape + (6,)), "body",
+        tuple(float(c) for c in root), attrs={
+            "source": f"dvpp physical model of appendage '{name}' of boat "
+                      f"'{built.boat.name}' (dvpp.surfaces.sample)"})
