@@ -258,3 +258,32 @@ def test_flow_frame_drag_is_along_the_flow(tmp_path):
     v_water_0 = -np.array([3.0 * math.cos(math.radians(-6.0)), 3.0 * math.sin(math.radians(-6.0)),
                            0.0])
     np.testing.assert_allclose(rot @ f, 1000.0 * v_water_0 / 3.0, atol=1e-8)
+
+
+def test_simulation_reports_steps_outside_a_table_in_summary(tmp_path):
+    """A hull table whose height axis spans only 4 cm about the trim: a 10 cm heave Dirac
+    takes the hull out of it, the run goes on (clamp) and summary.json counts the steps and
+    warns; a table over the whole domain reports none."""
+    from dvpp.equilibrium.search import solve_depowered
+    from dvpp.run import summary
+    from dvpp.simulation.simulate import simulate
+    from dvpp.surfaces.sample import sample_hull_table
+
+    data = dict(SCENARIO, perturbations=[{"type": "dirac", "at": "0.5 s", "dof": "heave",
+                                          "amount": "0.1 m"}])
+    sc = scenario_from_dict(data)
+    phys = build_model(load_boat(YD41), sc)
+    eq = solve_depowered(phys)
+    z = eq.state[L.Z0]  # the design CG's height at the trim (the table's reference point)
+    axes = {"speed": np.arange(3.0, 6.01, 0.5), "leeway": np.radians(np.arange(-8, 0.1, 2)),
+            "heel": np.radians(np.arange(15, 30.1, 5)), "trim": np.radians([0.0, 1.0, 2.0]),
+            "height": np.array([z - 0.02, z + 0.02])}
+    write_table(sample_hull_table(phys, "canoe", axes), tmp_path / "narrow.nc")
+    built = build_model(_table_boat(tmp_path, {"canoe": tmp_path / "narrow.nc"}), sc)
+    result = simulate(built)
+    s = summary(result)
+    assert result.status == "completed"
+    counts = s["table_out_of_domain"]["canoe"]["height"]
+    assert counts["time_steps"] > 10 and counts["evaluations"] >= 4 * (counts["time_steps"] - 1)
+    assert any("'height' domain" in w for w in s["warnings"])
+    assert "table_out_of_domain" not in summary(simulate(phys, equilibrium=eq))
