@@ -287,3 +287,16 @@ def test_simulation_reports_steps_outside_a_table_in_summary(tmp_path):
     assert counts["time_steps"] > 10 and counts["evaluations"] >= 4 * (counts["time_steps"] - 1)
     assert any("'height' domain" in w for w in s["warnings"])
     assert "table_out_of_domain" not in summary(simulate(phys, equilibrium=eq))
+
+
+def test_simulate_refuses_a_trim_outside_a_table_with_one_config_line(tmp_path):
+    from dvpp.run import simulate_case
+
+    imm = np.array([0.2, 0.4])  # the rudder is about 1.2 m deep at the trim
+    path = boat_with_tables(YD41, {"rudder": _rudder_table(tmp_path, "r.nc", imm)},
+                            tmp_path / "boat.yaml")
+    with pytest.raises(ConfigError) as err:
+        simulate_case(load_boat(path), scenario_from_dict(SCENARIO))
+    assert len(err.value.lines) == 1
+    line = err.value.lines[0]
+    assert line.startswith(str(path)) and "r.nc: " in line and "axis 'immersion'" in line
