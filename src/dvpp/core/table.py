@@ -66,11 +66,11 @@ def _cell(grid, g0, n, q):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _lagrange_slope(xs0, xs1, xs2, xs3, ys0, ys1, ys2, ys3, w, xe):
-    """Derivative at ``xe`` of the Lagrange polynomial through the first ``w`` (2-4) nodes."""
+def _lagrange_weights(xs0, xs1, xs2, xs3, w, xe):
+    """Weights (4) of the node values in the derivative at ``xe`` of the Lagrange polynomial
+    through the first ``w`` (2-4) nodes (0 for the unused ones)."""
     xs = (xs0, xs1, xs2, xs3)
-    ys = (ys0, ys1, ys2, ys3)
-    d = 0.0
+    wt0 = wt1 = wt2 = wt3 = 0.0
     for j in range(w):
         # d/dx prod_{m != j} (x - x_m) / (x_j - x_m) at xe
         denom = 1.0
@@ -86,8 +86,15 @@ def _lagrange_slope(xs0, xs1, xs2, xs3, ys0, ys1, ys2, ys3, w, xe):
                 if m != j and m != k:
                     p *= xe - xs[m]
             s += p
-        d += ys[j] * s / denom
-    return d
+        if j == 0:
+            wt0 = s / denom
+        elif j == 1:
+            wt1 = s / denom
+        elif j == 2:
+            wt2 = s / denom
+        else:
+            wt3 = s / denom
+    return wt0, wt1, wt2, wt3
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -110,25 +117,52 @@ def _limit(d, left, right, has_left, has_right):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def _cubic_group(buf, b, nout, w, c, wa, wb, h, hl, hr, h00, h10, h01, h11):
+    """Monotone cubic Hermite value on cell ``c`` (nodes c, c+1) of the ``w`` (3 or 4) values
+    ``buf[b + l * nout]``: node slopes from the Lagrange-derivative weights ``wa`` (at node c)
+    and ``wb`` (at node c + 1), Hyman-limited against the secants (cell width ``h``, the
+    neighbouring widths ``hl`` and ``hr``, 0 where the stencil has no neighbour), combined
+    with the Hermite basis values h00 ... h11 at the query."""
+    y0 = buf[b]
+    y1 = buf[b + nout]
+    y2 = buf[b + 2 * nout]
+    y3 = buf[b + 3 * nout] if w == 4 else 0.0
+    d0 = wa[0] * y0 + wa[1] * y1 + wa[2] * y2 + wa[3] * y3
+    d1 = wb[0] * y0 + wb[1] * y1 + wb[2] * y2 + wb[3] * y3
+    ys = (y0, y1, y2, y3)
+    ya, yb = ys[c], ys[c + 1]
+    sec = (yb - ya) / h
+    left = (ya - ys[c - 1]) / hl if c >= 1 else 0.0
+    right = (ys[c + 2] - yb) / hr if c + 2 < w else 0.0
+    d0 = _limit(d0, left, sec, c >= 1, True)
+    d1 = _limit(d1, sec, right, True, c + 2 < w)
+    return h00 * ya + h10 * h * d0 + h01 * yb + h11 * h * d1
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def monotone_cubic_1d(xs0, xs1, xs2, xs3, ys0, ys1, ys2, ys3, w, c, q, n_left, n_right):
     """Monotone cubic Hermite value at ``q`` on cell ``c`` (nodes c, c+1) of a stencil of
-    ``w`` (3 or 4) nodes; ``n_left`` / ``n_right`` say whether the grid has a node before the
-    stencil's first / after its last (for the filter's secants)."""
+    ``w`` (3 or 4) nodes (the one-dimensional form of :func:`interp_nd`'s cubic, for tests
+    and the user layer; ``n_left`` / ``n_right`` unused, kept for the call's shape)."""
     xs = (xs0, xs1, xs2, xs3)
-    ys = (ys0, ys1, ys2, ys3)
     x0, x1 = xs[c], xs[c + 1]
-    y0, y1 = ys[c], ys[c + 1]
     h = x1 - x0
-    d0 = _lagrange_slope(xs0, xs1, xs2, xs3, ys0, ys1, ys2, ys3, w, x0)
-    d1 = _lagrange_slope(xs0, xs1, xs2, xs3, ys0, ys1, ys2, ys3, w, x1)
-    sec = (y1 - y0) / h
-    left0 = (y0 - ys[c - 1]) / (x0 - xs[c - 1]) if c >= 1 else 0.0
-    right1 = (ys[c + 2] - y1) / (xs[c + 2] - x1) if c + 2 < w else 0.0
-    d0 = _limit(d0, left0, sec, c >= 1, True)
-    d1 = _limit(d1, sec, right1, True, c + 2 < w)
+    hl = x0 - xs[c - 1] if c >= 1 else 0.0
+    hr = xs[c + 2] - x1 if c + 2 < w else 0.0
+    wa = _lagrange_weights(xs0, xs1, xs2, xs3, w, x0)
+    wb = _lagrange_weights(xs0, xs1, xs2, xs3, w, x1)
     t = (q - x0) / h
     t2 = t * t
     t3 = t2 * t
+    ys = (ys0, ys1, ys2, ys3)
+    y0, y1 = ys[c], ys[c + 1]
+    d0 = wa[0] * ys0 + wa[1] * ys1 + wa[2] * ys2 + wa[3] * ys3
+    d1 = wb[0] * ys0 + wb[1] * ys1 + wb[2] * ys2 + wb[3] * ys3
+    sec = (y1 - y0) / h
+    left = (y0 - ys[c - 1]) / hl if c >= 1 else 0.0
+    right = (ys[c + 2] - y1) / hr if c + 2 < w else 0.0
+    d0 = _limit(d0, left, sec, c >= 1, True)
+    d1 = _limit(d1, sec, right, True, c + 2 < w)
     return ((2.0 * t3 - 3.0 * t2 + 1.0) * y0 + (t3 - 2.0 * t2 + t) * h * d0
             + (-2.0 * t3 + 3.0 * t2) * y1 + (t3 - t2) * h * d1)
 
@@ -211,18 +245,27 @@ def interp_nd(tab_ax, row, grid, values, voff, ndim, method, policy, q, out, buf
                     va = buf[(g * 2) * nout + m]
                     vb = buf[(g * 2 + 1) * nout + m]
                     buf[g * nout + m] = va + f * (vb - va)
-        else:
+        else:  # the axis's weights and basis once, then every group and output
             xs0 = grid[g0 + s]
             xs1 = grid[g0 + s + 1]
             xs2 = grid[g0 + s + 2]
             xs3 = grid[g0 + s + 3] if w == 4 else 0.0
+            xs = (xs0, xs1, xs2, xs3)
+            xa, xb = xs[c], xs[c + 1]
+            h = xb - xa
+            hl = xa - xs[c - 1] if c >= 1 else 0.0
+            hr = xs[c + 2] - xb if c + 2 < w else 0.0
+            wa = _lagrange_weights(xs0, xs1, xs2, xs3, w, xa)
+            wb = _lagrange_weights(xs0, xs1, xs2, xs3, w, xb)
+            tt = (x - xa) / h
+            t2 = tt * tt
+            t3 = t2 * tt
+            h00, h10 = 2.0 * t3 - 3.0 * t2 + 1.0, t3 - 2.0 * t2 + tt
+            h01, h11 = -2.0 * t3 + 3.0 * t2, t3 - t2
             for g in range(groups):
                 for m in range(nout):
-                    b = g * w * nout + m
-                    y3 = buf[b + 3 * nout] if w == 4 else 0.0
-                    buf[g * nout + m] = monotone_cubic_1d(
-                        xs0, xs1, xs2, xs3, buf[b], buf[b + nout], buf[b + 2 * nout], y3, w, c,
-                        x, s > 0, s + w < n)
+                    buf[g * nout + m] = _cubic_group(buf, g * w * nout + m, nout, w, c, wa, wb,
+                                                     h, hl, hr, h00, h10, h01, h11)
         size = groups
     if outside and policy == POL_ERROR:
         for m in range(nout):
