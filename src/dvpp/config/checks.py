@@ -247,14 +247,17 @@ def check_boat_raw(data: dict, rep: Report) -> None:
         check_sail_sets([x["name"] for x in sails], {str(k): v for k, v in sets.items()}, rep)
 
 
-def check_trim_settings(boat: BoatConfig, rep: Report) -> None:
-    """``sailing.trim``: every control names an element of the boat that has it; a control is
-    trimmed by one setting only."""
+def _check_control_targets(boat: BoatConfig, key: str, groups, taken: str,
+                           rep: Report) -> None:
+    """Each ``"<element>.<control>"`` of ``groups`` (a list of (name, controls), entry ``i`` at
+    ``<key>[i].controls[j]``) names a sail or appendage of the boat that has that control,
+    and is named by one group only (``taken`` the message's words for an earlier one: the
+    trim settings' and the actuators' shared rule)."""
     elements = {s.name: s for s in boat.sails} | {a.name: a for a in boat.appendages}
     seen = {}
-    for i, setting in enumerate(boat.sailing.trim):
-        for j, target in enumerate(setting.controls):
-            path = f"sailing.trim[{i}].controls[{j}]"
+    for i, (name, controls) in enumerate(groups):
+        for j, target in enumerate(controls):
+            path = f"{key}[{i}].controls[{j}]"
             element_name, _, control = target.partition(".")
             element = elements.get(element_name)
             if element is None:
@@ -264,8 +267,16 @@ def check_trim_settings(boat: BoatConfig, rep: Report) -> None:
                 rep.error(path, f"{element_name!r} has no control {control!r} (allowed: "
                                 f"{', '.join(element.controls)})")
             elif target in seen:
-                rep.error(path, f"{target!r} is already trimmed by setting {seen[target]!r}")
-            seen.setdefault(target, setting.name)
+                rep.error(path, f"{target!r} {taken} {seen[target]!r}")
+            seen.setdefault(target, name)
+
+
+def check_trim_settings(boat: BoatConfig, rep: Report) -> None:
+    """``sailing.trim``: every control names an element of the boat that has it; a control is
+    trimmed by one setting only."""
+    _check_control_targets(boat, "sailing.trim",
+                           [(st.name, st.controls) for st in boat.sailing.trim],
+                           "is already trimmed by setting", rep)
     names = [s.name for s in boat.sailing.trim]
     for name in sorted({n for n in names if names.count(n) > 1}):
         rep.error("sailing.trim", f"setting name {name!r} is used twice")
@@ -276,29 +287,16 @@ def check_actuators(boat: BoatConfig, rep: Report) -> None:
     within the control's own (dvpp.config.control_schema.CONTROLS)."""
     from .control_schema import CONTROLS
 
-    elements = {s.name: s for s in boat.sails} | {a.name: a for a in boat.appendages}
-    seen = {}
+    _check_control_targets(boat, "actuators", [(a.name, a.controls) for a in boat.actuators],
+                           "already has the actuator", rep)
     for i, act in enumerate(boat.actuators):
-        for j, target in enumerate(act.controls):
-            path = f"actuators[{i}].controls[{j}]"
-            element_name, _, control = target.partition(".")
-            element = elements.get(element_name)
-            if element is None:
-                rep.error(path, f"unknown element {element_name!r} (sails and appendages: "
-                                f"{', '.join(elements)})")
-            elif control not in element.controls:
-                rep.error(path, f"{element_name!r} has no control {control!r} (allowed: "
-                                f"{', '.join(element.controls)})")
-            elif target in seen:
-                rep.error(path, f"{target!r} already has the actuator {seen[target]!r}")
-            seen.setdefault(target, act.name)
         allowed = CONTROLS[act.controls[0].partition(".")[2]][1]
         if act.range is not None and allowed:
             lo, lo_incl, hi, hi_incl = allowed
             a, b = act.range
             if not ((a >= lo if lo_incl else a > lo) and (b <= hi if hi_incl else b < hi)):
                 rep.error(f"actuators[{i}].range", f"must be within {'[' if lo_incl else '('}"
-                                                   f"{lo:g}, {hi:g}], got [{a:g}, {b:g}]")
+                                                   f"{lo:g}, {hi:g}{']' if hi_incl else ')'}, got [{a:g}, {b:g}]")
     names = [a.name for a in boat.actuators]
     for name in sorted({n for n in names if names.count(n) > 1}):
         rep.error("actuators", f"actuator name {name!r} is used twice")

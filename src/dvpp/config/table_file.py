@@ -217,8 +217,12 @@ def _split_header(col):
     return col, ""
 
 
-def read_csv_table(path, kind=None):
-    """A table from a CSV on a regular grid (module doc)."""
+def read_annotated_csv(path, blank_is_nan=False):
+    """(file name, ``# key: value`` attributes, header [(name, unit)], data (n, columns)) of
+    a CSV with optional ``# key: value`` lines, a ``name [unit],...`` header and rows of
+    numbers; an empty cell is NaN when ``blank_is_nan`` (scattered runs: not measured).
+    Raises TableFileError (one line) for an unreadable file, a row that is not numbers or of
+    the wrong length, or no header or rows."""
     where = Path(path).name
     attrs, rows, header = {}, [], None
     try:
@@ -238,14 +242,21 @@ def read_csv_table(path, kind=None):
             header = [_split_header(c) for c in s.split(",")]
             continue
         try:
-            rows.append([float(v) for v in s.split(",")])
+            rows.append([math.nan if blank_is_nan and not v.strip() else float(v)
+                         for v in s.split(",")])
         except ValueError:
             raise TableFileError(f"{where}: a row is not numbers: '{s[:40]}'") from None
     if header is None or not rows:
         raise TableFileError(f"{where}: no header or no data rows")
-    data = np.array(rows, dtype=float)
-    if data.shape[1] != len(header):
-        raise TableFileError(f"{where}: {data.shape[1]} values a row, {len(header)} columns")
+    if any(len(r) != len(header) for r in rows):
+        n = next(len(r) for r in rows if len(r) != len(header))
+        raise TableFileError(f"{where}: {n} values a row, {len(header)} columns")
+    return where, attrs, header, np.array(rows, dtype=float)
+
+
+def read_csv_table(path, kind=None):
+    """A table from a CSV on a regular grid (module doc)."""
+    where, attrs, header, data = read_annotated_csv(path)
     outs = FORCE_OUTPUTS + COEFFICIENT_OUTPUTS  # every other column is an axis
     axes_cols = [i for i, (n, _) in enumerate(header) if n not in outs]
     out_cols = [i for i, (n, _) in enumerate(header) if n in outs]

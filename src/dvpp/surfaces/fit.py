@@ -287,35 +287,9 @@ def read_scattered(path, kind, inputs, outputs):
     ``# key: value`` lines, a header ``name [unit],...`` and one row per run (an empty cell or
     'nan': not measured). Raises dvpp.config.table_file.TableFileError (one line)."""
     from dvpp.config.table_file import (COEFFICIENT_OUTPUTS, INPUTS, OUTPUT_UNITS,
-                                        TableFileError, _si_factor, _split_header)
+                                        TableFileError, _si_factor, read_annotated_csv)
 
-    where = Path(path).name
-    attrs, header, rows = {}, None, []
-    try:
-        lines = Path(path).read_text().splitlines()
-    except OSError as exc:
-        raise TableFileError(f"{where}: cannot be read ({exc.strerror})") from None
-    for line in lines:
-        s = line.strip()
-        if not s:
-            continue
-        if s.startswith("#"):
-            key, sep, value = s[1:].partition(":")
-            if sep:
-                attrs[key.strip()] = value.strip()
-            continue
-        if header is None:
-            header = [_split_header(c) for c in s.split(",")]
-            continue
-        try:
-            rows.append([float(v) if v.strip() else math.nan for v in s.split(",")])
-        except ValueError:
-            raise TableFileError(f"{where}: a row is not numbers: '{s[:40]}'") from None
-    if header is None or not rows:
-        raise TableFileError(f"{where}: no header or no data rows")
-    data = np.array(rows, dtype=float)
-    if data.shape[1] != len(header):
-        raise TableFileError(f"{where}: {data.shape[1]} values a row, {len(header)} columns")
+    where, attrs, header, data = read_annotated_csv(path, blank_is_nan=True)
     cols = {n: (i, unit) for i, (n, unit) in enumerate(header)}
     x = np.zeros((data.shape[0], len(inputs)))
     for k, name in enumerate(inputs):
