@@ -153,7 +153,7 @@ def clear_outputs(a, app_par, want_diag, elem, diag, e, strip_load):
                 strip_load[i, k] = 0.0
 
 
-@hot_kernel
+@hot_kernel(python=False)
 def strip_appendage_loads(a, x, r_0b, app, work, ctrl, rho, want_diag, tau, elem, diag, e, t,
                           wave, sea):
     """Add the loads of appendage ``a`` on the independent-strip model (module doc) to ``tau``
@@ -320,7 +320,7 @@ def immersion(a, app_par, sw):
     return d
 
 
-@hot_kernel
+@hot_kernel(python=False)
 def lifting_lines(x, r_0b, app, work, ctrl, rho, g, want_diag, t, wave, sea):
     """The strip loads of every active lifting-line appendage into ``work.strip_work``: its
     controlled geometry (:func:`place_strips`) then its lattice
@@ -395,7 +395,7 @@ def lifting_line_appendage(a, app, work, want_diag, tau, elem, diag, e):
         diag[e, DG_APP_IMMERSION] = immersion(a, app_par, sw)
 
 
-@hot_kernel
+@hot_kernel(python=False)
 def all_appendage_loads(x, r_0b, app, work, ctrl, rho, g, want_diag, tau, elem, diag, e0, t,
                         wave, sea, strip_model):
     """The loads of every appendage (element ``e0 + a`` for appendage ``a``), in their order.

@@ -75,7 +75,7 @@ def controls(t, x, model, u, dz):
     :func:`control_vector`, a called kernel."""
     control_vector(t, x, model.ctrl_t, model.ctrl_v, model.ctrl_n, model.ctrl_law,
                    model.ctrl_tab, model.wind_par, model.wind_t, model.wind_f, model.wind_d,
-                   True, u, dz)
+                   True, u, dz, model.ctrl_model)
 
 
 @hot_kernel
@@ -151,14 +151,16 @@ def measured(t, x, law, tab, j, cf, sf, ct, st, wind_par, wind_t, wind_f, wind_d
 
 @hot_kernel
 def control_vector(t, x, ctrl_t, ctrl_v, ctrl_n, law, tab, wind_par, wind_t, wind_f, wind_d,
-                   actuate, u, dz):
+                   actuate, u, dz, laws_on):
     """The schedule at ``t`` [s] plus the laws ``law`` at the state ``x`` into ``u``, the
     controller states' derivatives into ``dz`` (entries of a state ``x`` that carries them);
-    ``actuate`` false: the commands, actuators skipped."""
+    ``actuate`` false: the commands, actuators skipped. ``laws_on`` is ``model.ctrl_model``:
+    None when ``law`` has no row, and then numba compiles the schedule alone (it prunes the
+    branch on a None argument), so that a run without controllers does not compile the laws."""
     n_x = x.shape[0]
     for c in range(ctrl_t.shape[0]):
         u[c] = interp_row(ctrl_t, ctrl_v, c, int(ctrl_n[c]), t)
-    if law.shape[0] == 0:
+    if laws_on is None:
         return
     cf, sf = math.cos(x[PHI]), math.sin(x[PHI])
     ct, st = math.cos(x[THETA]), math.sin(x[THETA])
@@ -222,10 +224,10 @@ def scheduled_gain(tab, row, n, speed):
 
 
 @hot_kernel(inline=True)
-def controller_derivative(x, model, dz, dx):
+def controller_derivative(x, law, dz, dx):
     """Derivatives of the controllers' states of ``x`` into ``dx``: those ``controls`` wrote
-    into ``dz`` at the same stage (nothing for a state vector without them)."""
-    law = model.ctrl_law
+    into ``dz`` at the same stage (nothing for a state vector without them); ``law`` is
+    ``model.ctrl_law``."""
     n_x = x.shape[0]
     for j in range(law.shape[0]):
         for col in (CL_STATE, CL_FSTATE, CL_DSTATE):

@@ -70,21 +70,22 @@ def rk4_step(t, dt, x, model, scr, k, k_sum, xt):
 def record(j, t, x, model, scr, rec_t, rec_x, rec_tau, rec_elem, rec_diag, rec_ctrl):
     """Store the state at time ``t`` and its loads, diagnostics and controls in row ``j``
     (inlined into :func:`integrate`, so that ``total_loads`` is linked into one compiled
-    caller less)."""
-    controls(t, x, model, scr.ctrl, scr.ctrl_dz)
-    total_loads(t, x, scr.ctrl, model, scr, runtime_value(True), scr.tau)
+    caller less). The fields are read before the loads (dvpp.core.loads, "Tuple glue")."""
+    ctrl, tau, elem, diag = scr.ctrl, scr.tau, scr.elem, scr.diag
+    controls(t, x, model, ctrl, scr.ctrl_dz)
+    total_loads(t, x, ctrl, model, scr, runtime_value(True), tau)
     rec_t[j] = t
     for i in range(x.shape[0]):
         rec_x[j, i] = x[i]
     for i in range(6):
-        rec_tau[j, i] = scr.tau[i]
+        rec_tau[j, i] = tau[i]
     for e in range(rec_elem.shape[1]):
         for i in range(6):
-            rec_elem[j, e, i] = scr.elem[e, i]
+            rec_elem[j, e, i] = elem[e, i]
         for i in range(rec_diag.shape[2]):
-            rec_diag[j, e, i] = scr.diag[e, i]
+            rec_diag[j, e, i] = diag[e, i]
     for c in range(rec_ctrl.shape[1]):
-        rec_ctrl[j, c] = scr.ctrl[c]
+        rec_ctrl[j, c] = ctrl[c]
 
 
 @hot_kernel(inline=True)

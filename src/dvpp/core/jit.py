@@ -27,12 +27,17 @@ from numba.extending import intrinsic
 HOT_KERNEL_OPTIONS = {"cache": True, "error_model": "numpy", "_nrt": False}
 
 
-def hot_kernel(fn=None, *, inline=False, fastmath=False):
+def hot_kernel(fn=None, *, inline=False, fastmath=False, python=True):
     """Decorator: ``njit`` with :data:`HOT_KERNEL_OPTIONS` (``inline=True`` inlines it;
     ``fastmath``, numba's option, a set of LLVM fast-math flags, for loops whose sums may be
-    reassociated: dvpp.core.waves, "Component loops")."""
+    reassociated: dvpp.core.waves, "Component loops"; ``python=False`` for a kernel only
+    compiled code calls: numba then builds no CPython wrapper for it, the unboxing of every
+    argument from Python objects, which for the loads' Model and Scratch tuples is a third of
+    the kernel's machine code; calling it from Python fails)."""
     options = dict(HOT_KERNEL_OPTIONS, inline="always" if inline else "never",
                    fastmath=fastmath)
+    if not python:
+        options["no_cpython_wrapper"] = True
 
     def wrap(f):
         return njit(**options)(f)

@@ -75,6 +75,9 @@ Model = namedtuple(
         # controllers (dvpp.core.controllers): one row per control law or actuator (layout.CL_*)
         "ctrl_law",
         "ctrl_tab",  # (n_tab, n_pts) the laws' seeded noise samples and gain schedules
+        # None when there is no control law or actuator (the schedule alone: the laws' code is
+        # then compiled out), else (1,)
+        "ctrl_model",
         # response-surface tables of element loads (dvpp.core.table, layout.TP_*, AX_*)
         "tab_par",  # (n_tab, N_TP) one row per table element
         "tab_ax",  # (n_tab, NAX_MAX, N_AX) its input axes

@@ -105,7 +105,7 @@ def sail_loads(s, x, r_0b, sail, wind_par, ctrl, rho_a, wind_ref_x, wind_ref_y, 
         tau[k] += elem[e, k]
 
 
-@hot_kernel
+@hot_kernel(python=False)
 def all_sail_loads(x, r_0b, sail, wind_par, ctrl, rho_a, wind_ref_x, wind_ref_y, want_diag, tau,
                    elem, diag, e0):
     """The loads of every sail, then every windage element (element ``e0 + s`` for row ``s``):

@@ -26,11 +26,37 @@ def steady_state_residual(t, boat_speed, leeway, heel, trim, z0, heading, tack_s
     height [m] into ``out[6]``; the state (N_STATE) is written into ``x``.
 
     Speeds [m/s], angles [rad] (heel and leeway positive to leeward, ``tack_sign`` +1 wind
-    over port), z0 [m]; ``points_b`` (n, 3) the main hull's offsets points in Rb [m].
+    over port), z0 [m]; ``points_b`` (n, 3) the main hull's offsets points in Rb [m]. Tuple
+    glue (dvpp.core.loads, "Tuple glue"): the state is :func:`steady_state`, a called kernel,
+    so that the whole tuples are used before the first inlined call only.
     """
+    locked, r_0b, ka, ks, lock_value, acc = (model.locked, scr.r_0b, scr.ka, scr.ks,
+                                             scr.lock_value, scr.acc)
+    steady_state(boat_speed, leeway, heel, trim, z0, heading, tack_sign, locked, r_0b, ka, ks,
+                 lock_value, x)
+    constrained_accelerations(t, x, ctrl, model, scr, False)
+    for i in range(3):
+        out[i] = acc[i] / g
+        out[3 + i] = acc[3 + i] * l_ref / g
     phi = tack_sign * heel
-    rotation_zyx(phi, trim, heading, scr.r_0b)
-    r = scr.r_0b
+    sf, cf = math.sin(phi), math.cos(phi)
+    st, ct = math.sin(trim), math.cos(trim)
+    low = math.inf
+    for j in range(points_b.shape[0]):
+        zj = z0 - st * points_b[j, 0] + ct * sf * points_b[j, 1] + ct * cf * points_b[j, 2]
+        if zj < low:
+            low = zj
+    out[6] = low
+
+
+@hot_kernel
+def steady_state(boat_speed, leeway, heel, trim, z0, heading, tack_sign, locked, r_0b, ka, ks,
+                 lock_value, x):
+    """The state ``x`` (N_STATE) of steady straight-line motion, its rotation into ``r_0b`` and
+    the constrained rates of the ``locked`` DOFs into ``lock_value`` (``ka``, ``ks``: work of
+    dvpp.core.rigid_body.constraint_row); arguments as :func:`steady_state_residual`."""
+    phi = tack_sign * heel
+    rotation_zyx(phi, trim, heading, r_0b)
     course = heading - tack_sign * leeway
     v0x = boat_speed * math.cos(course)
     v0y = boat_speed * math.sin(course)
@@ -41,28 +67,15 @@ def steady_state_residual(t, boat_speed, leeway, heel, trim, z0, heading, tack_s
     x[THETA] = trim
     x[PSI] = heading
     for i in range(3):  # R_0b^T v_0
-        x[U + i] = r[0, i] * v0x + r[1, i] * v0y
-    locked = model.locked
+        x[U + i] = r_0b[0, i] * v0x + r_0b[1, i] * v0y
     for k in range(6):
-        scr.lock_value[k] = 0.0
+        lock_value[k] = 0.0
         if locked[k] != 0.0:
-            constraint_row(k, phi, trim, 0.0, 0.0, scr.ka, scr.ks, 0)
+            constraint_row(k, phi, trim, 0.0, 0.0, ka, ks, 0)
             s = 0.0
             for i in range(6):
-                s += scr.ka[0, i] * x[U + i]
-            scr.lock_value[k] = s
-    constrained_accelerations(t, x, ctrl, model, scr, False)
-    for i in range(3):
-        out[i] = scr.acc[i] / g
-        out[3 + i] = scr.acc[3 + i] * l_ref / g
-    sf, cf = math.sin(phi), math.cos(phi)
-    st, ct = math.sin(trim), math.cos(trim)
-    low = math.inf
-    for j in range(points_b.shape[0]):
-        zj = z0 - st * points_b[j, 0] + ct * sf * points_b[j, 1] + ct * cf * points_b[j, 2]
-        if zj < low:
-            low = zj
-    out[6] = low
+                s += ka[0, i] * x[U + i]
+            lock_value[k] = s
 
 
 def steady_residual(t, boat_speed, leeway, heel, trim, z0, heading, tack_sign, ctrl, model, scr,

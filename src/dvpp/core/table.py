@@ -294,7 +294,7 @@ def _flow_frame(vx, vy, vz, ez0, ez1, ez2):
     return fx, fy, fz, yx, yy, yz, zx, zy, zz
 
 
-@hot_kernel
+@hot_kernel(python=False)
 def all_table_loads(x, r_0b, ctrl, tab, hull_par, hull_tab, wind_par, wind_ref_x, wind_ref_y,
                     rho_w, rho_a, want_diag, tau, elem, diag, work, hwork):
     """Loads of every table element (dvpp.core.model.TableData ``tab``, rows layout.TP_*),

@@ -27,7 +27,7 @@ def with_internal_states(model, x_body, t=0.0):
     scr = make_scratch(model)
     # the controls the run starts with: the schedule and the control laws at this state
     control_vector(t, x_body, model.ctrl_t, model.ctrl_v, model.ctrl_n, model.ctrl_law,
-                   model.ctrl_tab, *wind_of(model), False, scr.ctrl, scr.ctrl_dz)
+                   model.ctrl_tab, *wind_of(model), False, scr.ctrl, scr.ctrl_dz, model.ctrl_model)
     loads(t, x_body, scr.ctrl, model, scr, False, scr.tau)
     x = np.zeros(n_states(model))
     x[:L.N_STATE] = x_body
@@ -60,7 +60,7 @@ def controller_start(model, x, t=0.0):
     if np.any(law[:, L.CL_KIND] == L.LAW_ACTUATOR):
         cmd = np.zeros(max(model.ctrl_t.shape[0], 1))
         control_vector(t, x, model.ctrl_t, model.ctrl_v, model.ctrl_n, law, model.ctrl_tab,
-                       *wind_of(model), False, cmd, np.zeros(x.shape[0]))
+                       *wind_of(model), False, cmd, np.zeros(x.shape[0]), model.ctrl_model)
         for row in law:
             if row[L.CL_KIND] == L.LAW_ACTUATOR and row[L.CL_STATE] >= 0:
                 c = int(row[L.CL_CHANNEL])

@@ -449,13 +449,15 @@ def _pack_internal_states(b, hull_rows, app_strip0, wave_par):
     for h, r in radiation.hull_rows.items():
         hull_rows[h][L.H_RAD] = r + 1
     first += radiation.rad_b.shape[0]
+    ctrl_law, ctrl_tab = pack_control_laws(sc.control, b.control_names, b.tack, first,
+                                           boat.actuators, sc.simulation.duration,
+                                           sc.simulation.dt)
     return lag_on, radiation, {
         "lag_par": lag_par, "rad_hull": radiation.rad_hull, "rad_pair": radiation.rad_pair,
         "rad_a": radiation.rad_a, "rad_b": radiation.rad_b, "rad_c": radiation.rad_c,
         "rad_mass": radiation.rad_mass, "rad_damp": radiation.rad_damp,
-        **dict(zip(("ctrl_law", "ctrl_tab"), pack_control_laws(
-            sc.control, b.control_names, b.tack, first, boat.actuators,
-            sc.simulation.duration, sc.simulation.dt))),
+        "ctrl_law": ctrl_law, "ctrl_tab": ctrl_tab,
+        "ctrl_model": np.ones(1) if ctrl_law.shape[0] > 0 else None,
     }
 
 

@@ -180,7 +180,7 @@ def commands(model, t, x):
     for i in range(len(t)):
         control_vector(float(t[i]), x[i], model.ctrl_t, model.ctrl_v, model.ctrl_n,
                        model.ctrl_law, model.ctrl_tab, model.wind_par, model.wind_t,
-                       model.wind_f, model.wind_d, False, out[i], dz)
+                       model.wind_f, model.wind_d, False, out[i], dz, model.ctrl_model)
     return out
 
 

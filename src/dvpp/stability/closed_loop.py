@@ -54,7 +54,7 @@ class ClosedLoopSystem:
         self.dz[:] = 0.0
         m = self.model
         control_vector(t, x, m.ctrl_t, m.ctrl_v, m.ctrl_n, m.ctrl_law, m.ctrl_tab, m.wind_par,
-                       m.wind_t, m.wind_f, m.wind_d, True, self.u, self.dz)
+                       m.wind_t, m.wind_f, m.wind_d, True, self.u, self.dz, m.ctrl_model)
         return self.u[:len(self.built.control_names)].copy(), self.dz[self.z_index].copy()
 
     def __call__(self, t, y):
