@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench perf-doc bench-peers install clean studies studies-fresh studies-report tables
+.PHONY: demo test bench perf-doc bench-peers install clean studies studies-fresh studies-report tables avl-tables
 
 # (Re)create the virtual environment when it is missing or pyproject.toml changed.
 $(STAMP): pyproject.toml
@@ -64,9 +64,17 @@ bench: $(STAMP) $(PLOTLY_GL3D)
 	$(PY) bench/run_bench.py --out bench/results.json
 
 # Response-surface tables of the example boats, rebuilt from their data (docs/surfaces.md):
-# boats/yd41_delft.yaml's canoe body from the Delft series tank data.
-tables: $(STAMP)
+# boats/yd41_delft.yaml's canoe body from the Delft series tank data; boats/ultime32_tables.yaml's
+# appendages from AVL (avl-tables).
+tables: $(STAMP) avl-tables
 	$(PY) boats/tools/yd41_delft.py
+
+# AVL (optvl) tables of ultime32's L-foils, T-rudders and board into boats/tables/ultime32/ (not in
+# git), for boats/ultime32_tables.yaml; cached by geometry (~/.cache/dvpp/avl, DVPP_AVL_CACHE):
+# an unchanged appendage is copied from the cache, never recomputed.
+AVL_WORKERS ?= 2
+avl-tables: $(STAMP)
+	$(PY) -m dvpp surfaces avl boats/ultime32.yaml --out boats/tables/ultime32 --workers $(AVL_WORKERS)
 
 # The "Current figures" table of docs/performance.md, from that bench/results.json.
 perf-doc: bench

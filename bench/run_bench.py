@@ -86,6 +86,11 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
                       the demo flown by the LQR ride-height law of scenarios/heave_dirac_lqr.yaml
                       (issue 20; from the same trim), interleaved with the demo without it
                       (sim_300s_uncontrolled_interleaved_wall_s), and their ratio
+  avl_surface_build_wall_s, avl_surface_cached_wall_s, avl_surface_lattices, avl_surface_runs
+                      `dvpp surfaces avl` (dvpp.surfaces.avl_build.build_avl_tables) of ultime32's
+                      starboard L-foil, default axes (17 x 17 x 39 nodes), into an empty cache on
+                      a 2-worker LocalCluster (start-up included; issue 21's goal <= 2 min), then
+                      the same call again (the cache hit: no AVL run); --only-avl runs them alone
 Shared machines are noisy: compare ratios measured in one run.
 """
 
@@ -461,6 +466,24 @@ def bem_figures():
             "bem_hull_n_faces": int(ds.attrs["n_faces"]), "bem_hull_n_omegas": int(ds.omega.size)}
 
 
+def avl_surface_figures():
+    """Cold build of one L-foil's default AVL table on 2 workers, then the cached call."""
+    from dvpp.surfaces.avl_build import build_avl_tables
+
+    with tempfile.TemporaryDirectory() as tmp:
+        t = time.perf_counter()
+        jobs = build_avl_tables(BOAT, ["foil_starboard"], Path(tmp) / "out", workers=2,
+                                cache_dir=Path(tmp) / "cache")
+        cold = time.perf_counter() - t
+        t = time.perf_counter()
+        again = build_avl_tables(BOAT, ["foil_starboard"], Path(tmp) / "out", workers=2,
+                                 cache_dir=Path(tmp) / "cache")
+        warm = time.perf_counter() - t
+    assert jobs[0]["status"] == "built" and again[0]["status"] == "current"
+    return {"avl_surface_build_wall_s": cold, "avl_surface_cached_wall_s": warm,
+            "avl_surface_lattices": jobs[0]["lattices"], "avl_surface_runs": jobs[0]["runs"]}
+
+
 # --- studies (issue 7): a 100-case study on 1 and 2 workers ----------------------------------
 
 STUDY_100 = """
@@ -655,11 +678,13 @@ def main():
                         help="run only the controlled demo figures (merged into --out)")
     parser.add_argument("--only-tables", action="store_true",
                         help="run only the response-surface table figures (merged into --out)")
+    parser.add_argument("--only-avl", action="store_true",
+                        help="run only the AVL surface build figures (merged into --out)")
     parser.add_argument("--other-src", default=None,
                         help="another tree's src directory whose CLI figures are measured too")
     args = parser.parse_args()
     if (args.only_study or args.only_waves or args.only_cli or args.only_viewer
-            or args.only_polar or args.only_control or args.only_tables):
+            or args.only_polar or args.only_control or args.only_tables or args.only_avl):
         old = json.loads(Path(args.out).read_text()) if Path(args.out).exists() else {}
         if args.only_control:
             from dvpp.run import load_case
@@ -674,6 +699,8 @@ def main():
             old.update(__import__("bench_viewer").viewer_figures())
         elif args.only_polar:
             old.update(polar_figures())
+        elif args.only_avl:
+            old.update(avl_surface_figures())
         elif args.only_tables:
             from dvpp.run import load_case
 
@@ -733,6 +760,7 @@ def main():
         **dict(zip(("compile_cold_s", "compile_cold_wall_s"), cold_compile_seconds())),
         **seaway_kernel_figures(args.repeat),
         **bem_figures(),
+        **avl_surface_figures(),
         **study_figures(),
         **polar_figures(),
         **cli_figures(args.repeat, args.other_src),

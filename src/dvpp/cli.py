@@ -1064,3 +1064,73 @@ def surfaces_fit(data: Path,
     console.print(f"table nodes inside the data's convex hull: "
                   f"{100 * report['table_nodes_inside_data_convex_hull']:.0f} %")
     console.print(f"wrote {out}, {out.with_suffix('.fit.json')}, {out.with_suffix('.fit.png')}")
+
+
+def _degrees_list(option, text):
+    """Nodes [rad] of a comma list of degrees (``--rake=-1,3.5,9``); one-line error."""
+    try:
+        values = [math.radians(float(s)) for s in _names(text)]
+    except ValueError:
+        values = []
+    if len(values) < 2 or any(b <= a for a, b in zip(values, values[1:])):
+        print(f"<command line>: {option}: expected at least two increasing angles in degrees, "
+              f"e.g. -1,3.5,9, got {text!r}", file=sys.stderr)
+        raise typer.Exit(2)
+    return values
+
+
+@surfaces_app.command("avl")
+def surfaces_avl(boat: Path,
+                 element: Optional[list[str]] = typer.Option(
+                     None, help="appendage to tabulate (repeat or comma list; default every "
+                                "L-foil, T-rudder and board)"),
+                 out: Optional[Path] = typer.Option(
+                     None, help="directory of the tables (default <boat dir>/tables/<boat>)"),
+                 workers: int = typer.Option(1, help="AVL worker processes (dask LocalCluster "
+                                                     "when > 1)"),
+                 scheduler: Optional[str] = typer.Option(None, help="address of a running dask "
+                                                                    "scheduler"),
+                 rake: Optional[str] = typer.Option(None, help="rake nodes in degrees, e.g. "
+                                                              "-1,3.5,9 (adds a rake axis)"),
+                 cache_dir: Optional[Path] = typer.Option(
+                     None, help="cache of built tables (default $DVPP_AVL_CACHE or "
+                                "~/.cache/dvpp/avl)")):
+    """AVL (optvl) response surfaces of the boat's appendages: one table per appendage,
+    OUT/<element>.nc, for `model: table` (docs/surfaces.md). Cached by geometry: an unchanged
+    appendage is never recomputed."""
+    with _starting(f"loading dvpp for {boat} ..."):
+        from dvpp.config import ConfigError
+        from dvpp.studies.runner import SchedulerError
+        from dvpp.surfaces.avl_build import AvlInputError, build_avl_tables, progress_bar
+
+    names = [n for e in (element or []) for n in _names(e)]
+    rake_nodes = _degrees_list("--rake", rake) if rake is not None else None
+    bar, update = progress_bar(err_console)
+    started = []
+
+    def callback(done, total):
+        if not started:
+            bar.start()
+            started.append(True)
+        update(done, total)
+
+    try:
+        try:
+            jobs = build_avl_tables(boat, names or None, out, workers, scheduler, cache_dir,
+                                    rake=rake_nodes, progress=callback)
+        finally:
+            if started:
+                bar.stop()
+    except ConfigError as exc:
+        _config_fail(exc)
+    except (AvlInputError, SchedulerError) as exc:
+        print(str(exc), file=sys.stderr)
+        raise typer.Exit(2)
+    for job in jobs:
+        what = {"built": f"built ({job['lattices']} lattices, {job['runs']} AVL runs, "
+                         f"{job['seconds']:.1f} s of AVL)",
+                "cached": "from the cache (no AVL run)",
+                "current": "up to date (no AVL run)"}[job["status"]]
+        console.print(f"{job['name']}: {what} -> {escape(str(job['path']))}", soft_wrap=True)
+    if jobs:
+        console.print(f"wall time {jobs[0]['wall_s']:.1f} s")

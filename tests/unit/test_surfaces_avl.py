@@ -1,0 +1,167 @@
+"""``dvpp surfaces avl`` (dvpp.surfaces.avl_build): the cache by geometry hash, the bad-input
+errors, the dask path, and boats/ultime32_tables.yaml kept equal to boats/ultime32.yaml."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+pytest.importorskip("optvl")
+
+from dvpp.config.table_file import read_table  # noqa: E402
+from dvpp.surfaces import avl  # noqa: E402
+from dvpp.surfaces.avl_build import build_avl_tables  # noqa: E402
+from dvpp.surfaces.sample import boat_with_tables  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[2]
+BOAT = REPO / "boats" / "ultime32.yaml"
+#: a tiny sweep (2 lattices, 14 AVL runs): what is tested here is the bookkeeping
+AXES = {"aoa": np.radians([0.0, 2.0]), "sideslip": np.radians([-1.0, 1.0]),
+        "immersion": np.array([0.4, 0.6])}
+
+
+REAL_SOLVE = avl.solve_geometry
+
+
+def _count_solves(monkeypatch):
+    calls = []
+
+    def counting(task):
+        calls.append(task.immersion)
+        return REAL_SOLVE(task)
+
+    monkeypatch.setattr(avl, "solve_geometry", counting)
+    return calls
+
+
+def _no_avl(monkeypatch):
+    def refuse(task):
+        raise AssertionError("AVL was called on an unchanged geometry")
+
+    monkeypatch.setattr(avl, "solve_geometry", refuse)
+
+
+def _boat_copy(tmp_path, name="copy.yaml", **tip):
+    data = yaml.safe_load(boat_with_tables(BOAT, {}, tmp_path / name).read_text())
+    for a in data["appendages"]:
+        if a["name"] == "rudder_central":
+            a["elevator"].update(tip)
+    path = tmp_path / name
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+def test_cache_hit_and_rebuild(tmp_path, monkeypatch):
+    """A second call on an unchanged geometry returns without any AVL call (the solver is
+    replaced by one that raises); with the output deleted it is copied from the cache, still
+    without AVL; a changed geometry (the elevator's tip chord) is rebuilt, and its table
+    differs."""
+    out, cache = tmp_path / "out", tmp_path / "cache"
+    boat = _boat_copy(tmp_path)
+    calls = _count_solves(monkeypatch)
+    first = build_avl_tables(boat, ["rudder_central"], out, cache_dir=cache, axes=AXES)
+    assert first[0]["status"] == "built" and len(calls) == 2 and first[0]["runs"] == 14
+    path = Path(first[0]["path"])
+    tab = read_table(path, "appendage")
+    assert tab.attrs["geometry_hash"] and tab.attrs["optvl_version"] == "2.5.0"
+    assert tab.attrs["dvpp_version"] and "chordwise" in tab.attrs["discretisation"]
+    assert tab.load_type == "coefficients" and tab.axis_names == ["aoa", "sideslip", "immersion"]
+    _no_avl(monkeypatch)
+    again = build_avl_tables(boat, ["rudder_central"], out, cache_dir=cache, axes=AXES)
+    assert again[0]["status"] == "current"
+    path.unlink()
+    copied = build_avl_tables(boat, ["rudder_central"], out, cache_dir=cache, axes=AXES)
+    assert copied[0]["status"] == "cached" and path.exists()
+    calls = _count_solves(monkeypatch)
+    changed = _boat_copy(tmp_path, "changed.yaml", chord_tip="0.30 m")
+    rebuilt = build_avl_tables(changed, ["rudder_central"], out, cache_dir=cache, axes=AXES)
+    assert rebuilt[0]["status"] == "built" and len(calls) == 2
+    assert rebuilt[0]["key"] != first[0]["key"]
+    assert not np.allclose(read_table(path, "appendage").values, tab.values)
+    # other axes are another table too
+    calls.clear()
+    axes = dict(AXES, immersion=np.array([0.4, 0.7]))
+    build_avl_tables(changed, ["rudder_central"], out, cache_dir=cache, axes=axes)
+    assert len(calls) == 2
+
+
+def test_geometry_hash_follows_the_geometry():
+    """The hash changes with a control setting, a chord or the section polar, not with the
+    appendage's name."""
+    from dvpp.config import load_boat
+    from dvpp.surfaces.avl_build import geometry_hash
+
+    app = next(a for a in load_boat(BOAT).appendages if a.name == "foil_starboard")
+    h = geometry_hash(avl.appendage_geometry(app))
+    assert geometry_hash(avl.appendage_geometry(app.model_copy(update={"name": "x"}))) == h
+    assert geometry_hash(avl.appendage_geometry(app.model_copy(update={"rake": 0.07}))) != h
+    sec = app.section.model_copy(update={"cd0": 0.007})
+    assert geometry_hash(avl.appendage_geometry(app.model_copy(update={"section": sec}))) != h
+
+
+def _cli(*args):
+    return subprocess.run([sys.executable, "-m", "dvpp", "surfaces", "avl", *map(str, args)],
+                          capture_output=True, text=True, cwd=REPO)
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["--element", "nope"], "--element: no element named 'nope'"),
+    (["--element", "main"], "--element: 'main' is a sail, not an appendage"),
+    (["--element", "central"], "--element: 'central' is a hull, not an appendage"),
+    (["--rake", "3,1"], "--rake: expected at least two increasing angles"),
+    (["--workers", "0"], "--workers: expected at least 1"),
+    (["--scheduler", "not an address"], "--scheduler: expected the address of a dask"),
+])
+def test_bad_input_is_one_line(args, needle, tmp_path):
+    r = _cli(BOAT, *args, "--out", tmp_path, "--cache-dir", tmp_path)
+    assert r.returncode == 2, r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and needle in lines[0], r.stderr
+    assert "Traceback" not in r.stderr
+
+
+def test_unreachable_scheduler_is_one_line(tmp_path):
+    """Nothing listens on port 1: refused within the studies' 5 s timeout, naming the key."""
+    r = _cli(BOAT, "--element", "board", "--scheduler", "tcp://127.0.0.1:1", "--out", tmp_path,
+             "--cache-dir", tmp_path)
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and "--scheduler: no dask scheduler answered" in lines[0], r.stderr
+
+
+def test_bad_boat_file_is_the_config_error(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(BOAT.read_text().replace("lightship: \"13.4 t\"", "lightship: \"13.4 m\""))
+    r = _cli(bad, "--out", tmp_path)
+    assert r.returncode == 2 and "mass.lightship" in r.stderr and "Traceback" not in r.stderr
+
+
+@pytest.mark.slow
+def test_two_workers_give_the_same_table(tmp_path):
+    """The dask path (a 2-worker LocalCluster, dvpp.studies.runner.open_client) writes the
+    table the in-process path writes, bit for bit in the values."""
+    one = build_avl_tables(BOAT, ["rudder_port"], tmp_path / "a", cache_dir=tmp_path / "ca",
+                           axes=AXES)
+    two = build_avl_tables(BOAT, ["rudder_port"], tmp_path / "b", workers=2,
+                           cache_dir=tmp_path / "cb", axes=AXES)
+    assert two[0]["status"] == "built"
+    np.testing.assert_array_equal(read_table(one[0]["path"], "appendage").values,
+                                  read_table(two[0]["path"], "appendage").values)
+
+
+def test_ultime32_tables_is_ultime32_on_tables():
+    """boats/ultime32_tables.yaml is boats/ultime32.yaml with every appendage on `model:
+    table` (tables/ultime32/<name>.nc, built by `make avl-tables`) and nothing else changed."""
+    base = yaml.safe_load(BOAT.read_text())
+    tabs = yaml.safe_load((REPO / "boats" / "ultime32_tables.yaml").read_text())
+    assert tabs.pop("name") == "ultime32_tables"
+    base.pop("name")
+    for a in tabs["appendages"]:
+        assert a.pop("model") == "table"
+        assert a.pop("table") == f"tables/ultime32/{a['name']}.nc"
+    assert tabs == base
+    make = (REPO / "Makefile").read_text()
+    assert "surfaces avl boats/ultime32.yaml --out boats/tables/ultime32" in make

@@ -1,0 +1,185 @@
+"""AVL response surfaces (``dvpp surfaces avl``, dvpp.surfaces.avl) against direct AVL runs.
+
+References
+----------
+[AVL]    M. Drela, H. Youngren, *AVL 3.x User Primer* (MIT): the vortex lattice is linear in the
+         freestream (the circulations solve a linear system whose right-hand side is the
+         freestream's normal velocity; the forces are Kutta-Joukowski products), Z-symmetry
+         image planes (iZsym = -1: the antisymmetric image, the free surface at high Froude
+         number), CFTOT/CMTOT the total force and moment in the geometry axes about XYZref.
+[optvl]  optvl 2.5.0 (MDO Lab), ``OVLSolver``: the reference runs below are plain optvl runs
+         at the query's angles on the lattice of the query's immersion, built by
+         dvpp.surfaces.avl_geometry (the geometry builder that tests/validation/
+         test_avl_appendages.py checks against dvpp's strip table).
+
+The table is evaluated as a boat flies on it: through dvpp's loads function (dvpp.core.table,
+``model: table``) at states of dvpp.surfaces.sample.appendage_state (upright, the root's
+water velocity at the given aoa and sideslip, the deepest probe point at the given
+immersion), off every grid node, at a speed (20 m/s) other than any AVL used (AVL is
+dimensionless: the table holds coefficients).
+"""
+
+import copy
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+pytest.importorskip("optvl")
+
+from dvpp.config import load_boat  # noqa: E402
+from dvpp.config.table_file import read_table  # noqa: E402
+from dvpp.core.loads import loads  # noqa: E402
+from dvpp.simulation.model import build_model  # noqa: E402
+from dvpp.surfaces import avl  # noqa: E402
+from dvpp.surfaces.avl_build import build_avl_tables  # noqa: E402
+from dvpp.surfaces.avl_geometry import avl_angles, avl_to_b, new_solver  # noqa: E402
+from dvpp.surfaces.sample import appendage_state, boat_with_tables  # noqa: E402
+
+from avl_appendages import REPO, SCENARIO  # noqa: E402
+
+pytestmark = pytest.mark.slow
+
+BOAT = REPO / "boats" / "ultime32.yaml"
+#: small sweep of the starboard L-foil: the tip 0.3-0.5 m deep (the demo flies it at about
+#: 0.4 m, where the loads change fastest with immersion) and the shaft's middle (1.5-1.8 m)
+AXES = {"aoa": np.radians(np.arange(-1.0, 6.01, 1.0)),
+        "sideslip": np.radians(np.arange(-3.0, 3.01, 1.0)),
+        "immersion": np.array([0.3, 0.35, 0.4, 0.45, 0.5, 1.5, 1.6, 1.7, 1.8])}
+#: off-grid queries: (aoa [deg], sideslip [deg], immersion [m])
+QUERIES = [(2.5, 0.5, 0.42), (4.3, -1.7, 0.33), (0.6, 2.4, 0.47), (3.7, 1.2, 1.63),
+           (5.5, -2.5, 1.74)]
+SPEED = 20.0  # [m/s]
+TOL = 0.01  # the issue's 1 %
+
+
+def _inviscid_boat(tmp_path):
+    """ultime32 with the L-foil's profile and spray drag off: its table is AVL alone."""
+    data = yaml.safe_load(boat_with_tables(BOAT, {}, tmp_path / "copy.yaml").read_text())
+    for a in data["appendages"]:
+        if a["name"] == "foil_starboard":
+            a["section"].update({"cd0": 0.0, "cd2": 0.0})
+            a["spray_drag_coefficient"] = 0.0
+    path = tmp_path / "inviscid.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+def _direct_avl(geom, aoa, sideslip, immersion, rho, speed):
+    """(force [N], moment about the root [N m]) in Rb from one plain optvl run."""
+    task = avl.GeometryTask(geom.name, (0, 0), geom, immersion, dict(geom.controls),
+                            np.array([aoa]), np.array([sideslip]))
+    d, _, _ = avl.lattice_of(task)
+    solver = new_solver(d)
+    a, b = avl_angles(avl.node_water_dirs(geom, [aoa], [sideslip])[0, 0])
+    solver.set_variable("alpha", a)
+    solver.set_variable("beta", b)
+    solver.execute_run()
+    q_s = 0.5 * rho * speed ** 2 * d["Sref"]
+    cf = np.array(solver.get_avl_fort_arr("CASE_R", "CFTOT"))
+    cm = np.array(solver.get_avl_fort_arr("CASE_R", "CMTOT")) * np.array(
+        [d["Bref"], d["Cref"], d["Bref"]])
+    return q_s * avl_to_b(cf), q_s * avl_to_b(cm)
+
+
+def _table_loads(built, name, aoa, sideslip, immersion, speed):
+    """(force, moment about the root) [N, N m] of element ``name`` from dvpp's loads."""
+    app = [a.name for a in built.boat.appendages].index(name)
+    e = built.elements.span("appendage")[0] + app
+    x = appendage_state(built, app, speed, aoa, sideslip, immersion)
+    scr = built.scratch()
+    loads(0.0, x, built.control_base, built.model, scr, False, np.zeros(6))
+    f, m = scr.elem[e, :3].copy(), scr.elem[e, 3:].copy()
+    r = np.asarray(built.boat.appendages[app].root, float) - built.mass.cg_design
+    return f, m - np.cross(r, f)
+
+
+@pytest.fixture(scope="module")
+def inviscid(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("avl_inviscid")
+    boat_path = _inviscid_boat(tmp)
+    jobs = build_avl_tables(boat_path, ["foil_starboard"], tmp / "tables",
+                            cache_dir=tmp / "cache", axes=AXES)
+    flying = boat_with_tables(boat_path, {"foil_starboard": jobs[0]["path"]}, tmp / "flying.yaml")
+    boat = load_boat(flying)
+    built = build_model(boat, SCENARIO)
+    geom = avl.appendage_geometry(next(a for a in load_boat(boat_path).appendages
+                                       if a.name == "foil_starboard"))
+    return built, geom, jobs[0]["path"]
+
+
+def test_table_nodes_are_avl_runs(inviscid):
+    """At grid nodes the table holds AVL's numbers: the quadratic forms fitted from 7 runs
+    per lattice ([AVL]: linear in the freestream) against one direct run per node, to 1e-6
+    of the load (the table is written in float64; round-off only)."""
+    built, geom, path = inviscid
+    tab = read_table(path, "appendage")
+    rho = built.boat.environment.water_density
+    q = 0.5 * rho * SPEED ** 2
+    for i, j, k in ((0, 0, 0), (4, 6, 2), (6, 1, 7)):
+        aoa, ss, imm = AXES["aoa"][i], AXES["sideslip"][j], AXES["immersion"][k]
+        f, m = _direct_avl(geom, aoa, ss, imm, rho, SPEED)
+        c = tab.values[i, j, k]
+        f_tab = q * tab.reference_area * c[:3]
+        m_tab = q * tab.reference_area * tab.reference_length * c[3:]
+        assert np.linalg.norm(f_tab - f) <= 1e-6 * np.linalg.norm(f)
+        assert np.linalg.norm(m_tab - m) <= 1e-6 * np.linalg.norm(m)
+
+
+@pytest.mark.parametrize("query", QUERIES, ids=[f"{a}deg-{b}deg-{c}m" for a, b, c in QUERIES])
+def test_table_against_direct_optvl_off_grid(inviscid, query):
+    """Off the grid, dvpp's multilinear interpolation of the table (through its loads
+    function, at 20 m/s) against a direct optvl run: force and moment vectors within 1 % of
+    their magnitude. What can fail: the axes (aoa, sideslip) in the element frame, the
+    immersion's surface plane, the frames (AVL -> Rb), the coefficients' scaling, the
+    reference point, and the grid (1 deg, 5 and 10 cm) being too coarse for the loads'
+    curvature near the surface."""
+    built, geom, _ = inviscid
+    aoa, ss, imm = math.radians(query[0]), math.radians(query[1]), query[2]
+    rho = built.boat.environment.water_density
+    f_ref, m_ref = _direct_avl(geom, aoa, ss, imm, rho, SPEED)
+    f, m = _table_loads(built, "foil_starboard", aoa, ss, imm, SPEED)
+    ef = np.linalg.norm(f - f_ref) / np.linalg.norm(f_ref)
+    em = np.linalg.norm(m - m_ref) / np.linalg.norm(m_ref)
+    print(f"{query}: |F| {np.linalg.norm(f_ref) / 1e3:.2f} kN, error {100 * ef:.3f} %; "
+          f"|M| {np.linalg.norm(m_ref) / 1e3:.2f} kN m, error {100 * em:.3f} %")
+    assert ef < TOL and em < TOL
+
+
+def test_profile_drag_is_the_section_polar(tmp_path):
+    """The profile drag added to AVL's loads is the boat file's cd0 on the wetted area: with
+    cd2 = 0 and no spray drag, the table minus the inviscid table at zero aoa and sideslip is
+    cd0 q A q_p v_p summed over the wet panels (A the planform area of a panel's wet part,
+    from its sections: the tip, 2.34 m^2, and the shaft's wet length; v_p the flow with its
+    spanwise component removed, q_p its speed, as dvpp's lifting line applies the section
+    drag), within 0.5 % (AVL's strip areas against the sections' trapezoids)."""
+    data = yaml.safe_load(boat_with_tables(BOAT, {}, tmp_path / "copy.yaml").read_text())
+    boat_a, boat_b = copy.deepcopy(data), copy.deepcopy(data)
+    for d, cd0 in ((boat_a, 0.0), (boat_b, 0.01)):
+        e = next(a for a in d["appendages"] if a["name"] == "foil_starboard")
+        e["section"].update({"cd0": cd0, "cd2": 0.0})
+        e["spray_drag_coefficient"] = 0.0
+    axes = {"aoa": np.radians([0.0, 1.0]), "sideslip": np.radians([0.0, 1.0]),
+            "immersion": np.array([1.0, 1.2])}
+    tabs = []
+    for name, d in (("a", boat_a), ("b", boat_b)):
+        p = tmp_path / f"{name}.yaml"
+        p.write_text(yaml.safe_dump(d, sort_keys=False))
+        job = build_avl_tables(p, ["foil_starboard"], tmp_path / name, cache_dir=tmp_path / "c",
+                               axes=axes)[0]
+        tabs.append(read_table(job["path"], "appendage"))
+    geom = avl.appendage_geometry(next(a for a in load_boat(tmp_path / "b.yaml").appendages
+                                       if a.name == "foil_starboard"))
+    task = avl.GeometryTask(geom.name, (0, 0), geom, 1.0, dict(geom.controls), axes["aoa"][:1],
+                            axes["sideslip"][:1])
+    _, wet, _ = avl.lattice_of(task)
+    flow = avl.node_water_dirs(geom, [0.0], [0.0])[0, 0]
+    expected = np.zeros(3)
+    for p in wet:
+        area = np.trapezoid([c for _, c in p.sections], [t for t, _ in p.sections])
+        v_ip = flow - (flow @ p.span_dir) * p.span_dir  # the cross-flow principle
+        expected += 0.01 * area * np.linalg.norm(v_ip) * v_ip
+    drag = (tabs[1].values[0, 0, 0, :3] - tabs[0].values[0, 0, 0, :3]) * tabs[0].reference_area
+    assert np.linalg.norm(drag - expected) < 0.005 * np.linalg.norm(expected)
+    assert drag @ flow > 0.99 * np.linalg.norm(drag)  # a drag: along the flow
