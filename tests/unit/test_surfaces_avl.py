@@ -18,7 +18,7 @@ from dvpp.surfaces.sample import boat_with_tables  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 BOAT = REPO / "boats" / "ultime32.yaml"
-#: a tiny sweep (2 lattices, 14 AVL runs): what is tested here is the bookkeeping
+#: a tiny sweep (2 lattices, 28 AVL runs): what is tested here is the bookkeeping
 AXES = {"aoa": np.radians([0.0, 2.0]), "sideslip": np.radians([-1.0, 1.0]),
         "immersion": np.array([0.4, 0.6])}
 
@@ -63,7 +63,8 @@ def test_cache_hit_and_rebuild(tmp_path, monkeypatch):
     boat = _boat_copy(tmp_path)
     calls = _count_solves(monkeypatch)
     first = build_avl_tables(boat, ["rudder_central"], out, cache_dir=cache, axes=AXES)
-    assert first[0]["status"] == "built" and len(calls) == 2 and first[0]["runs"] == 14
+    # 2 lattices, each with its blade cut at a fractional vortex count: 2 x 2 x 7 runs
+    assert first[0]["status"] == "built" and len(calls) == 2 and first[0]["runs"] == 28
     path = Path(first[0]["path"])
     tab = read_table(path, "appendage")
     assert tab.attrs["geometry_hash"] and tab.attrs["optvl_version"] == "2.5.0"
@@ -165,3 +166,27 @@ def test_ultime32_tables_is_ultime32_on_tables():
     assert tabs == base
     make = (REPO / "Makefile").read_text()
     assert "surfaces avl boats/ultime32.yaml --out boats/tables/ultime32" in make
+
+
+def test_rake_axis(tmp_path):
+    """With a rake axis each rake node is its own lattice (the appendage rotated about yb
+    through the root, as dvpp.core.appendage does); the node at the boat file's rake is the
+    table without a rake axis, and more rake is more lift on the L-foil's tip."""
+    import math
+
+    base = build_avl_tables(BOAT, ["foil_starboard"], tmp_path / "a", cache_dir=tmp_path / "c",
+                            axes=AXES)[0]
+    rake = np.radians([1.0, 3.5, 6.0])  # 3.5 deg: ultime32's
+    raked = build_avl_tables(BOAT, ["foil_starboard"], tmp_path / "b", cache_dir=tmp_path / "c",
+                             axes=AXES, rake=rake)[0]
+    assert raked["lattices"] == 6 and raked["key"] != base["key"]
+    t0 = read_table(base["path"], "appendage")
+    t1 = read_table(raked["path"], "appendage")
+    assert t1.axis_names == ["aoa", "sideslip", "immersion", "rake"]
+    np.testing.assert_allclose(t1.values[..., 1, :], t0.values, rtol=1e-9, atol=1e-12)
+    cfz = t1.values[0, 0, 1, :, 2]
+    assert cfz[0] < cfz[1] < cfz[2]
+    # about a0 * 2.5 deg of tip incidence on the tip's share of the reference area, reduced by
+    # the tip's finite span and the surface: between a quarter and the whole of it
+    d = (cfz[2] - cfz[1]) / math.radians(2.5)
+    assert 0.25 * 6.0 * 0.4 < d < 6.0

@@ -67,20 +67,30 @@ def _inviscid_boat(tmp_path):
 
 
 def _direct_avl(geom, aoa, sideslip, immersion, rho, speed):
-    """(force [N], moment about the root [N m]) in Rb from one plain optvl run."""
+    """(force [N], moment about the root [N m]) in Rb from plain optvl runs: one run on the
+    lattice of that immersion, or where the surface cuts a section interval at a fractional
+    vortex count, the two runs at the counts below and above blended as
+    dvpp.surfaces.avl.count_blend says."""
     task = avl.GeometryTask(geom.name, (0, 0), geom, immersion, dict(geom.controls),
                             np.array([aoa]), np.array([sideslip]))
-    d, _, _ = avl.lattice_of(task)
-    solver = new_solver(d)
+    d, wet, _ = avl.lattice_of(task)
+    blend = avl.count_blend(wet)
+    lattices = [(d, 1.0)] if blend is None else [(avl.lattice_of(task, blend[0])[0], 1 - blend[2]),
+                                                 (avl.lattice_of(task, blend[1])[0], blend[2])]
     a, b = avl_angles(avl.node_water_dirs(geom, [aoa], [sideslip])[0, 0])
-    solver.set_variable("alpha", a)
-    solver.set_variable("beta", b)
-    solver.execute_run()
-    q_s = 0.5 * rho * speed ** 2 * d["Sref"]
-    cf = np.array(solver.get_avl_fort_arr("CASE_R", "CFTOT"))
-    cm = np.array(solver.get_avl_fort_arr("CASE_R", "CMTOT")) * np.array(
-        [d["Bref"], d["Cref"], d["Bref"]])
-    return q_s * avl_to_b(cf), q_s * avl_to_b(cm)
+    f, m = np.zeros(3), np.zeros(3)
+    for lat, weight in lattices:
+        solver = new_solver(lat)
+        solver.set_variable("alpha", a)
+        solver.set_variable("beta", b)
+        solver.execute_run()
+        q_s = 0.5 * rho * speed ** 2 * lat["Sref"]
+        cf = np.array(solver.get_avl_fort_arr("CASE_R", "CFTOT"))
+        cm = np.array(solver.get_avl_fort_arr("CASE_R", "CMTOT")) * np.array(
+            [lat["Bref"], lat["Cref"], lat["Bref"]])
+        f += weight * q_s * avl_to_b(cf)
+        m += weight * q_s * avl_to_b(cm)
+    return f, m
 
 
 def _table_loads(built, name, aoa, sideslip, immersion, speed):
@@ -183,3 +193,27 @@ def test_profile_drag_is_the_section_polar(tmp_path):
     drag = (tabs[1].values[0, 0, 0, :3] - tabs[0].values[0, 0, 0, :3]) * tabs[0].reference_area
     assert np.linalg.norm(drag - expected) < 0.005 * np.linalg.norm(expected)
     assert drag @ flow > 0.99 * np.linalg.norm(drag)  # a drag: along the flow
+
+
+@pytest.mark.parametrize("name,lo,hi,aoa,tol", [("foil_starboard", 0.30, 0.65, 0.0, 0.05),
+                                                ("rudder_central", 0.05, 0.20, 2.0, 0.10)])
+def test_loads_follow_the_immersion_smoothly(name, lo, hi, aoa, tol):
+    """A shaft or blade piercing the surface (ultime32's raked L-foil, rake 3.5 deg; the
+    central T-rudder with its elevator 5-20 cm deep): the lift grows smoothly as it sinks,
+    1 cm at a time, each step's increment within ``tol`` of the previous one (5 %; 10 % for
+    the elevator near the surface, where the increments fall by 8 % per cm). Each of these
+    failed before it was fixed: a lattice whose top section crosses the image plane (the
+    shaft cut at its quarter chord, the leading edge 1.4 cm above the surface) jumped by
+    +5 kN then -16 kN over two centimetres; two cosine-spaced vortices on the blade's 4 cm
+    stub doubled the elevator's lift over 2 mm; the spanwise count stepping with the wet
+    length moved a 1 cm increment by 11 %. The heave stiffness of a table is these
+    increments."""
+    geom = avl.appendage_geometry(next(a for a in load_boat(BOAT).appendages if a.name == name))
+    fz = []
+    for imm in np.arange(lo, hi + 0.005, 0.01):
+        task = avl.GeometryTask(geom.name, (0, 0), geom, imm, dict(geom.controls),
+                                np.radians([aoa]), np.radians([-5.0]))
+        fz.append(avl.solve_geometry(task)[0][0, 0, 2])
+    step = np.diff(fz)
+    assert np.all(step > 0)
+    assert np.all(np.abs(np.diff(step)) < tol * step[:-1])

@@ -66,7 +66,7 @@ from dvpp.surfaces.avl_geometry import (IZSYM, N_CHORD, SPAN_DENSITY, Panel, avl
                                         split_panels, surfaces_input)
 
 #: version of this module's table layout and method (part of the cache key)
-AVL_TABLE_FORMAT = 1
+AVL_TABLE_FORMAT = 4
 #: AVL (alpha, beta) [deg] of the runs from which the quadratic forms are fitted
 DIRECTIONS = ((0.0, 0.0), (25.0, 0.0), (-25.0, 0.0), (0.0, 25.0), (0.0, -25.0), (25.0, 25.0),
               (-20.0, -15.0))
@@ -195,35 +195,54 @@ def _chord_at(p, t):
     return float(np.interp(t, ts, cs))
 
 
+def _section_top(p, t):
+    """Height [m] of the highest point of the section at ``t`` above its quarter-chord point
+    (its leading or trailing edge, the chord being tilted by the rake or the cant)."""
+    cz = p.chord_dir[2]
+    return _chord_at(p, t) * max(-0.25 * cz, 0.75 * cz)
+
+
 def wet_panels(panels, z_surface, retracted=0.0):
-    """The wet parts of ``panels`` under the horizontal surface z_b = ``z_surface`` [m]
-    (quarter-chord lines), the first panel also cut at ``retracted`` [m] from its start.
-    Returns (clipped panels, their indices, [(cut point (3,), thickness [m], span direction)]
-    of the panels cut by the surface)."""
+    """The wet parts of ``panels`` under the horizontal surface z_b = ``z_surface`` [m], the
+    first panel also cut at ``retracted`` [m] from its start.
+
+    A panel crossing the surface ends where its section's highest point (leading or trailing
+    edge) reaches it: a raked shaft's section cut at its quarter chord would cross the image
+    plane, and the lattice with it (its lift then jumps by 10 % from one centimetre of
+    immersion to the next). The wet part of an interval between sections gets
+    ``span_density`` spanwise vortices per metre (dvpp.surfaces.avl_geometry), blended
+    between two counts where it is fractional (:func:`count_blend`). (A count kept from the
+    whole interval makes the vortices of a short wet stub too narrow for its chord: AVL's
+    elevator lift 0.1 m deep was then 170 times too large.) Returns (clipped panels, their indices, [(cut point (3,), thickness
+    [m], span direction)] of the panels cut by the surface, the cut at the quarter chord)."""
     out, keep, cuts = [], [], []
     for k, p in enumerate(panels):
         lo, hi = (retracted if k == 0 else 0.0), p.length
         sz, z0 = p.span_dir[2], p.start[2]
         cut = None
         if abs(sz) < 1e-9:
-            if z0 >= z_surface:
+            if z0 + _section_top(p, 0.0) >= z_surface:
                 continue
         else:
-            tc = (z_surface - z0) / sz
+            tq = (z_surface - z0) / sz  # the quarter-chord line at the surface
+            tc = tq
+            for _ in range(3):  # the section's top at the surface (its chord varies with t)
+                tc = tq - _section_top(p, min(max(tc, 0.0), p.length)) / sz
             if sz > 0.0 and tc < hi:
-                hi, cut = tc, tc
+                hi, cut = tc, min(tq, p.length)
             elif sz < 0.0 and tc > lo:
-                lo, cut = tc, tc
+                lo, cut = tc, max(tq, 0.0)
         if hi - lo < MIN_WET:
             continue
-        secs = [(lo, _chord_at(p, lo))]
-        secs += [(t, c) for t, c in p.sections if lo + 1e-6 < t < hi - 1e-6]
-        secs.append((hi, _chord_at(p, hi)))
+        inner = [(t, c) for t, c in p.sections if lo + 1e-6 < t < hi - 1e-6]
+        secs = [(lo, _chord_at(p, lo))] + inner + [(hi, _chord_at(p, hi))]
         start = p.start + lo * p.span_dir
         inside = (p.t > lo) & (p.t < hi)
         q = Panel(start, p.span_dir, p.chord_dir, p.normal, hi - lo, p.t[inside] - lo,
                   p.ds[inside], p.chord[inside], p.rows[inside],
                   [(t - lo, c) for t, c in secs], p.thick[inside])
+        if cut is not None:
+            q.cut_interval = 0 if sz < 0.0 else len(secs) - 2
         out.append(q)
         keep.append(k)
         if cut is not None:
@@ -265,8 +284,9 @@ class GeometryTask:
     n_chord: int = N_CHORD
 
 
-def lattice_of(task):
-    """(optvl input dict or None when nothing is wet, wet panels, cuts) of ``task``."""
+def lattice_of(task, counts=None):
+    """(optvl input dict or None when nothing is wet, wet panels, cuts) of ``task``;
+    ``counts`` as dvpp.surfaces.avl_geometry.surfaces_input's."""
     geom = task.geom
     strips, retracted = controlled_strips(geom, task.settings)
     panels = split_panels(strips, np.arange(len(strips)))
@@ -274,24 +294,63 @@ def lattice_of(task):
     wet, keep, cuts = wet_panels(panels, z_surface, retracted)
     if not wet:
         return None, wet, cuts
-    surfaces, _ = surfaces_input(wet, keep, geom.a0, task.span_density, task.n_chord)
+    surfaces, _ = surfaces_input(wet, keep, geom.a0, task.span_density, task.n_chord, counts)
     d = lattice_input(f"{geom.name} immersion {task.immersion:.4f} m", surfaces,
                       IZSYM["negative"], z_surface, np.zeros(3), geom.s_ref, geom.b_ref)
     return d, wet, cuts
 
 
+def count_blend(wet, span_density=SPAN_DENSITY):
+    """(counts at the floor, counts at the floor + 1, weight f of the latter) of the section
+    intervals cut by the surface: x = ``span_density`` times the interval's wet length is
+    fractional, and the loads are those of floor(x) and floor(x) + 1 vortices blended by
+    f = x - floor(x) (f from the first cut interval), so that they follow the immersion
+    continuously instead of stepping by about 0.1 % at each change of count. None when no
+    interval is cut or x < 2 (2 vortices)."""
+    lo, hi, f = {}, {}, None
+    for k, p in enumerate(wet):
+        if p.cut_interval is None:
+            continue
+        ts = [t for t, _ in p.sections]
+        x = span_density * (ts[p.cut_interval + 1] - ts[p.cut_interval])
+        if x < 2.0:
+            continue
+        n = int(math.floor(x))
+        lo[(k, p.cut_interval)], hi[(k, p.cut_interval)] = n, n + 1
+        f = x - n if f is None else f
+    return (lo, hi, f) if lo else None
+
+
 def solve_geometry(task):
     """Coefficients (n_aoa, n_sideslip, 6) [-] (cfx cfy cfz on q S_ref, cmx cmy cmz on
     q S_ref L_ref, Rb about the root) of ``task``'s lattice at its nodes, and an info dict
-    (n_vortex, AVL runs, fit residual, seconds). Module doc: the method."""
+    (n_vortex, AVL runs, fit residual, seconds). Module doc: the method; a lattice cut by the
+    surface is solved at two spanwise counts and blended (:func:`count_blend`)."""
     t0 = time.perf_counter()
-    geom = task.geom
     d, wet, cuts = lattice_of(task)
     shape = (len(task.aoa), len(task.sideslip))
-    out = np.zeros(shape + (6,))
     if d is None:
-        return out, {"n_vortex": 0, "runs": 0, "residual": 0.0,
-                     "seconds": time.perf_counter() - t0}
+        return np.zeros(shape + (6,)), {"n_vortex": 0, "runs": 0, "residual": 0.0,
+                                        "seconds": time.perf_counter() - t0}
+    blend = count_blend(wet, task.span_density)
+    if blend is None:
+        out, info = _lattice_values(task, d, wet, cuts)
+    else:
+        lo, hi, f = blend
+        out_lo, info = _lattice_values(task, lattice_of(task, lo)[0], wet, cuts)
+        out_hi, info_hi = _lattice_values(task, lattice_of(task, hi)[0], wet, cuts)
+        out = (1.0 - f) * out_lo + f * out_hi
+        info = {"n_vortex": max(info["n_vortex"], info_hi["n_vortex"]),
+                "runs": info["runs"] + info_hi["runs"],
+                "residual": max(info["residual"], info_hi["residual"])}
+    info["seconds"] = time.perf_counter() - t0
+    return out, info
+
+
+def _lattice_values(task, d, wet, cuts):
+    """solve_geometry's values and info on the lattice ``d`` (its wet panels, cuts)."""
+    geom = task.geom
+    shape = (len(task.aoa), len(task.sideslip))
     solver = new_solver(d)
     n_vortex = int(solver.get_avl_fort_arr("CASE_I", "NVOR"))
     names = list(d["surfaces"])
@@ -347,5 +406,4 @@ def solve_geometry(task):
         force += df
         moment += np.cross(point, df)
     out = np.concatenate([force / s_ref, moment / (s_ref * c_ref)], axis=1).reshape(shape + (6,))
-    return out, {"n_vortex": n_vortex, "runs": len(DIRECTIONS), "residual": residual,
-                 "seconds": time.perf_counter() - t0}
+    return out, {"n_vortex": n_vortex, "runs": len(DIRECTIONS), "residual": residual}

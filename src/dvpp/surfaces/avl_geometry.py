@@ -20,7 +20,8 @@ the tip, or the blade and the elevator, AVL 3.x User Primer, "COMPONENT"). Secti
 plates (AVL's default camber line: thin-aerofoil slope 2 pi); CLAF = a0 / (2 pi) scales the
 section slope to dvpp's a0. Lattice: ``SPAN_DENSITY`` = 8 spanwise vortices per metre of panel,
 cosine-spaced on every interval between sections (Sspace = 1 per section: dense at the panel
-ends, at the elbow, at the T junction and at a cut by the free surface), and ``N_CHORD`` = 8
+ends, at the elbow, at the T junction and at a cut by the free surface; uniform on an interval
+of fewer than 4 vortices), and ``N_CHORD`` = 8
 cosine-spaced chordwise vortices (Cspace = 1); doubling either changes the ultime32 slopes and
 induced drag by < 0.5 % (tests/validation/test_avl_appendages.py).
 
@@ -91,6 +92,7 @@ class Panel:
     rows: np.ndarray  # strip row indices in the packed table
     sections: list = field(default_factory=list)  # (t, chord) of the AVL sections
     thick: np.ndarray = None  # strip thicknesses [m]
+    cut_interval: int = None  # the section interval that the free surface cuts (None: none)
 
 
 def appendage_strips(built, app):
@@ -152,9 +154,10 @@ def split_panels(strip, rows):
     return panels
 
 
-def surfaces_input(panels, keep, a0, span_density=SPAN_DENSITY, n_chord=N_CHORD):
+def surfaces_input(panels, keep, a0, span_density=SPAN_DENSITY, n_chord=N_CHORD, counts=None):
     """optvl SURFACE dicts of ``panels`` (one each, named ``panel<keep[k]>``), section lift
-    slope ``a0`` [1/rad]; returns (surfaces, names)."""
+    slope ``a0`` [1/rad]; ``counts`` {(k, interval): spanwise vortices} overrides the
+    density; returns (surfaces, names)."""
     claf = a0 / (2.0 * math.pi)
     surfaces, names = {}, []
     for k, p in enumerate(panels):
@@ -172,6 +175,14 @@ def surfaces_input(panels, keep, a0, span_density=SPAN_DENSITY, n_chord=N_CHORD)
         # Primer: spacing refined and matched at junctions)
         t_sec = np.array([t for t, _ in p.sections])
         n_int = [max(2, int(round(span_density * dt))) for dt in np.diff(t_sec)]
+        for (kk, j), n in (counts or {}).items():
+            if kk == k:
+                n_int[j] = int(n)
+        # uniform spacing on an interval of fewer than 4 vortices (a shaft or blade just
+        # piercing the surface): two cosine-spaced vortices sit at its ends, against the
+        # junction and the image, and the lift of the T-rudder's elevator 4 cm deep doubles
+        # for 2 mm of immersion there
+        sspaces = np.array([1.0 if n >= 4 else 0.0 for n in n_int] + [1.0])
         name = f"panel{keep[k]}"
         names.append(name)
         surfaces[name] = {
@@ -180,7 +191,7 @@ def surfaces_input(panels, keep, a0, span_density=SPAN_DENSITY, n_chord=N_CHORD)
             "chords": np.array([c for _, c in p.sections]), "aincs": np.full(n_sec, ainc),
             "claf": np.full(n_sec, claf),
             "nchordwise": int(n_chord), "cspace": 1.0,
-            "nspans": np.array(n_int + [0], dtype=np.int32), "sspaces": np.ones(n_sec),
+            "nspans": np.array(n_int + [0], dtype=np.int32), "sspaces": sspaces,
             "use surface spacing": False, "component": 1,
         }
     return surfaces, names
