@@ -102,7 +102,7 @@ bench-peers: $(STAMP)
 	fi
 
 clean:
-	rm -rf demo-output out build/npm bench/results.json bench/peers_results.json bench/peers/*.json .pytest_cache
+	rm -rf demo-output out build/npm bench/results.json bench/peers_results.json bench/peers/*.json .pytest_cache boats/tables
 	find . -name __pycache__ -prune -exec rm -rf {} +
 
 # Thesis Part III stability studies (studies/*.yaml, Fig. 29-37) into studies-output/<name>/;
