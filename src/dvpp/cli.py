@@ -1066,17 +1066,23 @@ def surfaces_fit(data: Path,
     console.print(f"wrote {out}, {out.with_suffix('.fit.json')}, {out.with_suffix('.fit.png')}")
 
 
-def _degrees_list(option, text):
-    """Nodes [rad] of a comma list of degrees (``--rake=-1,3.5,9``); one-line error."""
+def _nodes_list(option, text, degrees=True):
+    """Nodes of a comma list (``--rake=-1,3.5,9`` in degrees -> rad; ``--extension=0.5,1``
+    as they are, within 0..1); one-line error."""
     try:
-        values = [math.radians(float(s)) for s in _names(text)]
+        values = [float(s) for s in _names(text)]
     except ValueError:
         values = []
-    if len(values) < 2 or any(b <= a for a, b in zip(values, values[1:])):
-        print(f"<command line>: {option}: expected at least two increasing angles in degrees, "
-              f"e.g. -1,3.5,9, got {text!r}", file=sys.stderr)
+    bad = len(values) < 2 or any(b <= a for a, b in zip(values, values[1:]))
+    if not degrees:
+        bad = bad or any(not 0.0 <= v <= 1.0 for v in values)
+    if bad:
+        what = ("angles in degrees, e.g. -1,3.5,9" if degrees
+                else "values within 0 and 1, e.g. 0.5,1")
+        print(f"<command line>: {option}: expected at least two increasing {what}, "
+              f"got {text!r}", file=sys.stderr)
         raise typer.Exit(2)
-    return values
+    return [math.radians(v) for v in values] if degrees else values
 
 
 @surfaces_app.command("avl")
@@ -1092,6 +1098,10 @@ def surfaces_avl(boat: Path,
                                                                     "scheduler"),
                  rake: Optional[str] = typer.Option(None, help="rake nodes in degrees, e.g. "
                                                               "-1,3.5,9 (adds a rake axis)"),
+                 rudder_angle: Optional[str] = typer.Option(
+                     None, help="rudder-angle nodes in degrees, e.g. -4,0,4 (T-rudders)"),
+                 extension: Optional[str] = typer.Option(
+                     None, help="extension nodes within 0 and 1, e.g. 0.5,0.75,1"),
                  cache_dir: Optional[Path] = typer.Option(
                      None, help="cache of built tables (default $DVPP_AVL_CACHE or "
                                 "~/.cache/dvpp/avl)")):
@@ -1104,7 +1114,9 @@ def surfaces_avl(boat: Path,
         from dvpp.surfaces.avl_build import AvlInputError, build_avl_tables, progress_bar
 
     names = [n for e in (element or []) for n in _names(e)]
-    rake_nodes = _degrees_list("--rake", rake) if rake is not None else None
+    rake_nodes = _nodes_list("--rake", rake) if rake is not None else None
+    rudder_nodes = _nodes_list("--rudder-angle", rudder_angle) if rudder_angle else None
+    ext_nodes = _nodes_list("--extension", extension, degrees=False) if extension else None
     bar, update = progress_bar(err_console)
     started = []
 
@@ -1117,7 +1129,8 @@ def surfaces_avl(boat: Path,
     try:
         try:
             jobs = build_avl_tables(boat, names or None, out, workers, scheduler, cache_dir,
-                                    rake=rake_nodes, progress=callback)
+                                    rake=rake_nodes, progress=callback,
+                                    rudder_angle=rudder_nodes, extension=ext_nodes)
         finally:
             if started:
                 bar.stop()

@@ -114,6 +114,9 @@ def _cli(*args):
     (["--element", "central"], "--element: 'central' is a hull, not an appendage"),
     (["--rake", "3,1"], "--rake: expected at least two increasing angles"),
     (["--workers", "0"], "--workers: expected at least 1"),
+    (["--extension", "0.5,1.5"], "--extension: expected at least two increasing values"),
+    (["--element", "board", "--rudder-angle", "-4,4"],
+     "--rudder-angle: appendage 'board' (a board) has no rudder angle control"),
     (["--scheduler", "not an address"], "--scheduler: expected the address of a dask"),
 ])
 def test_bad_input_is_one_line(args, needle, tmp_path):
@@ -190,3 +193,24 @@ def test_rake_axis(tmp_path):
     # the tip's finite span and the surface: between a quarter and the whole of it
     d = (cfz[2] - cfz[1]) / math.radians(2.5)
     assert 0.25 * 6.0 * 0.4 < d < 6.0
+
+
+def test_rudder_angle_and_extension_axes(tmp_path):
+    """Control axes of a T-rudder's rudder angle and a board's extension: one lattice per
+    combination; the rudder angle turns the blade's side force (to port for a positive angle:
+    the trailing edge to port, dvpp.core.appendage), and a board half raised into the hull has
+    its first panel cut at the hull: less side force."""
+    rud = build_avl_tables(BOAT, ["rudder_central"], tmp_path / "r", cache_dir=tmp_path / "c",
+                           axes=AXES, rudder_angle=np.radians([-4.0, 0.0, 4.0]))[0]
+    assert rud["lattices"] == 6
+    t = read_table(rud["path"], "appendage")
+    assert t.axis_names == ["aoa", "sideslip", "immersion", "rudder_angle"]
+    cfy = t.values[0, 0, 1, :, 1]  # aoa 0 (the elevator's), sideslip -1 deg, 0.6 m
+    # a positive angle yaws the boat to port: the blade's side force on the stern to starboard
+    assert np.all(np.diff(cfy) < 0) and abs(cfy[2] - cfy[0]) > abs(cfy[1])
+    axes = dict(AXES, immersion=np.array([3.0, 4.0]))
+    board = build_avl_tables(BOAT, ["board"], tmp_path / "b", cache_dir=tmp_path / "c",
+                             axes=axes, extension=np.array([0.5, 1.0]))[0]
+    t = read_table(board["path"], "appendage")
+    side = t.values[1, 0, 1, :, 1]  # the board's aoa (its blade's) 2 deg, 4 m
+    assert t.axis_names[-1] == "extension" and 0.0 < side[0] < 0.5 * side[1]

@@ -5,19 +5,19 @@ kernel dvpp.core.table: the angle of attack ``aoa`` and side-slip ``sideslip`` o
 past its root in its element axes at zero controls (eq. 53-57, as
 dvpp.surfaces.sample.appendage_state builds them), its ``immersion`` (the depth below the calm
 surface of its deepest probe point, the strip ends at zero controls), and optionally its
-``rake``. Each node is one upright steady state, the boat not rotating, as in the sampled
+controls ``rake``, ``rudder_angle`` and ``extension``. Each node is one upright steady state, the boat not rotating, as in the sampled
 tables.
 
 What is computed at a node
 --------------------------
 * **Geometry**: the appendage's packed strips (dvpp.elements.appendage.pack_appendage) at the
-  boat file's control settings (rake, rudder angle, extension; the rake node's rake when the
-  table has a rake axis), moved as dvpp.core.appendage.place_strips moves them; the part of the
+  boat file's control settings (rake, rudder angle, extension; the node's value for a control
+  that is an axis of the table), moved as dvpp.core.appendage.place_strips moves them; the part of the
   first panel still inside the hull (extension < 1) is left out.
-* **Wetted part**: every panel is cut where its quarter-chord line crosses the calm surface
-  (upright: the horizontal plane ``immersion`` above the deepest probe point), and the AVL
-  lattice (dvpp.surfaces.avl_geometry) is built on the wet part only, with a SECTION at the
-  cut; AVL's Z-symmetry plane at the surface with the negative image (iZsym = -1: the
+* **Wetted part**: every panel crossing the calm surface (upright: the horizontal plane
+  ``immersion`` above the deepest probe point) is cut where its section's highest point
+  reaches it (:func:`wet_panels`), and the AVL lattice (dvpp.surfaces.avl_geometry) is built
+  on the wet part only, with a SECTION at the cut; AVL's Z-symmetry plane at the surface with the negative image (iZsym = -1: the
   free surface at high Froude number, Faltinsen 2005 ch. 6, the same image as dvpp's lifting
   line with ``free_surface: negative``, the high-Froude limit of ``auto``). A horizontal panel
   is wet or dry as a whole; panels shorter than ``MIN_WET`` are left out.

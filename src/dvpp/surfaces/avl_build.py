@@ -2,7 +2,7 @@
 
 For each appendage named (default: every L-foil, T-rudder and board of the boat), the axes
 (:func:`default_axes`, or given) are swept by dvpp.surfaces.avl (one AVL lattice per
-immersion and rake node, :func:`dvpp.surfaces.avl.solve_geometry`), and the table written as
+immersion node and control-axis node, :func:`dvpp.surfaces.avl.solve_geometry`), and the table written as
 ``OUT/<element>.nc`` (netCDF, ``model: table`` reads it) with its provenance: dvpp and optvl
 versions, the geometry hash, the cache key, the discretisation (vortex densities, AVL runs per
 lattice, the largest vortex count), the method.
@@ -109,37 +109,43 @@ def _stored_key(path):
         return None
 
 
+#: control axes a table may have, in their order after the immersion
+CONTROL_AXES = ("rake", "rudder_angle", "extension")
+
+
+def _control_axes(axes):
+    return [n for n in CONTROL_AXES if axes.get(n) is not None]
+
+
 def _tasks(geom, axes):
+    """One GeometryTask per immersion node and combination of control nodes (index: the
+    immersion's, then each control axis's)."""
+    import itertools
+
     settings = {k: float(v) for k, v in geom.controls.items()}
-    rakes = axes.get("rake")
+    ctrl = _control_axes(axes)
     out = []
+    grids = [range(len(axes[n])) for n in ctrl]
     for i, imm in enumerate(axes["immersion"]):
-        for j, rake in enumerate([None] if rakes is None else rakes):
+        for combo in itertools.product(*grids):
             s = dict(settings)
-            if rake is not None:
-                s["rake"] = float(rake)
-            out.append(avl.GeometryTask(geom.name, (i, j), geom, float(imm), s,
+            for n, j in zip(ctrl, combo):
+                s[n] = float(axes[n][j])
+            out.append(avl.GeometryTask(geom.name, (i, *combo), geom, float(imm), s,
                                         np.asarray(axes["aoa"], float),
                                         np.asarray(axes["sideslip"], float)))
     return out
 
 
 def _assemble(geom, axes, results, key, seconds):
-    """The ResponseTable of one appendage from its tasks' results {(i, j): (values, info)}."""
+    """The ResponseTable of one appendage from its tasks' results {index: (values, info)}."""
     from dvpp import __version__
     from dvpp.config.table_file import ResponseTable
 
-    n_i = len(axes["immersion"])
-    rakes = axes.get("rake")
-    n_j = 1 if rakes is None else len(rakes)
-    vals = np.zeros((len(axes["aoa"]), len(axes["sideslip"]), n_i, n_j, 6))
-    for (i, j), (v, _) in results.items():
-        vals[:, :, i, j, :] = v
-    names = ["aoa", "sideslip", "immersion"]
-    if rakes is None:
-        vals = vals[:, :, :, 0, :]
-    else:
-        names.append("rake")
+    names = ["aoa", "sideslip", "immersion"] + _control_axes(axes)
+    vals = np.zeros(tuple(len(axes[n]) for n in names) + (6,))
+    for idx, (v, _) in results.items():
+        vals[(slice(None), slice(None)) + tuple(idx)] = v
     infos = [inf for _, inf in results.values()]
     runs = sum(i["runs"] for i in infos)
     attrs = {
@@ -198,12 +204,16 @@ def _run_tasks(tasks, workers, scheduler, progress):
 
 
 def build_avl_tables(boat_path, elements=None, out_dir=None, workers=1, scheduler=None,
-                     cache_dir=None, axes=None, rake=None, progress=None):
+                     cache_dir=None, axes=None, rake=None, progress=None, rudder_angle=None,
+                     extension=None):
     """Build (or find) the AVL tables of the appendages ``elements`` (names; default all) of
     the boat file ``boat_path`` into ``out_dir`` (default ``<boat dir>/tables/<boat name>``).
 
-    ``axes`` {aoa, sideslip, immersion} [SI] replaces :func:`default_axes`; ``rake`` (nodes
-    [rad]) adds a rake axis. ``progress(done, total)`` is called per finished lattice.
+    ``axes`` {aoa, sideslip, immersion} [SI] replaces :func:`default_axes`; ``rake``,
+    ``rudder_angle`` (nodes [rad]) and ``extension`` (nodes [-]) add control axes (one
+    lattice per combination), each only for elements that have that control (else
+    AvlInputError naming the option). ``progress(done, total)`` is called per finished
+    lattice.
     Returns one dict per element: name, path, status ('built', 'cached' or 'current'),
     key, lattices, runs, seconds. Raises ConfigError (bad boat file), AvlInputError (bad
     element), dvpp.studies.runner.SchedulerError (``scheduler`` unreachable).
@@ -226,8 +236,16 @@ def build_avl_tables(boat_path, elements=None, out_dir=None, workers=1, schedule
     for app in apps:
         geom = avl.appendage_geometry(app)
         ax = dict(axes) if axes else default_axes(geom)
-        if rake is not None:
-            ax["rake"] = np.asarray(rake, float)
+        for name, nodes in (("rake", rake), ("rudder_angle", rudder_angle),
+                            ("extension", extension)):
+            if nodes is None:
+                continue
+            if name not in geom.controls:
+                option = "--" + name.replace("_", "-")
+                raise AvlInputError(f"<command line>: {option}: appendage '{app.name}' (a "
+                                    f"{app.kind}) has no {name.replace('_', ' ')} control "
+                                    f"(give --element for the ones that have it)")
+            ax[name] = np.asarray(nodes, float)
         key = cache_key(geom, ax)
         target = out_dir / f"{app.name}.nc"
         cached = cache / f"{key}.nc"
