@@ -83,7 +83,7 @@ def select_appendages(boat, names, where):
     others.update({s.name: "a sail" for s in boat.sails})
     others.update({w.name: "a windage element" for w in getattr(boat, "windage", []) or []})
     out = []
-    for n in names:
+    for n in dict.fromkeys(names):  # each once, in the order given
         if n in apps:
             out.append(apps[n])
         elif n in others:
@@ -178,6 +178,8 @@ def _run_tasks(tasks, workers, scheduler, progress):
     if not tasks:
         return out
     if scheduler is None and int(workers) <= 1:
+        if progress:
+            progress(0, len(tasks))
         for t in tasks:
             out[(t.name, t.index)] = avl.solve_geometry(t)
             if progress:
@@ -187,8 +189,10 @@ def _run_tasks(tasks, workers, scheduler, progress):
 
     from dvpp.studies.runner import open_client
 
-    client, cluster, _ = open_client(workers, scheduler)
+    client, cluster, _ = open_client(workers, scheduler)  # a bad scheduler fails here, first
     try:
+        if progress:
+            progress(0, len(tasks))
         futures = {client.submit(avl.solve_geometry, t, pure=False): t for t in tasks}
         for fut in as_completed(futures):
             t = futures[fut]
