@@ -207,6 +207,26 @@ def test_emerged_appendage_carries_no_load_and_no_nan(tmp_path):
     assert scr.diag[e, L.DG_APP_IMMERSION] == 0.0
 
 
+def test_retracted_appendage_on_a_table_carries_no_load(tmp_path):
+    """An appendage raised clear of the water (retract_when_windward, on the windward side of
+    this port tack) carries no load on a table, as its physical kernel (dvpp.core.appendage
+    skips an inactive row), even at a state where its table would say otherwise."""
+    table = _rudder_table(tmp_path)
+    options = {"rudder": {"side": "port", "retract_when_windward": True}}
+    built = build_model(_table_boat(tmp_path, {"rudder": table}, options),
+                        scenario_from_dict(SCENARIO))
+    e = built.element_names.index("rudder")
+    assert e not in [int(r[L.TP_ELEM]) for r in built.model.tab_par]
+    scr = built.scratch()
+    loads(0.0, _state(), built.control_base, built.model, scr, True, np.zeros(6))
+    assert np.all(scr.elem[e] == 0.0)
+    deployed = build_model(_table_boat(tmp_path, {"rudder": table}, name="deployed.yaml"),
+                           scenario_from_dict(SCENARIO))
+    scr = deployed.scratch()
+    loads(0.0, _state(), deployed.control_base, deployed.model, scr, True, np.zeros(6))
+    assert scr.elem[e, 1] != 0.0  # the same table deployed: its side force
+
+
 def _probe_area(built, e):
     t = [int(r[L.TP_ELEM]) for r in built.model.tab_par].index(e)
     row = built.model.tab_par[t]

@@ -62,6 +62,8 @@ def pack_tables(b, fields, hull_rows):
     rows, axes, grid, vals, pts = [], [], [], [], []
     n_grid = n_val = 0
     for kind, i, el in table_elements(b):
+        if kind == "appendage" and fields["app_par"][i, L.A_ACTIVE] == 0.0:
+            continue  # raised clear of the water (retract_when_windward): no loads, no table
         tab = el.response_table
         row = np.zeros(L.N_TP)
         first, _ = b.elements.span(kind)
