@@ -42,6 +42,7 @@ from dvpp.elements.controllers import pack_control_laws
 
 DT = 1e-3
 WIND_PAR, ZERO = np.zeros(L.N_WIND_PAR), np.zeros(1)  # no wind (no TWA sensor here)
+LAWS_ON = np.ones(1)  # model.ctrl_model of a build with control laws (None: the schedule alone)
 #: the reference step [m]: small enough that the controls stay inside the rake's range
 #: (+/- 90 deg, dvpp.elements.controllers.CONTROL_RANGE) where the law is linear
 REF = 0.1
@@ -79,7 +80,7 @@ def _run(rows, tab, plant, n_plant, t_end, y0=0.0):
         x[L.N_STATE:] = xc
         dz[:] = 0.0
         control_vector(0.0, x, ctrl_t, ctrl_v, ctrl_n, rows, tab, WIND_PAR, ZERO, ZERO, ZERO,
-                       True, u, dz)
+                       True, u, dz, LAWS_ON)
         return plant(xp, u[0]), dz[L.N_STATE:].copy(), u[0]
 
     # the derivative filter starts at its measurement (dvpp.simulation.internal)

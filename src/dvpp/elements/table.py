@@ -62,8 +62,8 @@ def pack_tables(b, fields, hull_rows):
     rows, axes, grid, vals, pts = [], [], [], [], []
     n_grid = n_val = 0
     for kind, i, el in table_elements(b):
-        if kind == "appendage" and fields["app_par"][i, L.A_ACTIVE] == 0.0:
-            continue  # raised clear of the water (retract_when_windward): no loads, no table
+        if not _DEPLOYED[kind](i, fields):
+            continue
         tab = el.response_table
         row = np.zeros(L.N_TP)
         first, _ = b.elements.span(kind)
@@ -144,3 +144,8 @@ def _mark_sail(i, row, fields, hull_rows, pts):
 
 
 _MARK = {"hull": _mark_hull, "appendage": _mark_appendage, "sail": _mark_sail}
+#: whether element i of a kind is deployed on the build's tack: an appendage raised clear of
+#: the water (retract_when_windward, on the windward side) carries no load and gets no table
+_DEPLOYED = {"hull": lambda i, fields: True,
+             "appendage": lambda i, fields: fields["app_par"][i, L.A_ACTIVE] != 0.0,
+             "sail": lambda i, fields: True}
