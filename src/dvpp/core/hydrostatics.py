@@ -108,6 +108,7 @@ import math
 import numba
 import numpy as np
 
+from dvpp.core import jit  # noqa: F401  (its import installs dvpp.core.inline_scope)
 from dvpp.core.interp import trilinear
 
 IDX_VOLUME = 0

@@ -24,6 +24,10 @@ inlining must be a hot kernel itself: numba reuses a compiled version by signatu
 from numba import njit, types
 from numba.extending import intrinsic
 
+from .inline_scope import install as _install_inline_scope
+
+_install_inline_scope()  # before any kernel compiles: numba#8989 (dvpp.core.inline_scope)
+
 HOT_KERNEL_OPTIONS = {"cache": True, "error_model": "numpy", "_nrt": False}
 
 
