@@ -72,7 +72,7 @@ def _err(message: str) -> PydanticCustomError:
 #: Control name -> (kind, allowed range) of its value; kind None = plain number (the one table
 #: of the controls a scenario may name: control perturbations and control laws)
 CONTROLS: dict[str, tuple[Optional[u.Kind], tuple]] = {
-    "rake": (u.ANGLE, ()), "rudder_angle": (u.ANGLE, ()),
+    "rake": (u.ANGLE, ()), "rudder_angle": (u.ANGLE, ()), "flap": (u.ANGLE, ()),
     "extension": (None, (0.0, True, 1.0, True)), "flat": (None, (0.0, True, 1.0, True)),
     "reef": (None, (0.0, False, 1.0, True)),
 }
@@ -344,7 +344,7 @@ class ActuatorConfig(StrictModel):
             kinds.add(CONTROLS[target.partition(".")[2]][0] is not None)
         if len(kinds) > 1:
             raise ValueError("the controls of one actuator must be all angles (rake, "
-                             "rudder_angle) or all fractions (extension, flat, reef)")
+                             "rudder_angle, flap) or all fractions (extension, flat, reef)")
         return value
 
     @model_validator(mode="after")

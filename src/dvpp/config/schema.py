@@ -228,17 +228,25 @@ class PanelConfig(StrictModel):
     n_strips: u.bounded(ge=1, le=60, integer=True) = 8
 
 
+#: flap chord / section chord [-] of a trailing-edge flap over a whole panel
+FlapChordRatio = u.bounded(gt=0.0, lt=1.0)
+
+
 class TipPanelConfig(PanelConfig):
-    """L-foil tip: ``angle`` = beta, tip-shaft angle [rad] in (0, pi)."""
+    """L-foil tip: ``angle`` = beta, tip-shaft angle [rad] in (0, pi); ``flap_chord_ratio``
+    [-] a trailing-edge flap over the whole tip (its deflection is the appendage's ``flap``)."""
 
     angle: u.quantity(u.ANGLE, gt="0 deg", lt="180 deg")
     direction: Literal["inboard", "outboard"] = "inboard"
+    flap_chord_ratio: Optional[FlapChordRatio] = None
 
 
 class ElevatorConfig(PanelConfig):
-    """T-rudder elevator (``span`` tip to tip), ``incidence`` [rad]."""
+    """T-rudder elevator (``span`` tip to tip), ``incidence`` [rad]; ``flap_chord_ratio``
+    [-] a trailing-edge flap over the whole elevator (deflection: the appendage's ``flap``)."""
 
     incidence: u.Angle = 0.0
+    flap_chord_ratio: Optional[FlapChordRatio] = None
 
 
 AppendageKind = Literal["l_foil", "t_rudder", "board"]
@@ -262,6 +270,9 @@ class AppendageConfig(TableModelFields):
     extension: u.Fraction = 1.0
     retract_when_windward: Optional[bool] = None
     rudder_angle: u.Angle = 0.0
+    #: deflection of the tip's or elevator's flap [rad], positive trailing edge towards the
+    #: pressure side (more lift along the panel's lift normal; docs/conventions.md)
+    flap: u.Angle = 0.0
     spray_drag_coefficient: u.NonNegative = 0.24
     section: SectionConfig = Field(default_factory=SectionConfig)
     #: load model: the coupled lifting line (default) or independent strips (docs/models.md §4)
@@ -279,10 +290,27 @@ class AppendageConfig(TableModelFields):
             self.retract_when_windward = self.kind == "l_foil"
         return self
 
+    @model_validator(mode="after")
+    def _flap_needs_a_flapped_panel(self) -> "AppendageConfig":
+        if self.flap != 0.0 and self.flap_chord_ratio is None:
+            panel = "tip" if self.kind == "l_foil" else "elevator"
+            raise ValueError(f"'flap' is set but the appendage has no flap: give its {panel} a "
+                             "'flap_chord_ratio' (a t_rudder's elevator or an l_foil's tip)")
+        return self
+
+    @property
+    def flap_chord_ratio(self) -> Optional[float]:
+        """Chord ratio [-] of the flap on the tip or elevator, None without a flap."""
+        panel = self.tip if self.kind == "l_foil" else self.elevator if (
+            self.kind == "t_rudder") else None
+        return None if panel is None else panel.flap_chord_ratio
+
     @property
     def controls(self) -> tuple[str, ...]:
         """Controls a perturbation or setting may change on this appendage."""
-        return ("rake", "extension", "rudder_angle") if self.kind == "t_rudder" else ("rake", "extension")
+        names = ("rake", "extension", "rudder_angle") if self.kind == "t_rudder" else (
+            "rake", "extension")
+        return names + ("flap",) if self.flap_chord_ratio is not None else names
 
 
 # --------------------------------------------------------------------------- sails, windage
@@ -362,7 +390,7 @@ class TrimSettingConfig(StrictModel):
             check_control_target(target)
             kinds.add(_control_kind(target))
         if len(kinds) > 1:
-            raise ValueError("the controls of one setting must be all angles (rake, "
+            raise ValueError("the controls of one setting must be all angles (rake, flap, "
                              "rudder_angle) or all fractions (extension, flat, reef), got "
                              f"{', '.join(value)}")
         return value

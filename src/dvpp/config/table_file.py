@@ -35,11 +35,11 @@ INPUTS = {
     "hull": {"speed": "m/s", "leeway": "rad", "heel": "rad", "trim": "rad", "height": "m",
              "sinkage": "m"},
     "appendage": {"speed": "m/s", "aoa": "rad", "sideslip": "rad", "immersion": "m",
-                  "rake": "rad", "rudder_angle": "rad", "extension": "1"},
+                  "rake": "rad", "rudder_angle": "rad", "extension": "1", "flap": "rad"},
     "sail": {"awa": "rad", "aws": "m/s", "heel": "rad", "flat": "1", "reef": "1"},
 }
 #: Inputs that are the element's control settings (read from the control vector).
-CONTROL_INPUTS = ("rake", "rudder_angle", "extension", "flat", "reef")
+CONTROL_INPUTS = ("rake", "rudder_angle", "extension", "flap", "flat", "reef")
 #: Inputs whose sign flips in the port/starboard mirror of a symmetric table.
 ODD_INPUTS = ("leeway", "heel", "awa", "sideslip")
 FORCE_OUTPUTS = ("fx", "fy", "fz", "mx", "my", "mz")

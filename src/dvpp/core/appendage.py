@@ -37,14 +37,14 @@ from numba import njit
 from .frames import effective_angles
 from .internal import lag_corrections
 from .jit import hot_kernel, runtime_value
-from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_DSY, A_DSZ, A_L1,
+from .layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CFLAP, A_CRAKE, A_CRUD, A_DSX, A_DSY, A_DSZ, A_L1,
                      A_MODEL, A_NSTRIP, A_PX, A_PY, A_PZ, A_RAX, A_RAY, A_RAZ, A_REF, A_SPRAY,
                      A_STALL, A_STALL_W, A_STRIP0, DG_APP_AOA, DG_APP_AOA_EFF,
                      DG_APP_IMMERSION, DG_APP_SIDESLIP, DG_APP_WETTED_AREA, G_CX, G_CY, G_CZ,
                      G_NX, G_NY, G_NZ, G_RX, G_SX, G_SY, G_SZ, LD_ALPHA, LD_CCN,
                      LD_GAMMA, LD_WET, LS_ALPHA, LS_DALPHA, LS_SPEED, LS_WEIGHT,
                      MODEL_LIFTING_LINE, MODEL_TABLE, N_DIAG, N_STRIP_LOAD, S_AREA, S_CHORD, S_CX, S_CY,
-                     S_CZ, S_DS, S_KI, S_NX, S_NY, S_NZ, S_SLOPE, S_SX, S_SY, S_SZ, S_THICK,
+                     S_CZ, S_DS, S_FLAP, S_KI, S_NX, S_NY, S_NZ, S_SLOPE, S_SX, S_SY, S_SZ, S_THICK,
                      S_X, S_Y, S_Z, SW_ALPHA, SW_AREA, SW_DEPTH, SW_FX, SW_FY, SW_FZ,
                      SW_PIERCE, SW_RX, SW_RY, SW_RZ, SW_SPEED, SW_VC, SW_VN, SW_VX, SW_VY,
                      SW_VZ, SW_WIX, SW_WIY, SW_WIZ)
@@ -184,6 +184,8 @@ def strip_appendage_loads(a, x, r_0b, app, work, ctrl, rho, want_diag, tau, elem
     s0 = int(app_par[a, A_STRIP0])
     i_ext = int(app_par[a, A_CEXT])
     extension = ctrl[i_ext] if i_ext >= 0 else 1.0
+    i_flap = int(app_par[a, A_CFLAP])
+    flap = ctrl[i_flap] if i_flap >= 0 else 0.0  # adds S_FLAP * flap to a strip's angle
     l_first = app_par[a, A_L1]
     retracted = (1.0 - extension) * l_first
     place_strips(a, app_par, strips, ctrl, work.rot, geo, work.geo_ctrl)
@@ -241,8 +243,8 @@ def strip_appendage_loads(a, x, r_0b, app, work, ctrl, rho, want_diag, tau, elem
         sw[SW_VC, i] = vc
         sw[SW_VN, i] = vn
         sw[SW_WIX, i], sw[SW_WIY, i], sw[SW_WIZ, i] = wax, way, waz
-        if lagging:
-            strip_lag[i, LS_ALPHA] = sw[SW_ALPHA, i]
+        if lagging:  # the circulatory angle, the flap's included
+            strip_lag[i, LS_ALPHA] = sw[SW_ALPHA, i] + strips[i, S_FLAP] * flap
             strip_lag[i, LS_SPEED] = sw[SW_SPEED, i]
             strip_lag[i, LS_WEIGHT] = strips[i, S_SLOPE] * sw[SW_AREA, i] * q2
     lagged = False
@@ -257,7 +259,7 @@ def strip_appendage_loads(a, x, r_0b, app, work, ctrl, rho, want_diag, tau, elem
         cx, cy, cz = geo[i, G_CX], geo[i, G_CY], geo[i, G_CZ]
         nx, ny, nz = geo[i, G_NX], geo[i, G_NY], geo[i, G_NZ]
         vc, vn = sw[SW_VC, i], sw[SW_VN, i]
-        alpha = sw[SW_ALPHA, i]
+        alpha = sw[SW_ALPHA, i] + strips[i, S_FLAP] * flap
         if lagged:
             alpha += strip_lag[i, LS_DALPHA]
         cl, cd = section_coefficients(alpha, strips[i, S_SLOPE], cd0, cd2, stall_lo, inv_width)
@@ -336,11 +338,13 @@ def lifting_lines(x, r_0b, app, work, ctrl, rho, g, want_diag, t, wave, sea):
             continue
         i_ext = int(app_par[a, A_CEXT])
         extension = ctrl[i_ext] if i_ext >= 0 else 1.0
+        i_flap = int(app_par[a, A_CFLAP])
+        flap = ctrl[i_flap] if i_flap >= 0 else 0.0
         l_first = app_par[a, A_L1]
         retracted = (1.0 - extension) * l_first
         place_strips(a, app_par, strips, ctrl, work.rot, work.geo, work.geo_ctrl)
-        lifting_line_forces(a, x, r_0b, app, work, rho, g, retracted, l_first, want_diag, t,
-                            wave, sea)
+        lifting_line_forces(a, x, r_0b, app, work, rho, g, retracted, l_first, flap, want_diag,
+                            t, wave, sea)
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -56,7 +56,7 @@ from .layout import (A_A0, A_CD0, A_CD2, A_CREF, A_FS, A_NSNODE, A_NSTRIP, A_SPR
                      A_STALL_W, A_STRIP0, FS_AUTO, FS_NEGATIVE, FS_NONE, FS_WALL, G_CX, G_CY,
                      G_CZ, G_NX, G_NY, G_NZ, G_RX, G_RY, G_RZ, G_SX, G_SY, G_SZ, LD_ALPHA,
                      LD_CCN, LD_GAMMA, LD_WET, LS_ALPHA, LS_DALPHA, LS_SPEED, LS_WEIGHT, N_LL_K,
-                     S_ALONG, S_AREA, S_CHORD, S_DS, S_THICK, SW_ALPHA, SW_AREA, SW_DEPTH,
+                     S_ALONG, S_AREA, S_CHORD, S_DS, S_FLAP, S_THICK, SW_ALPHA, SW_AREA, SW_DEPTH,
                      SW_FX, SW_FY, SW_FZ, SW_GAMMA, SW_LIFT_AREA, SW_PIERCE, SW_RX, SW_RY,
                      SW_RZ, SW_SPEED, SW_TIP, SW_VC, SW_VN, SW_VN_LATTICE, SW_VX, SW_VY, SW_VZ,
                      SW_WASH, SW_WIX, SW_WIY, SW_WIZ, U, V, W, Z0)
@@ -110,8 +110,8 @@ def tip_surface_factor(k_app, depth, chord, speed, g, horizontal):
 
 
 @hot_kernel(python=False)
-def lifting_line_forces(a, x, r_0b, app, work, rho, g, retracted, l_first, want_diag, t, wave,
-                        sea):
+def lifting_line_forces(a, x, r_0b, app, work, rho, g, retracted, l_first, flap, want_diag, t,
+                        wave, sea):
     """Per-strip loads of appendage ``a`` (module doc) into ``work.strip_work`` (rows
     layout.SW_*).
 
@@ -133,7 +133,10 @@ def lifting_line_forces(a, x, r_0b, app, work, rho, g, retracted, l_first, want_
     (eq. 60-62); an appendage its probes prove dry is not evaluated in the sea
     (dvpp.core.wetting.strips_proved_dry). ``app.ll_k[a]`` is the appendage's table
     (dvpp.preprocess.lifting_line.circulation_table) with each matrix transposed, flattened in
-    C order.
+    C order. ``flap`` [rad] is the deflection of the appendage's flap: a strip's lattice input is
+    q (alpha_g + tau delta), tau its flap effectiveness (S_FLAP; 0 on strips without a flap,
+    dvpp.elements.appendage.flap_effectiveness), so the flap shifts the zero-lift angle of the
+    flapped strips and the lattice spreads its load over the span.
 
     Circulation lag (dvpp.core.internal; only when ``app.lag_par`` has rows): after step 3
     each wet strip's geometric angle, speed and lift per unit angle a0 A_L q^2 go to
@@ -209,7 +212,7 @@ def lifting_line_forces(a, x, r_0b, app, work, rho, g, retracted, l_first, want_
         sw[SW_VX, i], sw[SW_VY, i], sw[SW_VZ, i] = vx, vy, vz
         sw[SW_PIERCE, i] = 1.0 if piercing else 0.0  # carries the spray drag
         sw[SW_SPEED, i] = math.sqrt(q2)
-        sw[SW_VN_LATTICE, i] = sw[SW_SPEED, i] * alpha
+        sw[SW_VN_LATTICE, i] = sw[SW_SPEED, i] * (alpha + strips[i, S_FLAP] * flap)
         sw[SW_LIFT_AREA, i] = strips[i, S_AREA] * (1.0 if first else frac)
         sw[SW_VC, i] = vc
         sw[SW_VN, i] = vn
@@ -228,8 +231,8 @@ def lifting_line_forces(a, x, r_0b, app, work, rho, g, retracted, l_first, want_
         a0_lag = app_par[a, A_A0]
         for i in range(s0, s0 + n):
             strip_lag[i, LS_WEIGHT] = 0.0
-            if sw[SW_AREA, i] > 0.0:
-                strip_lag[i, LS_ALPHA] = sw[SW_ALPHA, i]
+            if sw[SW_AREA, i] > 0.0:  # the circulatory angle, the flap's included
+                strip_lag[i, LS_ALPHA] = sw[SW_ALPHA, i] + strips[i, S_FLAP] * flap
                 strip_lag[i, LS_SPEED] = sw[SW_SPEED, i]
                 strip_lag[i, LS_WEIGHT] = (a0_lag * sw[SW_LIFT_AREA, i] * sw[SW_SPEED, i]
                                            * sw[SW_SPEED, i])

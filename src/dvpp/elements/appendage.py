@@ -41,13 +41,28 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from dvpp.core.layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CRAKE, A_CRUD, A_DSX, A_L1,
-                              A_NSTRIP, A_PX, A_RAX, A_REF, A_SPRAY, A_STALL, A_STALL_W,
+from dvpp.core.layout import (A_ACTIVE, A_CD0, A_CD2, A_CEXT, A_CFLAP, A_CRAKE, A_CRUD, A_DSX,
+                              A_L1, A_NSTRIP, A_PX, A_RAX, A_REF, A_SPRAY, A_STALL, A_STALL_W,
                               A_STRIP0, N_APP_PAR, N_STRIP_PAR, S_ALONG, S_APP, S_AREA, S_CHORD,
-                              S_CX, S_DS, S_KI, S_NX, S_SLOPE, S_SX, S_THICK, S_X)
+                              S_CX, S_DS, S_FLAP, S_KI, S_NX, S_SLOPE, S_SX, S_THICK, S_X)
 
 OSWALD_EFFICIENCY = 0.9
 STALL_WIDTH = math.radians(2.0)  # half-width of the stall blend around the stall angle [rad]
+
+
+def flap_effectiveness(chord_ratio):
+    """Thin-aerofoil effectiveness tau [-] of a plain trailing-edge flap of chord ratio
+    E = c_f / c: a deflection delta adds tau * delta to the section's angle of attack (shifts
+    its zero-lift angle by -tau delta at the same lift slope). With the hinge at
+    x_h / c = 1 - E, cos(theta_h) = 2 E - 1 and tau = 1 - (theta_h - sin theta_h) / pi
+    (Glauert's thin-aerofoil theory of the flapped section, dC_l / d delta = 2 (pi - theta_h +
+    sin theta_h); e.g. Katz & Plotkin, Low-Speed Aerodynamics, ch. 5; Abbott & von Doenhoff,
+    Theory of Wing Sections, ch. 8); 0.609 for E = 0.25. Ideal flow: no gap and no separation
+    at the hinge, so the effectiveness does not fall at large deflections as real flaps' does
+    (Abbott & von Doenhoff, ch. 8), and the flap's section pitching moment is not modelled
+    (the strip loads act at the quarter chord)."""
+    theta_h = math.acos(2.0 * chord_ratio - 1.0)
+    return 1.0 - (theta_h - math.sin(theta_h)) / math.pi
 
 
 def helmbold_slope(a0, aspect_ratio):
@@ -72,6 +87,7 @@ class Panel:
     aspect_ratio: float
     along0: float  # distance from the appendage root to the panel start [m]
     symmetric: bool = False  # elevator: strips from -span/2 to +span/2 about start
+    flap_chord_ratio: float = 0.0  # trailing-edge flap over the whole panel (0: none) [-]
 
 
 def _rot_x(a):
@@ -119,7 +135,7 @@ def panels(app):
         area = 0.5 * (tip.chord_root + tip.chord_tip) * tip.span
         out.append(Panel(elbow, span_dir, aft, normal, tip.span, tip.chord_root, tip.chord_tip,
                          tip.thickness_ratio, tip.n_strips, 2.0 * tip.span ** 2 / area,
-                         first.span))
+                         first.span, flap_chord_ratio=tip.flap_chord_ratio or 0.0))
     elif app.kind == "t_rudder":
         ele = app.elevator
         inc = _rot_y(-ele.incidence)
@@ -127,7 +143,8 @@ def panels(app):
         out.append(Panel(elbow, np.array([0.0, 1.0, 0.0]), inc @ aft,
                          inc @ np.array([0.0, 0.0, 1.0]), ele.span, ele.chord_root,
                          ele.chord_tip, ele.thickness_ratio, ele.n_strips,
-                         ele.span ** 2 / area, first.span, symmetric=True))
+                         ele.span ** 2 / area, first.span, symmetric=True,
+                         flap_chord_ratio=ele.flap_chord_ratio or 0.0))
     return out
 
 
@@ -158,7 +175,7 @@ def pack_appendage(app, index, strip0, cg_design, controls, active):
     """Pack a validated appendage into its parameter row and strip table.
 
     ``cg_design`` is the CG in the design frame [m]; ``controls`` maps the control names of
-    this appendage ('rake', 'extension', 'rudder_angle') to channel indices.
+    this appendage ('rake', 'extension', 'rudder_angle', 'flap') to channel indices.
     """
     impl = implantation(app)
     root_b = np.asarray(app.root, dtype=float) - cg_design
@@ -171,6 +188,7 @@ def pack_appendage(app, index, strip0, cg_design, controls, active):
         c_dir = impl @ panel.chord_dir
         n_dir = impl @ panel.normal
         start = root_b + impl @ panel.start
+        tau_flap = flap_effectiveness(panel.flap_chord_ratio) if panel.flap_chord_ratio else 0.0
         # quarter-chord line: the strip centres sit on it; chord_dir points aft
         for centre, ds, chord in zip(*_panel_strips(panel)):
             row = np.zeros(N_STRIP_PAR)
@@ -186,6 +204,7 @@ def pack_appendage(app, index, strip0, cg_design, controls, active):
             row[S_KI] = k_ind
             row[S_THICK] = panel.thickness_ratio * chord
             row[S_APP] = index
+            row[S_FLAP] = tau_flap
             rows.append(row)
     strips = np.array(rows)
     first = panels(app)[0]
@@ -198,6 +217,7 @@ def pack_appendage(app, index, strip0, cg_design, controls, active):
     par[A_CRAKE] = controls.get("rake", -1)
     par[A_CEXT] = controls.get("extension", -1)
     par[A_CRUD] = controls.get("rudder_angle", -1)
+    par[A_CFLAP] = controls.get("flap", -1)
     par[A_ACTIVE] = 1.0 if active else 0.0
     par[A_SPRAY] = app.spray_drag_coefficient
     par[A_STRIP0] = strip0
@@ -217,4 +237,6 @@ def appendage_controls(app):
     out = {"rake": app.rake, "extension": app.extension}
     if app.kind == "t_rudder":
         out["rudder_angle"] = app.rudder_angle
+    if app.flap_chord_ratio is not None:
+        out["flap"] = app.flap
     return out

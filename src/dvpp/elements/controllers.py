@@ -48,6 +48,7 @@ LQR_SENSOR = {"heave": L.Z0, "heel": L.PHI, "trim": L.THETA, "heading": L.PSI,
 #: [lo, hi] of each control's value
 CONTROL_RANGE = {"rake": (-0.5 * math.pi, 0.5 * math.pi),
                  "rudder_angle": (-0.5 * math.pi, 0.5 * math.pi),
+                 "flap": (-0.5 * math.pi, 0.5 * math.pi),
                  "extension": (0.0, 1.0), "flat": (0.0, 1.0), "reef": (1e-3, 1.0)}
 #: the derivative filter's default T_d / N (module doc)
 DERIVATIVE_FILTER_N = 10.0

@@ -22,7 +22,7 @@ from dvpp.core import layout as L
 _QTY = {"speed": L.TQ_SPEED, "leeway": L.TQ_LEEWAY, "heel": L.TQ_HEEL, "trim": L.TQ_TRIM,
         "height": L.TQ_HEIGHT, "sinkage": L.TQ_SINKAGE, "aoa": L.TQ_AOA,
         "sideslip": L.TQ_SIDESLIP, "immersion": L.TQ_IMMERSION, "awa": L.TQ_AWA,
-        "aws": L.TQ_AWS, "rake": L.TQ_CONTROL, "rudder_angle": L.TQ_CONTROL,
+        "aws": L.TQ_AWS, "rake": L.TQ_CONTROL, "rudder_angle": L.TQ_CONTROL, "flap": L.TQ_CONTROL,
         "extension": L.TQ_CONTROL, "flat": L.TQ_CONTROL, "reef": L.TQ_CONTROL}
 _KIND = {"hull": L.TK_HULL, "appendage": L.TK_APPENDAGE, "sail": L.TK_SAIL}
 _METHOD = {"multilinear": L.METHOD_LINEAR, "monotone_cubic": L.METHOD_CUBIC}

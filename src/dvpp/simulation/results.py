@@ -38,7 +38,8 @@ DERIVED = {
     "trim": ("rad", "R0", "trim, > 0 bow down"),
     "ride_height": ("m", "R0", "clearance of the main hull's lowest point above the calm surface"),
 }
-CONTROL_UNITS = {"rake": "rad", "rudder_angle": "rad", "extension": "1", "flat": "1", "reef": "1"}
+CONTROL_UNITS = {"rake": "rad", "rudder_angle": "rad", "flap": "rad", "extension": "1", "flat": "1",
+                 "reef": "1"}
 def config_hash(boat, scenario):
     """SHA-256 of the validated boat and scenario (their SI values)."""
     blob = json.dumps([boat.model_dump(mode="json"), scenario.model_dump(mode="json")],

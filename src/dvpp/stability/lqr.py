@@ -38,6 +38,7 @@ MAX_EXCURSION = {"heave": 0.1, "heel": math.radians(2.0), "trim": math.radians(0
                  "pitch_rate": math.radians(1.0), "yaw_rate": math.radians(2.0)}
 #: Bryson's rule: the largest acceptable control excursion [rad for angles, 1 for fractions]
 MAX_CONTROL = {"rake": math.radians(1.0), "rudder_angle": math.radians(1.0),
+               "flap": math.radians(1.0),
                "extension": 0.1, "flat": 0.1, "reef": 0.1}
 #: a channel is a candidate of the default design when some entry of its column of B reaches
 #: this share of the largest entry of the rakes' columns
@@ -106,7 +107,7 @@ def gain_text(value, channel, coordinate):
     """A gain [SI] as a unit string of the scenario file ('0.25 rad/m'; '0.1 m^-1' for a
     fraction's control)."""
     unit = _SI[coordinate]
-    if channel.partition(".")[2] in ("rake", "rudder_angle"):
+    if channel.partition(".")[2] in ("rake", "rudder_angle", "flap"):
         return f"{value:.10g} rad{unit}"
     per = unit.strip().replace("/", "").replace("s", "s ").split()
     if unit.startswith("/"):

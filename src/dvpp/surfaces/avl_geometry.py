@@ -49,11 +49,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from dvpp.core.layout import (A_NSTRIP, A_PX, A_PY, A_PZ, A_STRIP0, S_AREA, S_CHORD, S_CX,
-                              S_DS, S_NX, S_SX, S_THICK, S_X)
+                              S_DS, S_FLAP, S_NX, S_SX, S_THICK, S_X)
 
 SPAN_DENSITY = 8.0  # spanwise vortices per metre of panel
 N_CHORD = 8  # chordwise vortices
 IZSYM = {"none": 0, "negative": -1, "wall": 1}
+FLAP_CONTROL = "flap"  # the AVL control of a flapped tip or elevator
 
 
 def b_to_avl(v):
@@ -154,10 +155,14 @@ def split_panels(strip, rows):
     return panels
 
 
-def surfaces_input(panels, keep, a0, span_density=SPAN_DENSITY, n_chord=N_CHORD, counts=None):
+def surfaces_input(panels, keep, a0, span_density=SPAN_DENSITY, n_chord=N_CHORD, counts=None,
+                   flaps=None):
     """optvl SURFACE dicts of ``panels`` (one each, named ``panel<keep[k]>``), section lift
     slope ``a0`` [1/rad]; ``counts`` {(k, interval): spanwise vortices} overrides the
-    density; returns (surfaces, names)."""
+    density; ``flaps`` {k: flap chord ratio} gives panel k a trailing-edge flap over its whole
+    span, AVL control ``FLAP_CONTROL`` (hinge at x/c = 1 - ratio along the hinge line, its gain
+    signed so that a positive deflection adds lift along dvpp's section normal, as dvpp's
+    ``flap``); returns (surfaces, names)."""
     claf = a0 / (2.0 * math.pi)
     surfaces, names = {}, []
     for k, p in enumerate(panels):
@@ -186,7 +191,7 @@ def surfaces_input(panels, keep, a0, span_density=SPAN_DENSITY, n_chord=N_CHORD,
         name = f"panel{keep[k]}"
         names.append(name)
         surfaces[name] = {
-            "num_sections": n_sec, "num_controls": [0] * n_sec, "num_design_vars": [0] * n_sec,
+            "num_sections": n_sec, "num_design_vars": [0] * n_sec,
             "xles": le[:, 0].copy(), "yles": le[:, 1].copy(), "zles": le[:, 2].copy(),
             "chords": np.array([c for _, c in p.sections]), "aincs": np.full(n_sec, ainc),
             "claf": np.full(n_sec, claf),
@@ -194,16 +199,32 @@ def surfaces_input(panels, keep, a0, span_density=SPAN_DENSITY, n_chord=N_CHORD,
             "nspans": np.array(n_int + [0], dtype=np.int32), "sspaces": sspaces,
             "use surface spacing": False, "component": 1,
         }
+        ratio = (flaps or {}).get(k)
+        if ratio:
+            # AVL deflects the surface aft of the hinge trailing edge towards -ens (more lift
+            # along ens) for a positive deflection and gain (right-hand rule about the hinge
+            # line, which runs along the sections' order); dvpp's positive flap adds lift
+            # along its section normal, so the gain carries the sign between the two normals
+            gain = 1.0 if ens @ b_to_avl(p.normal) > 0.0 else -1.0
+            surfaces[name]["control_assignments"] = {FLAP_CONTROL: {
+                "assignment": np.arange(n_sec), "xhinged": 1.0 - float(ratio),
+                "vhinged": np.zeros(3), "gaind": gain, "refld": 1.0}}
+        else:
+            surfaces[name]["num_controls"] = [0] * n_sec
     return surfaces, names
 
 
 def lattice_input(title, surfaces, izsym, zsym_b, root_b, s_ref, b_ref):
     """optvl input dict: the ``surfaces``, a Z-symmetry plane of kind ``izsym`` at body height
-    ``zsym_b`` [m], reference point ``root_b`` (Rb), areas and lengths."""
+    ``zsym_b`` [m], reference point ``root_b`` (Rb), areas and lengths; the control
+    ``FLAP_CONTROL`` declared when a surface has a flap."""
     root_a = b_to_avl(root_b)
-    return {"title": title, "mach": 0.0, "iysym": 0, "izsym": int(izsym), "zsym": float(zsym_b),
-            "Sref": float(s_ref), "Cref": float(s_ref / b_ref), "Bref": float(b_ref),
-            "XYZref": root_a, "surfaces": surfaces, "bodies": {}}
+    d = {"title": title, "mach": 0.0, "iysym": 0, "izsym": int(izsym), "zsym": float(zsym_b),
+         "Sref": float(s_ref), "Cref": float(s_ref / b_ref), "Bref": float(b_ref),
+         "XYZref": root_a, "surfaces": surfaces, "bodies": {}}
+    if any("control_assignments" in srf for srf in surfaces.values()):
+        d["dname"] = [FLAP_CONTROL]
+    return d
 
 
 def avl_input(built, app, free_surface="none", span_density=SPAN_DENSITY, n_chord=N_CHORD,
@@ -225,7 +246,9 @@ def avl_input(built, app, free_surface="none", span_density=SPAN_DENSITY, n_chor
         a0 = built.boat.appendages[app].section.lift_slope
     s_ref = float(sum(strip[p.rows, S_AREA].sum() for p in chosen))
     b_ref = float(sum(p.length for p in chosen))
-    surfaces, names = surfaces_input(chosen, keep, a0, span_density, n_chord)
+    ratio = built.boat.appendages[app].flap_chord_ratio
+    flaps = {k: ratio for k, p in enumerate(chosen) if ratio and np.all(strip[p.rows, S_FLAP] > 0)}
+    surfaces, names = surfaces_input(chosen, keep, a0, span_density, n_chord, flaps=flaps)
     title = f"{built.element_names[built.n_hull + app]} ({free_surface})"
     d = lattice_input(title, surfaces, IZSYM[free_surface], root_b[2], root_b, s_ref, b_ref)
     return d, chosen, {"Sref": s_ref, "root_b": root_b, "names": names}
@@ -251,11 +274,16 @@ class AvlAppendage:
         self.n_strip = self.solver.get_num_strips()
         self.n_vortex = int(self.solver.get_avl_fort_arr("CASE_I", "NVOR"))
 
-    def run(self, alpha_deg, beta_deg):
-        """Solve at AVL angles [deg]; returns dict(force_b [N], di [N], lift [N], strips)."""
+    def run(self, alpha_deg, beta_deg, flap_deg=0.0):
+        """Solve at AVL angles [deg] (and the flap's deflection [deg], dvpp's sign, when the
+        appendage has one); returns dict(force_b [N], di [N], lift [N], strips)."""
         s = self.solver
         s.set_variable("alpha", float(alpha_deg))
         s.set_variable("beta", float(beta_deg))
+        if FLAP_CONTROL in self.input.get("dname", ()):
+            s.set_control_deflection(FLAP_CONTROL, float(flap_deg))
+        elif flap_deg != 0.0:
+            raise ValueError("this appendage has no flap")
         s.execute_run()
         cf = np.array(s.get_avl_fort_arr("CASE_R", "CFTOT"), dtype=float)
         force_b = self.q * self.sref * avl_to_b(cf)
