@@ -1,0 +1,64 @@
+"""Flight in waves with the ride-height law (issue 20 item 7; docs/control.md, "Flight in waves").
+
+scenarios/jonswap.yaml (JONSWAP Hs 2 m, Tp 8 s, 30 deg off the port bow) with fixed controls
+comes down onto its hulls (docs/models.md §11.6: a loss of mean ride height, then the
+fixed-control instability of the lower flight); scenarios/jonswap_lqr.yaml flies the same sea
+with the LQR ride-height law that `dvpp tune` designs at that trim. What is checked is what
+the docs state, measured by docs/tools/flight_in_waves.py:
+
+* the law is stable in closed loop at the trim it was designed at (its eigenvalues, the
+  linearisation of dvpp.stability.closed_loop), where the fixed-control trim is stable too
+  (the law is not there to stabilise the calm trim but to hold the ride height in the sea);
+* with fixed controls the boat touches down in the 300 s, with the law it does not, and the
+  ride height's standard deviation after the ramp falls (0.78 -> 0.34 m measured);
+* the leeward L-foil breaches with the law too (its deepest point at the surface for several
+  seconds in all): the run is a statement about the rigid-body flight, not a design result,
+  since a breaching foil ventilates (not modelled yet, issue 20 item 3) -- the docs say so,
+  and this test fails if that stops being true, so that the docs are revisited.
+"""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from dvpp.run import load_case
+from dvpp.simulation.model import build_model
+from dvpp.simulation.simulate import simulate
+from dvpp.stability.closed_loop import linearize_closed_loop
+
+REPO = Path(__file__).resolve().parents[2]
+AFTER_RAMP_S = 30.0
+
+
+def _run(scenario_file):
+    boat, scenario = load_case(REPO / "boats" / "ultime32.yaml", REPO / "scenarios" / scenario_file)
+    built = build_model(boat, scenario)
+    return built, simulate(built)
+
+
+@pytest.mark.slow
+def test_the_law_flies_hs_2m_where_fixed_controls_touch_down():
+    _, fixed = _run("jonswap.yaml")
+    built, flown = _run("jonswap_lqr.yaml")
+    eq = flown.equilibrium
+    assert np.max(eq.eigenvalues.real) < 0.0  # the calm trim is stable with fixed controls
+    lin = linearize_closed_loop(built, eq.state, eq.controls)
+    assert np.max(lin.eigenvalues.real) < 0.0  # and in closed loop
+
+    def hull_wet(ds):
+        return ds["hull_volume"].values.sum(axis=1) > 1e-6
+
+    ds0, ds1 = fixed.dataset, flown.dataset
+    assert hull_wet(ds0).any()  # fixed controls: onto the hulls (120 s measured)
+    t = ds1["time"].values
+    assert flown.status == "completed" and t[-1] == pytest.approx(300.0)
+    assert not hull_wet(ds1).any()  # the law: no touchdown in 300 s
+    after0, after1 = ds0["time"].values >= AFTER_RAMP_S, t >= AFTER_RAMP_S
+    std0 = ds0["ride_height"].values[after0].std()
+    std1 = ds1["ride_height"].values[after1].std()
+    assert std1 < 0.6 * std0
+    apps = [str(a) for a in ds1["appendage"].values]
+    leeward = ds1["appendage_immersion"].values[after1, apps.index("foil_starboard")]
+    dry_s = (t[1] - t[0]) * np.count_nonzero(leeward <= 0.0)
+    assert dry_s > 1.0  # the leeward foil breaches: docs/control.md says what that means
