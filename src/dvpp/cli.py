@@ -233,6 +233,30 @@ def _modes_table(rows, title):
     return table
 
 
+def _contributions_table(shares, title):
+    """A rich table of dvpp.stability.contributions in k-units (kN/m, kN m/rad ...); the
+    elements that contribute nothing are left out."""
+    from rich.markup import escape
+    from rich.table import Table
+
+    short = {"heave_stiffness": "k_z", "heave_damping": "c_z", "pitch_stiffness": "k_theta",
+             "pitch_damping": "c_theta", "heave_pitch_coupling": "k_z_theta",
+             "pitch_heave_coupling": "k_theta_z"}
+    table = Table(title=title, caption="k: -d(F_z or M_y)/d(z0 or theta), c: -d/d(w or q); "
+                  "Rb, about the CG (docs/models.md §8b)")
+    table.add_column("element")
+    names = list(shares.data_vars)
+    for k in names:
+        table.add_column(escape(f"{short.get(k, k)} [k{shares[k].attrs['units']}]"),
+                         justify="right")
+    for e in shares["element"].values:
+        values = [float(shares[k].sel(element=e)) / 1e3 for k in names]
+        if e != "total" and all(abs(v) < 1e-6 for v in values):
+            continue
+        table.add_row(str(e), *["0" if abs(v) < 1e-6 else f"{v:.4g}" for v in values])
+    return table
+
+
 def _scenario_solve_cli(boat, scenario, tws, twa):
     with _starting(f"loading dvpp for {boat} ..."):
         from dvpp.config import ConfigError
@@ -254,9 +278,14 @@ def modes(boat: Path, tws: Optional[str] = MODES_TWS_OPTION,
           adjust: str = ADJUST_OPTION, target: Optional[str] = TARGET_OPTION,
           branch: str = BRANCH_OPTION, initial_guess: Optional[str] = GUESS_OPTION,
           sail_set: Optional[str] = SAIL_SET_OPTION, allow_windward: bool = WINDWARD_OPTION,
-          scenario: Optional[Path] = SCENARIO_OPTION, as_json: bool = JSON_OPTION):
+          scenario: Optional[Path] = SCENARIO_OPTION,
+          contributions: bool = typer.Option(
+              False, "--contributions", help="also each element's heave and pitch stiffness "
+              "and damping at the trim (dvpp.stability.contributions)"),
+          as_json: bool = JSON_OPTION):
     """Eigenvalues and modes of the linearised motion of BOAT about its chosen equilibrium;
-    with --scenario, of the scenario's trim, and of its closed loop (control laws, actuators)."""
+    with --scenario, of the scenario's trim, and of its closed loop (control laws, actuators);
+    with --contributions, the elements' shares of the heave and pitch stiffness and damping."""
     if scenario is None:
         if tws is None or twa is None:
             print("<command line>: --tws and --twa: required without --scenario",
@@ -278,11 +307,23 @@ def modes(boat: Path, tws: Optional[str] = MODES_TWS_OPTION,
                    closed_loop_eigenvalues=[[float(v.real), float(v.imag)] for v in lam],
                    closed_loop_stable=is_stable(lam), closed_loop_states=lin.state_names,
                    closed_loop_modes=_mode_rows(cl_modes))
+    shares = None
+    if contributions:
+        from dvpp.stability.contributions import element_contributions
+
+        shares = element_contributions(built, eq.state, eq.controls)
+        out["contributions"] = {
+            "units": {k: v.attrs["units"] for k, v in shares.data_vars.items()},
+            "elements": {str(e): {k: float(shares[k].sel(element=e)) for k in shares.data_vars}
+                         for e in shares["element"].values}}
     if as_json:
         print(json.dumps(out, indent=2))
         return
     title = f"{eq.branch}, {eq.quantities['boat_speed'] / KN:.1f} kn"
     console.print(_modes_table(rows, f"modes of {boat.name} ({title}), fixed controls"))
+    if shares is not None:
+        console.print(_contributions_table(shares, f"heave and pitch stiffness and damping "
+                                                   f"by element ({title})"))
     console.print(f"stable with fixed controls: {'yes' if eq.stable else 'no'}")
     if scenario is not None:
         console.print(_modes_table(out["closed_loop_modes"],
