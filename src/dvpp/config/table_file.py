@@ -35,7 +35,7 @@ INPUTS = {
     "hull": {"speed": "m/s", "leeway": "rad", "heel": "rad", "trim": "rad", "height": "m",
              "sinkage": "m"},
     "appendage": {"speed": "m/s", "aoa": "rad", "sideslip": "rad", "immersion": "m",
-                  "rake": "rad", "rudder_angle": "rad", "extension": "1"},
+                  "heel": "rad", "rake": "rad", "rudder_angle": "rad", "extension": "1"},
     "sail": {"awa": "rad", "aws": "m/s", "heel": "rad", "flat": "1", "reef": "1"},
 }
 #: Inputs that are the element's control settings (read from the control vector).
@@ -48,6 +48,9 @@ OUTPUT_UNITS = {"fx": "N", "fy": "N", "fz": "N", "mx": "N*m", "my": "N*m", "mz":
 FRAMES = ("body", "flow")
 KINDS = tuple(INPUTS)
 MAX_AXES = 6  # dvpp.core.layout.NAX_MAX
+#: An appendage's ``heel`` (phi: the roll of Rb relative to the calm surface) beyond it has
+#: the boat on its side: no table node there [rad].
+MAX_HEEL = 0.5 * math.pi
 
 
 class TableFileError(ValueError):
@@ -158,6 +161,9 @@ def _build(path, kind, attrs, axes, outputs):
             raise TableFileError(f"{where}: axis '{name}' has a NaN or infinite node")
         if nodes.size > 1 and not np.all(np.diff(nodes) > 0.0):
             raise TableFileError(f"{where}: axis '{name}' is not strictly increasing")
+        if kind == "appendage" and name == "heel" and np.any(np.abs(nodes) > MAX_HEEL):
+            raise TableFileError(f"{where}: axis 'heel' has a node beyond +-90 deg (the "
+                                 f"appendage's roll relative to the calm surface)")
         out_axes.append((name, nodes))
     if len({a[0] for a in out_axes}) != len(out_axes):
         raise TableFileError(f"{where}: an axis is given twice")

@@ -42,8 +42,9 @@ def table_elements(b):
     return out
 
 
-def _probe_points(app_row, strips):
-    """Strip ends of an appendage (Rb, zero controls) and half a strip's area each."""
+def probe_points(app_row, strips):
+    """(n, 4): the strip ends of an appendage (Rb [m], zero controls) and half a strip's area
+    each [m^2]: the points whose depth gives a table's ``immersion`` (dvpp.core.table)."""
     s0, n = int(app_row[L.A_STRIP0]), int(app_row[L.A_NSTRIP])
     pts = []
     for i in range(s0, s0 + n):
@@ -129,7 +130,7 @@ def _mark_appendage(i, row, fields, hull_rows, pts):
     """Out of the lifting line and the strip model; its probe points and axes."""
     app = fields["app_par"]
     app[i, L.A_MODEL] = L.MODEL_TABLE
-    probe = _probe_points(app[i], fields["strip"])
+    probe = probe_points(app[i], fields["strip"])
     row[L.TP_PT0] = sum(p.shape[0] for p in pts)
     row[L.TP_NPT] = probe.shape[0]
     pts.append(probe)

@@ -18,6 +18,7 @@ from dvpp.config.table_file import INPUTS, ResponseTable
 from dvpp.core import layout as L
 from dvpp.core.frames import rotation_zyx
 from dvpp.core.loads import loads
+from dvpp.elements.table import probe_points
 
 
 def steady_state(speed, leeway, heel, trim, height, ref_b):
@@ -116,11 +117,14 @@ def boat_with_tables(boat_path, tables, out_path, options=None):
     return Path(out_path)
 
 
-def appendage_state(built, app, speed, aoa, sideslip, immersion):
+def appendage_state(built, app, speed, aoa, sideslip, immersion, heel=0.0):
     """State x (12) at which appendage row ``app`` of ``built`` sees the table inputs
     ``speed`` [m/s], ``aoa``, ``sideslip`` [rad] (eq. 53-57 in its axes at zero controls,
-    dvpp.core.table) and ``immersion`` [m] (its deepest probe point below the calm surface):
-    upright, heading 0, no rotation."""
+    dvpp.core.table), ``immersion`` [m] (its deepest probe point below the calm surface) and
+    ``heel`` [rad] (phi, the roll of Rb relative to the calm surface, > 0 starboard side
+    down; docs/conventions.md): trim 0, heading 0, no rotation. The root's flow is given in
+    Rb, so the heel changes only where the surface cuts the appendage; upright (heel 0) the
+    state is the upright one of before the heel axis, bit for bit."""
     strips = built.model.strip
     a_row = built.model.app_par[app]
     ref = int(a_row[L.A_REF])
@@ -130,23 +134,35 @@ def appendage_state(built, app, speed, aoa, sideslip, immersion):
     v_e = speed * np.array([np.cos(sideslip) * np.cos(aoa), np.sin(sideslip) * np.cos(aoa),
                             np.sin(aoa)])
     water_b = v_e[0] * c + v_e[1] * y + v_e[2] * n
-    s0, ns = int(a_row[L.A_STRIP0]), int(a_row[L.A_NSTRIP])
-    ends = [strips[i, L.S_Z] + sgn * 0.5 * strips[i, L.S_DS] * strips[i, L.S_SZ]
-            for i in range(s0, s0 + ns) for sgn in (-1.0, 1.0)]
     x = np.zeros(L.N_STATE)
-    x[L.Z0] = -immersion - min(ends)
+    if heel == 0.0:
+        s0, ns = int(a_row[L.A_STRIP0]), int(a_row[L.A_NSTRIP])
+        ends = [strips[i, L.S_Z] + sgn * 0.5 * strips[i, L.S_DS] * strips[i, L.S_SZ]
+                for i in range(s0, s0 + ns) for sgn in (-1.0, 1.0)]
+        x[L.Z0] = -immersion - min(ends)
+    else:
+        r_0b = np.zeros((3, 3))
+        rotation_zyx(heel, 0.0, 0.0, r_0b)
+        pts_b = probe_points(a_row, strips)[:, :3]
+        x[L.PHI] = heel
+        x[L.Z0] = -immersion - float(np.min(pts_b @ r_0b[2]))
     x[L.U:L.U + 3] = -water_b
     return x
 
 
+#: the inputs an appendage can be sampled over (the others are held at 0)
+APPENDAGE_SAMPLE_AXES = ("speed", "aoa", "sideslip", "immersion", "heel")
+
+
 def sample_appendage_table(built, name, axes, ctrl=None):
     """A :class:`ResponseTable` of appendage ``name``'s loads (its physical model: lifting line
-    or strips) over ``axes`` ({name: nodes [SI]} among speed, aoa, sideslip, immersion), the
-    controls at ``ctrl`` (default the build's base values), in the body frame about its root
-    (the boat file's design frame), from the states of :func:`appendage_state`."""
+    or strips) over ``axes`` ({name: nodes [SI]} among speed, aoa, sideslip, immersion, heel),
+    the controls at ``ctrl`` (default the build's base values), in the body frame about its
+    root (the boat file's design frame), from the states of :func:`appendage_state` (heeled
+    when ``heel`` is an axis, else upright)."""
     app = [a.name for a in built.boat.appendages].index(name)
     names = list(axes)
-    bad = [n for n in names if n not in ("speed", "aoa", "sideslip", "immersion")]
+    bad = [n for n in names if n not in APPENDAGE_SAMPLE_AXES]
     if bad:
         raise ValueError(f"cannot sample an appendage over '{bad[0]}'")
     nodes = [np.asarray(axes[n], float) for n in names]
@@ -160,7 +176,8 @@ def sample_appendage_table(built, name, axes, ctrl=None):
     for combo in itertools.product(*nodes):
         v = dict(zip(names, combo))
         x = appendage_state(built, app, v.get("speed", 0.0), v.get("aoa", 0.0),
-                            v.get("sideslip", 0.0), v.get("immersion", 0.0))
+                            v.get("sideslip", 0.0), v.get("immersion", 0.0),
+                            v.get("heel", 0.0))
         loads(0.0, x, ctrl, built.model, scr, False, tau)
         f = scr.elem[e, :3].copy()
         out.append(np.concatenate([f, scr.elem[e, 3:] - np.cross(r, f)]))
