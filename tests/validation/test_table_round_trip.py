@@ -1,7 +1,7 @@
 """Round trip of the response surfaces (issue 21, docs/surfaces.md): a table sampled from
 dvpp's own physical hull model, or from its lifting-line appendages (dvpp.surfaces.sample),
 flown on ``model: table``, gives back that model's loads and trim: the YD-41's hull upwind,
-and the demo (ultime32, heave_dirac) with its four wet appendages on tables.
+and the demo (ultime32, heave_dirac) with its four wet appendages on heeled tables.
 
 Reference: the physical model itself (docs/models.md §3: ITTC-57 friction with form factor,
 the DSYHS residuary table, Jones side force and Munk moment; §12.3 2D+t lift), the table
@@ -82,13 +82,34 @@ def test_table_hull_reproduces_the_physical_trim(yd41, interpolation):
 
 ULTIME32 = ROOT / "boats" / "ultime32.yaml"
 DEMO = ROOT / "scenarios" / "heave_dirac.yaml"
-WET = ("foil_starboard", "rudder_central", "rudder_starboard", "board")
+_SPEED = np.arange(20.0, 24.01, 1.0)
+_RUDDER = {"speed": _SPEED, "aoa": np.radians(np.arange(-1.0, 4.01, 0.5)),
+           "sideslip": np.radians(np.arange(-8.0, 0.1, 2.0)),
+           "immersion": np.r_[0.0, 0.02, 0.04, np.arange(0.05, 0.08, 0.005),
+                              np.arange(0.08, 0.2, 0.0025), np.arange(0.2, 0.25, 0.005),
+                              0.25, 0.3, 0.4, 0.6, 1.0],
+           "heel": np.radians(np.r_[0.0, 1.0, np.arange(2.0, 5.01, 0.25), 6.0, 8.0])}
+#: the tables of the demo's four wet appendages (module doc of the demo's test: why these nodes)
+DEMO_AXES = {
+    "foil_starboard": {"speed": np.arange(20.0, 24.01, 0.5),
+                       "aoa": np.radians(np.arange(-2.0, 2.01, 0.25)),
+                       "sideslip": np.radians(np.arange(-8.0, 0.1, 1.0)),
+                       "immersion": np.r_[np.arange(0.0, 1.5, 0.05), 1.5, 2.0, 2.5, 3.0],
+                       "heel": np.radians(np.arange(0.0, 8.1, 2.0))},
+    "rudder_central": _RUDDER,
+    "rudder_starboard": _RUDDER,
+    "board": {"speed": _SPEED, "aoa": np.radians(np.arange(2.0, 8.01, 1.0)),
+              "sideslip": np.radians(np.arange(-4.0, 4.1, 2.0)),
+              "immersion": np.arange(0.8, 1.81, 0.1), "heel": np.radians(np.arange(0.0, 8.1, 2.0))},
+}
+WET = tuple(DEMO_AXES)
 
 
 @pytest.fixture(scope="module")
 def demo(tmp_path_factory):
-    """The physical trim (ultime32, heave_dirac at TWA 120: flat for 2.8 m of ride height) and
-    the tables of its four wet appendages sampled from their lifting lines at its controls."""
+    """The physical demo trim (ultime32, scenarios/heave_dirac.yaml as it is: 20 kn TWA 140,
+    the flat for 3.0 m of ride height, heeled 3.5 deg) and the tables of its four wet
+    appendages sampled from their lifting lines, heeled, at its controls."""
     from dvpp.equilibrium.search import solve_equilibrium
     from dvpp.run import load_case
     from dvpp.simulation.model import calm_copy
@@ -96,44 +117,73 @@ def demo(tmp_path_factory):
 
     tmp = tmp_path_factory.mktemp("demo_tables")
     boat, sc = load_case(ULTIME32, DEMO)
-    # at the previous demo trim, 20 kn TWA 120 and 2.8 m (heel 1.1 deg): the tables are sampled
-    # upright, and at the current demo trim (TWA 140, 3.0 m, heel 3.5 deg) the missing heel
-    # axis costs 0.46 kn (multilinear) and 0.13 kn (cubic), measured: a heel axis is needed
-    # there, which these tables do not have
-    sc = sc.model_copy(update={
-        "wind": sc.wind.model_copy(update={"twa": math.radians(120.0)}),
-        "equilibrium": sc.equilibrium.model_copy(update={"target_ride_height": 2.8})})
     built = build_model(boat, sc)
     eq = solve_equilibrium(calm_copy(built), branch=sc.equilibrium.branch,
                            allow_windward=sc.equilibrium.allow_windward)
-    axes = {"speed": np.arange(18.0, 26.01, 1.0), "aoa": np.radians(np.arange(-2.0, 8.1, 1.0)),
-            "sideslip": np.radians(np.arange(-8.0, 8.1, 2.0)),
-            "immersion": np.arange(0.0, 3.01, 0.1)}
     files = {}
-    for name in WET:
+    for name, axes in DEMO_AXES.items():
         files[name] = tmp / f"{name}.nc"
         write_table(sample_appendage_table(built, name, axes, eq.controls), files[name])
-    return sc, eq, files, tmp
+    return boat, sc, eq, files, tmp
 
 
 @pytest.mark.parametrize("interpolation", ["multilinear", "monotone_cubic"])
 def test_appendage_tables_reproduce_the_demo_trim(demo, interpolation):
-    """The demo boat at 20 kn TWA 120 and 2.8 m on lifting-line tables of its wet appendages
-    (speed, aoa, sideslip, immersion; sampled upright, the trim heeled about 1 deg). Measured
-    on the design before issue 19's redesign (2026-12-22): 42.524 kn physical, 42.569 kn
-    multilinear, 42.573 kn cubic; the ride height is the scenario's target (2.8 m) in both."""
-    from dvpp.equilibrium.search import solve_equilibrium
+    """The demo (20 kn TWA 140, port tack) on heeled lifting-line tables of its four wet
+    appendages (speed, aoa, sideslip, immersion, heel), against the lifting line itself.
+
+    Tolerance: the issue's (21, "Tests"): "a table sampled from the lifting-line appendage
+    [...] reproduce[s] the demo trim within 0.1 kn and 1 cm of ride height". The demo adjusts
+    its flat to hold the ride height at its 3.0 m target, equal on both boats by construction,
+    so the 1 cm is checked where it can fail: at the physical trim's flat held fixed, the
+    table boat's free ride height must be within 1 cm of 3.0 m (and its speed within 0.1 kn).
+    Heel and trim: within the angle over which 1 cm is made at the leeward foil's root (10.3 m
+    off the centreline: 0.056 deg of heel) and between the foil and the rudders' roots
+    (16.1 m: 0.036 deg of trim).
+
+    The nodes: the lifting line's loads bend where the tables must follow them. The trim's
+    central elevator flies 12 cm deep, heeled, with its upper tip at the surface: the corner
+    of the lifting line's wetted-strip interpolation (the elevator's lift slope in immersion
+    drops about eightfold there, and in heel as sharply), on which the trim sits (an
+    equilibrium settles on a corner of its restoring force): the rudders' immersion nodes are
+    2.5 mm apart from 8 to 20 cm, their heel nodes 0.25 deg from 2 to 5 deg. The foil's
+    induced drag is quadratic in aoa (0.25 deg) and its lift in speed (0.5 m/s). Measured
+    (2026-12-22): 42.082 kn physical; +0.075 kn multilinear, +0.051 kn cubic with the flat
+    adjusted (flat 0.5369 against 0.5347 / 0.5354, heel -0.036 / -0.023 deg); at the
+    physical flat held, ride height +5.7 / +3.7 mm, +0.033 / +0.021 kn; on a uniform grid (1 m/s, 1 deg, 2 deg,
+    10 cm, 1 deg of heel) +0.22 / +0.10 kn, and upright tables (no heel axis) +0.46 / +0.13 kn
+    (docs/surfaces.md §6). What remains is mostly the foil's trim (-0.07 deg, not an axis:
+    0.04 kN of its 127 kN lift) and the elevator's corner between nodes."""
+    from dvpp.equilibrium.search import find_equilibria, select, solve_equilibrium
     from dvpp.simulation.model import calm_copy
 
-    sc, eq, files, tmp = demo
+    boat, sc, eq, files, tmp = demo
     path = boat_with_tables(ULTIME32, files, tmp / f"{interpolation}.yaml",
                             {n: {"interpolation": interpolation} for n in files})
-    built = build_model(load_boat(path), sc)
+    tabled = load_boat(path)
+    built = build_model(tabled, sc)
     assert all("appendage.table" in built.elements.models[built.element_names.index(n)]
                for n in WET)
+    assert all("heel" in a.response_table.axis_names for a in tabled.appendages if a.name in WET)
     eq_t = solve_equilibrium(calm_copy(built), branch=sc.equilibrium.branch,
                              allow_windward=sc.equilibrium.allow_windward)
     a, b = eq.summary(), eq_t.summary()
+    assert a["ride_height_m"] == pytest.approx(sc.equilibrium.target_ride_height, abs=1e-6)
     assert abs(a["boat_speed_kn"] - b["boat_speed_kn"]) < 0.1, (a, b)
     assert abs(a["ride_height_m"] - b["ride_height_m"]) < 0.01, (a, b)
-    assert abs(a["heel_deg"] - b["heel_deg"]) < 0.5 and abs(a["trim_deg"] - b["trim_deg"]) < 0.5
+    foil_y = abs(boat.appendages[[p.name for p in boat.appendages].index(WET[0])].root[1])
+    rudder_x = boat.appendages[[p.name for p in boat.appendages].index(WET[1])].root[0]
+    foil_x = boat.appendages[[p.name for p in boat.appendages].index(WET[0])].root[0]
+    assert abs(a["heel_deg"] - b["heel_deg"]) < math.degrees(math.atan(0.01 / foil_y)), (a, b)
+    assert abs(a["trim_deg"] - b["trim_deg"]) < math.degrees(
+        math.atan(0.01 / (foil_x - rudder_x))), (a, b)
+    # the physical trim's controls held (flat included), the ride height free
+    fixed = sc.model_copy(update={"equilibrium": sc.equilibrium.model_copy(
+        update={"adjust": "none"})})
+    held = calm_copy(build_model(tabled, fixed))
+    states, _, _ = find_equilibria(held, control_base=eq.controls)
+    eq_f = select(states, "flying")
+    assert eq_f is not None, [s.summary() for s in states]
+    c = eq_f.summary()
+    assert abs(c["ride_height_m"] - a["ride_height_m"]) < 0.01, (a, c)
+    assert abs(c["boat_speed_kn"] - a["boat_speed_kn"]) < 0.1, (a, c)

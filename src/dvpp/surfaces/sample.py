@@ -117,6 +117,44 @@ def boat_with_tables(boat_path, tables, out_path, options=None):
     return Path(out_path)
 
 
+def _appendage_geometry(built, app):
+    """What :func:`appendage_state` needs of appendage row ``app``, computed once: its element
+    axes at zero controls (x_e the reference strip's chord, y_e = z_e ^ x_e, z_e its normal;
+    Rb), its probe points (Rb [m], dvpp.elements.table.probe_points) and the lowest of their
+    z_b (the upright depth reference)."""
+    strips = built.model.strip
+    a_row = built.model.app_par[app]
+    ref = int(a_row[L.A_REF])
+    c = strips[ref, L.S_CX:L.S_CX + 3]
+    n = strips[ref, L.S_NX:L.S_NX + 3]
+    s0, ns = int(a_row[L.A_STRIP0]), int(a_row[L.A_NSTRIP])
+    ends = [strips[i, L.S_Z] + sgn * 0.5 * strips[i, L.S_DS] * strips[i, L.S_SZ]
+            for i in range(s0, s0 + ns) for sgn in (-1.0, 1.0)]
+    return c, np.cross(n, c), n, probe_points(a_row, strips)[:, :3], min(ends)
+
+
+def _states(geometry, speed, aoa, sideslip, immersion, heel):
+    """States (n, 12) of :func:`appendage_state` for the input arrays (n,) [SI], on the
+    precomputed ``geometry`` of :func:`_appendage_geometry`."""
+    c, y, n, pts_b, z_low_b = geometry
+    speed, aoa, sideslip, immersion, heel = np.broadcast_arrays(
+        *(np.asarray(v, float) for v in (speed, aoa, sideslip, immersion, heel)))
+    v0 = speed * (np.cos(sideslip) * np.cos(aoa))
+    v1 = speed * (np.sin(sideslip) * np.cos(aoa))
+    v2 = speed * np.sin(aoa)
+    water_b = v0[:, None] * c + v1[:, None] * y + v2[:, None] * n
+    x = np.zeros((speed.size, L.N_STATE))
+    x[:, L.Z0] = -immersion - z_low_b
+    r_0b = np.zeros((3, 3))
+    for phi in np.unique(heel[heel != 0.0]):  # the deepest probe point heeled at the immersion
+        rotation_zyx(float(phi), 0.0, 0.0, r_0b)
+        rows = heel == phi
+        x[rows, L.PHI] = phi
+        x[rows, L.Z0] = -immersion[rows] - float(np.min(pts_b @ r_0b[2]))
+    x[:, L.U:L.U + 3] = -water_b
+    return x
+
+
 def appendage_state(built, app, speed, aoa, sideslip, immersion, heel=0.0):
     """State x (12) at which appendage row ``app`` of ``built`` sees the table inputs
     ``speed`` [m/s], ``aoa``, ``sideslip`` [rad] (eq. 53-57 in its axes at zero controls,
@@ -125,29 +163,8 @@ def appendage_state(built, app, speed, aoa, sideslip, immersion, heel=0.0):
     down; docs/conventions.md): trim 0, heading 0, no rotation. The root's flow is given in
     Rb, so the heel changes only where the surface cuts the appendage; upright (heel 0) the
     state is the upright one of before the heel axis, bit for bit."""
-    strips = built.model.strip
-    a_row = built.model.app_par[app]
-    ref = int(a_row[L.A_REF])
-    c = strips[ref, L.S_CX:L.S_CX + 3]
-    n = strips[ref, L.S_NX:L.S_NX + 3]
-    y = np.cross(n, c)
-    v_e = speed * np.array([np.cos(sideslip) * np.cos(aoa), np.sin(sideslip) * np.cos(aoa),
-                            np.sin(aoa)])
-    water_b = v_e[0] * c + v_e[1] * y + v_e[2] * n
-    x = np.zeros(L.N_STATE)
-    if heel == 0.0:
-        s0, ns = int(a_row[L.A_STRIP0]), int(a_row[L.A_NSTRIP])
-        ends = [strips[i, L.S_Z] + sgn * 0.5 * strips[i, L.S_DS] * strips[i, L.S_SZ]
-                for i in range(s0, s0 + ns) for sgn in (-1.0, 1.0)]
-        x[L.Z0] = -immersion - min(ends)
-    else:
-        r_0b = np.zeros((3, 3))
-        rotation_zyx(heel, 0.0, 0.0, r_0b)
-        pts_b = probe_points(a_row, strips)[:, :3]
-        x[L.PHI] = heel
-        x[L.Z0] = -immersion - float(np.min(pts_b @ r_0b[2]))
-    x[L.U:L.U + 3] = -water_b
-    return x
+    return _states(_appendage_geometry(built, app), *np.atleast_1d(
+        speed, aoa, sideslip, immersion, heel))[0]
 
 
 #: the inputs an appendage can be sampled over (the others are held at 0)
@@ -172,18 +189,18 @@ def sample_appendage_table(built, name, axes, ctrl=None):
     ctrl = np.asarray(built.control_base if ctrl is None else ctrl, float)
     scr = built.scratch()
     tau = np.zeros(6)
-    out = []
-    for combo in itertools.product(*nodes):
-        v = dict(zip(names, combo))
-        x = appendage_state(built, app, v.get("speed", 0.0), v.get("aoa", 0.0),
-                            v.get("sideslip", 0.0), v.get("immersion", 0.0),
-                            v.get("heel", 0.0))
-        loads(0.0, x, ctrl, built.model, scr, False, tau)
-        f = scr.elem[e, :3].copy()
-        out.append(np.concatenate([f, scr.elem[e, 3:] - np.cross(r, f)]))
+    grids = np.meshgrid(*nodes, indexing="ij")  # C order over the axes, as the table's
+    inputs = {n: g.ravel() for n, g in zip(names, grids)}
+    states = _states(_appendage_geometry(built, app),
+                     *(inputs.get(n, 0.0) for n in APPENDAGE_SAMPLE_AXES))
+    out = np.zeros((states.shape[0], 6))
+    for i in range(states.shape[0]):
+        loads(0.0, states[i], ctrl, built.model, scr, False, tau)
+        out[i] = scr.elem[e]
+    out[:, 3:] -= np.cross(r, out[:, :3])  # about the root
     shape = tuple(n.size for n in nodes)
     return ResponseTable(
-        "appendage", list(zip(names, nodes)), np.asarray(out).reshape(shape + (6,)), "body",
+        "appendage", list(zip(names, nodes)), out.reshape(shape + (6,)), "body",
         tuple(float(c) for c in root), attrs={
             "source": f"dvpp physical model of appendage '{name}' of boat "
                       f"'{built.boat.name}' (dvpp.surfaces.sample)"})
