@@ -215,15 +215,27 @@ def interp_nd(tab_ax, row, grid, values, voff, ndim, method, policy, q, out, buf
         axw[k, 3] = x
         total *= w
     nout = N_TABLE_OUT
-    # gather the stencil (axis 0 slowest), then collapse from the last axis
+    # gather the stencil (axis 0 slowest), then collapse from the last axis; j's digits in
+    # the axes' widths, a bit for a width of 2 (every axis of a multilinear table: a shift,
+    # not an integer division), added to the stencil's first node
+    base = voff  # the stencil's first node
+    for k in range(ndim):
+        base += int(axw[k, 0]) * int(tab_ax[row, k, AX_STRIDE])
     for j in range(total):
         rem = j
-        off = voff
+        off = base
         for k in range(ndim - 1, -1, -1):
             w = int(axw[k, 1])
-            dgt = rem % w
-            rem //= w
-            off += (int(axw[k, 0]) + dgt) * int(tab_ax[row, k, AX_STRIDE])
+            if w == 1:
+                continue
+            if w == 2:
+                dgt = rem & 1
+                rem >>= 1
+            else:
+                dgt = rem % w
+                rem //= w
+            if dgt:
+                off += dgt * int(tab_ax[row, k, AX_STRIDE])
         for m in range(nout):
             buf[j * nout + m] = values[off + m]
     size = total
