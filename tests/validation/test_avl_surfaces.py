@@ -217,3 +217,24 @@ def test_loads_follow_the_immersion_smoothly(name, lo, hi, aoa, tol):
     step = np.diff(fz)
     assert np.all(step > 0)
     assert np.all(np.abs(np.diff(step)) < tol * step[:-1])
+
+
+def test_t_rudder_blade_deep_follows_the_immersion_smoothly():
+    """The T-rudder's blade from 0.7 to 2.0 m wet (ultime32's starboard rudder; sideslip
+    -5 deg is the blade's incidence): its side force grows smoothly, 5 cm at a time, each
+    step's increment of the same sign and within 10 % of the previous (measured: within 4 %;
+    the increments grow as the wet span's aspect ratio does). This failed before the junction
+    fix (dvpp.surfaces.avl_geometry.snap_junctions): the blade, its quarter chord on the
+    elevator's, ended 2-3 mm below the elevator's vortex sheet (AVL 3.x User Primer: the
+    vortex sheet is the plane of the leading-edge line and x; the incidence tilts only the
+    normals), and the table's side force changed sign at 1.0 m, with a thrust."""
+    geom = avl.appendage_geometry(next(a for a in load_boat(BOAT).appendages
+                                       if a.name == "rudder_starboard"))
+    fy = []
+    for imm in np.arange(0.7, 2.001, 0.05):
+        task = avl.GeometryTask(geom.name, (0, 0), geom, imm, dict(geom.controls),
+                                np.radians([0.0]), np.radians([-5.0]))
+        fy.append(avl.solve_geometry(task)[0][0, 0, 1])
+    step = np.diff(fy)
+    assert np.all(step * step[0] > 0), np.round(fy, 4)
+    assert np.all(np.abs(np.diff(step)) < 0.10 * np.abs(step[:-1])), np.round(step, 5)

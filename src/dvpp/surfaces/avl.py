@@ -66,7 +66,7 @@ from dvpp.surfaces.avl_geometry import (IZSYM, N_CHORD, SPAN_DENSITY, Panel, avl
                                         split_panels, surfaces_input)
 
 #: version of this module's table layout and method (part of the cache key)
-AVL_TABLE_FORMAT = 4
+AVL_TABLE_FORMAT = 5
 #: AVL (alpha, beta) [deg] of the runs from which the quadratic forms are fitted
 DIRECTIONS = ((0.0, 0.0), (25.0, 0.0), (-25.0, 0.0), (0.0, 25.0), (0.0, -25.0), (25.0, 25.0),
               (-20.0, -15.0))

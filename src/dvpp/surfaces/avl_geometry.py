@@ -194,7 +194,56 @@ def surfaces_input(panels, keep, a0, span_density=SPAN_DENSITY, n_chord=N_CHORD,
             "nspans": np.array(n_int + [0], dtype=np.int32), "sspaces": sspaces,
             "use surface spacing": False, "component": 1,
         }
+    snap_junctions(surfaces)
     return surfaces, names
+
+
+#: an end of a surface's leading-edge line this close to another surface's vortex sheet (as a
+#: fraction of that surface's largest chord) is a junction, moved onto the sheet
+JUNCTION_SNAP = 0.05
+
+
+def snap_junctions(surfaces, tol=JUNCTION_SNAP):
+    """Move onto the other's vortex sheet each end of a surface's leading-edge line that lies
+    within ``tol`` of its chord of another surface's sheet, along its own leading-edge line
+    (in place, AVL axes). AVL puts a section's vortices in the plane of its leading-edge line
+    and the x axis (the incidence tilts only the normals), so a T-rudder's blade, whose
+    quarter chord meets the elevator's, ends 2-4 mm below the elevator's sheet (a quarter
+    chord times the incidence's sine), and the trailing legs of its lowest vortices pass that
+    close to the elevator's control points next to the junction: AVL's loads then jump with
+    the blade's vortex count (with the blade cut 1.0 m above its foot, a lift coefficient of
+    9.7 at 25 deg of blade incidence, 0.045 with the blade on the sheet). Ends already on a
+    sheet (1e-9 m), and surfaces meeting at an angle of less than 30 deg, are left alone."""
+    les = {n: np.column_stack([v["xles"], v["yles"], v["zles"]]) for n, v in surfaces.items()}
+    x_hat = np.array([1.0, 0.0, 0.0])
+    for name, le in les.items():
+        for end, inner in ((0, 1), (-1, -2)):
+            p = le[end].copy()
+            d = p - le[inner]
+            d /= np.linalg.norm(d)
+            for other, q in les.items():
+                if other == name:
+                    continue
+                reach = tol * float(np.max(surfaces[other]["chords"]))
+                for i in range(len(q) - 1):
+                    e = q[i + 1] - q[i]
+                    n = np.cross(e, x_hat)
+                    if np.linalg.norm(n) < 1e-12:
+                        continue
+                    n /= np.linalg.norm(n)
+                    if abs(n @ d) < 0.5:
+                        continue
+                    dist = float(n @ (p - q[i]))
+                    if abs(dist) < 1e-9 or abs(dist) > reach:
+                        continue
+                    moved = p - dist / float(n @ d) * d
+                    e_yz, r_yz = e[1:], (moved - q[i])[1:]
+                    t = float(r_yz @ e_yz) / float(e_yz @ e_yz)
+                    if -1e-9 <= t <= 1.0 + 1e-9:
+                        k = end if end >= 0 else len(le) - 1
+                        for j, key in enumerate(("xles", "yles", "zles")):
+                            surfaces[name][key][k] = moved[j]
+                        p = moved
 
 
 def lattice_input(title, surfaces, izsym, zsym_b, root_b, s_ref, b_ref):
