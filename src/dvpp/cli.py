@@ -1102,6 +1102,9 @@ def surfaces_avl(boat: Path,
                      None, help="rudder-angle nodes in degrees, e.g. -4,0,4 (T-rudders)"),
                  extension: Optional[str] = typer.Option(
                      None, help="extension nodes within 0 and 1, e.g. 0.5,0.75,1"),
+                 heel: Optional[str] = typer.Option(
+                     None, help="heel nodes in degrees, e.g. 0,2,4,8 (adds a heel axis: the "
+                                "lattice heeled, cut by the calm surface)"),
                  cache_dir: Optional[Path] = typer.Option(
                      None, help="cache of built tables (default $DVPP_AVL_CACHE or "
                                 "~/.cache/dvpp/avl)")):
@@ -1117,6 +1120,7 @@ def surfaces_avl(boat: Path,
     rake_nodes = _nodes_list("--rake", rake) if rake is not None else None
     rudder_nodes = _nodes_list("--rudder-angle", rudder_angle) if rudder_angle else None
     ext_nodes = _nodes_list("--extension", extension, degrees=False) if extension else None
+    heel_nodes = _nodes_list("--heel", heel) if heel else None
     bar, update = progress_bar(err_console)
     started = []
 
@@ -1130,7 +1134,8 @@ def surfaces_avl(boat: Path,
         try:
             jobs = build_avl_tables(boat, names or None, out, workers, scheduler, cache_dir,
                                     rake=rake_nodes, progress=callback,
-                                    rudder_angle=rudder_nodes, extension=ext_nodes)
+                                    rudder_angle=rudder_nodes, extension=ext_nodes,
+                                    heel=heel_nodes)
         finally:
             if started:
                 bar.stop()

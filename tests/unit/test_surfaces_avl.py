@@ -214,3 +214,34 @@ def test_rudder_angle_and_extension_axes(tmp_path):
     t = read_table(board["path"], "appendage")
     side = t.values[1, 0, 1, :, 1]  # the board's aoa (its blade's) 2 deg, 4 m
     assert t.axis_names[-1] == "extension" and 0.0 < side[0] < 0.5 * side[1]
+
+
+def test_heel_axis(tmp_path):
+    """A heel axis: one lattice per heel node, the appendage heeled (R_0b) and cut by the calm
+    surface, its loads back in Rb. The upright node is the table without a heel axis; the
+    central T-rudder, its own mirror image, gives mirrored loads (fy, mx, mz change sign)
+    heeled either way with the sideslip mirrored (the port/starboard mirror of DESIGN.md's
+    tests); and heeled 4 deg with its deepest point 12 cm down, its elevator's upper tip
+    (1 m off the centreline, 7 cm higher) near the surface, it lifts less than upright."""
+    axes = {"aoa": np.radians([0.0, 2.0]), "sideslip": np.radians([-3.0, 0.0, 3.0]),
+            "immersion": np.array([0.12, 0.6])}
+    base = build_avl_tables(BOAT, ["rudder_central"], tmp_path / "a", cache_dir=tmp_path / "c",
+                            axes=axes)[0]
+    heel = np.radians([-4.0, 0.0, 4.0])
+    heeled = build_avl_tables(BOAT, ["rudder_central"], tmp_path / "b",
+                              cache_dir=tmp_path / "c", axes=axes, heel=heel)[0]
+    assert heeled["lattices"] == 6 and heeled["key"] != base["key"]
+    t0 = read_table(base["path"], "appendage")
+    t1 = read_table(heeled["path"], "appendage")
+    assert t1.axis_names == ["aoa", "sideslip", "immersion", "heel"]
+    assert np.array_equal(t1.values[..., 1, :], t0.values)
+    mirror = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
+    v = t1.values
+    scale = np.abs(v).max(axis=(0, 1, 2, 3))
+    np.testing.assert_allclose(v[:, ::-1, :, ::-1, :] * mirror, v, rtol=0.0,
+                               atol=1e-6 * scale.max())
+    assert np.abs(v[..., 2, :] - v[..., 1, :]).max() > 1e-3 * scale.max()  # heel matters
+    assert v[1, 1, 0, 2, 2] < 0.9 * v[1, 1, 0, 1, 2]  # 12 cm deep: less lift heeled
+    with pytest.raises(avl.AvlInputError, match="--heel"):
+        build_avl_tables(BOAT, ["rudder_central"], tmp_path / "d", cache_dir=tmp_path / "c",
+                         axes=axes, heel=np.radians([0.0, 95.0]))

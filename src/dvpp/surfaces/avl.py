@@ -66,7 +66,7 @@ from dvpp.surfaces.avl_geometry import (IZSYM, N_CHORD, SPAN_DENSITY, Panel, avl
                                         split_panels, surfaces_input)
 
 #: version of this module's table layout and method (part of the cache key)
-AVL_TABLE_FORMAT = 5
+AVL_TABLE_FORMAT = 6
 #: AVL (alpha, beta) [deg] of the runs from which the quadratic forms are fitted
 DIRECTIONS = ((0.0, 0.0), (25.0, 0.0), (-25.0, 0.0), (0.0, 25.0), (0.0, -25.0), (25.0, 25.0),
               (-20.0, -15.0))
@@ -284,13 +284,41 @@ class GeometryTask:
     n_chord: int = N_CHORD
 
 
+def heel_rotation(heel):
+    """R_0b (3x3) of a boat heeled by ``heel`` [rad] (phi; trim and heading 0): earth
+    components v_0 = R_0b v_b (docs/conventions.md)."""
+    c, s = math.cos(heel), math.sin(heel)
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def heeled_strips(strips, heel):
+    """``strips`` (Rb, about the root) with their positions and directions in the axes of the
+    boat heeled by ``heel`` [rad] (x_b, then the earth vertical: R_0b applied), so that the
+    calm surface is horizontal there (the same array when ``heel`` is 0)."""
+    if heel == 0.0:
+        return strips
+    rot = heel_rotation(heel)
+    out = strips.copy()
+    for col in (L.S_X, L.S_CX, L.S_NX, L.S_SX):
+        out[:, col:col + 3] = strips[:, col:col + 3] @ rot.T
+    return out
+
+
 def lattice_of(task, counts=None):
     """(optvl input dict or None when nothing is wet, wet panels, cuts) of ``task``;
-    ``counts`` as dvpp.surfaces.avl_geometry.surfaces_input's."""
+    ``counts`` as dvpp.surfaces.avl_geometry.surfaces_input's. At a heel setting the lattice
+    is built in the heeled boat's axes (:func:`heeled_strips`): the surface cuts the
+    appendage obliquely (a heeled elevator is partly wet) and the image plane is the calm
+    surface's; the loads are turned back into Rb by :func:`_lattice_values`."""
     geom = task.geom
+    heel = float(task.settings.get("heel", 0.0))
     strips, retracted = controlled_strips(geom, task.settings)
+    strips = heeled_strips(strips, heel)
     panels = split_panels(strips, np.arange(len(strips)))
-    z_surface = float(geom.probe_ends()[:, 2].min()) + task.immersion
+    ends = geom.probe_ends()
+    if heel != 0.0:
+        ends = ends @ heel_rotation(heel).T
+    z_surface = float(ends[:, 2].min()) + task.immersion
     wet, keep, cuts = wet_panels(panels, z_surface, retracted)
     if not wet:
         return None, wet, cuts
@@ -379,6 +407,10 @@ def _lattice_values(task, d, wet, cuts):
         raise RuntimeError(f"{geom.name}: AVL's loads are not quadratic in the freestream "
                            f"direction (residual {residual:.2e})")
     w = node_water_dirs(geom, task.aoa, task.sideslip).reshape(-1, 3)
+    heel = float(task.settings.get("heel", 0.0))
+    if heel != 0.0:  # the lattice's axes are the heeled boat's (lattice_of)
+        rot = heel_rotation(heel)
+        w = w @ rot.T
     vals = _quad_basis(b_to_avl(w)) @ coef  # (n_nodes, 6 + n_strips)
     s_ref, b_ref = geom.s_ref, geom.b_ref
     c_ref = s_ref / b_ref
@@ -405,5 +437,7 @@ def _lattice_values(task, d, wet, cuts):
         df = geom.spray * thick ** 2 * q_ip[:, None] * v_ip
         force += df
         moment += np.cross(point, df)
+    if heel != 0.0:  # back into Rb: v_b = R_0b^T v_0
+        force, moment = force @ rot, moment @ rot
     out = np.concatenate([force / s_ref, moment / (s_ref * c_ref)], axis=1).reshape(shape + (6,))
     return out, {"n_vortex": n_vortex, "runs": len(DIRECTIONS), "residual": residual}

@@ -109,8 +109,10 @@ def _stored_key(path):
         return None
 
 
-#: control axes a table may have, in their order after the immersion
-CONTROL_AXES = ("rake", "rudder_angle", "extension")
+#: axes a table may have besides aoa, sideslip and immersion, one lattice per node: the
+#: controls, then the heel (the boat's, phi [rad]: the lattice heeled, dvpp.surfaces.avl), in
+#: their order after the immersion
+CONTROL_AXES = ("rake", "rudder_angle", "extension", "heel")
 
 
 def _control_axes(axes):
@@ -209,14 +211,14 @@ def _run_tasks(tasks, workers, scheduler, progress):
 
 def build_avl_tables(boat_path, elements=None, out_dir=None, workers=1, scheduler=None,
                      cache_dir=None, axes=None, rake=None, progress=None, rudder_angle=None,
-                     extension=None):
+                     extension=None, heel=None):
     """Build (or find) the AVL tables of the appendages ``elements`` (names; default all) of
     the boat file ``boat_path`` into ``out_dir`` (default ``<boat dir>/tables/<boat name>``).
 
     ``axes`` {aoa, sideslip, immersion} [SI] replaces :func:`default_axes`; ``rake``,
     ``rudder_angle`` (nodes [rad]) and ``extension`` (nodes [-]) add control axes (one
     lattice per combination), each only for elements that have that control (else
-    AvlInputError naming the option). ``progress(done, total)`` is called per finished
+    AvlInputError naming the option); ``heel`` (nodes [rad], within +-90 deg) a heel axis. ``progress(done, total)`` is called per finished
     lattice.
     Returns one dict per element: name, path, status ('built', 'cached' or 'current'),
     key, lattices, runs, seconds. Raises ConfigError (bad boat file), AvlInputError (bad
@@ -250,6 +252,15 @@ def build_avl_tables(boat_path, elements=None, out_dir=None, workers=1, schedule
                                     f"{app.kind}) has no {name.replace('_', ' ')} control "
                                     f"(give --element for the ones that have it)")
             ax[name] = np.asarray(nodes, float)
+        if heel is not None:
+            nodes = np.asarray(heel, float)
+            if np.any(np.abs(nodes) > 0.5 * np.pi) or np.any(np.diff(nodes) <= 0.0):
+                raise AvlInputError("<command line>: --heel: nodes must increase within "
+                                    "+-90 deg")
+            ax["heel"] = nodes
+        if 3 + len(_control_axes(ax)) > 6:
+            raise AvlInputError(f"<command line>: appendage '{app.name}': "
+                                f"{3 + len(_control_axes(ax))} axes, a table has at most 6")
         key = cache_key(geom, ax)
         target = out_dir / f"{app.name}.nc"
         cached = cache / f"{key}.nc"

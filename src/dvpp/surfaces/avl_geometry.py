@@ -213,7 +213,9 @@ def snap_junctions(surfaces, tol=JUNCTION_SNAP):
     close to the elevator's control points next to the junction: AVL's loads then jump with
     the blade's vortex count (with the blade cut 1.0 m above its foot, a lift coefficient of
     9.7 at 25 deg of blade incidence, 0.045 with the blade on the sheet). Ends already on a
-    sheet (1e-9 m), and surfaces meeting at an angle of less than 30 deg, are left alone."""
+    sheet (1e-9 m), surfaces meeting at an angle of less than 30 deg, an end farther from
+    the sheet than its surface's next section and a move of more than half the segment to
+    it are left alone."""
     les = {n: np.column_stack([v["xles"], v["yles"], v["zles"]]) for n, v in surfaces.items()}
     x_hat = np.array([1.0, 0.0, 0.0])
     for name, le in les.items():
@@ -235,6 +237,11 @@ def snap_junctions(surfaces, tol=JUNCTION_SNAP):
                         continue
                     dist = float(n @ (p - q[i]))
                     if abs(dist) < 1e-9 or abs(dist) > reach:
+                        continue
+                    # the end nearer the sheet only, moved by less than half its segment (a
+                    # blade's stub 1 cm wet above a heeled elevator keeps its top at the surface)
+                    if (abs(float(n @ (le[inner] - q[i]))) <= abs(dist)
+                            or abs(dist / float(n @ d)) > 0.5 * np.linalg.norm(p - le[inner])):
                         continue
                     moved = p - dist / float(n @ d) * d
                     e_yz, r_yz = e[1:], (moved - q[i])[1:]
