@@ -1146,6 +1146,9 @@ def surfaces_avl(boat: Path,
                  heel: Optional[str] = typer.Option(
                      None, help="heel nodes in degrees, e.g. 0,2,4,8 (adds a heel axis: the "
                                 "lattice heeled, cut by the calm surface)"),
+                 flap: Optional[str] = typer.Option(
+                     None, help="flap nodes in degrees, e.g. -5,0,5 (appendages whose tip or "
+                                "elevator has a flap)"),
                  cache_dir: Optional[Path] = typer.Option(
                      None, help="cache of built tables (default $DVPP_AVL_CACHE or "
                                 "~/.cache/dvpp/avl)")):
@@ -1162,6 +1165,7 @@ def surfaces_avl(boat: Path,
     rudder_nodes = _nodes_list("--rudder-angle", rudder_angle) if rudder_angle else None
     ext_nodes = _nodes_list("--extension", extension, degrees=False) if extension else None
     heel_nodes = _nodes_list("--heel", heel) if heel else None
+    flap_nodes = _nodes_list("--flap", flap) if flap else None
     bar, update = progress_bar(err_console)
     started = []
 
@@ -1176,7 +1180,7 @@ def surfaces_avl(boat: Path,
             jobs = build_avl_tables(boat, names or None, out, workers, scheduler, cache_dir,
                                     rake=rake_nodes, progress=callback,
                                     rudder_angle=rudder_nodes, extension=ext_nodes,
-                                    heel=heel_nodes)
+                                    heel=heel_nodes, flap=flap_nodes)
         finally:
             if started:
                 bar.stop()

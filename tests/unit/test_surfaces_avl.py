@@ -245,3 +245,32 @@ def test_heel_axis(tmp_path):
     with pytest.raises(avl.AvlInputError, match="--heel"):
         build_avl_tables(BOAT, ["rudder_central"], tmp_path / "d", cache_dir=tmp_path / "c",
                          axes=axes, heel=np.radians([0.0, 95.0]))
+
+
+def test_flap_axis(tmp_path):
+    """A flapped elevator (30 % chord): a flap axis, one lattice per flap node with AVL's
+    control surface deflected (avl.N_CHORD_FLAP chordwise vortices). Fully wet, the lift grows
+    linearly with the flap, at tau = 0.661 of the angle of attack's rate (thin-aerofoil
+    theory; AVL's own ratio for this T-rudder was 0.654 with 48 chordwise vortices,
+    tests/validation/test_flap.py: 3 % covers the lattice); an unflapped appendage refuses
+    --flap."""
+    from dvpp.elements.appendage import flap_effectiveness
+
+    boat = _boat_copy(tmp_path, flap_chord_ratio=0.3)
+    axes = {"aoa": np.radians([0.0, 2.0]), "sideslip": np.radians([0.0, 1.0]),
+            "immersion": np.array([0.6, 2.5])}
+    flap = np.radians([-4.0, 0.0, 4.0])
+    job = build_avl_tables(boat, ["rudder_central"], tmp_path / "a", cache_dir=tmp_path / "c",
+                           axes=axes, flap=flap)[0]
+    assert job["lattices"] == 6
+    table = read_table(job["path"], "appendage")
+    assert table.axis_names == ["aoa", "sideslip", "immersion", "flap"]
+    cz = table.values[:, 0, 1, :, 2]  # fully wet, no sideslip: (aoa, flap)
+    up, down = cz[0, 2] - cz[0, 1], cz[0, 1] - cz[0, 0]
+    assert up > 0.0 and up == pytest.approx(down, rel=0.01)
+    per_flap = (cz[0, 2] - cz[0, 0]) / (flap[2] - flap[0])
+    per_aoa = (cz[1, 1] - cz[0, 1]) / (axes["aoa"][1] - axes["aoa"][0])
+    assert per_flap / per_aoa == pytest.approx(flap_effectiveness(0.3), rel=0.03)
+    with pytest.raises(avl.AvlInputError, match="--flap"):
+        build_avl_tables(BOAT, ["rudder_central"], tmp_path / "b", cache_dir=tmp_path / "c",
+                         axes=axes, flap=flap)

@@ -5,7 +5,8 @@ kernel dvpp.core.table: the angle of attack ``aoa`` and side-slip ``sideslip`` o
 past its root in its element axes at zero controls (eq. 53-57, as
 dvpp.surfaces.sample.appendage_state builds them), its ``immersion`` (the depth below the calm
 surface of its deepest probe point, the strip ends at zero controls), and optionally its
-controls ``rake``, ``rudder_angle`` and ``extension``. Each node is one upright steady state, the boat not rotating, as in the sampled
+controls ``rake``, ``rudder_angle``, ``extension`` and ``flap`` (AVL's control surface on a
+flapped tip or elevator, :data:`N_CHORD_FLAP` chordwise vortices). Each node is one upright steady state, the boat not rotating, as in the sampled
 tables.
 
 What is computed at a node
@@ -61,9 +62,18 @@ from pathlib import Path
 import numpy as np
 
 from dvpp.core import layout as L
-from dvpp.surfaces.avl_geometry import (IZSYM, N_CHORD, SPAN_DENSITY, Panel, avl_to_b,
-                                        b_to_avl, flow_dir_b, lattice_input, new_solver,
-                                        split_panels, surfaces_input)
+from dvpp.surfaces.avl_geometry import (FLAP_CONTROL, IZSYM, N_CHORD, SPAN_DENSITY, Panel,
+                                        avl_to_b, b_to_avl, flow_dir_b, lattice_input,
+                                        new_solver, split_panels, surfaces_input)
+
+#: chordwise vortices of a flapped appendage's lattice: AVL resolves the hinge with them, and
+#: the flap's lift at 8 is 5-8 % low, at 24 about 1 % below 48's (tests/validation/test_flap.py)
+N_CHORD_FLAP = 24
+
+
+def chordwise_vortices(geom):
+    """Chordwise vortices of ``geom``'s lattices: N_CHORD_FLAP with a flap, else N_CHORD."""
+    return N_CHORD_FLAP if geom.flap_chord_ratio else N_CHORD
 
 #: version of this module's table layout and method (part of the cache key)
 AVL_TABLE_FORMAT = 6
@@ -114,6 +124,7 @@ class AppendageGeometry:
     cd2: float
     spray: float  # spray drag coefficient [-]
     ref_strip: int  # row of the element-axes strip (A_REF)
+    flap_chord_ratio: float = 0.0  # the tip's or elevator's flap (0: none) [-]
 
     @property
     def s_ref(self):
@@ -157,7 +168,7 @@ def appendage_geometry(app):
         app.name, app.kind, tuple(float(c) for c in app.root), packed.strips,
         par[L.A_RAX:L.A_RAX + 3].copy(), float(par[L.A_L1]), dict(controls),
         float(sec.lift_slope), float(sec.cd0), float(sec.cd2), float(par[L.A_SPRAY]),
-        int(par[L.A_REF]))
+        int(par[L.A_REF]), float(app.flap_chord_ratio or 0.0))
 
 
 def control_rotation(geom, rake, rudder_angle):
@@ -322,7 +333,10 @@ def lattice_of(task, counts=None):
     wet, keep, cuts = wet_panels(panels, z_surface, retracted)
     if not wet:
         return None, wet, cuts
-    surfaces, _ = surfaces_input(wet, keep, geom.a0, task.span_density, task.n_chord, counts)
+    flaps = {k: geom.flap_chord_ratio for k, p in enumerate(wet)
+             if geom.flap_chord_ratio and np.all(strips[p.rows, L.S_FLAP] > 0.0)}
+    surfaces, _ = surfaces_input(wet, keep, geom.a0, task.span_density, task.n_chord, counts,
+                                 flaps=flaps)
     d = lattice_input(f"{geom.name} immersion {task.immersion:.4f} m", surfaces,
                       IZSYM["negative"], z_surface, np.zeros(3), geom.s_ref, geom.b_ref)
     return d, wet, cuts
@@ -380,6 +394,9 @@ def _lattice_values(task, d, wet, cuts):
     geom = task.geom
     shape = (len(task.aoa), len(task.sideslip))
     solver = new_solver(d)
+    if FLAP_CONTROL in d.get("dname", ()):  # the flap at the node's (or the boat's) setting
+        solver.set_control_deflection(FLAP_CONTROL, math.degrees(float(
+            task.settings.get("flap", 0.0))))
     n_vortex = int(solver.get_avl_fort_arr("CASE_I", "NVOR"))
     names = list(d["surfaces"])
     rows, geo = [], None

@@ -112,7 +112,7 @@ def _stored_key(path):
 #: axes a table may have besides aoa, sideslip and immersion, one lattice per node: the
 #: controls, then the heel (the boat's, phi [rad]: the lattice heeled, dvpp.surfaces.avl), in
 #: their order after the immersion
-CONTROL_AXES = ("rake", "rudder_angle", "extension", "heel")
+CONTROL_AXES = ("rake", "rudder_angle", "extension", "flap", "heel")
 
 
 def _control_axes(axes):
@@ -135,7 +135,8 @@ def _tasks(geom, axes):
                 s[n] = float(axes[n][j])
             out.append(avl.GeometryTask(geom.name, (i, *combo), geom, float(imm), s,
                                         np.asarray(axes["aoa"], float),
-                                        np.asarray(axes["sideslip"], float)))
+                                        np.asarray(axes["sideslip"], float),
+                                        n_chord=avl.chordwise_vortices(geom)))
     return out
 
 
@@ -158,7 +159,7 @@ def _assemble(geom, axes, results, key, seconds):
         "dvpp_version": __version__, "optvl_version": avl.optvl_version(),
         "geometry_hash": geometry_hash(geom), "avl_cache_key": key,
         "discretisation": f"{SPAN_DENSITY:g} spanwise vortices per m (cosine per section "
-                          f"interval), {N_CHORD} chordwise (cosine), {len(results)} lattices, "
+                          f"interval), {avl.chordwise_vortices(geom)} chordwise (cosine), {len(results)} lattices, "
                           f"{runs} AVL runs ({len(avl.DIRECTIONS)} per lattice, quadratic "
                           f"forms of the freestream direction), up to "
                           f"{max((i['n_vortex'] for i in infos), default=0)} vortices",
@@ -211,14 +212,15 @@ def _run_tasks(tasks, workers, scheduler, progress):
 
 def build_avl_tables(boat_path, elements=None, out_dir=None, workers=1, scheduler=None,
                      cache_dir=None, axes=None, rake=None, progress=None, rudder_angle=None,
-                     extension=None, heel=None):
+                     extension=None, heel=None, flap=None):
     """Build (or find) the AVL tables of the appendages ``elements`` (names; default all) of
     the boat file ``boat_path`` into ``out_dir`` (default ``<boat dir>/tables/<boat name>``).
 
     ``axes`` {aoa, sideslip, immersion} [SI] replaces :func:`default_axes`; ``rake``,
-    ``rudder_angle`` (nodes [rad]) and ``extension`` (nodes [-]) add control axes (one
-    lattice per combination), each only for elements that have that control (else
-    AvlInputError naming the option); ``heel`` (nodes [rad], within +-90 deg) a heel axis. ``progress(done, total)`` is called per finished
+    ``rudder_angle``, ``flap`` (nodes [rad]) and ``extension`` (nodes [-]) add control axes
+    (one lattice per combination), each only for elements that have that control (else
+    AvlInputError naming the option; a flapped appendage's lattices have N_CHORD_FLAP
+    chordwise vortices, and its flap is at the boat file's setting without a flap axis); ``heel`` (nodes [rad], within +-90 deg) a heel axis. ``progress(done, total)`` is called per finished
     lattice.
     Returns one dict per element: name, path, status ('built', 'cached' or 'current'),
     key, lattices, runs, seconds. Raises ConfigError (bad boat file), AvlInputError (bad
@@ -243,7 +245,7 @@ def build_avl_tables(boat_path, elements=None, out_dir=None, workers=1, schedule
         geom = avl.appendage_geometry(app)
         ax = dict(axes) if axes else default_axes(geom)
         for name, nodes in (("rake", rake), ("rudder_angle", rudder_angle),
-                            ("extension", extension)):
+                            ("extension", extension), ("flap", flap)):
             if nodes is None:
                 continue
             if name not in geom.controls:
@@ -261,7 +263,7 @@ def build_avl_tables(boat_path, elements=None, out_dir=None, workers=1, schedule
         if 3 + len(_control_axes(ax)) > 6:
             raise AvlInputError(f"<command line>: appendage '{app.name}': "
                                 f"{3 + len(_control_axes(ax))} axes, a table has at most 6")
-        key = cache_key(geom, ax)
+        key = cache_key(geom, ax, n_chord=avl.chordwise_vortices(geom))
         target = out_dir / f"{app.name}.nc"
         cached = cache / f"{key}.nc"
         job = {"name": app.name, "path": target, "key": key, "geom": geom, "axes": ax,
