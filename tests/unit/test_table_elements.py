@@ -320,3 +320,26 @@ def test_simulate_refuses_a_trim_outside_a_table_with_one_config_line(tmp_path):
     assert len(err.value.lines) == 1
     line = err.value.lines[0]
     assert line.startswith(str(path)) and "r.nc: " in line and "axis 'immersion'" in line
+
+
+def test_a_table_element_in_waves_is_warned_of(tmp_path):
+    """A table does not see the sea (docs/surfaces.md §11): a run in waves with a hull on a
+    table says so in the summary's warnings (the calm run does not)."""
+    from dvpp.run import summary
+    from dvpp.simulation.simulate import simulate
+    from dvpp.surfaces.sample import sample_hull_table
+
+    phys = build_model(load_boat(YD41), scenario_from_dict(SCENARIO))
+    axes = {"speed": np.arange(0.0, 6.01, 1.0), "leeway": np.radians(np.arange(-8, 8.1, 4)),
+            "heel": np.radians(np.arange(-30, 30.1, 10)), "trim": np.radians([-2.0, 0.0, 2.0]),
+            "height": np.linspace(-1.0, 1.0, 5)}
+    write_table(sample_hull_table(phys, "canoe", axes), tmp_path / "hull.nc")
+    boat = _table_boat(tmp_path, {"canoe": tmp_path / "hull.nc"})
+    short = {"duration": "1 s", "dt": "0.01 s", "record_every": "0.1 s"}
+    sea = {"kind": "regular", "height": "0.5 m", "period": "5 s", "direction": "180 deg"}
+    in_waves = simulate(build_model(boat, scenario_from_dict(dict(SCENARIO, waves=sea,
+                                                                   simulation=short))))
+    calm = simulate(build_model(boat, scenario_from_dict(dict(SCENARIO, simulation=short))))
+    assert any("'canoe' is on a table, which does not see the waves" in w
+               for w in summary(in_waves)["warnings"])
+    assert not any("does not see the waves" in w for w in summary(calm)["warnings"])

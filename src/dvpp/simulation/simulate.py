@@ -30,7 +30,8 @@ from dvpp.simulation.internal import with_internal_states
 from dvpp.simulation.model import calm_copy, control_schedule
 from dvpp.simulation.results import make_dataset
 from dvpp.simulation.state import lock_values, state_from_attitude, z0_for_ride_height
-from dvpp.simulation.table_domain import check_trim_in_domain, out_of_domain_report
+from dvpp.simulation.table_domain import (calm_water_warnings, check_trim_in_domain,
+                                          out_of_domain_report)
 
 N_CHUNKS = 50
 CHUNK_WALL_S = 0.2  # [s] target wall time of one chunk (stop requests are seen between chunks)
@@ -277,6 +278,7 @@ def simulate(built, equilibrium=None, progress=None, should_stop=None, started=N
         by_state = convergence_times_by_state(ds, sc, equilibrium)
         t_conv = None if any(v is None for v in by_state.values()) else max(by_state.values())
     table_oob, table_warnings = out_of_domain_report(built, scr.tab_oob)
+    table_warnings = calm_water_warnings(built) + table_warnings
     ds.attrs["status"] = status_name
     ds.attrs["convergence_time_s"] = np.nan if t_conv is None else t_conv
     return SimulationResult(dataset=ds, equilibrium=equilibrium, status=status_name,

@@ -79,3 +79,16 @@ def out_of_domain_report(built, oob):
                             f"({n} load evaluations) outside the table's '{axis}' domain "
                             f"[{lo:.6g}, {hi:.6g}] (SI)")
     return report, warnings
+
+
+def calm_water_warnings(built):
+    """One warning per hull or appendage on a table in a run with waves: a table element does
+    not see the sea (docs/surfaces.md §11), so its loads are those of calm water at the calm
+    surface's immersion; [] in calm water or without such elements. A sail's table is not
+    concerned (the wind is the same)."""
+    if built.model.wave is None or built.model.table_model is None:
+        return []
+    return [f"{fname}: element '{element}' is on a table, which does not see the waves: its "
+            f"loads are calm water's (docs/surfaces.md §11)"
+            for element, fname, axes, _ in table_axes(built)
+            if built.elements.kinds[built.element_names.index(element)] != "sail"]
