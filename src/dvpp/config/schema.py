@@ -293,9 +293,11 @@ class AppendageConfig(TableModelFields):
     @model_validator(mode="after")
     def _flap_needs_a_flapped_panel(self) -> "AppendageConfig":
         if self.flap != 0.0 and self.flap_chord_ratio is None:
-            panel = "tip" if self.kind == "l_foil" else "elevator"
-            raise ValueError(f"'flap' is set but the appendage has no flap: give its {panel} a "
-                             "'flap_chord_ratio' (a t_rudder's elevator or an l_foil's tip)")
+            where = {"l_foil": "give its tip a 'flap_chord_ratio'",
+                     "t_rudder": "give its elevator a 'flap_chord_ratio'"}.get(
+                         self.kind, "a board has none (only an l_foil's tip or a t_rudder's "
+                         "elevator can have one)")
+            raise ValueError(f"'flap' is set but the appendage has no flap: {where}")
         return self
 
     @property
