@@ -23,12 +23,15 @@ KEYS = ("compile_cold_s", "compile_cold_wall_s", "loads_eval_us", "sim_300s_wall
 
 def measure(tree, cold, repeat):
     env = dict(os.environ, PYTHONPATH=str(Path(tree) / "src"))
-    # each tree is timed by its own bench/hot_path.py on its own boat files (a boat file of
-    # one tree may use keys the other's schema does not know); this one's for a tree without
+    # each tree is timed on its own boat and scenario files (a boat file of one tree may use
+    # keys the other's schema does not know): by its own bench/hot_path.py, or by this one
+    # pointed at the tree (--root) when the tree predates it
     script = Path(tree) / "bench" / "hot_path.py"
+    extra = []
     if not script.exists():
         script = ROOT / "bench" / "hot_path.py"
-    args = [sys.executable, str(script), "--repeat", str(repeat)]
+        extra = ["--root", str(tree)]
+    args = [sys.executable, str(script), "--repeat", str(repeat)] + extra
     if cold:
         args.append("--cold")
     out = subprocess.run(args, env=env, cwd=tree, check=True, capture_output=True, text=True)

@@ -28,6 +28,14 @@ BOAT = ROOT / "boats" / "ultime32.yaml"
 SCENARIO = ROOT / "scenarios" / "heave_dirac.yaml"
 
 
+def use_tree(root):
+    """Time the demo files of the tree at ``root`` (bench/compare.py, for a tree without this
+    script: its own boat and scenario, which its schema knows)."""
+    global BOAT, SCENARIO
+    BOAT = Path(root) / "boats" / "ultime32.yaml"
+    SCENARIO = Path(root) / "scenarios" / "heave_dirac.yaml"
+
+
 def cold_start(python=sys.executable, env=None):
     """(CPU seconds, wall seconds) of the demo run from empty caches in a fresh process."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -89,7 +97,11 @@ def main():
     parser.add_argument("--repeat", type=int, default=7)
     parser.add_argument("--cold", action="store_true", help="also the cold start (slow)")
     parser.add_argument("--no-hot", action="store_true", help="only the cold start")
+    parser.add_argument("--root", default=None, help="tree whose boats/ and scenarios/ are "
+                        "timed (default this script's)")
     args = parser.parse_args()
+    if args.root:
+        use_tree(args.root)
     out = {}
     if args.cold:
         out["compile_cold_s"], out["compile_cold_wall_s"] = cold_start()
