@@ -25,6 +25,7 @@ from dvpp.core import controllers as core_controllers
 from dvpp.core import planing_hull as core_planing_hull
 from dvpp.core import rigid_body as core_rigid_body
 from dvpp.core import sail as core_sail
+from dvpp.core import strip_limits as core_strip_limits
 from dvpp.core import frames as core_frames
 from dvpp.core import integrate as core_integrate
 from dvpp.core import loads as core_loads
@@ -45,7 +46,8 @@ HOT_ENTRY_POINTS = [
     core_planing_hull.hull_planing, core_loads.is_finite, core_integrate.record,
     core_integrate.integrate_steps, core_integrate.rk4_step, core_integrate.apply_dirac,
     core_frames.effective_angles, core_frames.axis_angle_rotation,
-    core_frames.angles_from_rotation,
+    core_frames.angles_from_rotation, core_strip_limits.appendage_limits,
+    core_strip_limits.strip_limits,
 ]
 
 

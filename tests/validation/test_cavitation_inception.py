@@ -75,7 +75,7 @@ def _margins_at(built, eq):
 
     crew = CrewTrim(built)
     crew.limit_margins(eq)  # evaluates the loads at the state
-    return strip_margins(built, crew.problem._x, crew.problem.scr.strip_work)
+    return strip_margins(built, crew.problem._x, crew.problem.scr)
 
 
 def test_the_fast_reach_is_held_at_cavitation_inception(reaching):

@@ -7,7 +7,8 @@ dvpp.simulation.state.state_from_attitude), the constrained rates of the locked 
 ``lock_values``), the constrained body accelerations of the one loads function, scaled by g
 (and by the reference length for the angular ones), and the main hull's ride height (as
 ``lowest_point_height``). The solver calls it several thousand times per trim; in Python the
-same steps cost about 20 times the loads themselves.
+same steps cost about 20 times the loads themselves. One call evaluates a batch of rows (the
+columns of a finite-difference Jacobian), so that the arguments are unboxed once per batch.
 """
 
 import math
@@ -78,11 +79,16 @@ def steady_state(boat_speed, leeway, heel, trim, z0, heading, tack_sign, locked,
             lock_value[k] = s
 
 
-def steady_residual(t, boat_speed, leeway, heel, trim, z0, heading, tack_sign, ctrl, model, scr,
-                    g, l_ref, points_b, x, out):
-    """:func:`steady_state_residual` called from Python, through the one compiled entry point
-    (dvpp.core.entry)."""
-    from .entry import steady_entry
+def steady_residuals(t, steady_in, ctrl, model, scr, points_b, x, out, limit_spec=None,
+                     limits_out=None):
+    """:func:`steady_state_residual` of every row ``k`` called from Python, through the one
+    compiled entry point (dvpp.core.entry, OP_STEADY): ``steady_in[k]`` the scalars (SI_* of
+    dvpp.core.entry: speed, leeway, heel, trim, z0, heading, tack sign, g, reference length),
+    ``ctrl[k]`` the controls; the residual and ride height into ``out[k]`` (7), the state into
+    ``x[k]``; with ``limit_spec`` the strip limits of each state into ``limits_out[k]``
+    (dvpp.core.strip_limits.appendage_limits). Every array C-contiguous float64 (2-D)."""
+    from .entry import NO_LIMIT_SPEC, NO_LIMITS_OUT, steady_entry
 
-    steady_entry(t, boat_speed, leeway, heel, trim, z0, heading, tack_sign, ctrl, model, scr, g,
-                 l_ref, points_b, x, out)
+    if limit_spec is None:
+        limit_spec, limits_out = NO_LIMIT_SPEC, NO_LIMITS_OUT
+    steady_entry(t, steady_in, ctrl, model, scr, points_b, x, out, limit_spec, limits_out)

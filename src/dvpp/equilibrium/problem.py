@@ -19,7 +19,8 @@ from scipy.optimize import least_squares
 
 from dvpp.core import layout as L
 from dvpp.core.loads import accelerations
-from dvpp.core.steady import steady_residual
+from dvpp.core.entry import (SI_HEADING, SI_HEEL, SI_LEEWAY, SI_SPEED, SI_TRIM, SI_Z0)
+from dvpp.core.steady import steady_residuals
 from dvpp.simulation.state import lock_values, readable_states, state_from_attitude
 
 KN = 1852.0 / 3600.0
@@ -127,6 +128,7 @@ class SteadyProblem:
             self.names.append("flat")
         if "yaw" not in locked and self.rudder_channels:
             self.names.append("rudder")
+        self._column = {n: k for k, n in enumerate(self.names)}  # unknown -> its column
         self.target_speed = eq.target_boat_speed
         self.target_ride = eq.target_ride_height
         mp = built.mass
@@ -141,9 +143,9 @@ class SteadyProblem:
         #: boat's heading turns with the leeway, so the TWA of the course through the water is
         #: the scenario's (a polar's angle, dvpp.polar; :meth:`heading`)
         self.hold_course = False
-        self._ctrl = self.base.copy()  # work arrays of residual()
-        self._x = np.zeros(L.N_STATE)
+        self._x = np.zeros(L.N_STATE)  # the state and kernel output of the last evaluation
         self._out = np.zeros(7)
+        self.last_out = self._out[None, :]  # the kernel output of every row of the last batch
         self.points_b = np.ascontiguousarray(built.main_hull_points_b, dtype=float)
 
     def heading(self, vals):
@@ -176,29 +178,66 @@ class SteadyProblem:
         """Scaled residual of the unknowns ``u``: the constrained accelerations (a locked surge
         or sway holds the candidate's own velocity, no drift correction) and, for a target
         ride height, its miss / 10 m (one kernel call, dvpp.core.steady)."""
-        vals = dict(self.fixed)
-        vals.update(zip(self.names, u))
-        if self.adjust == "flat_for_boat_speed":
-            vals["boat_speed"] = self.target_speed
-        ctrl = self._ctrl
-        ctrl[:] = self.base
-        if "flat" in vals:
-            ctrl[self.flat_channels] = vals["flat"]
-        if "rudder" in vals:
-            ctrl[self.rudder_channels] = vals["rudder"]
+        return self.residual_rows(np.asarray(u, dtype=float)[None, :])[0]
+
+    def control_rows(self, rows, base_rows):
+        """(m, n_ctrl) controls: ``base_rows`` (modified in place; the baseline on every row
+        when None) with the flat and rudder unknowns of ``rows`` (m, unknowns) applied."""
+        ctrl = (np.repeat(self.base[None, :], rows.shape[0], axis=0) if base_rows is None
+                else base_rows)
+        for name, channels in (("flat", self.flat_channels), ("rudder", self.rudder_channels)):
+            if name in self._column:
+                ctrl[:, channels] = rows[:, self._column[name], None]
+        return ctrl
+
+    #: the kernel's input (dvpp.core.entry SI_*) each state unknown sets
+    _SLOT = {"boat_speed": SI_SPEED, "leeway": SI_LEEWAY, "heel": SI_HEEL, "trim": SI_TRIM,
+             "z0": SI_Z0}
+
+    def residual_rows(self, rows, base_rows=None, limit_spec=None, limits_out=None):
+        """:meth:`residual` of every row of ``rows`` (m, unknowns) in one kernel call, at the
+        controls ``base_rows`` (m, n_ctrl, modified in place; the baseline when None) with the
+        flat and rudder unknowns applied; with ``limit_spec`` the strip limits of every state
+        into ``limits_out`` (dvpp.core.strip_limits). A row whose residual is not finite is
+        1e3. :attr:`_x` and :attr:`_out` are left at the last row's state and kernel output,
+        :attr:`last_out` at every row's."""
+        m = rows.shape[0]
+        f = self.fixed
         b = self.built
-        out = self._out
-        steady_residual(T_STEADY, vals["boat_speed"], vals["leeway"], vals["heel"], vals["trim"],
-                        vals["z0"], self.heading(vals), b.tack_sign, ctrl, self.model, self.scr,
-                        self.g, self.l_ref, self.points_b, self._x, out)
+        template = np.array([0.0, 0.0, 0.0, 0.0, 0.0, b.scenario.heading, b.tack_sign, self.g,
+                             self.l_ref])
+        for name, slot in self._SLOT.items():  # the fixed values; the unknowns' columns below
+            if name not in self._column:
+                template[slot] = f[name]
+        if self.adjust == "flat_for_boat_speed":
+            template[SI_SPEED] = self.target_speed
+        steady_in = np.repeat(template[None, :], m, axis=0)
+        for name, k in self._column.items():
+            slot = self._SLOT.get(name)
+            if slot is not None:
+                steady_in[:, slot] = rows[:, k]
+        if self.hold_course:
+            steady_in[:, SI_HEADING] = b.scenario.heading + b.tack_sign * steady_in[:, SI_LEEWAY]
+        ctrl = self.control_rows(rows, base_rows)
+        x = np.empty((m, L.N_STATE))
+        out = np.empty((m, 7))
+        steady_residuals(T_STEADY, steady_in, ctrl, self.model, self.scr, self.points_b, x, out,
+                         limit_spec, limits_out)
+        self._x, self._out, self.last_out = x[-1], out[-1], out
         if self.adjust == "flat_for_ride_height":
             r = out.copy()
-            r[6] = (out[6] - self.target_ride) / 10.0
+            r[:, 6] = (out[:, 6] - self.target_ride) / 10.0
         else:
-            r = out[:6].copy()
-        if not np.all(np.isfinite(r)):
-            return np.full_like(r, 1e3)
+            r = out[:, :6].copy()
+        r[~np.isfinite(r).all(axis=1)] = 1e3
         return r
+
+    def _residual_map(self, fun, points):
+        """The map-like ``workers`` of scipy's finite differences in :meth:`solve`: the
+        residuals of the Jacobian's shifted points in one batch (:meth:`residual_rows`,
+        bit for bit the residual of each point; ``fun`` is scipy's wrapper of
+        :meth:`residual`, not called)."""
+        return list(self.residual_rows(np.array(list(points), dtype=float)))
 
     def bounds(self, z0):
         """(lower, upper) bounds of the unknowns; heel and trim inside the boat's limits."""
@@ -240,7 +279,8 @@ class SteadyProblem:
         for method, max_nfev in SOLVER_METHODS:
             sol = least_squares(self.residual, u0, bounds=(lo, hi), x_scale=scale,
                                 method=method, xtol=1e-14, ftol=1e-14, gtol=1e-14,
-                                max_nfev=max_nfev, callback=_StallStop())
+                                max_nfev=max_nfev, callback=_StallStop(),
+                                workers=self._residual_map)
             n_eval += sol.nfev
             err = float(np.max(np.abs(sol.fun))) if sol.fun.size else 0.0
             if best is None or err < best[0]:

@@ -58,10 +58,11 @@ import numpy as np
 from scipy.optimize import minimize
 
 from dvpp.core import layout as L
-from dvpp.equilibrium.cavitation import appendage_margins
+from dvpp.core.strip_limits import AL_CAVITATION, AL_PART_DEPTH_CHORDS, AL_PART_DEPTH_MAX
+from dvpp.equilibrium.cavitation import DRY_MARGIN, lifting_line_strips
 from dvpp.equilibrium.problem import (DEG, KN, RESIDUAL_TOL, EquilibriumNotFound, SteadyProblem,
                                       _SCALE)
-from dvpp.equilibrium.search import (_at_bound, _earth_z_row, _with_z0, WINDWARD_HEEL,
+from dvpp.equilibrium.search import (_at_bound, _with_z0, WINDWARD_HEEL,
                                      assess_stability, classify, find_equilibria,
                                      standard_starts, state_start)
 
@@ -111,6 +112,12 @@ class CrewTrim:
         channels = [[names.index(c) for c in s.controls if c in names] for s in sailing.trim]
         self.settings = [s for s, ch in zip(sailing.trim, channels) if ch]
         self.setting_channels = [ch for ch in channels if ch]
+        # every (channel, setting) pair, for one scatter of the settings onto the controls
+        self._setting_targets = np.array([c for ch in self.setting_channels for c in ch],
+                                         dtype=np.int64)
+        self._setting_sources = np.array([k for k, ch in enumerate(self.setting_channels)
+                                          for _ in ch], dtype=np.int64)
+        self._plans = {}  # (wet elevators, state columns) -> _margin_plan
         self.n_state = len(self.problem.names)
         self.names = list(self.problem.names) + [s.name for s in self.settings]
         self.scale = np.array([_SCALE[n] for n in self.problem.names]
@@ -126,78 +133,138 @@ class CrewTrim:
 
     # ------------------------------------------------------------------ geometry of limits
     def _strip_sets(self):
-        """Strip ranges of the deployed L-foils' tips and T-rudders' elevators."""
-        boat, par = self.built.boat, self.built.model.app_par
-        self.tips, self.elevators = [], []
+        """Per appendage its strip range and the first strip of its second part (a deployed
+        L-foil's tip, a deployed T-rudder's elevator; -1 otherwise), for the compiled limits
+        (dvpp.core.strip_limits); the deployed appendages, tips and elevators as (name, a)."""
+        boat, model = self.built.boat, self.built.model
+        par = model.app_par
+        self.strip0 = par[:, L.A_STRIP0].astype(np.int64)
+        self.n_strip = par[:, L.A_NSTRIP].astype(np.int64)
+        self.part0 = np.full(par.shape[0], -1, dtype=np.int64)
+        self.deployed, self.tips, self.elevators = [], [], []
         for a, app in enumerate(boat.appendages):
-            if par[a, L.A_ACTIVE] == 0.0 or app.kind == "board":
+            if par[a, L.A_ACTIVE] == 0.0:
                 continue
-            s0, n = int(par[a, L.A_STRIP0]), int(par[a, L.A_NSTRIP])
+            self.deployed.append((app.name, a))
+            if app.kind == "board":
+                continue
             first = app.shaft if app.kind == "l_foil" else app.blade
-            rows = np.arange(s0 + first.n_strips, s0 + n)
-            (self.tips if app.kind == "l_foil" else self.elevators).append((app.name, rows))
+            self.part0[a] = self.strip0[a] + first.n_strips
+            (self.tips if app.kind == "l_foil" else self.elevators).append((app.name, a))
+        n = model.strip.shape[0]
+        #: the compiled limits' inputs (dvpp.core.entry, OP_STEADY; dvpp.core.strip_limits)
+        self.limit_spec = (lifting_line_strips(model), self.strip0, self.n_strip, self.part0,
+                           np.empty(n), np.empty(n), float(DRY_MARGIN))
 
-    def _depths(self):
-        """Depth [m] under the calm surface of every strip centre at the last evaluation."""
-        x, geo = self.problem._x, self.problem.scr.strip_geo
-        e = _earth_z_row(x)  # the earth's z axis in Rb
-        return -(x[L.Z0] + geo[:, L.G_RX] * e[0] + geo[:, L.G_RY] * e[1] + geo[:, L.G_RZ] * e[2])
+    def _wet(self, limits):
+        """Names of the elevators with a strip under the calm surface in ``limits`` (one row of
+        :meth:`evaluate_rows`' limits)."""
+        return tuple(name for name, a in self.elevators if limits[a, AL_PART_DEPTH_MAX] > 0.0)
 
     # ------------------------------------------------------------------ evaluation
     def controls(self, values):
         """Control vector with the settings ``values`` (one per setting) applied."""
-        ctrl = self.base.copy()
-        for channels, v in zip(self.setting_channels, values):
-            ctrl[channels] = v
+        return self.control_rows(np.asarray(values, dtype=float)[None, :])[0]
+
+    def control_rows(self, values):
+        """(m, n_ctrl) control rows with the settings ``values`` (m, settings) applied."""
+        ctrl = np.repeat(self.base[None, :], values.shape[0], axis=0)
+        ctrl[:, self._setting_targets] = values[:, self._setting_sources]
         return ctrl
 
+    def evaluate_rows(self, rows, wet_elevators):
+        """(residuals (m, equations), margins (m, limits), strip limits (m, appendages, AL_*),
+        ride heights (m) [m]) at the unknown rows ``rows`` (m, unknowns), in one kernel call;
+        the margins' names and kinds are :meth:`margin_names` of ``wet_elevators`` and the
+        state unknowns."""
+        p = self.problem
+        m = rows.shape[0]
+        base = self.control_rows(rows[:, self.n_state:])
+        limits = np.empty((m, self.strip0.shape[0], 3))
+        r = p.residual_rows(rows[:, :self.n_state], base, self.limit_spec, limits)
+        p.base = base[-1].copy()  # the problem's baseline: the settings last evaluated
+        r = np.concatenate([r[:, self.free_rows], r[:, 6:]], axis=1)  # [6:]: a target's miss
+        self.evaluations += m
+        columns = {n: rows[:, k] for k, n in enumerate(p.names)}
+        ride_heights = p.last_out[:, 6].copy()
+        margins = self.margin_rows(columns, limits, ride_heights, wet_elevators)
+        return r, margins, limits, ride_heights
+
     def evaluate(self, u, wet_elevators):
-        """(residual (6), limit margins (list of (name, kind, margin))) at unknowns ``u``."""
+        """(residual (equations), limit margins (list of (name, kind, margin)), strip limits
+        (appendages, AL_*), ride height [m]) at unknowns ``u``; the last evaluation is
+        cached."""
         key = (u.tobytes(), wet_elevators)
         if key == self._cache_key:
             return self._cache
-        p = self.problem
-        p.base = self.controls(u[self.n_state:])
-        r = p.residual(u[:self.n_state])
-        r = np.concatenate([r[self.free_rows], r[6:]])  # [6:]: a target's miss, if any
-        self.evaluations += 1
-        margins = self.margins(dict(zip(p.names, u[:self.n_state])), self._depths(),
-                               wet_elevators)
-        self._cache_key, self._cache = key, (r, margins)
-        return r, margins
+        r, margins, limits, ride = self.evaluate_rows(u[None, :], wet_elevators)
+        named = [(name, kind, float(v)) for (name, kind), v in
+                 zip(self.margin_names(wet_elevators, self.problem.names), margins[0])]
+        self._cache_key, self._cache = key, (r[0], named, limits[0], float(ride[0]))
+        return self._cache
 
-    def margins(self, vals, depths, wet_elevators):
-        """The sailing limits' margins at state values ``vals`` and strip depths ``depths``:
-        list of (limit name, kind, margin); a limit holds at margin >= 0 (module docstring)."""
+    def margin_names(self, wet_elevators, names):
+        """[(limit name, kind)] of the margins :meth:`margin_rows` computes for state columns
+        ``names``, in its order."""
+        return [(name, kind) for name, kind, _ in self._margin_plan(wet_elevators, names)]
+
+    def _margin_plan(self, wet_elevators, names):
+        """[(limit name, kind, margin function of (columns, limits, ride heights))]: the
+        sailing limits the boat declares (module docstring), those on heel and leeway when
+        ``names`` (the state columns given) has them."""
         s, out = self.sailing, []
-        heel = vals.get("heel")
-        if heel is not None:
+        if "heel" in names:
             if s.max_heel is not None:
-                out.append(("max_heel", "angle", s.max_heel - heel))
+                out.append(("max_heel", "angle", lambda c, lim, h: s.max_heel - c["heel"]))
             if not self.allow_windward:
-                out.append(("max_windward_heel", "angle", heel + s.max_windward_heel))
-        if s.max_leeway is not None and "leeway" in vals:
-            out.append(("max_leeway", "angle", s.max_leeway - vals["leeway"]))
-        chord = self.built.model.strip[:, L.S_CHORD]
+                out.append(("max_windward_heel", "angle",
+                            lambda c, lim, h: c["heel"] + s.max_windward_heel))
+        if s.max_leeway is not None and "leeway" in names:
+            out.append(("max_leeway", "angle", lambda c, lim, h: s.max_leeway - c["leeway"]))
         if s.min_tip_depth is not None:
-            for name, rows in self.tips:
+            for name, a in self.tips:
                 out.append((f"min_tip_depth:{name}", "depth",
-                            float(np.min(depths[rows] / chord[rows])) - s.min_tip_depth))
+                            lambda c, lim, h, a=a: lim[:, a, AL_PART_DEPTH_CHORDS]
+                            - s.min_tip_depth))
         if s.min_elevator_depth is not None:
-            for name, rows in self.elevators:
+            for name, a in self.elevators:
                 if name in wet_elevators:
                     out.append((f"min_elevator_depth:{name}", "depth",
-                                float(np.min(depths[rows] / chord[rows])) - s.min_elevator_depth))
+                                lambda c, lim, h, a=a: lim[:, a, AL_PART_DEPTH_CHORDS]
+                                - s.min_elevator_depth))
         if s.min_ride_height is not None:
             # either the central hull in the water (its lowest point at or below the surface)
             # or flying at least min_ride_height clear: max(h - h_min, -h), continuous in h
-            h = float(self.problem._out[6])
-            out.append(("min_ride_height", "length", max(h - s.min_ride_height, -h)))
+            out.append(("min_ride_height", "length",
+                        lambda c, lim, h: np.maximum(h - s.min_ride_height, -h)))
         if s.min_cavitation_margin is not None:
-            p = self.problem
-            for name, m in appendage_margins(self.built, p._x, p.scr.strip_work):
-                out.append((f"cavitation:{name}", "cavitation", m - s.min_cavitation_margin))
+            for name, a in self.deployed:
+                out.append((f"cavitation:{name}", "cavitation",
+                            lambda c, lim, h, a=a: lim[:, a, AL_CAVITATION]
+                            - s.min_cavitation_margin))
         return out
+
+    def margin_rows(self, columns, limits, ride_heights, wet_elevators):
+        """(m, limits) margins at the state columns ``columns`` (name -> (m,) values of the
+        unknowns), the strip limits ``limits`` (m, appendages, AL_*) and the central hull's
+        ride heights (m) [m]; a limit holds at margin >= 0 (module docstring)."""
+        key = (wet_elevators, tuple(columns))
+        plan = self._plans.get(key)
+        if plan is None:
+            plan = self._plans[key] = self._margin_plan(wet_elevators, columns)
+        out = np.empty((limits.shape[0], len(plan)))
+        for k, (_, _, margin) in enumerate(plan):
+            out[:, k] = margin(columns, limits, ride_heights)
+        return out
+
+    def margins(self, vals, limits, ride_height, wet_elevators):
+        """The sailing limits' margins at state values ``vals`` (name -> value), the strip
+        limits ``limits`` (appendages, AL_*) and ride height [m]: list of (limit name, kind,
+        margin); a limit holds at margin >= 0."""
+        columns = {n: np.array([v]) for n, v in vals.items()}
+        rows = self.margin_rows(columns, limits[None], np.array([ride_height]), wet_elevators)
+        return [(name, kind, float(v)) for (name, kind), v in
+                zip(self.margin_names(wet_elevators, columns), rows[0])]
 
     def limit_margins(self, eq):
         """The sailing limits' margins (list of (name, kind, margin)) at the solved state
@@ -210,10 +277,9 @@ class CrewTrim:
         if np.isfinite(eq.rudder_angle):
             vals["rudder"] = eq.rudder_angle
         p.fixed = dict(vals)
-        p.residual(np.array([vals[n] for n in p.names]))
-        depths = self._depths()
-        wet = tuple(name for name, rows in self.elevators if np.any(depths[rows] > 0.0))
-        return self.margins(vals, depths, wet)
+        limits = np.empty((1, self.strip0.shape[0], 3))
+        p.residual_rows(np.array([[vals[n] for n in p.names]]), None, self.limit_spec, limits)
+        return self.margins(vals, limits[0], float(p.last_out[0, 6]), self._wet(limits[0]))
 
     def bounds(self, z0):
         lo, hi = self.problem.bounds(z0)
@@ -245,14 +311,25 @@ class CrewTrim:
             g[i_speed] = -scale[i_speed] / KN / 10.0
             return g
 
+        margin_scale = np.array([MARGIN_SCALE[kind] for _, kind in
+                                 self.margin_names(wet, p.names)])
+
         def eq(z):
             return self.evaluate(unscale(z), wet)[0]
 
         def ineq(z):
-            return np.array([_scaled_margin(kind, m)
-                             for _, kind, m in self.evaluate(unscale(z), wet)[1]] or [1.0])
+            margins = self.evaluate(unscale(z), wet)[1]
+            if not margins:
+                return np.array([1.0])
+            return np.array([m for _, _, m in margins]) / margin_scale
 
-        jac = _ForwardJacobian(lambda z: (eq(z), ineq(z)))
+        def both_rows(rows):  # the Jacobian's columns in one kernel call
+            r, margins, _, _ = self.evaluate_rows(rows * scale, wet)
+            if not margins.shape[1]:
+                return r, np.ones((rows.shape[0], 1))
+            return r, margins / margin_scale
+
+        jac = _ForwardJacobian(lambda z: (eq(z), ineq(z)), both_rows)
         try:
             sol = minimize(objective, u0 / scale, jac=objective_jac, method="SLSQP",
                            bounds=list(zip(lo / scale, hi / scale)),
@@ -264,9 +341,7 @@ class CrewTrim:
         return self.polish(unscale(sol.x), wet)
 
     def _wet_elevators(self, u):
-        self.evaluate(u, ())
-        depths = self._depths()
-        return tuple(name for name, rows in self.elevators if np.any(depths[rows] > 0.0))
+        return self._wet(self.evaluate(u, ())[2])
 
     def polish(self, u, wet=None):
         """The converged equilibrium at the settings of ``u`` (least squares of the state
@@ -288,13 +363,11 @@ class CrewTrim:
         p = self.problem
         vals = dict(p.fixed)
         vals.update(zip(p.names, us))
-        self.evaluate(np.concatenate([us, values]), ())  # geometry of this state
-        depths = self._depths()
+        _, _, limits, ride = self.evaluate(np.concatenate([us, values]), ())
         if (not self.allow_windward
                 and eq.quantities["heel"] < -max(WINDWARD_HEEL, self.sailing.max_windward_heel)):
             return None
-        wet = tuple(name for name, rows in self.elevators if np.any(depths[rows] > 0.0))
-        margins = self.margins(vals, depths, wet)
+        margins = self.margins(vals, limits, ride, self._wet(limits))
         if any(m < -LIMIT_TOL[kind] for _, kind, m in margins):
             return None
         active = [name for name, kind, m in margins if m < LIMIT_ACTIVE[kind]]
@@ -309,15 +382,13 @@ class CrewTrim:
         return eq
 
 
-def _scaled_margin(kind, margin):
-    return margin / MARGIN_SCALE[kind]
-
-
 class _ForwardJacobian:
-    """Forward-difference Jacobians of two vector functions sharing their evaluations."""
+    """Forward-difference Jacobians of two vector functions sharing their evaluations:
+    ``fun(z)`` gives both at one point, ``rows(Z)`` both at every row of ``Z`` (one batch,
+    for the columns)."""
 
-    def __init__(self, fun):
-        self.fun = fun
+    def __init__(self, fun, rows):
+        self.fun, self.rows = fun, rows
         self.key = None
 
     def _compute(self, z):
@@ -325,15 +396,13 @@ class _ForwardJacobian:
         if key == self.key:
             return
         f0 = [np.array(v, dtype=float) for v in self.fun(z)]
-        jacs = [np.zeros((f.size, z.size)) for f in f0]
-        for j in range(z.size):
-            zj = z.copy()
-            h = FD_STEP * max(1.0, abs(z[j]))
-            zj[j] += h
-            fj = self.fun(zj)
-            for k in range(2):
-                jacs[k][:, j] = (np.asarray(fj[k], dtype=float) - f0[k]) / h
-        self.key, self.jacs = key, jacs
+        steps = FD_STEP * np.maximum(1.0, np.abs(z))
+        shifted = np.repeat(z[None, :], z.size, axis=0)
+        shifted[np.arange(z.size), np.arange(z.size)] += steps
+        columns = self.rows(shifted)
+        self.key = key
+        self.jacs = [np.ascontiguousarray(((columns[k] - f0[k][None, :]) / steps[:, None]).T)
+                     for k in range(2)]
 
     def first(self, z):
         self._compute(z)
