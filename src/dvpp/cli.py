@@ -140,6 +140,7 @@ def _equilibrium_json(eq):
                 hulls_in_water=list(eq.hulls_in_water), stable=eq.stable,
                 eigenvalues=_eigen_pairs(eq), settings=dict(eq.settings),
                 active_limits=list(eq.active_limits),
+                cavitation_margins=dict(eq.cavitation), cavitating=eq.cavitating,
                 lock_loads={f"{dof}_{'N' if dof in ('surge', 'sway', 'heave') else 'N_m'}": v
                             for dof, v in eq.lock_loads.items()})
 
@@ -183,7 +184,8 @@ def equilibrium(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION,
         return
     table = {k: v for k, v in out.items()
              if k not in ("eigenvalues", "hulls_in_water", "branch", "stable", "settings",
-                          "active_limits", "lock_loads", "sail_set_speeds_kn")}
+                          "active_limits", "lock_loads", "sail_set_speeds_kn",
+                          "cavitation_margins", "cavitating")}
     table.update({f"setting {k}": v for k, v in eq.settings.items()})
     table.update({f"lock {k}": v for k, v in out["lock_loads"].items()})
     console.print(_equilibrium_table(table, f"equilibrium of {boat.name}"))
@@ -196,6 +198,10 @@ def equilibrium(boat: Path, tws: str = TWS_OPTION, twa: str = TWA_OPTION,
     console.print(f"branch: {eq.branch}; hulls in the water: "
                   f"{', '.join(eq.hulls_in_water) or 'none'}; stable with fixed controls: "
                   f"{'yes' if eq.stable else 'no'}")
+    if eq.cavitating:
+        console.print("cavitating (inception, docs/models.md §8a): " + ", ".join(
+            f"{name} (sigma - sigma_i {eq.cavitation[name]:.3f})" for name in eq.cavitating)
+            + ": not a clean state")
     if len(eq.branches) > 1:
         others = "; ".join(f"{s.branch} {s.quantities['boat_speed'] / KN:.1f} kn "
                            f"({'stable' if s.stable else 'unstable'})" for s in eq.branches)
@@ -398,6 +404,10 @@ def _simulate_report(result, s, paths):
                   f"{s['duration_s']:.1f} s in {s['wall_time_s']:.2f} s wall")
     for ev in result.events:
         console.print(f"event: {ev['type']} at t = {ev['time_s']:.2f} s")
+    for ev in result.cavitation_events:
+        console.print(f"cavitation: {ev['element']} from t = {ev['time_s']:.2f} s to "
+                      f"{ev['end_s']:.2f} s ({ev['duration_s']:.2f} s recorded, smallest "
+                      f"sigma - sigma_i {ev['min_margin']:.3f})")
     if result.interrupted:
         console.print(f"convergence time: none (the run was interrupted at t = "
                       f"{s['simulated_time_s']:.1f} s)")

@@ -197,6 +197,12 @@ def _seconds(value):
     return None if value is None else round(float(value), 6)
 
 
+def _event_out(event):
+    """An event for summary.json: times to the microsecond, margins to 6 digits."""
+    return {k: (_seconds(v) if k.endswith("_s") else _rounded(v, 6) if isinstance(v, float)
+                else v) for k, v in event.items()}
+
+
 def summary(result, warnings=()):
     """The summary.json content of a run.
 
@@ -208,7 +214,8 @@ def summary(result, warnings=()):
     eq_out = None
     if eq is not None:
         eq_out = _rounded(dict(eq.summary(), branch=eq.branch,
-                               hulls_in_water=list(eq.hulls_in_water), stable=eq.stable))
+                               hulls_in_water=list(eq.hulls_in_water), stable=eq.stable,
+                               cavitating=eq.cavitating))
     tables = ({} if result.table_out_of_domain is None
               else {"table_out_of_domain": result.table_out_of_domain})
     return {
@@ -218,6 +225,8 @@ def summary(result, warnings=()):
         "convergence_time_by_state_s": {k: _seconds(v)
                                         for k, v in result.convergence_by_state.items()},
         "events": [dict(e, time_s=_seconds(e["time_s"])) for e in result.events],
+        # the appendages that cavitated on the way (they do not stop the run)
+        "cavitation_events": [_event_out(e) for e in result.cavitation_events],
         "simulated_time_s": _seconds(result.simulated_time),
         "duration_s": _seconds(result.duration),
         "wall_time_s": round(float(result.wall_time), 3),

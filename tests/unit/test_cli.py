@@ -35,7 +35,7 @@ EQ_KEYS = {"boat_speed_kn", "heel_deg", "trim_deg", "leeway_deg", "ride_height_m
            "aws_kn"}
 EXTRA_KEYS = {"flat", "reef", "depowered", "residual_force_N", "residual_moment_N_m", "branch",
               "hulls_in_water", "stable", "eigenvalues", "settings", "active_limits",
-              "lock_loads", "sail_set"}
+              "lock_loads", "sail_set", "cavitation_margins", "cavitating"}
 PNG = b"\x89PNG\r\n\x1a\n"
 
 runner = CliRunner()
@@ -99,10 +99,11 @@ def test_summary_json_has_the_documented_keys(simulated):
     _, _, out = simulated
     s = _strict_json((out / "summary.json").read_text())
     assert set(s) == {"equilibrium", "convergence_time_s", "convergence_time_by_state_s",
-                      "events", "status", "simulated_time_s", "duration_s", "wall_time_s",
-                      "warnings", "boat_file", "scenario_file"}
+                      "events", "cavitation_events", "status", "simulated_time_s",
+                      "duration_s", "wall_time_s", "warnings", "boat_file", "scenario_file"}
     assert s["boat_file"] == str(BOAT.resolve())  # absolute: dvpp view finds the geometry
-    assert set(s["equilibrium"]) == EQ_KEYS | {"branch", "hulls_in_water", "stable"}
+    assert set(s["equilibrium"]) == EQ_KEYS | {"branch", "hulls_in_water", "stable",
+                                               "cavitating"}
     assert s["equilibrium"]["branch"] in ("displacement", "hybrid", "flying")
     assert isinstance(s["equilibrium"]["stable"], bool)
     assert all(math.isfinite(s["equilibrium"][k]) for k in EQ_KEYS)
@@ -111,6 +112,16 @@ def test_summary_json_has_the_documented_keys(simulated):
     if s["convergence_time_s"] is not None:
         assert s["convergence_time_s"] == pytest.approx(max(by_state.values()))
     assert s["status"] == "completed" and s["events"] == []
+    # the demo trim's rudders are at cavitation inception (docs/models.md §8a): cavitating from
+    # the first recorded time (other appendages may join during the Dirac)
+    cavitating = s["equilibrium"]["cavitating"]
+    assert cavitating and all(e["type"] == "cavitation" for e in s["cavitation_events"])
+    first = {e["element"]: e for e in s["cavitation_events"]}
+    for name in cavitating:
+        assert first[name]["time_s"] == 0.0 and first[name]["min_margin"] < 0.0
+    for e in s["cavitation_events"]:
+        assert set(e) == {"type", "element", "time_s", "end_s", "duration_s", "min_margin"}
+        assert e["time_s"] <= e["end_s"] and 0.0 < e["duration_s"] <= e["end_s"] - e["time_s"] + 0.1
     assert s["simulated_time_s"] == pytest.approx(4.0, abs=1e-9)
     assert s["wall_time_s"] > 0.0
     conv = s["convergence_time_s"]
@@ -263,6 +274,9 @@ def test_equilibrium_json_is_valid_and_matches_the_documented_trim():
     assert eq.pop("settings") == {} and eq.pop("active_limits") == []
     assert set(eq.pop("lock_loads")) == {"yaw_N_m"}
     assert eq.pop("sail_set") == "upwind"  # the default scenario's set
+    # each deployed appendage's cavitation margin (None when dry), the negative ones named
+    margins, cavitating = eq.pop("cavitation_margins"), eq.pop("cavitating")
+    assert margins and cavitating == [k for k, m in margins.items() if m is not None and m < 0]
     # stable: every real part below -1e-3 1/s (dvpp.stability.modes.STABILITY_MARGIN)
     assert (max(p[0] for p in lam) < -1e-3) == stable
     assert all(isinstance(v, float) and math.isfinite(v) for v in eq.values())

@@ -95,11 +95,14 @@ def test_every_valid_point_is_a_converged_equilibrium_on_the_course_angle(straig
             # 35 deg heel limit
             assert p.settings["flat"] is not None and p.settings["reef"] is not None
             assert p.heel_deg <= 35.0 + 0.02
+            # the cavitation flag: the keel and rudder at 6-9 kn are far from inception
+            assert p.cavitating == [] and p.min_cavitation_margin > 1.0
     v = ds["boat_speed_kn"].values
     np.testing.assert_allclose(ds["vmg_kn"].values, v * np.cos(np.radians(TWA))[None, :])
     assert (ds["aws_kn"].values > 0).all() and (ds["awa_deg"].values > 0).all()
     assert v[1].max() > v[0].max()  # more wind, more speed
     assert ds["sail_set"].values[0, 2] == "downwind"  # the kite at 150 deg
+    assert (ds["cavitating"].values == "").all() and (ds["min_cavitation_margin"].values > 1).all()
 
 
 def test_invalid_point_keeps_its_reason_and_is_not_filled(straight):

@@ -21,8 +21,9 @@ import pytest
 
 from box_boat import REPO
 from dvpp.config import load_boat
+from dvpp.core import layout as L
 from dvpp.equilibrium.cavitation import (P_ATMOSPHERE, P_VAPOUR, cavitation_number,
-                                         inception_number, strip_margins)
+                                         inception_number, run_cavitation_events, strip_margins)
 from dvpp.equilibrium.problem import KN
 from dvpp.equilibrium.trim import LIMIT_TOL, trim_like_a_crew
 from dvpp.run import scenario_from_dict
@@ -91,3 +92,74 @@ def test_the_fast_reach_is_held_at_cavitation_inception(reaching):
     assert limited.quantities["boat_speed"] < free.quantities["boat_speed"] - 0.5 * KN
     # dry strips have no margin; the wet ones of the leeward foil have one
     assert np.isnan(m_lim).any() and np.isfinite(m_lim).any()
+
+
+def test_every_equilibrium_names_its_cavitating_appendages(reaching):
+    """issue 20 item 3, the flag on every equilibrium: each state carries, per deployed
+    appendage, the smallest margin of its wet strips, and names the negative ones. The fast
+    reach trimmed without the limit cavitates on its leeward L-foil; trimmed with it, no
+    appendage is below the limit's tolerance."""
+    built, limited, free = reaching
+    for eq in (limited, free):
+        per_strip = _margins_at(built, eq)
+        par = built.model.app_par
+        assert set(eq.cavitation) == {app.name for a, app in enumerate(built.boat.appendages)
+                                      if par[a, L.A_ACTIVE] != 0.0}
+        for a, app in enumerate(built.boat.appendages):
+            if app.name not in eq.cavitation:
+                continue
+            s0, n = int(par[a, L.A_STRIP0]), int(par[a, L.A_NSTRIP])
+            wet = per_strip[s0:s0 + n][np.isfinite(per_strip[s0:s0 + n])]
+            if wet.size:
+                assert eq.cavitation[app.name] == pytest.approx(float(np.min(wet)), rel=1e-9,
+                                                                abs=1e-12)
+            else:
+                assert eq.cavitation[app.name] is None
+    assert "foil_starboard" in free.cavitating
+    assert all(m is None or m >= -LIMIT_TOL["cavitation"] for m in limited.cavitation.values())
+
+
+def test_a_run_reports_each_appendage_that_cavitates(monkeypatch):
+    """The time-domain flag (summary.json ``cavitation_events``): the demo's first 8 s (its
+    20 cm heave Dirac at 5 s), the loads re-evaluated at each recorded row. Each event's
+    first time and smallest margin are those of the per-strip margins computed row by row from
+    Python (dvpp.core.loads.loads and strip_margins); the appendages cavitating at the trim
+    cavitate from t = 0."""
+    from dvpp.core.loads import loads
+    from dvpp.run import load_case
+    from dvpp.simulation import simulate as sim
+
+    record = {}
+
+    def keep_record(built, model, t, x, ctrl):  # the run's own record arrays
+        record.update(model=model, t=t.copy(), x=x.copy(), ctrl=ctrl.copy())
+        return run_cavitation_events(built, model, t, x, ctrl)
+
+    monkeypatch.setattr(sim, "run_cavitation_events", keep_record)
+
+    boat, scenario = load_case(ULTIME32, REPO / "scenarios" / "heave_dirac.yaml")
+    scenario = scenario.model_copy(update={"simulation": scenario.simulation.model_copy(
+        update={"duration": 8.0})})
+    built = build_model(boat, scenario)
+    res = sim.simulate(built)
+    t, x, ctrl, model = record["t"], record["x"], record["ctrl"], record["model"]
+    assert t.size == 161  # 8 s every 0.05 s
+    scr, tau = built.scratch(), np.zeros(6)
+    par = built.model.app_par
+    lowest = {}
+    for k in range(t.size):
+        loads(float(t[k]), x[k], ctrl[k], model, scr, True, tau)
+        m = strip_margins(built, x[k], scr)
+        for a, app in enumerate(boat.appendages):
+            s0, n = int(par[a, L.A_STRIP0]), int(par[a, L.A_NSTRIP])
+            wet = m[s0:s0 + n][np.isfinite(m[s0:s0 + n])]
+            if par[a, L.A_ACTIVE] != 0.0 and wet.size and wet.min() < 0.0:
+                first, low = lowest.get(app.name, (t[k], 0.0))
+                lowest[app.name] = (first, min(low, float(wet.min())))
+    events = {e["element"]: e for e in res.cavitation_events}
+    assert set(events) == set(lowest) and lowest
+    for name, (first, low) in lowest.items():
+        assert events[name]["time_s"] == first
+        assert events[name]["min_margin"] == pytest.approx(low, rel=1e-9)
+    for name in res.equilibrium.cavitating:
+        assert events[name]["time_s"] == 0.0

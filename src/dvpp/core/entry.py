@@ -21,7 +21,7 @@ from .loads import constrained_accelerations, total_loads
 from .steady import steady_state_residual
 from .strip_limits import appendage_limits
 
-OP_INTEGRATE, OP_STEADY, OP_ACCELERATIONS, OP_LOADS = 0, 1, 2, 3
+OP_INTEGRATE, OP_STEADY, OP_ACCELERATIONS, OP_LOADS, OP_RECORD_LIMITS = 0, 1, 2, 3, 4
 #: steady_in entries (the steady residual's scalars)
 SI_SPEED, SI_LEEWAY, SI_HEEL, SI_TRIM, SI_Z0, SI_HEADING, SI_TACK, SI_G, SI_LREF = range(9)
 
@@ -48,7 +48,9 @@ def entry(op, t, x, ctrl, model, scr, n_steps, dt, record_every, want_diag, rec_
     (dvpp.core.strip_limits.appendage_limits with ``limit_spec`` = (lifting_line, strip0,
     n_strip, part0, depth work, cavitation work, dry margin)); or the loads and constrained
     accelerations at (t, x, ctrl) into ``scr.tau`` and ``scr.acc``; or (OP_LOADS) the total
-    loads alone into ``out`` (6). Returns (rows written, status, time reached [s]) for
+    loads alone into ``out`` (6); or (OP_RECORD_LIMITS) at every row ``k`` of a record
+    (``rec_t``, ``rec_x``, ``rec_ctrl``) the total loads into ``rec_tau[k]`` and the strip
+    limits into ``limits_out[k]``. Returns (rows written, status, time reached [s]) for
     OP_INTEGRATE, (0, 0, t) otherwise."""
     if op == OP_INTEGRATE:
         return integrate_steps(x, t, n_steps, dt, record_every, model, scr, rec_t, rec_x,
@@ -67,6 +69,14 @@ def entry(op, t, x, ctrl, model, scr, n_steps, dt, record_every, want_diag, rec_
                                  dry_margin, depth, cavitation, limits_out[k])
     elif op == OP_ACCELERATIONS:
         constrained_accelerations(t, x, ctrl, model, scr, want_diag)
+    elif op == OP_RECORD_LIMITS:
+        lifting_line, strip0, n_strip, part0, depth, cavitation, dry_margin = limit_spec
+        for k in range(rec_t.shape[0]):
+            xk = rec_x[k]
+            total_loads(rec_t[k], xk, rec_ctrl[k], model, scr, want_diag, rec_tau[k])
+            appendage_limits(xk, scr.strip_geo, scr.strip_work, model.strip, lifting_line,
+                             model.body[B_RHO_W], model.body[B_G], strip0, n_strip, part0,
+                             dry_margin, depth, cavitation, limits_out[k])
     else:
         total_loads(t, x, ctrl, model, scr, want_diag, out)
     return 0, 0, t
@@ -100,3 +110,10 @@ def loads_entry(t, x, ctrl, model, scr, want_diag, tau):
     entry(OP_LOADS, float(t), x, ctrl, model, scr, 0, 0.0, 1, bool(want_diag), _EMPTY1, _EMPTY2,
           _EMPTY2, _EMPTY3, _EMPTY3, _EMPTY2, _EMPTY2, _EMPTY2, _EMPTY2, _EMPTY2, _EMPTY2,
           NO_LIMIT_SPEC, NO_LIMITS_OUT, tau)
+
+
+def record_limits_entry(rec_t, rec_x, rec_ctrl, model, scr, rec_tau, limit_spec, limits_out):
+    """OP_RECORD_LIMITS (dvpp.core.strip_limits.limits_along_record)."""
+    entry(OP_RECORD_LIMITS, 0.0, _EMPTY1, _EMPTY1, model, scr, 0, 0.0, 1, False, rec_t, rec_x,
+          rec_tau, _EMPTY3, _EMPTY3, rec_ctrl, _EMPTY2, _EMPTY2, _EMPTY2, _EMPTY2, _EMPTY2,
+          limit_spec, limits_out, _EMPTY1)

@@ -115,3 +115,14 @@ def appendage_limits(x, strip_geo, strip_work, strip, lifting_line, rho, g, stri
         out[a, AL_PART_DEPTH_CHORDS] = low_chords
         out[a, AL_PART_DEPTH_MAX] = deepest
         out[a, AL_CAVITATION] = low_cav
+
+
+def limits_along_record(rec_t, rec_x, rec_ctrl, model, scr, limit_spec, limits_out):
+    """:func:`appendage_limits` at every row ``k`` of a run's record (times ``rec_t`` [s],
+    states ``rec_x``, control values ``rec_ctrl``): the loads re-evaluated at the row, the
+    strip limits into ``limits_out[k]`` (through the one compiled entry point,
+    dvpp.core.entry, OP_RECORD_LIMITS). ``limit_spec`` as the entry point's."""
+    from .entry import record_limits_entry
+
+    tau = np.empty((rec_t.shape[0], 6))
+    record_limits_entry(rec_t, rec_x, rec_ctrl, model, scr, tau, limit_spec, limits_out)

@@ -29,8 +29,9 @@ atmosphere's (no wave); sea water at 15 deg C (the boat's default viscosity): va
 import numpy as np
 
 from dvpp.core import layout as L
-from dvpp.core.strip_limits import (P_ATMOSPHERE, P_VAPOUR,  # noqa: F401 (the formulas)
-                                    cavitation_number, inception_number, strip_limits)
+from dvpp.core.strip_limits import (AL_CAVITATION, P_ATMOSPHERE, P_VAPOUR,  # noqa: F401
+                                    cavitation_number, inception_number,
+                                    limits_along_record, strip_limits)
 
 #: the margin reported for an appendage with no wet strip (it cannot cavitate): a constant, so
 #: that the list of margins keeps its length and smoothness for an optimiser
@@ -59,3 +60,67 @@ def strip_margins(built, x, scr):
                  lifting_line_strips(model), model.body[L.B_RHO_W], model.body[L.B_G], depth,
                  out)
     return out
+
+
+def appendage_cavitation(built, x, scr):
+    """{name: smallest sigma - sigma_i of its wet strips [-], None when dry} of every deployed
+    appendage, in the boat file's order, at the state ``x`` after a loads evaluation that left
+    its strip geometry and work rows in ``scr``: negative where the appendage cavitates."""
+    margins = strip_margins(built, x, scr)
+    par = built.model.app_par
+    out = {}
+    for a, app in enumerate(built.boat.appendages):
+        if par[a, L.A_ACTIVE] == 0.0:
+            continue
+        s0, n = int(par[a, L.A_STRIP0]), int(par[a, L.A_NSTRIP])
+        m = margins[s0:s0 + n]
+        m = m[np.isfinite(m)]
+        out[app.name] = float(np.min(m)) if m.size else None
+    return out
+
+
+def cavitating(margins):
+    """Names of the appendages of ``margins`` (:func:`appendage_cavitation`) that cavitate."""
+    return [name for name, m in margins.items() if m is not None and m < 0.0]
+
+
+def limit_spec(model, part0=None):
+    """The compiled strip limits' inputs (dvpp.core.entry ``limit_spec``) for ``model``: the
+    appendages' strip ranges, ``part0`` the first strip of each one's tip or elevator (-1 for
+    none, the default for all), work arrays and :data:`DRY_MARGIN`."""
+    par = model.app_par
+    n = model.strip.shape[0]
+    if part0 is None:
+        part0 = np.full(par.shape[0], -1, dtype=np.int64)
+    return (lifting_line_strips(model), par[:, L.A_STRIP0].astype(np.int64),
+            par[:, L.A_NSTRIP].astype(np.int64), np.asarray(part0, dtype=np.int64),
+            np.empty(n), np.empty(n), float(DRY_MARGIN))
+
+
+def run_cavitation_events(built, model, t, x, ctrl):
+    """The cavitation events of a run's record (times ``t`` [s], states ``x``, control values
+    ``ctrl``, simulated with ``model``): one per deployed appendage that cavitates at some
+    recorded time, ``{"type": "cavitation", "element", "time_s" (first), "end_s" (last),
+    "duration_s" (recorded time cavitating: rows x record interval), "min_margin"}``, in the
+    order of their first times. The loads are re-evaluated at each row (the record keeps the
+    elements' loads, not the strips'); inception only, no cavity (module docstring)."""
+    rows = np.all(np.isfinite(x), axis=1)
+    t, x, ctrl = (np.ascontiguousarray(a[rows], dtype=float) for a in (t, x, ctrl))
+    if t.shape[0] == 0:
+        return []
+    limits = np.empty((t.shape[0], model.app_par.shape[0], 3))
+    limits_along_record(t, x, ctrl, model, built.scratch(), limit_spec(model), limits)
+    interval = float(np.median(np.diff(t))) if t.shape[0] > 1 else 0.0
+    events = []
+    for a, app in enumerate(built.boat.appendages):
+        if model.app_par[a, L.A_ACTIVE] == 0.0:
+            continue
+        margin = limits[:, a, AL_CAVITATION]
+        below = margin < 0.0
+        if not np.any(below):
+            continue
+        events.append({"type": "cavitation", "element": app.name,
+                       "time_s": float(t[below][0]), "end_s": float(t[below][-1]),
+                       "duration_s": float(np.count_nonzero(below) * interval),
+                       "min_margin": float(np.min(margin))})
+    return sorted(events, key=lambda e: e["time_s"])

@@ -21,6 +21,7 @@ from dvpp.core import layout as L
 from dvpp.core.loads import accelerations
 from dvpp.core.entry import (SI_HEADING, SI_HEEL, SI_LEEWAY, SI_SPEED, SI_TRIM, SI_Z0)
 from dvpp.core.steady import steady_residuals
+from dvpp.equilibrium.cavitation import appendage_cavitation, cavitating
 from dvpp.simulation.state import lock_values, readable_states, state_from_attitude
 
 KN = 1852.0 / 3600.0
@@ -65,6 +66,14 @@ class Equilibrium:
     active_limits: list = field(default_factory=list)  # sailing limits at their bound (trim)
     # boat speed [m/s] (or the reason there is none) of each sail set tried (dvpp.run.best_sail_set)
     sail_set_speeds: dict = field(default_factory=dict)
+    #: per deployed appendage, the smallest cavitation margin sigma - sigma_i of its wet strips
+    #: (None when dry; dvpp.equilibrium.cavitation): negative where it cavitates
+    cavitation: dict = field(default_factory=dict)
+
+    @property
+    def cavitating(self):
+        """Names of the appendages that cavitate at this state (inception, calm water)."""
+        return cavitating(self.cavitation)
 
     def summary(self):
         """The designer's summary in edge units (knots, degrees, metres)."""
@@ -315,6 +324,7 @@ class SteadyProblem:
             rudder_angle=float(vals.get("rudder", np.nan)),
             reef=float(np.min(ctrl[reef_channels])) if reef_channels else float("nan"),
             evaluations=n_eval, element_loads=scr.elem.copy(), element_diag=scr.diag.copy(),
+            cavitation=appendage_cavitation(built, x, scr),
             lock_loads={dof: -float(scr.tau[k]) for k, dof in enumerate(L.DOF_NAMES)
                         if self.model.locked[k] != 0.0})
 

@@ -59,7 +59,7 @@ from scipy.optimize import minimize
 
 from dvpp.core import layout as L
 from dvpp.core.strip_limits import AL_CAVITATION, AL_PART_DEPTH_CHORDS, AL_PART_DEPTH_MAX
-from dvpp.equilibrium.cavitation import DRY_MARGIN, lifting_line_strips
+from dvpp.equilibrium.cavitation import limit_spec
 from dvpp.equilibrium.problem import (DEG, KN, RESIDUAL_TOL, EquilibriumNotFound, SteadyProblem,
                                       _SCALE)
 from dvpp.equilibrium.search import (_at_bound, _with_z0, WINDWARD_HEEL,
@@ -151,10 +151,8 @@ class CrewTrim:
             first = app.shaft if app.kind == "l_foil" else app.blade
             self.part0[a] = self.strip0[a] + first.n_strips
             (self.tips if app.kind == "l_foil" else self.elevators).append((app.name, a))
-        n = model.strip.shape[0]
         #: the compiled limits' inputs (dvpp.core.entry, OP_STEADY; dvpp.core.strip_limits)
-        self.limit_spec = (lifting_line_strips(model), self.strip0, self.n_strip, self.part0,
-                           np.empty(n), np.empty(n), float(DRY_MARGIN))
+        self.limit_spec = limit_spec(model, self.part0)
 
     def _wet(self, limits):
         """Names of the elevators with a strip under the calm surface in ``limits`` (one row of

@@ -52,8 +52,8 @@ DIMS = ("tws_kn", "twa_deg")
 #: invalid point): the trim, apparent wind, the heading TWA the state was solved at (the course
 #: TWA minus the leeway), the crew's settings, the hulls in the water and the state's residual.
 EXTRA_FLOAT_VARS = ("trim_deg", "awa_deg", "aws_kn", "heading_twa_deg", "flat", "reef",
-                    "rudder_angle_deg", "residual")
-EXTRA_STR_VARS = ("hulls_in_water",)
+                    "rudder_angle_deg", "residual", "min_cavitation_margin")
+EXTRA_STR_VARS = ("hulls_in_water", "cavitating")
 EXTRA_VARS = EXTRA_FLOAT_VARS + EXTRA_STR_VARS
 #: prefix of the float variables of the boat's own crew settings (``sailing.trim``, named by
 #: the boat file: ``setting_<name>``, ``_deg`` appended for an angle)
@@ -161,7 +161,8 @@ def _set_units(ds):
              "best_vmg_upwind_twa_deg": "deg", "best_vmg_upwind_vmg_kn": "kn",
              "best_vmg_downwind_twa_deg": "deg", "best_vmg_downwind_vmg_kn": "kn",
              "trim_deg": "deg", "awa_deg": "deg", "aws_kn": "kn", "heading_twa_deg": "deg",
-             "flat": "1", "reef": "1", "rudder_angle_deg": "deg", "residual": "1"}
+             "flat": "1", "reef": "1", "rudder_angle_deg": "deg", "residual": "1",
+             "min_cavitation_margin": "1"}
     for k in ds.variables:  # crew settings (dvpp.polar.driver): setting_<name>[_deg]
         if is_setting(k):
             units[k] = "deg" if str(k).endswith("_deg") else "1"

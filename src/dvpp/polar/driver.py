@@ -441,7 +441,8 @@ def dataset_from_rows(spec, rows):
 
     fl = lambda k: grid(lambda p: getattr(p, k), np.float64)  # noqa: E731
     settings = {"flat": "flat", "reef": "reef", "rudder_angle_deg": "rudder_angle_deg"}
-    extra = {k: fl(k) for k in ("trim_deg", "awa_deg", "aws_kn", "heading_twa_deg", "residual")}
+    extra = {k: fl(k) for k in ("trim_deg", "awa_deg", "aws_kn", "heading_twa_deg", "residual",
+                                "min_cavitation_margin")}
     for k, key in settings.items():
         extra[k] = grid(lambda p, key=key: np.nan if p.settings.get(key) is None
                         else p.settings[key], np.float64)
@@ -452,6 +453,7 @@ def dataset_from_rows(spec, rows):
         extra["setting_" + key] = grid(lambda p, key=key: np.nan if p.settings.get(key) is None
                                        else p.settings[key], np.float64)
     extra["hulls_in_water"] = grid(lambda p: ",".join(p.hulls_in_water))
+    extra["cavitating"] = grid(lambda p: ",".join(p.cavitating))
     stable = grid(lambda p: -1 if p.stable_fixed_controls is None else int(p.stable_fixed_controls),
                   np.int8)
     evals = grid(lambda p: p.evaluations, np.int64)

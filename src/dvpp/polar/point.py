@@ -108,6 +108,10 @@ class PointResult:
     settings: dict = field(default_factory=dict)
     active_limits: list = field(default_factory=list)
     stable_fixed_controls: bool | None = None
+    #: the appendages cavitating at the state and the smallest cavitation margin of any wet
+    #: strip (sigma - sigma_i, dvpp.equilibrium.cavitation; NaN when every appendage is dry)
+    cavitating: list = field(default_factory=list)
+    min_cavitation_margin: float = math.nan
     residual: float = math.nan  # max |scaled residual| (acceleration / g) at the state
     z0_m: float = math.nan  # CG height of the state (to re-evaluate its residual)
     controls: list = field(default_factory=list)  # every control channel's value
@@ -310,6 +314,11 @@ def _active_limits(eq):
     return out
 
 
+def _min_margin(margins):
+    wet = [m for m in margins.values() if m is not None]
+    return float(min(wet)) if wet else math.nan
+
+
 def _result(tws_kn, twa_deg, sail_set, c, search, n_eval):
     eq = c.eq
     q = eq.quantities
@@ -327,6 +336,7 @@ def _result(tws_kn, twa_deg, sail_set, c, search, n_eval):
                                        else float(eq.rudder_angle / DEG)),
                   "rake_deg": None},
         active_limits=_active_limits(eq), stable_fixed_controls=bool(eq.stable),
+        cavitating=eq.cavitating, min_cavitation_margin=_min_margin(eq.cavitation),
         z0_m=float(eq.state[L.Z0]), controls=[float(x) for x in eq.controls],
         evaluations=int(n_eval), search=search)
 

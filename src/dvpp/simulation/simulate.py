@@ -24,6 +24,7 @@ from dvpp.core.controllers import control_vector
 from dvpp.core.integrate import integrate
 from dvpp.elements.controllers import with_references
 from dvpp.equilibrium import solve_depowered, solve_equilibrium
+from dvpp.equilibrium.cavitation import run_cavitation_events
 from dvpp.core.model import n_states
 from dvpp.simulation.convergence import BY_STATE_NAMES, convergence_times_by_state
 from dvpp.simulation.internal import with_internal_states
@@ -134,6 +135,9 @@ class SimulationResult:
     # (dvpp.simulation.table_domain)
     table_out_of_domain: dict = None  # None: the boat has no table element
     table_warnings: list = field(default_factory=list)
+    #: appendages that cavitated during the run (dvpp.equilibrium.cavitation.
+    #: run_cavitation_events): conditions met, not events that stopped the run (``events``)
+    cavitation_events: list = field(default_factory=list)
 
     @property
     def completed(self):
@@ -277,6 +281,7 @@ def simulate(built, equilibrium=None, progress=None, should_stop=None, started=N
     if status == L.ST_OK and not interrupted:
         by_state = convergence_times_by_state(ds, sc, equilibrium)
         t_conv = None if any(v is None for v in by_state.values()) else max(by_state.values())
+    cavitation = run_cavitation_events(built, model, rec_t[:j], rec_x[:j], rec_ctrl[:j])
     table_oob, table_warnings = out_of_domain_report(built, scr.tab_oob)
     table_warnings = calm_water_warnings(built) + table_warnings
     ds.attrs["status"] = status_name
@@ -285,4 +290,5 @@ def simulate(built, equilibrium=None, progress=None, should_stop=None, started=N
                             events=events, simulated_time=float(rec_t[j - 1]), wall_time=wall,
                             convergence_time=t_conv, convergence_by_state=by_state,
                             duration=float(sim.duration), interrupted=interrupted,
-                            table_out_of_domain=table_oob, table_warnings=table_warnings)
+                            table_out_of_domain=table_oob, table_warnings=table_warnings,
+                            cavitation_events=cavitation)
