@@ -11,8 +11,10 @@ below: a kernel that has grown that much should be split into called kernels.
 
 The bounds were set at the change that introduced the rule, about 20 % above the largest
 unit and inlined function then (lifting_lines 7019, with the lattice lifting_line_forces 5409
-inlined, and loads_kernel 6280 AST nodes). The lattice has since become a called kernel of its
-own (its inlined IR cost more compile time than its calls cost at run time). Where a call costs more than the work (a call per
+inlined, and loads_kernel 6280 AST nodes). The lattice was a called kernel for a while (its
+inlined IR cost more compile time than its calls cost at run time, until dvpp.core.inline_scope
+made the inliner copy a scope once per inlining); it is inlined again. Where a call costs more
+than the work (a call per
 element or per appendage passes its arrays flattened: it was measured to cost as much as the
 lattice), the body is inlined and the unit grows; the bounds say how far.
 """
@@ -71,7 +73,7 @@ def _depth(name, seen=()):
 
 def test_the_core_has_compile_units():
     units = [n for n, f in FUNCS.items() if not f["inline"]]
-    assert {"loads_kernel", "entry", "all_appendage_loads", "lifting_lines", "lifting_line_forces",
+    assert {"loads_kernel", "entry", "all_appendage_loads", "lifting_lines",
             "strip_appendage_loads", "all_sail_loads", "hull_planing"} <= set(units)
 
 

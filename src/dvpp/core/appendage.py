@@ -326,12 +326,12 @@ def immersion(a, app_par, sw):
 def lifting_lines(x, r_0b, app, work, ctrl, rho, g, want_diag, t, wave, sea):
     """The strip loads of every active lifting-line appendage into ``work.strip_work``: its
     controlled geometry (:func:`place_strips`) then its lattice
-    (dvpp.core.lifting_line.lifting_line_forces), a called kernel per appendage. Inlined
-    here, the lattice's IR (copied by numba's untyped inliner, whose cost grows with the
-    product of a function's blocks and variables) cost more compile time than the code
-    itself: called, the cold demo path compiles about 10 % faster (bench/hot_path.py, in
-    alternated runs) for 4 % more per loads evaluation (2.99 against 2.86 us, bench/compare.py,
-    2026-12-22); the placement stays inlined."""
+    (dvpp.core.lifting_line.lifting_line_forces), both inlined. The lattice was a called
+    kernel for a while, when numba's inliner copied a callee's whole scope once per block
+    (its inlined IR cost more compile time than its code); with one scope copy per inlining
+    (dvpp.core.inline_scope) inlining it costs no measurable compile time and saves the call:
+    the loads evaluation 2.75 against 2.87 us, the demo's 300 s 0.368 against 0.412 s
+    (docs/performance.md, "One level, and the lattice")."""
     app_par, strips = app.app_par, app.strip
     for a in range(app_par.shape[0]):
         if app_par[a, A_ACTIVE] == 0.0 or app_par[a, A_MODEL] != MODEL_LIFTING_LINE:

@@ -109,7 +109,7 @@ def tip_surface_factor(k_app, depth, chord, speed, g, horizontal):
     return 1.0 + horizontal * ((1.0 - k_in * r) / (1.0 - k_loc * r) - 1.0)
 
 
-@hot_kernel(python=False)
+@hot_kernel(inline=True)
 def lifting_line_forces(a, x, r_0b, app, work, rho, g, retracted, l_first, flap, want_diag, t,
                         wave, sea):
     """Per-strip loads of appendage ``a`` (module doc) into ``work.strip_work`` (rows
