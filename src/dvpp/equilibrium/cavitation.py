@@ -1,5 +1,6 @@
 """Cavitation margin of every wet lifting strip, at the last loads evaluation (issue 20 item 3,
-as a sailing limit of the crew trim: docs/models.md §8a "Cavitation").
+as a sailing limit of the crew trim, and as a flag on every equilibrium, polar point and run:
+:func:`appendage_cavitation`, :func:`run_cavitation_events`; docs/models.md §8a "Cavitation").
 
 A strip cavitates when the local pressure at its suction peak falls to the vapour pressure,
 i.e. when its cavitation number falls to minus its minimum pressure coefficient (inception,
@@ -104,7 +105,7 @@ def run_cavitation_events(built, model, t, x, ctrl):
     "duration_s" (recorded time cavitating: rows x record interval), "min_margin"}``, in the
     order of their first times. The loads are re-evaluated at each row (the record keeps the
     elements' loads, not the strips'); inception only, no cavity (module docstring)."""
-    rows = np.all(np.isfinite(x), axis=1)
+    rows = np.all(np.isfinite(x), axis=1) & np.all(np.isfinite(ctrl), axis=1)
     t, x, ctrl = (np.ascontiguousarray(a[rows], dtype=float) for a in (t, x, ctrl))
     if t.shape[0] == 0:
         return []
