@@ -1,5 +1,5 @@
-"""The strip-level sailing limits of the crew trim, compiled (dvpp.equilibrium.trim,
-dvpp.equilibrium.cavitation).
+"""The strip-level sailing limits of the crew trim and the cavitation flag, compiled
+(dvpp.equilibrium.trim, dvpp.equilibrium.cavitation).
 
 The crew trim evaluates its limits at every residual evaluation of its optimiser, the
 finite-difference columns included: on ultime32 about 140 000 times a polar row. Written with
@@ -19,8 +19,10 @@ Per strip, at the state ``x`` [SI, Rb] after a loads evaluation that left the wo
 Per appendage (:func:`appendage_limits`): the smallest depth in chords and the largest depth of
 its second part (an L-foil's tip, a T-rudder's elevator: rows ``part0`` to the end), and its
 smallest cavitation margin over the wet strips (``dry_margin`` when none is wet, capped there).
-:func:`appendage_limits` is called by the steady residual's entry point for every row of a
-batch (dvpp.core.entry, OP_STEADY); both are hot kernels (dvpp.core.jit): no allocation.
+:func:`appendage_limits` is called by the one compiled entry point (dvpp.core.entry) for
+every row of a steady batch (OP_STEADY: the crew trim) and for every recorded row of a run
+(OP_RECORD_LIMITS, :func:`limits_along_record`: the cavitation events); both are hot kernels
+(dvpp.core.jit): no allocation.
 """
 
 import math
