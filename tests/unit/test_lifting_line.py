@@ -15,7 +15,8 @@ from dvpp.core.layout import (N_STRIP_PAR, S_ALONG, S_AREA, S_CHORD, S_CX, S_DS,
 from dvpp.core.lifting_line import (F_HI, F_LO, image_factor, surface_image_factor,
                                     tip_surface_factor)
 from dvpp.elements.appendage import helmbold_slope
-from dvpp.preprocess.lifting_line import (K_NODES, circulation_matrix, circulation_table,
+from dvpp.preprocess.lifting_line import (K_NODES, NODES_PER_STRIP, circulation_matrix,
+                                          circulation_table,
                                           start_nodes)
 from dvpp.preprocess.lifting_line import straight_wing as wing
 
@@ -75,19 +76,43 @@ def test_image_equals_the_mirrored_wing(k):
 
 
 def test_table_nodes_and_dry_strips():
-    """Nodes at the first-panel strip edges; at node j the first j strips are dry (zero rows and
-    columns) and the others carry the K of the wet part alone."""
+    """Nodes at the first-panel strip edges and NODES_PER_STRIP - 1 more inside each strip;
+    at a node in strip i the strips before it are dry (zero rows and columns), strip i is cut
+    (its row carries the wet part's circulation) and the others carry the K of the wet part."""
+    m = NODES_PER_STRIP
     rows = vertical_panel(3.0, 0.6, 6)
     nodes, table = circulation_table(rows, 6.0, 3.0)
-    assert np.allclose(nodes, np.linspace(0.0, 3.0, 7))
+    assert np.allclose(nodes, np.linspace(0.0, 3.0, 6 * m + 1))
     assert np.allclose(start_nodes(rows, 3.0), nodes)
-    assert table.shape == (7, K_NODES.size, 2, 6, 6)
-    for j in range(7):
+    assert table.shape == (6 * m + 1, K_NODES.size, 2, 6, 6)
+    for j in range(6 * m + 1):
         kk = table[j, 0, 0]
-        assert np.all(kk[:j] == 0.0) and np.all(kk[:, :j] == 0.0)
-        if j < 6:
-            assert np.all(np.diag(kk)[j:] > 0.0)
+        dry = j // m
+        assert np.all(kk[:dry] == 0.0) and np.all(kk[:, :dry] == 0.0)
+        if j < 6 * m:
+            assert np.all(np.diag(kk)[dry:] > 0.0)
     assert np.all(table[-1] == 0.0)  # the whole panel dry
+    # one node a strip: the strip-edge table, whose nodes are every m-th node of the finer one
+    edges, coarse = circulation_table(rows, 6.0, 3.0, per_strip=1)
+    assert np.array_equal(edges, nodes[::m]) and np.array_equal(coarse, table[::m])
+
+
+def test_cut_strip_remeshed_lift_falls_smoothly_to_dry():
+    """Negative image (k = -1), uniform normal velocity: the total circulation sum_i Gamma_i
+    ds_i (the lift over rho q) falls monotonically from the fully wet panel to zero as the
+    wetted start moves down the panel, with no jump at the strip edges (a cut strip is
+    re-meshed over its wet part, so at its inner edge it is the whole strip's lattice); and
+    inside a strip it is not linear in s_start, as the lattice's is not: the lift of a wet
+    span b under the negative image goes roughly as b^2 near the surface (slender wing)."""
+    m = NODES_PER_STRIP
+    rows = vertical_panel(3.0, 0.6, 6)
+    nodes, table = circulation_table(rows, 6.0, 3.0)
+    lift = np.array([rows[:, S_DS] @ (table[j, 0, 0] @ np.ones(6)) for j in range(nodes.size)])
+    assert np.all(np.diff(lift) < 0.0) and lift[-1] == 0.0
+    steps = -np.diff(lift)
+    assert steps.max() < 2.5 * np.median(steps)  # no step at a strip edge
+    last = lift[-m - 1:]  # across the last wet strip: convex, not a straight line
+    assert np.all(np.diff(last, 2) > 0.0)
 
 
 def test_surface_image_factor_limits_and_smoothness():

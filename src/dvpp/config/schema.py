@@ -279,6 +279,11 @@ class AppendageConfig(TableModelFields):
     model: Literal["lifting_line", "strip", "table"] = "lifting_line"
     #: image of the free surface in the lifting line: Froude blend, or a fixed choice
     free_surface: Literal["auto", "negative", "wall", "none"] = "auto"
+    #: nodes of the lifting line's table over the start of the wetted part, per strip of the
+    #: first panel (shaft, blade): 1 = the strip edges alone (the heave stiffness constant
+    #: across the strip the surface cuts), more = the lattice also solved with the surface
+    #: inside each strip, its wet part re-meshed (docs/models.md §4b)
+    immersion_nodes_per_strip: int = Field(8, ge=1, le=32)
     shaft: Optional[PanelConfig] = None
     tip: Optional[TipPanelConfig] = None
     blade: Optional[PanelConfig] = None

@@ -52,10 +52,11 @@ from numba import njit
 
 from .internal import lag_corrections
 from .jit import hot_kernel, runtime_value
-from .layout import (A_A0, A_CD0, A_CD2, A_CREF, A_FS, A_NSNODE, A_NSTRIP, A_SPRAY, A_STALL,
+from .layout import (A_A0, A_CD0, A_CD2, A_CREF, A_FS, A_NPS, A_NSNODE, A_NSTRIP, A_SPRAY, A_STALL,
                      A_STALL_W, A_STRIP0, FS_AUTO, FS_NEGATIVE, FS_NONE, FS_WALL, G_CX, G_CY,
                      G_CZ, G_NX, G_NY, G_NZ, G_RX, G_RY, G_RZ, G_SX, G_SY, G_SZ, LD_ALPHA,
-                     LD_CCN, LD_GAMMA, LD_WET, LS_ALPHA, LS_DALPHA, LS_SPEED, LS_WEIGHT, N_LL_K,
+                     LD_CCN, LD_GAMMA, LD_WET, LS_ALPHA, LS_DALPHA, LS_SPEED,
+                     LS_WEIGHT, N_LL_K,
                      S_ALONG, S_AREA, S_CHORD, S_DS, S_FLAP, S_THICK, SW_ALPHA, SW_AREA, SW_DEPTH,
                      SW_FX, SW_FY, SW_FZ, SW_GAMMA, SW_LIFT_AREA, SW_PIERCE, SW_RX, SW_RY,
                      SW_RZ, SW_SPEED, SW_TIP, SW_VC, SW_VN, SW_VN_LATTICE, SW_VX, SW_VY, SW_VZ,
@@ -242,7 +243,10 @@ def lifting_line_forces(a, x, r_0b, app, work, rho, g, retracted, l_first, flap,
                     sw[SW_VN_LATTICE, i] += sw[SW_SPEED, i] * strip_lag[i, LS_DALPHA]
     # 4. circulation: bilinear weights in (s_start, k) over the table nodes
     n_s = int(app_par[a, A_NSNODE])
-    js = 0
+    per_strip = int(app_par[a, A_NPS])
+    js = 0  # the strip's first node, then the node within it (start_nodes' layout)
+    while js + per_strip < n_s - 1 and ll_s[a, js + per_strip] <= s_start:
+        js += per_strip
     while js < n_s - 2 and ll_s[a, js + 1] <= s_start:
         js += 1
     ws = (s_start - ll_s[a, js]) / (ll_s[a, js + 1] - ll_s[a, js])
@@ -250,7 +254,9 @@ def lifting_line_forces(a, x, r_0b, app, work, rho, g, retracted, l_first, flap,
     tk = (k_app + 1.0) / K_STEP
     jk = min(max(int(tk), 0), N_LL_K - 2)
     wk = min(max(tk - jk, 0.0), 1.0)
-    i0 = js  # the first js strips (first panel, root side) are dry at both s nodes
+    # the strips before the one node js lies in (first panel, root side) are dry at both
+    # s nodes (dvpp.preprocess.lifting_line.start_nodes)
+    i0 = js // per_strip
     n2 = n * n
     for corner in range(4):
         dj, dk = corner // 2, corner % 2

@@ -25,9 +25,11 @@ the point of the first panel's quarter-chord line at s_start, normal to z_b (the
 zero heel and trim; heel and trim of the plane are neglected) with an image of factor k: the
 reflected horseshoes with strength -k Gamma (k = +1 rigid wall, the appendage and its mirror
 form one wing; k = -1 the negative image of a free surface at high Froude number, phi = 0 on
-the plane; k = 0 no image). K is tabulated on the nodes s_start = the edges of the first-panel
-strips (a strip between two nodes is dry at the outer one: zero row and column) times the image
-factors :data:`K_NODES`; the run-time kernel (dvpp.core.lifting_line) interpolates bilinearly.
+the plane; k = 0 no image). K is tabulated on the nodes s_start of :func:`start_nodes` (the
+edges of the first-panel strips and ``immersion_nodes_per_strip`` - 1 points
+inside each, the lattice of the wetted part solved at each, the strip the surface cuts
+re-meshed over its wet part) times the image factors :data:`K_NODES`; the run-time kernel
+(dvpp.core.lifting_line) interpolates bilinearly.
 
 Induced drag: the force of each strip is tilted by the normal wash of the wake alone (trailing
 legs and images) at its bound vortex, w = D Gamma, as in the Kutta-Joukowski / Trefftz-plane
@@ -47,6 +49,9 @@ K_NODES = np.linspace(-1.0, 1.0, N_LL_K)
 SUBDIVISION = 3
 #: Regularisation of the Biot-Savart kernel, as a fraction of the segment length [-].
 CORE = 1e-6
+#: s_start nodes per first-panel strip of :func:`circulation_table` by default (the appendage's
+#: ``immersion_nodes_per_strip``, dvpp.config.schema.AppendageConfig, sets it per appendage).
+NODES_PER_STRIP = 8
 
 
 def _segment(p, a, b):
@@ -94,6 +99,48 @@ def horseshoe_velocity(points, p1, p2, trail):
             - _semi_infinite(points, p1, trail, scale))
 
 
+def influence_velocities(strips, a0, plane_point=None, at_bound=False, positive=False):
+    """(velocity of the real horseshoes (n, n, 3), of their mirrors or None, normals (n, 3)):
+    the velocity at control point i (or with ``at_bound`` at bound-vortex midpoint i, without
+    the real bound segments) of unit horseshoe j of ``strips`` and of its image in the plane
+    through ``plane_point`` normal to z_b, for an image factor of the sign of ``positive``
+    (:func:`influence_matrix`: A = (V_real - k V_image) . n)."""
+    p1, p2, cp, normal = horseshoes(strips, a0)
+    trail = np.array([-1.0, 0.0, 0.0])
+    if at_bound:
+        cp = 0.5 * (p1 + p2)
+        scale = float(np.max(np.linalg.norm(p2 - p1, axis=1)))
+        vel = _semi_infinite(cp, p2, trail, scale) - _semi_infinite(cp, p1, trail, scale)
+    else:
+        vel = horseshoe_velocity(cp, p1, p2, trail)
+    if plane_point is None:
+        return vel, None, normal
+    m = np.array([0.0, 0.0, 1.0])
+    h1 = (p1 - plane_point) @ m
+    h2 = (p2 - plane_point) @ m
+    if positive:
+        # a positive image of a horizontal strip lying in the plane would cancel it (singular
+        # A); its depth is taken as at least c/4 times how horizontal the strip is
+        # (1 - (s.z_b)^2), which leaves the exact mirror of a vertical panel untouched
+        sz = (p2 - p1) @ m / np.linalg.norm(p2 - p1, axis=1)
+        h_min = (1.0 - sz ** 2) * 0.25 * strips[:, S_CHORD]
+        h1 = np.minimum(h1, -h_min)
+        h2 = np.minimum(h2, -h_min)
+    image = horseshoe_velocity(cp, p1 - 2.0 * h1[:, None] * m, p2 - 2.0 * h2[:, None] * m, trail)
+    return vel, image, normal
+
+
+def _normal_wash(velocities, k_image, n, wet):
+    """A (n, n) of :func:`influence_velocities`' output at image factor ``k_image``, the wet
+    rows and columns filled."""
+    vel, image, normal = velocities
+    if k_image != 0.0 and image is not None:
+        vel = vel - k_image * image
+    out = np.zeros((n, n))
+    out[np.ix_(wet, wet)] = np.einsum("ijk,ik->ij", vel, normal)
+    return out
+
+
 def influence_matrix(strips, a0, plane_point=None, k_image=0.0, wet=None, at_bound=False):
     """A (n, n) [1/m]: normal velocity at control point i of a unit horseshoe j, with the image
     of factor ``k_image`` in the plane through ``plane_point`` normal to z_b; dry strips
@@ -104,33 +151,11 @@ def influence_matrix(strips, a0, plane_point=None, k_image=0.0, wet=None, at_bou
     tilts the Kutta-Joukowski force, i.e. the Trefftz-plane induced drag."""
     n = strips.shape[0]
     wet = np.ones(n, bool) if wet is None else np.asarray(wet, bool)
-    out = np.zeros((n, n))
     if not wet.any():
-        return out
-    p1, p2, cp, normal = horseshoes(strips[wet], a0)
-    trail = np.array([-1.0, 0.0, 0.0])
-    if at_bound:
-        cp = 0.5 * (p1 + p2)
-        scale = float(np.max(np.linalg.norm(p2 - p1, axis=1)))
-        vel = _semi_infinite(cp, p2, trail, scale) - _semi_infinite(cp, p1, trail, scale)
-    else:
-        vel = horseshoe_velocity(cp, p1, p2, trail)
-    if k_image != 0.0 and plane_point is not None:
-        m = np.array([0.0, 0.0, 1.0])
-        h1 = (p1 - plane_point) @ m
-        h2 = (p2 - plane_point) @ m
-        if k_image > 0.0:
-            # a positive image of a horizontal strip lying in the plane would cancel it
-            # (singular A); its depth is taken as at least c/4 times how horizontal the strip
-            # is (1 - (s.z_b)^2), which leaves the exact mirror of a vertical panel untouched
-            sz = (p2 - p1) @ m / np.linalg.norm(p2 - p1, axis=1)
-            h_min = (1.0 - sz ** 2) * 0.25 * strips[wet, S_CHORD]
-            h1 = np.minimum(h1, -h_min)
-            h2 = np.minimum(h2, -h_min)
-        vel = vel - k_image * horseshoe_velocity(cp, p1 - 2.0 * h1[:, None] * m,
-                                                 p2 - 2.0 * h2[:, None] * m, trail)
-    out[np.ix_(wet, wet)] = np.einsum("ijk,ik->ij", vel, normal)
-    return out
+        return np.zeros((n, n))
+    plane = plane_point if k_image != 0.0 else None
+    return _normal_wash(influence_velocities(strips[wet], a0, plane, at_bound, k_image > 0.0),
+                        k_image, n, wet)
 
 
 def circulation_matrix(strips, a0, plane_point=None, k_image=0.0, wet=None):
@@ -149,12 +174,19 @@ def first_panel(strips, l_first):
     return strips[:, S_ALONG] < l_first
 
 
-def start_nodes(strips, l_first):
-    """Along-span nodes [m] of s_start: the edges of the first-panel strips, root to end."""
+def start_nodes(strips, l_first, per_strip=NODES_PER_STRIP):
+    """Along-span nodes [m] of s_start, root to end: the edges of the first-panel strips and
+    ``per_strip - 1`` more inside each strip, uniformly (node j lies in strip j // per_strip,
+    which the run-time kernel uses to skip the strips dry at both ends of an interval)."""
     first = first_panel(strips, l_first)
     inner = strips[first, S_ALONG] - 0.5 * strips[first, S_DS]
     outer = strips[first, S_ALONG] + 0.5 * strips[first, S_DS]
-    return np.unique(np.round(np.concatenate([inner, outer, [0.0, l_first]]), 12))
+    edges = np.unique(np.round(np.concatenate([inner, outer, [0.0, l_first]]), 12))
+    if edges.size != int(first.sum()) + 1:
+        raise ValueError("the first panel's strips must tile [0, l_first] end to end")
+    frac = np.arange(per_strip) / per_strip
+    inside = (edges[:-1, None] + frac[None, :] * np.diff(edges)[:, None]).ravel()
+    return np.append(inside, edges[-1])
 
 
 def point_on_first_panel(strips, l_first, s):
@@ -181,38 +213,89 @@ def refine(strips, m):
     return fine
 
 
-def circulation_table(strips, a0, l_first, subdivision=None):
+def wet_lattice(strips, l_first, s_start, m):
+    """The lattice solved when the wetted part starts at ``s_start`` [m] on the first panel:
+    every strip cut into ``m`` sub-strips (:func:`refine`), those of the first-panel strips
+    wholly before ``s_start`` dry; the strip the surface cuts (``s_start`` strictly inside it)
+    re-meshed: its ``m`` sub-strips, equal, over its wet part beyond ``s_start``. Returns
+    (sub-strip rows (n m, N_STRIP_PAR), wet mask (n m,), the cut strip's index or -1, its wet
+    fraction of span)."""
+    fine = refine(strips, m)
+    first = first_panel(fine, l_first)
+    wet = ~(first & (fine[:, S_ALONG] + 0.5 * fine[:, S_DS] <= s_start + 1e-9))
+    inner = strips[:, S_ALONG] - 0.5 * strips[:, S_DS]
+    outer = strips[:, S_ALONG] + 0.5 * strips[:, S_DS]
+    cut = np.flatnonzero(first_panel(strips, l_first) & (inner + 1e-9 < s_start)
+                         & (s_start < outer - 1e-9))
+    if cut.size == 0:
+        return fine, wet, -1, 1.0
+    i = int(cut[0])
+    wet_len = outer[i] - s_start
+    along = s_start + (np.arange(m) + 0.5) / m * wet_len  # the wet part's sub-strip centres
+    rows = slice(i * m, (i + 1) * m)
+    fine[rows, S_X:S_X + 3] = (strips[i, S_X:S_X + 3]
+                               + (along - strips[i, S_ALONG])[:, None] * strips[i, S_SX:S_SX + 3])
+    fine[rows, S_ALONG] = along
+    fine[rows, S_DS] = wet_len / m
+    fine[rows, S_AREA] = wet_len / m * strips[i, S_CHORD]
+    wet[rows] = True
+    return fine, wet, i, wet_len / strips[i, S_DS]
+
+
+def circulation_table(strips, a0, l_first, subdivision=None, per_strip=NODES_PER_STRIP):
     """(s nodes (n_s,) [m], table (n_s, N_LL_K, 2, n, n)) of one appendage's strips: [..., 0]
     K [m] (Gamma = K vn) and [..., 1] D K [-] (wake normal wash at the bound vortices = D K vn,
     see :func:`influence_matrix`).
 
-    The lattice is solved on ``subdivision`` sub-strips per strip (:data:`SUBDIVISION`) and
-    brought back to the strips: the normal velocity is taken uniform over a strip (prolongation
-    P) and a strip's circulation and wake wash are the means over its sub-strips (restriction
-    R), K = R K_fine P. A uniform lattice over-predicts lift by about 1/n (the tip singularity
-    of few horseshoes: 5-11 % on ultime32's appendages at 4-6 strips a panel against a
-    converged AVL lattice, 0-3 % with 3 sub-strips; more sub-strips move the cant couplings away
-    from AVL again, below it by 10-12 % at 8, the single chordwise panel at the elbow then
-    dominating), and the run-time cost stays that of the
-    coarse strips. Within a strip the variation of vn (roll or yaw rate across it) and the
-    correlation of circulation and wash (in the induced drag) are neglected.
+    At each node (:func:`start_nodes`: ``per_strip`` per first-panel strip) the lattice is the
+    wetted part's (:func:`wet_lattice`), ``subdivision`` sub-strips per strip
+    (:data:`SUBDIVISION`), the strip the surface cuts re-meshed over its wet part, and it is
+    brought back to the strips: the normal velocity is taken uniform over a strip
+    (prolongation P); a strip's circulation and wake wash are the means over its sub-strips
+    (restriction R), for the cut strip its circulation times its wet fraction (the sum of
+    Gamma ds over the wet part, per unit of the strip's span: the run-time kernel gives the
+    first panel's strips their whole area, dvpp.core.lifting_line, so its Kutta-Joukowski lift
+    is the wet part's); K = R K_fine P. Between nodes the kernel interpolates linearly: the
+    heave stiffness of a cut strip follows the lattice's in steps of 1/``per_strip`` of the
+    strip; with ``per_strip`` 1 (nodes at the strip edges alone) it is one constant across
+    the strip (docs/models.md §4b).
+
+    A uniform lattice over-predicts lift by about 1/n (the tip singularity of few horseshoes:
+    5-11 % on ultime32's appendages at 4-6 strips a panel against a converged AVL lattice,
+    0-3 % with 3 sub-strips; more sub-strips move the cant couplings away from AVL again,
+    below it by 10-12 % at 8, the single chordwise panel at the elbow then dominating), and
+    the run-time cost stays that of the coarse strips. Within a strip the variation of vn
+    (roll or yaw rate across it) and the correlation of circulation and wash (in the induced
+    drag) are neglected. The velocities of the horseshoes and of their images are computed
+    once per node (the image factor enters linearly).
     """
     m = SUBDIVISION if subdivision is None else int(subdivision)
     n = strips.shape[0]
-    fine = refine(strips, m)
     prolong = np.kron(np.eye(n), np.ones((m, 1)))
     restrict = prolong.T / m
-    nodes = start_nodes(strips, l_first)
-    first = first_panel(fine, l_first)
-    outer = fine[:, S_ALONG] + 0.5 * fine[:, S_DS]
+    nodes = start_nodes(strips, l_first, per_strip)
     table = np.zeros((nodes.size, N_LL_K, 2, n, n))
     for js, s in enumerate(nodes):
-        wet = ~(first & (outer <= s + 1e-9))
+        fine, wet, cut, frac = wet_lattice(strips, l_first, s, m)
+        if not wet.any():
+            continue
+        restrict_k = restrict
+        if cut >= 0:
+            restrict_k = restrict.copy()
+            restrict_k[cut] *= frac
         plane = point_on_first_panel(strips, l_first, s)
+        fw = fine[wet]
+        n_f = fine.shape[0]
+        velocities = {sign: (influence_velocities(fw, a0, plane, False, sign > 0),
+                             influence_velocities(fw, a0, plane, True, sign > 0))
+                      for sign in (-1, 1)}
         for jk, k in enumerate(K_NODES):
-            kk = circulation_matrix(fine, a0, plane, k, wet)
-            dk = influence_matrix(fine, a0, plane, k, wet, at_bound=True) @ kk
-            table[js, jk, 0] = restrict @ kk @ prolong
+            at_cp, at_bound = velocities[1 if k > 0.0 else -1]
+            a = _normal_wash(at_cp, k, n_f, wet)
+            kk = np.zeros((n_f, n_f))
+            kk[np.ix_(wet, wet)] = -np.linalg.inv(a[np.ix_(wet, wet)])
+            dk = _normal_wash(at_bound, k, n_f, wet) @ kk
+            table[js, jk, 0] = restrict_k @ kk @ prolong
             table[js, jk, 1] = restrict @ dk @ prolong
     return nodes, table
 

@@ -247,11 +247,14 @@ def set_appendage_model(app, packed):
         row[L.A_NSNODE] = 0
         return None
     row[L.A_MODEL] = L.MODEL_LIFTING_LINE
-    # cached by the appendage's geometry (its packed strips, section slope, first panel)
-    key = geometry_key(strips, float(app.section.lift_slope), float(row[L.A_L1]))
+    # cached by the appendage's geometry (its packed strips, section slope, first panel) and
+    # the table's nodes per strip
+    per_strip = int(app.immersion_nodes_per_strip)
+    key = geometry_key(strips, float(app.section.lift_slope), float(row[L.A_L1]), per_strip)
     nodes, table = cached("lifting_line", key, lambda: circulation_table(
-        strips, app.section.lift_slope, row[L.A_L1]))
+        strips, app.section.lift_slope, row[L.A_L1], per_strip=per_strip))
     row[L.A_NSNODE] = nodes.size
+    row[L.A_NPS] = per_strip
     return nodes, table
 
 
