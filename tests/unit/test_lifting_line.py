@@ -10,15 +10,18 @@ import math
 import numpy as np
 import pytest
 
+from dvpp.config.schema import AppendageConfig
 from dvpp.core.layout import (N_STRIP_PAR, S_ALONG, S_AREA, S_CHORD, S_CX, S_DS, S_NY, S_SZ,
                               S_Z)
 from dvpp.core.lifting_line import (F_HI, F_LO, image_factor, surface_image_factor,
                                     tip_surface_factor)
 from dvpp.elements.appendage import helmbold_slope
-from dvpp.preprocess.lifting_line import (K_NODES, NODES_PER_STRIP, circulation_matrix,
-                                          circulation_table,
+from dvpp.preprocess.lifting_line import (K_NODES, circulation_matrix, circulation_table,
                                           start_nodes)
 from dvpp.preprocess.lifting_line import straight_wing as wing
+
+#: the table's nodes a strip by default (dvpp.config.schema.AppendageConfig)
+NODES_PER_STRIP = AppendageConfig.model_fields["immersion_nodes_per_strip"].default
 
 
 def vertical_panel(span, chord, n, z_root=0.0):
@@ -81,9 +84,9 @@ def test_table_nodes_and_dry_strips():
     (its row carries the wet part's circulation) and the others carry the K of the wet part."""
     m = NODES_PER_STRIP
     rows = vertical_panel(3.0, 0.6, 6)
-    nodes, table = circulation_table(rows, 6.0, 3.0)
+    nodes, table = circulation_table(rows, 6.0, 3.0, m)
     assert np.allclose(nodes, np.linspace(0.0, 3.0, 6 * m + 1))
-    assert np.allclose(start_nodes(rows, 3.0), nodes)
+    assert np.allclose(start_nodes(rows, 3.0, m), nodes)
     assert table.shape == (6 * m + 1, K_NODES.size, 2, 6, 6)
     for j in range(6 * m + 1):
         kk = table[j, 0, 0]
@@ -93,7 +96,7 @@ def test_table_nodes_and_dry_strips():
             assert np.all(np.diag(kk)[dry:] > 0.0)
     assert np.all(table[-1] == 0.0)  # the whole panel dry
     # one node a strip: the strip-edge table, whose nodes are every m-th node of the finer one
-    edges, coarse = circulation_table(rows, 6.0, 3.0, per_strip=1)
+    edges, coarse = circulation_table(rows, 6.0, 3.0, 1)
     assert np.array_equal(edges, nodes[::m]) and np.array_equal(coarse, table[::m])
 
 
@@ -106,7 +109,7 @@ def test_cut_strip_remeshed_lift_falls_smoothly_to_dry():
     span b under the negative image goes roughly as b^2 near the surface (slender wing)."""
     m = NODES_PER_STRIP
     rows = vertical_panel(3.0, 0.6, 6)
-    nodes, table = circulation_table(rows, 6.0, 3.0)
+    nodes, table = circulation_table(rows, 6.0, 3.0, m)
     lift = np.array([rows[:, S_DS] @ (table[j, 0, 0] @ np.ones(6)) for j in range(nodes.size)])
     assert np.all(np.diff(lift) < 0.0) and lift[-1] == 0.0
     steps = -np.diff(lift)

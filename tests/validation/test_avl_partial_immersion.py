@@ -43,7 +43,7 @@ pytest.importorskip("optvl")
 import avl_appendages as helpers  # noqa: E402  (tests/validation is on sys.path under pytest)
 
 from dvpp.config.scenario_schema import default_scenario  # noqa: E402
-from dvpp.preprocess.lifting_line import NODES_PER_STRIP  # noqa: E402
+from dvpp.config.schema import AppendageConfig  # noqa: E402
 from dvpp.simulation.model import build_model  # noqa: E402
 from dvpp.surfaces import avl  # noqa: E402
 from dvpp.surfaces.sample import sample_appendage_table  # noqa: E402
@@ -54,6 +54,8 @@ SPEED = 15.0  # [m/s]
 RHO = 1025.0  # [kg/m^3]
 ANGLES = np.radians([-2.0, 0.0, 2.0])
 DZ = 0.01  # heave step of the stiffness [m]
+#: the lifting line's table nodes a strip by default (the boat files pin 1)
+NODES_PER_STRIP = AppendageConfig.model_fields["immersion_nodes_per_strip"].default
 #: the L-foil from its tip's elbow region (the shaft's last strip cut) to the shaft 3 m wet
 LFOIL_IMMERSIONS = tuple(np.round(np.concatenate([np.arange(0.15, 1.65, 0.05), [2.0, 3.0]]), 3))
 RUDDER_IMMERSIONS = (0.1, 0.17, 0.25, 0.35, 0.5, 0.8, 1.2, 2.0, 3.0)

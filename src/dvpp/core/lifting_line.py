@@ -52,11 +52,10 @@ from numba import njit
 
 from .internal import lag_corrections
 from .jit import hot_kernel, runtime_value
-from .layout import (A_A0, A_CD0, A_CD2, A_CREF, A_FS, A_NPS, A_NSNODE, A_NSTRIP, A_SPRAY, A_STALL,
-                     A_STALL_W, A_STRIP0, FS_AUTO, FS_NEGATIVE, FS_NONE, FS_WALL, G_CX, G_CY,
-                     G_CZ, G_NX, G_NY, G_NZ, G_RX, G_RY, G_RZ, G_SX, G_SY, G_SZ, LD_ALPHA,
-                     LD_CCN, LD_GAMMA, LD_WET, LS_ALPHA, LS_DALPHA, LS_SPEED,
-                     LS_WEIGHT, N_LL_K,
+from .layout import (A_A0, A_CD0, A_CD2, A_CREF, A_FS, A_NPS, A_NSNODE, A_NSTRIP, A_SPRAY,
+                     A_STALL, A_STALL_W, A_STRIP0, FS_AUTO, FS_NEGATIVE, FS_NONE, FS_WALL, G_CX,
+                     G_CY, G_CZ, G_NX, G_NY, G_NZ, G_RX, G_RY, G_RZ, G_SX, G_SY, G_SZ, LD_ALPHA,
+                     LD_CCN, LD_GAMMA, LD_WET, LS_ALPHA, LS_DALPHA, LS_SPEED, LS_WEIGHT, N_LL_K,
                      S_ALONG, S_AREA, S_CHORD, S_DS, S_FLAP, S_THICK, SW_ALPHA, SW_AREA, SW_DEPTH,
                      SW_FX, SW_FY, SW_FZ, SW_GAMMA, SW_LIFT_AREA, SW_PIERCE, SW_RX, SW_RY,
                      SW_RZ, SW_SPEED, SW_TIP, SW_VC, SW_VN, SW_VN_LATTICE, SW_VX, SW_VY, SW_VZ,

@@ -49,9 +49,6 @@ K_NODES = np.linspace(-1.0, 1.0, N_LL_K)
 SUBDIVISION = 3
 #: Regularisation of the Biot-Savart kernel, as a fraction of the segment length [-].
 CORE = 1e-6
-#: s_start nodes per first-panel strip of :func:`circulation_table` by default (the appendage's
-#: ``immersion_nodes_per_strip``, dvpp.config.schema.AppendageConfig, sets it per appendage).
-NODES_PER_STRIP = 8
 
 
 def _segment(p, a, b):
@@ -99,22 +96,29 @@ def horseshoe_velocity(points, p1, p2, trail):
             - _semi_infinite(points, p1, trail, scale))
 
 
-def influence_velocities(strips, a0, plane_point=None, at_bound=False, positive=False):
-    """(velocity of the real horseshoes (n, n, 3), of their mirrors or None, normals (n, 3)):
-    the velocity at control point i (or with ``at_bound`` at bound-vortex midpoint i, without
-    the real bound segments) of unit horseshoe j of ``strips`` and of its image in the plane
-    through ``plane_point`` normal to z_b, for an image factor of the sign of ``positive``
-    (:func:`influence_matrix`: A = (V_real - k V_image) . n)."""
+def _evaluation_points(strips, a0, at_bound):
+    """(bound-segment ends p1, p2 (n, 3), points where the velocity is taken (n, 3), normals
+    (n, 3)) [m, Rb]: the control points, or with ``at_bound`` the bound-vortex midpoints."""
     p1, p2, cp, normal = horseshoes(strips, a0)
-    trail = np.array([-1.0, 0.0, 0.0])
     if at_bound:
         cp = 0.5 * (p1 + p2)
+    return p1, p2, cp, normal
+
+
+def _real_velocity(p1, p2, cp, at_bound):
+    """Velocity (n, n, 3) [1/m] at ``cp`` of the unit horseshoes p1 -> p2, without their bound
+    segments when ``at_bound`` (the wake's wash at the bound vortices)."""
+    trail = np.array([-1.0, 0.0, 0.0])
+    if at_bound:
         scale = float(np.max(np.linalg.norm(p2 - p1, axis=1)))
-        vel = _semi_infinite(cp, p2, trail, scale) - _semi_infinite(cp, p1, trail, scale)
-    else:
-        vel = horseshoe_velocity(cp, p1, p2, trail)
-    if plane_point is None:
-        return vel, None, normal
+        return _semi_infinite(cp, p2, trail, scale) - _semi_infinite(cp, p1, trail, scale)
+    return horseshoe_velocity(cp, p1, p2, trail)
+
+
+def _image_velocity(strips, p1, p2, cp, plane_point, positive):
+    """Velocity (n, n, 3) [1/m] at ``cp`` of the mirrors of the unit horseshoes p1 -> p2 in the
+    plane through ``plane_point`` normal to z_b, for an image factor of the sign of
+    ``positive``."""
     m = np.array([0.0, 0.0, 1.0])
     h1 = (p1 - plane_point) @ m
     h2 = (p2 - plane_point) @ m
@@ -126,8 +130,21 @@ def influence_velocities(strips, a0, plane_point=None, at_bound=False, positive=
         h_min = (1.0 - sz ** 2) * 0.25 * strips[:, S_CHORD]
         h1 = np.minimum(h1, -h_min)
         h2 = np.minimum(h2, -h_min)
-    image = horseshoe_velocity(cp, p1 - 2.0 * h1[:, None] * m, p2 - 2.0 * h2[:, None] * m, trail)
-    return vel, image, normal
+    return horseshoe_velocity(cp, p1 - 2.0 * h1[:, None] * m, p2 - 2.0 * h2[:, None] * m,
+                              np.array([-1.0, 0.0, 0.0]))
+
+
+def influence_velocities(strips, a0, plane_point=None, at_bound=False, positive=False):
+    """(velocity of the real horseshoes (n, n, 3), of their mirrors or None, normals (n, 3)):
+    the velocity at control point i (or with ``at_bound`` at bound-vortex midpoint i, without
+    the real bound segments) of unit horseshoe j of ``strips`` and of its image in the plane
+    through ``plane_point`` normal to z_b, for an image factor of the sign of ``positive``
+    (:func:`influence_matrix`: A = (V_real - k V_image) . n)."""
+    p1, p2, cp, normal = _evaluation_points(strips, a0, at_bound)
+    vel = _real_velocity(p1, p2, cp, at_bound)
+    if plane_point is None:
+        return vel, None, normal
+    return vel, _image_velocity(strips, p1, p2, cp, plane_point, positive), normal
 
 
 def _normal_wash(velocities, k_image, n, wet):
@@ -174,7 +191,7 @@ def first_panel(strips, l_first):
     return strips[:, S_ALONG] < l_first
 
 
-def start_nodes(strips, l_first, per_strip=NODES_PER_STRIP):
+def start_nodes(strips, l_first, per_strip):
     """Along-span nodes [m] of s_start, root to end: the edges of the first-panel strips and
     ``per_strip - 1`` more inside each strip, uniformly (node j lies in strip j // per_strip,
     which the run-time kernel uses to skip the strips dry at both ends of an interval)."""
@@ -242,7 +259,7 @@ def wet_lattice(strips, l_first, s_start, m):
     return fine, wet, i, wet_len / strips[i, S_DS]
 
 
-def circulation_table(strips, a0, l_first, subdivision=None, per_strip=NODES_PER_STRIP):
+def circulation_table(strips, a0, l_first, per_strip, subdivision=None):
     """(s nodes (n_s,) [m], table (n_s, N_LL_K, 2, n, n)) of one appendage's strips: [..., 0]
     K [m] (Gamma = K vn) and [..., 1] D K [-] (wake normal wash at the bound vortices = D K vn,
     see :func:`influence_matrix`).
@@ -286,15 +303,20 @@ def circulation_table(strips, a0, l_first, subdivision=None, per_strip=NODES_PER
         plane = point_on_first_panel(strips, l_first, s)
         fw = fine[wet]
         n_f = fine.shape[0]
-        velocities = {sign: (influence_velocities(fw, a0, plane, False, sign > 0),
-                             influence_velocities(fw, a0, plane, True, sign > 0))
-                      for sign in (-1, 1)}
+        # the real horseshoes' velocities once, their images' once per sign of the image
+        # factor (it enters linearly): {(at_bound, positive): (V_real, V_image, normals)}
+        velocities = {}
+        for at_bound in (False, True):
+            p1, p2, cp, normal = _evaluation_points(fw, a0, at_bound)
+            vel = _real_velocity(p1, p2, cp, at_bound)
+            for positive in (False, True):
+                velocities[at_bound, positive] = (
+                    vel, _image_velocity(fw, p1, p2, cp, plane, positive), normal)
         for jk, k in enumerate(K_NODES):
-            at_cp, at_bound = velocities[1 if k > 0.0 else -1]
-            a = _normal_wash(at_cp, k, n_f, wet)
+            a = _normal_wash(velocities[False, k > 0.0], k, n_f, wet)
             kk = np.zeros((n_f, n_f))
             kk[np.ix_(wet, wet)] = -np.linalg.inv(a[np.ix_(wet, wet)])
-            dk = _normal_wash(at_bound, k, n_f, wet) @ kk
+            dk = _normal_wash(velocities[True, k > 0.0], k, n_f, wet) @ kk
             table[js, jk, 0] = restrict_k @ kk @ prolong
             table[js, jk, 1] = restrict @ dk @ prolong
     return nodes, table

@@ -252,7 +252,7 @@ def set_appendage_model(app, packed):
     per_strip = int(app.immersion_nodes_per_strip)
     key = geometry_key(strips, float(app.section.lift_slope), float(row[L.A_L1]), per_strip)
     nodes, table = cached("lifting_line", key, lambda: circulation_table(
-        strips, app.section.lift_slope, row[L.A_L1], per_strip=per_strip))
+        strips, app.section.lift_slope, row[L.A_L1], per_strip))
     row[L.A_NSNODE] = nodes.size
     row[L.A_NPS] = per_strip
     return nodes, table
