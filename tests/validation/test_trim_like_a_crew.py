@@ -23,7 +23,7 @@ from box_boat import REPO
 from dvpp.config import ConfigError, load_boat
 from dvpp.core import layout as L
 from dvpp.equilibrium.problem import KN, RESIDUAL_TOL, SteadyProblem
-from dvpp.equilibrium.trim import LIMIT_TOL, CrewTrim, trim_like_a_crew
+from dvpp.equilibrium.trim import LIMIT_TOL, CrewTrim, _skimming, trim_like_a_crew
 from dvpp.run import equilibrium_case, scenario_from_dict
 from dvpp.simulation.model import build_model
 
@@ -270,3 +270,43 @@ def test_continuation_from_a_neighbouring_trim_reaches_the_same_optimum(yd41_upw
                                                            rel=1e-4)
     for name, value in eq.settings.items():
         assert again.settings[name] == pytest.approx(value, abs=2e-3)
+
+
+def test_a_hull_skimming_at_the_surface_is_flight_below_the_ride_height_limit():
+    """The ride-height limit max(h - h_min, -h) >= 0 lets a hull in the water through (h <= 0);
+    at h = 0 the hull touches but carries nothing, and the state is classified flying: that
+    edge (where the foils are deepest, which the optimiser finds: 48 kn at 20 kn TWA 110 on
+    ultime32 before this check) is flight below the limit and is dropped
+    (dvpp.equilibrium.trim._skimming); a hybrid state at h = 0 and a flying one at the limit
+    are kept."""
+    from types import SimpleNamespace
+
+
+    def state(branch, h):
+        return SimpleNamespace(branch=branch, quantities={"ride_height": h})
+
+    sailing = SimpleNamespace(min_ride_height=0.5)
+    assert _skimming(sailing, state("flying", 1e-8))
+    assert not _skimming(sailing, state("hybrid", 1e-8))
+    assert not _skimming(sailing, state("flying", 0.5 - 1e-4))
+    assert not _skimming(SimpleNamespace(min_ride_height=None), state("flying", 0.0))
+
+
+@pytest.mark.slow
+def test_a_run_starts_from_the_crews_trim_of_its_scenario():
+    """``equilibrium.adjust: crew`` in a scenario: ``dvpp simulate`` starts from the state that
+    ``dvpp modes`` and ``dvpp tune`` solve (dvpp.equilibrium.solve_case_equilibrium), the
+    crew's trim, and not from a branch search at the boat's own settings (which it did before:
+    with yaw locked at 20 kn TWA 140, 35.9 kn at 10.9 deg of leeway instead of the crew's
+    46.9 kn)."""
+    from dvpp.run import load_case, scenario_equilibrium_case
+    from dvpp.simulation.simulate import simulate
+
+    path = REPO / "scenarios" / "twa_hold.yaml"
+    boat, scenario = load_case(REPO / "boats" / "ultime32.yaml", path)
+    short = scenario.model_copy(update={"simulation": scenario.simulation.model_copy(
+        update={"duration": 0.1}), "perturbations": []})
+    res = simulate(build_model(boat, short))
+    _, eq = scenario_equilibrium_case(REPO / "boats" / "ultime32.yaml", path)
+    np.testing.assert_array_equal(res.equilibrium.state, eq.state)
+    assert res.equilibrium.settings == eq.settings and eq.settings

@@ -34,6 +34,12 @@ from dvpp.core.strip_limits import (AL_CAVITATION, P_ATMOSPHERE, P_VAPOUR,  # no
                                     cavitation_number, inception_number,
                                     limits_along_record, strip_limits)
 
+#: how far below zero a margin must be for the strip to be reported cavitating: the crew
+#: trim's tolerance on its cavitation limit (dvpp.equilibrium.trim), so that a trim the
+#: optimiser put on that limit is not flagged by its round-off; far below the criterion's own
+#: accuracy (the ideal section's suction peak)
+INCEPTION_TOLERANCE = 0.002
+
 #: the margin reported for an appendage with no wet strip (it cannot cavitate): a constant, so
 #: that the list of margins keeps its length and smoothness for an optimiser
 DRY_MARGIN = 10.0
@@ -82,7 +88,8 @@ def appendage_cavitation(built, x, scr):
 
 def cavitating(margins):
     """Names of the appendages of ``margins`` (:func:`appendage_cavitation`) that cavitate."""
-    return [name for name, m in margins.items() if m is not None and m < 0.0]
+    return [name for name, m in margins.items()
+            if m is not None and m < -INCEPTION_TOLERANCE]
 
 
 def limit_spec(model, part0=None):
@@ -117,7 +124,7 @@ def run_cavitation_events(built, model, t, x, ctrl):
         if model.app_par[a, L.A_ACTIVE] == 0.0:
             continue
         margin = limits[:, a, AL_CAVITATION]
-        below = margin < 0.0
+        below = margin < -INCEPTION_TOLERANCE
         if not np.any(below):
             continue
         events.append({"type": "cavitation", "element": app.name,

@@ -59,7 +59,7 @@ from scipy.optimize import minimize
 
 from dvpp.core import layout as L
 from dvpp.core.strip_limits import AL_CAVITATION, AL_PART_DEPTH_CHORDS, AL_PART_DEPTH_MAX
-from dvpp.equilibrium.cavitation import limit_spec
+from dvpp.equilibrium.cavitation import INCEPTION_TOLERANCE, limit_spec
 from dvpp.equilibrium.problem import (DEG, KN, RESIDUAL_TOL, EquilibriumNotFound, SteadyProblem,
                                       _SCALE)
 from dvpp.equilibrium.search import (_at_bound, _with_z0, WINDWARD_HEEL,
@@ -69,7 +69,7 @@ from dvpp.equilibrium.search import (_at_bound, _with_z0, WINDWARD_HEEL,
 RULES = ("fastest", "fastest_stable")
 #: A limit holds when its margin is above -LIMIT_TOL (angles [rad], depths [chords]); it is
 #: active (reported) when its margin is below LIMIT_ACTIVE.
-LIMIT_TOL = {"angle": 0.02 * DEG, "depth": 0.01, "range": 1e-6, "cavitation": 0.002,
+LIMIT_TOL = {"angle": 0.02 * DEG, "depth": 0.01, "range": 1e-6, "cavitation": INCEPTION_TOLERANCE,
              "length": 0.005}
 LIMIT_ACTIVE = {"angle": 0.1 * DEG, "depth": 0.05, "range": 1e-3, "cavitation": 0.01,
                 "length": 0.02}
@@ -486,6 +486,7 @@ def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
     candidates = _distinct(candidates)
     for c in candidates:
         classify(built, c)
+    candidates = [c for c in candidates if not _skimming(crew.sailing, c)]
     pool = [c for c in candidates if branch == "fastest" or c.branch == branch]
     pool.sort(key=lambda c: -c.quantities["boat_speed"])
     n_total = n_search + crew.evaluations
@@ -512,6 +513,16 @@ def trim_like_a_crew(built, rule="fastest", branch="fastest", extra_starts=(),
     chosen.branches = candidates
     chosen.evaluations = n_total
     return TrimResult(chosen=chosen, candidates=candidates, evaluations=n_total)
+
+
+def _skimming(sailing, eq):
+    """True for a state that the ride-height limit let through as a hull in the water (its
+    lowest point at the surface, h <= 0 within the tolerance) but whose hulls carry nothing,
+    so that it is classified flying: the central hull skimming at h = 0 is flight below the
+    limit, not a hull in the water (the optimiser finds that edge: the foils are deepest)."""
+    h_min = sailing.min_ride_height
+    return (h_min is not None and eq.branch == "flying"
+            and eq.quantities["ride_height"] < h_min - LIMIT_TOL["length"])
 
 
 def trim_start(eq):

@@ -23,7 +23,7 @@ from dvpp.core import layout as L
 from dvpp.core.controllers import control_vector
 from dvpp.core.integrate import integrate
 from dvpp.elements.controllers import with_references
-from dvpp.equilibrium import solve_depowered, solve_equilibrium
+from dvpp.equilibrium import solve_case_equilibrium
 from dvpp.equilibrium.cavitation import run_cavitation_events
 from dvpp.core.model import n_states
 from dvpp.simulation.convergence import BY_STATE_NAMES, convergence_times_by_state
@@ -198,18 +198,17 @@ def simulate(built, equilibrium=None, progress=None, should_stop=None, started=N
     right before the integration starts (the CLI switches its signal handling there).
 
     Raises dvpp.equilibrium.EquilibriumNotFound if the run starts from an equilibrium that
-    does not exist; without an ``equilibrium.adjust`` target an overpowered boat is first
-    depowered (dvpp.equilibrium.solve_depowered).
+    does not exist. The start is the scenario's equilibrium as ``dvpp modes`` and ``dvpp tune``
+    solve it (dvpp.equilibrium.solve_case_equilibrium): trimmed like a crew with
+    ``equilibrium.adjust: crew``, first depowered when an overpowered boat adjusts nothing.
     """
     check_record_memory(built)
     sc = built.scenario
     sim = sc.simulation
     model = built.model
     if sim.start == "equilibrium" and equilibrium is None:
-        solve = solve_depowered if sc.equilibrium.adjust == "none" else solve_equilibrium
         # in waves, the boat is trimmed in calm water, then sails into the (ramped-in) sea
-        equilibrium = solve(calm_copy(built), branch=sc.equilibrium.branch,
-                            allow_windward=sc.equilibrium.allow_windward)
+        equilibrium = solve_case_equilibrium(calm_copy(built))
     x0, base = initial_state(built, equilibrium)
     check_trim_in_domain(built, x0, base)  # a table's domain must contain the trim
     model = run_model(built, x0, base)
