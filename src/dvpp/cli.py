@@ -353,6 +353,13 @@ def tune(boat: Path,
          channels: Optional[str] = typer.Option(None, help="control channels, e.g. "
                                                 "foil_starboard.rake,rudder_central.rake "
                                                 "(default: every rake acting on the motion)"),
+         excursion: Optional[str] = typer.Option(
+             None, help="largest acceptable excursions of Bryson's rule replacing the "
+             "defaults (docs/control.md), e.g. heading=180deg,heave=0.2m: a large heading "
+             "excursion leaves the heading to a heading or TWA law on the rudder"),
+         without: Optional[str] = typer.Option(
+             None, help="coordinates left out of the design (zero gains), e.g. heading: "
+             "with yaw free, held by a heading or TWA law on the rudder instead"),
          name: str = typer.Option("ride_height", help="name of the law"),
          out: Optional[Path] = typer.Option(None, help="write the scenario snippet (YAML) "
                                             "to this file"),
@@ -366,14 +373,17 @@ def tune(boat: Path,
 
         from dvpp.config import ConfigError
         from dvpp.equilibrium import EquilibriumNotFound
-        from dvpp.run import tune_case
+        from dvpp.run import parse_excursions, tune_case
     speeds = [v.strip() for v in tws.split(",")] if tws else None
     try:
+        max_excursion = parse_excursions(excursion)
         with _starting(f"designing the ride-height law of {boat} ..."):
             designs, eqs, snippet = tune_case(
                 boat, speeds, twa, scenario_path=scenario, tack=tack, adjust=adjust,
                 target=target, branch=branch, name=name,
-                channels=[c.strip() for c in channels.split(",")] if channels else None)
+                channels=[c.strip() for c in channels.split(",")] if channels else None,
+                max_excursion=max_excursion,
+                without=tuple(c.strip() for c in without.split(",")) if without else ())
     except ConfigError as exc:
         _config_fail(exc)
     except EquilibriumNotFound as exc:

@@ -330,13 +330,54 @@ def closed_loop_modes(built, eq):
     return lin, mode_table(lin, l_ref)
 
 
+def parse_excursions(text):
+    """``--excursion`` 'heading=180deg,heave=0.2m' -> {coordinate: SI value}: the largest
+    acceptable excursions of Bryson's rule that replace dvpp.stability.lqr.MAX_EXCURSION's
+    (a length for heave, an angle for heel, trim and heading, a speed for the velocities, an
+    angular rate for the rates). ConfigError naming the option on a bad item."""
+    from dvpp.config import units as u
+    from dvpp.stability.lqr import MAX_EXCURSION
+
+    if not text:
+        return None
+
+    def kind(coordinate):
+        if coordinate == "heave":
+            return u.LENGTH
+        if coordinate.endswith("_velocity"):
+            return u.SPEED
+        if coordinate.endswith("_rate"):
+            return u.CIRCULAR_FREQUENCY
+        return u.ANGLE
+
+    out = {}
+    for item in text.split(","):
+        key, sep, value = (part.strip() for part in item.partition("="))
+        if not sep or key not in MAX_EXCURSION:
+            raise ConfigError([f"<command line>: --excursion: expected coordinate=value pairs "
+                               f"with coordinates {', '.join(MAX_EXCURSION)}, got "
+                               f"{item.strip()!r}"])
+        try:
+            out[key] = u.parse_quantity(value, kind(key))
+        except u.UnitError as err:
+            raise ConfigError([f"<command line>: --excursion: {key}: {err}"]) from None
+        if not out[key] > 0.0:
+            raise ConfigError([f"<command line>: --excursion: {key}: must be above zero, got "
+                               f"{value!r}"])
+    return out
+
+
 def tune_case(boat_path, tws_list, twa, scenario_path=None, tack="port", adjust="none",
-              target=None, branch="fastest", channels=None, name="ride_height"):
+              target=None, branch="fastest", channels=None, name="ride_height",
+              max_excursion=None, without=()):
     """LQR ride-height designs (dvpp.stability.lqr) at the equilibrium of each true wind speed
     of ``tws_list`` (unit strings), and the scenario snippet of the law: a gain schedule on
     the surge speed when there are several. With ``scenario_path`` the trims are the
     scenario's (its DOF locks, equilibrium settings, wind unless given); else those of
-    :func:`equilibrium_case` with every DOF free. Returns (designs, equilibria, snippet)."""
+    :func:`equilibrium_case` with every DOF free. ``max_excursion`` ({coordinate: SI},
+    :func:`parse_excursions`) overrides Bryson's excursions of the design; ``without`` names
+    coordinates left out of it (dvpp.stability.lqr.design_ride_height). Returns (designs,
+    equilibria, snippet)."""
     from dvpp.stability.lqr import design_ride_height, scenario_snippet
 
     designs, eqs = [], []
@@ -347,10 +388,12 @@ def tune_case(boat_path, tws_list, twa, scenario_path=None, tack="port", adjust=
             built, eq = equilibrium_case(boat_path, tws, twa, tack, adjust, target,
                                          branch=branch)
         try:
-            designs.append(design_ride_height(built, eq.state, eq.controls, channels=channels))
+            designs.append(design_ride_height(built, eq.state, eq.controls, channels=channels,
+                                              max_excursion=max_excursion, without=without))
             channels = designs[0].channels  # one set of channels along a schedule
         except ValueError as err:
-            raise ConfigError([f"<command line>: --channels: {err}"]) from None
+            option = "--without" if "reduced coordinates" in str(err) else "--channels"
+            raise ConfigError([f"<command line>: {option}: {err}"]) from None
         eqs.append(eq)
     return designs, eqs, scenario_snippet(designs, name)
 

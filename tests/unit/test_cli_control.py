@@ -64,3 +64,30 @@ def test_modes_and_tune_need_a_wind_or_a_scenario():
         assert proc.returncode == 2
         assert proc.stderr.strip().splitlines() == [
             "<command line>: --tws and --twa: required without --scenario"]
+
+
+def test_tune_excursion_and_without_usage_errors():
+    """``--excursion`` and ``--without`` refuse a bad item in one line naming the option (the
+    --without check needs the trim's reduced coordinates: a yaw-locked scenario has no
+    heading)."""
+    heave_dirac = REPO / "scenarios" / "heave_dirac.yaml"
+    cases = [
+        (["--excursion", "heading=2"], "<command line>: --excursion: heading: "),
+        (["--excursion", "drift=1deg"], "<command line>: --excursion: expected coordinate=value"),
+        (["--excursion", "heave=0m"], "<command line>: --excursion: heave: must be above zero"),
+        (["--without", "heading"], "<command line>: --without: coordinate(s) heading not among"),
+    ]
+    for args, start in cases:
+        proc = _dvpp("tune", BOAT, "--scenario", heave_dirac, *args)
+        assert proc.returncode == 2, (args, proc.stderr)
+        lines = proc.stderr.strip().splitlines()
+        assert len(lines) == 1 and lines[0].startswith(start), (args, lines)
+
+
+def test_parse_excursions_reads_each_coordinate_in_its_unit():
+    from dvpp.run import parse_excursions
+
+    got = parse_excursions("heading=180deg, heave=0.2 m,sway_velocity=1kn,roll_rate=5deg/s")
+    assert got == pytest.approx({"heading": np.pi, "heave": 0.2, "sway_velocity": 1852 / 3600,
+                                 "roll_rate": np.radians(5.0)}, rel=1e-12)
+    assert parse_excursions(None) is None

@@ -80,10 +80,19 @@ def default_channels(lin):
 
 
 def design_ride_height(built, state, controls, channels=None, max_excursion=None,
-                       max_control=None):
+                       max_control=None, without=()):
     """The :class:`LqrDesign` of ``built`` about the equilibrium (``state``, ``controls``);
     ``channels`` default :func:`default_channels`; ``max_excursion`` and ``max_control``
-    override entries of :data:`MAX_EXCURSION` and :data:`MAX_CONTROL`."""
+    override entries of :data:`MAX_EXCURSION` and :data:`MAX_CONTROL`.
+
+    ``without``: reduced coordinates left out of the design, fed back by a law of their own
+    (the heading, held by a heading or TWA law on the rudder with yaw free: a ride-height law
+    that also fed back the heading would fight it after a wind shift, when the TWA law turns
+    the boat and the heading's error stays). The Riccati design is made on the subsystem of
+    the other coordinates (A and B with the left-out rows and columns removed), their gains
+    are zero; ``design_eigenvalues`` are those of the whole A - B K, so that a left-out
+    coordinate's own dynamics (the neutral or unstable heading of a yaw-free boat) shows there
+    until its law closes the loop (``dvpp modes --scenario``)."""
     lin = linearize(built, state, controls)
     channels = list(channels) if channels else default_channels(lin)
     if not channels:
@@ -92,13 +101,22 @@ def design_ride_height(built, state, controls, channels=None, max_excursion=None
     if unknown:
         raise ValueError(f"unknown control channel(s) {', '.join(unknown)} (channels: "
                          f"{', '.join(lin.control_names)})")
+    unknown = [n for n in without if n not in lin.state_names]
+    if unknown:
+        raise ValueError(f"coordinate(s) {', '.join(unknown)} not among the reduced "
+                         f"coordinates ({', '.join(lin.state_names)})")
     dx = dict(MAX_EXCURSION, **(max_excursion or {}))
     du = dict(MAX_CONTROL, **(max_control or {}))
     cols = [lin.control_names.index(c) for c in channels]
-    q = np.diag([1.0 / dx[n] ** 2 for n in lin.state_names])
+    kept = [i for i, n in enumerate(lin.state_names) if n not in without]
+    a, b = lin.a[np.ix_(kept, kept)], lin.b[np.ix_(kept, cols)]
+    q = np.diag([1.0 / dx[lin.state_names[i]] ** 2 for i in kept])
     r = np.diag([1.0 / du[c.partition(".")[2]] ** 2 for c in channels])
-    k, e = lqr_gain(lin.a, lin.b[:, cols], q, r)
-    return LqrDesign(channels=channels, coordinates=list(lin.state_names), gain=k,
+    k, _ = lqr_gain(a, b, q, r)
+    k_full = np.zeros((len(channels), len(lin.state_names)))
+    k_full[:, kept] = k
+    e = np.linalg.eigvals(lin.a - lin.b[:, cols] @ k_full)
+    return LqrDesign(channels=channels, coordinates=[lin.state_names[i] for i in kept], gain=k,
                      surge_speed=float(state[L.U]), open_loop_eigenvalues=lin.eigenvalues,
                      design_eigenvalues=np.sort_complex(e)[::-1])
 
