@@ -82,12 +82,9 @@ hulls:
     residuary: *slender_rr
 
 appendages:
-  # immersion_nodes_per_strip: 1 on each appendage below: the lifting line's table over the
-  # wetted start at the strip edges alone, the model this boat's trims, control laws and
-  # documented figures were tuned on. The default (8 nodes a strip, the cut strip's wet part
-  # re-meshed) follows AVL through partial immersion (docs/models.md §4b); on this boat it
-  # moves the demo trim 42.1 -> 41.1 kn and needs the heading and ride-height laws re-tuned
-  # (issue 20 item 4).
+  # The lifting line's table over the wetted start has the default 8 nodes a strip
+  # (`immersion_nodes_per_strip`), the cut strip's wet part re-meshed: it follows AVL through
+  # partial immersion (docs/models.md §4b).
   # L-foils leave the floats' bottom on their centreline (y = +-9.62 m), 2.9 m forward of the
   # total CG (ultime32: 3.1 m, x 30/32): they carry most of the weight in flight and the
   # T-rudders ~12 m aft trim the boat (pitch stability, Part III §1.4). The same choices as
@@ -104,7 +101,6 @@ appendages:
   # tip's angle of attack.
   - name: foil_port
     kind: l_foil
-    immersion_nodes_per_strip: 1
     side: port
     root: ["15.4 m", "9.62 m", "0.0 m"]
     cant: "25 deg in"
@@ -115,7 +111,6 @@ appendages:
     tip: {span: "3.4 m", chord_root: "0.80 m", chord_tip: "0.42 m", thickness_ratio: 0.12, n_strips: 6, angle: "115 deg", direction: inboard}
   - name: foil_starboard
     kind: l_foil
-    immersion_nodes_per_strip: 1
     side: starboard
     root: ["15.4 m", "-9.62 m", "0.0 m"]
     cant: "25 deg in"
@@ -129,14 +124,12 @@ appendages:
   # chords ultime32's x 30/32; elevators with 2 deg incidence, as ultime32 (its comment says why).
   - name: rudder_central
     kind: t_rudder
-    immersion_nodes_per_strip: 1
     root: ["0.4 m", "0 m", "-0.3 m"]
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
     blade: {span: "3.2 m", chord_root: "0.52 m", chord_tip: "0.42 m", thickness_ratio: 0.13, n_strips: 4}
     elevator: {span: "1.9 m", chord_root: "0.39 m", chord_tip: "0.26 m", thickness_ratio: 0.12, n_strips: 4, incidence: "2 deg"}
   - name: rudder_port
     kind: t_rudder
-    immersion_nodes_per_strip: 1
     side: port
     retract_when_windward: true   # float rudders are lifted on the windward side
     root: ["1.6 m", "9.62 m", "-0.1 m"]
@@ -145,7 +138,6 @@ appendages:
     elevator: {span: "1.5 m", chord_root: "0.36 m", chord_tip: "0.23 m", thickness_ratio: 0.12, n_strips: 4, incidence: "2 deg"}
   - name: rudder_starboard
     kind: t_rudder
-    immersion_nodes_per_strip: 1
     side: starboard
     retract_when_windward: true
     root: ["1.6 m", "-9.62 m", "-0.1 m"]
@@ -157,7 +149,6 @@ appendages:
   # down (Table 1: 4.5 m; ultime32's 4.4 m blade x 30/32 would give 4.6 m). Chords x 30/32.
   - name: board
     kind: board
-    immersion_nodes_per_strip: 1
     root: ["14.1 m", "0 m", "-0.45 m"]
     extension: 1.0
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}

@@ -70,12 +70,11 @@ hulls:
     residuary: *slender_rr
 
 appendages:
-  # immersion_nodes_per_strip: 1 on each appendage below: the lifting line's table over the
-  # wetted start at the strip edges alone, the model this boat's trims, control laws and
-  # documented figures were tuned on. The default (8 nodes a strip, the cut strip's wet part
-  # re-meshed) follows AVL through partial immersion (docs/models.md §4b); on this boat it
-  # moves the demo trim 42.1 -> 41.1 kn and needs the heading and ride-height laws re-tuned
-  # (issue 20 item 4).
+  # The lifting line's table over the wetted start has the default 8 nodes a strip
+  # (`immersion_nodes_per_strip`), the cut strip's wet part re-meshed: it follows AVL through
+  # partial immersion (docs/models.md §4b). The boat's trims, control laws and documented
+  # figures are those of that table (before it, with the strip edges alone, the demo trim was
+  # 42.1 kn instead of 41.1).
   # L-foils leave the floats' bottom on their centreline (y = +-10.3 m), 3.1 m forward of the
   # CG: they carry most of the weight in flight and the T-rudders 13-15 m aft trim the boat
   # (pitch stability, Part III §1.4). Each choice below was checked with the eigenvalues of the
@@ -99,7 +98,6 @@ appendages:
   # tip's angle of attack.
   - name: foil_port
     kind: l_foil
-    immersion_nodes_per_strip: 1
     side: port
     root: ["16.5 m", "10.3 m", "0.0 m"]
     cant: "25 deg in"
@@ -110,7 +108,6 @@ appendages:
     tip: {span: "3.6 m", chord_root: "0.85 m", chord_tip: "0.45 m", thickness_ratio: 0.12, n_strips: 6, angle: "115 deg", direction: inboard}
   - name: foil_starboard
     kind: l_foil
-    immersion_nodes_per_strip: 1
     side: starboard
     root: ["16.5 m", "-10.3 m", "0.0 m"]
     cant: "25 deg in"
@@ -124,14 +121,12 @@ appendages:
   # flight at 25-30 kn without the hull pitching bow up for them (issue 19's redesign).
   - name: rudder_central
     kind: t_rudder
-    immersion_nodes_per_strip: 1
     root: ["0.4 m", "0 m", "-0.3 m"]
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}
     blade: {span: "3.4 m", chord_root: "0.55 m", chord_tip: "0.45 m", thickness_ratio: 0.13, n_strips: 4}
     elevator: {span: "2.0 m", chord_root: "0.42 m", chord_tip: "0.28 m", thickness_ratio: 0.12, n_strips: 4, incidence: "2 deg"}
   - name: rudder_port
     kind: t_rudder
-    immersion_nodes_per_strip: 1
     side: port
     retract_when_windward: true   # float rudders are lifted on the windward side
     root: ["1.6 m", "10.3 m", "-0.1 m"]
@@ -140,7 +135,6 @@ appendages:
     elevator: {span: "1.6 m", chord_root: "0.38 m", chord_tip: "0.25 m", thickness_ratio: 0.12, n_strips: 4, incidence: "2 deg"}
   - name: rudder_starboard
     kind: t_rudder
-    immersion_nodes_per_strip: 1
     side: starboard
     retract_when_windward: true
     root: ["1.6 m", "-10.3 m", "-0.1 m"]
@@ -150,7 +144,6 @@ appendages:
   # Centreboard in the central hull, 4.4 m below the hull: 4.9 m draught fully down (Table 1: 5 m).
   - name: board
     kind: board
-    immersion_nodes_per_strip: 1
     root: ["15.0 m", "0 m", "-0.5 m"]
     extension: 1.0
     section: {lift_slope: 6.0, stall_angle: "12 deg", cd0: 0.007, cd2: 0.3}

@@ -82,8 +82,8 @@ hulls:
     residuary: *slender_rr
 
 appendages:
-  # immersion_nodes_per_strip: 1 on each appendage below, as on boats/ultime32.yaml (why
-  # there).
+  # The lifting line's tables over the wetted start: the default 8 nodes a strip, as on
+  # boats/ultime32.yaml (docs/models.md §4b).
   # L-foils leave the floats' bottom on their centreline (y = +-10.3 m), 3.1 m forward of the
   # CG: they carry most of the weight in flight and the T-rudders 13-15 m aft trim the boat
   # (pitch stability, Part III §1.4). Each choice below was checked with the eigenvalues of the
@@ -107,7 +107,6 @@ appendages:
   # tip's angle of attack.
   - name: foil_port
     kind: l_foil
-    immersion_nodes_per_strip: 1
     model: table          # AVL surface: make avl-tables (dvpp surfaces avl)
     table: tables/ultime32/foil_port.nc
     side: port
@@ -120,7 +119,6 @@ appendages:
     tip: {span: "3.6 m", chord_root: "0.85 m", chord_tip: "0.45 m", thickness_ratio: 0.12, n_strips: 6, angle: "115 deg", direction: inboard}
   - name: foil_starboard
     kind: l_foil
-    immersion_nodes_per_strip: 1
     model: table          # AVL surface: make avl-tables (dvpp surfaces avl)
     table: tables/ultime32/foil_starboard.nc
     side: starboard
@@ -136,7 +134,6 @@ appendages:
   # flight at 25-30 kn without the hull pitching bow up for them (issue 19's redesign).
   - name: rudder_central
     kind: t_rudder
-    immersion_nodes_per_strip: 1
     model: table          # AVL surface: make avl-tables (dvpp surfaces avl)
     table: tables/ultime32/rudder_central.nc
     root: ["0.4 m", "0 m", "-0.3 m"]
@@ -145,7 +142,6 @@ appendages:
     elevator: {span: "2.0 m", chord_root: "0.42 m", chord_tip: "0.28 m", thickness_ratio: 0.12, n_strips: 4, incidence: "2 deg"}
   - name: rudder_port
     kind: t_rudder
-    immersion_nodes_per_strip: 1
     model: table          # AVL surface: make avl-tables (dvpp surfaces avl)
     table: tables/ultime32/rudder_port.nc
     side: port
@@ -156,7 +152,6 @@ appendages:
     elevator: {span: "1.6 m", chord_root: "0.38 m", chord_tip: "0.25 m", thickness_ratio: 0.12, n_strips: 4, incidence: "2 deg"}
   - name: rudder_starboard
     kind: t_rudder
-    immersion_nodes_per_strip: 1
     model: table          # AVL surface: make avl-tables (dvpp surfaces avl)
     table: tables/ultime32/rudder_starboard.nc
     side: starboard
@@ -168,7 +163,6 @@ appendages:
   # Centreboard in the central hull, 4.4 m below the hull: 4.9 m draught fully down (Table 1: 5 m).
   - name: board
     kind: board
-    immersion_nodes_per_strip: 1
     model: table          # AVL surface: make avl-tables (dvpp surfaces avl)
     table: tables/ultime32/board.nc
     root: ["15.0 m", "0 m", "-0.5 m"]

@@ -2,9 +2,9 @@
 # amplitude 1 m (encounter period 5.03 s, delta = 0.08; `dvpp seakeeping --speed 30kn --period 10s
 # --heading 180deg --amplitude 1m`). The boat is trimmed in calm water (fully flying, 3.0 m ride
 # height: the demo trim of scenarios/heave_dirac.yaml), then sails into the waves, whose
-# amplitude is ramped in over 20 s. The speed is 42.1 kn, not 30 kn: 20 kn of true wind at TWA
-# 140 trims the demo boat flying at 42.1 kn, so at this speed T_e = 4.19 s and delta = 0.069
-# (`dvpp seakeeping --speed 42.1kn ...`). The waves come from dead ahead of the initial heading
+# amplitude is ramped in over 20 s. The speed is 41.1 kn, not 30 kn: 20 kn of true wind at TWA
+# 140 trims the demo boat flying at 41.1 kn, so at this speed T_e = 4.25 s and delta = 0.070
+# (`dvpp seakeeping --speed 41.1kn ...`). The waves come from dead ahead of the initial heading
 # (direction 180 deg: mu, 0 following, 180 head seas). With fixed controls the boat does not
 # hold its flight in these waves (docs/models.md §11.6).
 name: head_seas

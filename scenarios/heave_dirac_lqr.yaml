@@ -34,102 +34,64 @@ control:
 - name: ride_height
   law: lqr
   schedule:
-  - surge_speed: 22.0285 m/s
+  - surge_speed: 22.0267 m/s
     gains:
       foil_starboard.rake:
-        heave: 0.3448406748 rad/m
-        heel: -3.328273994 rad/rad
-        trim: 0.6386597197 rad/rad
-        surge_velocity: -0.01627411742 rad s/m
-        sway_velocity: 0.04212162897 rad s/m
-        heave_velocity: 0.02971537038 rad s/m
-        roll_rate: -0.8578468677 rad s/rad
-        pitch_rate: -0.1363714164 rad s/rad
+        heave: 0.1462479535 rad/m
+        heel: -0.3066063469 rad/rad
+        trim: -1.538061529 rad/rad
+        surge_velocity: -0.003630252238 rad s/m
+        sway_velocity: 0.001357739105 rad s/m
+        heave_velocity: 0.04676958471 rad s/m
+        roll_rate: -0.04717195381 rad s/rad
+        pitch_rate: -0.4479024017 rad s/rad
       rudder_central.rake:
-        heave: 0.2476185456 rad/m
-        heel: -2.479949392 rad/rad
-        trim: 2.729353726 rad/rad
-        surge_velocity: -0.009557410816 rad s/m
-        sway_velocity: 0.01257048636 rad s/m
-        heave_velocity: 0.01589368138 rad s/m
-        roll_rate: -0.3146014171 rad s/rad
-        pitch_rate: 0.6247992381 rad s/rad
+        heave: 0.01870450286 rad/m
+        heel: 0.3403821917 rad/rad
+        trim: 0.4509807418 rad/rad
+        surge_velocity: 0.01062948607 rad s/m
+        sway_velocity: -0.01555451064 rad s/m
+        heave_velocity: 0.02295464575 rad s/m
+        roll_rate: 0.2902036899 rad s/rad
+        pitch_rate: 0.3258783798 rad s/rad
       rudder_starboard.rake:
-        heave: 0.3384964808 rad/m
-        heel: -4.517424002 rad/rad
-        trim: 3.512394449 rad/rad
-        surge_velocity: -0.02116190664 rad s/m
-        sway_velocity: 0.05655874036 rad s/m
-        heave_velocity: -0.01983531032 rad s/m
-        roll_rate: -1.165729935 rad s/rad
-        pitch_rate: 0.6047104426 rad s/rad
+        heave: 0.03723078221 rad/m
+        heel: -0.6334252475 rad/rad
+        trim: 0.8606637741 rad/rad
+        surge_velocity: -0.01564147149 rad s/m
+        sway_velocity: 0.02857538778 rad s/m
+        heave_velocity: -0.01096863708 rad s/m
+        roll_rate: -0.4408399057 rad s/rad
+        pitch_rate: 0.3268559361 rad s/rad
       board.rake:
-        heave: -0.0003034992268 rad/m
-        heel: 0.001816042215 rad/rad
-        trim: -0.002018200059 rad/rad
-        surge_velocity: 2.258846136e-06 rad s/m
-        sway_velocity: 4.151815808e-05 rad s/m
-        heave_velocity: -6.588794811e-05 rad s/m
-        roll_rate: -0.0002622743898 rad s/rad
-        pitch_rate: -0.0005328653393 rad s/rad
-  - surge_speed: 23.4191 m/s
+        heave: -0.0001270135125 rad/m
+        heel: -0.0001459703657 rad/rad
+        trim: -7.661047265e-06 rad/rad
+        surge_velocity: -0.0001091320868 rad s/m
+        sway_velocity: 8.288481252e-05 rad s/m
+        heave_velocity: -4.961910527e-05 rad s/m
+        roll_rate: -0.0005167272549 rad s/rad
+        pitch_rate: -0.0003480468854 rad s/rad
+  - surge_speed: 23.1073 m/s
     gains:
       foil_starboard.rake:
-        heave: 0.2617352702 rad/m
-        heel: 0.3817399816 rad/rad
-        trim: -2.003056344 rad/rad
-        surge_velocity: 0.3367767991 rad s/m
-        sway_velocity: -0.0667779009 rad s/m
-        heave_velocity: 0.08509618696 rad s/m
-        roll_rate: 0.6935366082 rad s/rad
-        pitch_rate: -0.5778641048 rad s/rad
+        heave: 0.0638340441 rad/m
+        heel: -0.670652495 rad/rad
+        trim: -0.7666517708 rad/rad
+        surge_velocity: -0.1942034534 rad s/m
+        sway_velocity: 0.09203214645 rad s/m
+        heave_velocity: 0.003750295946 rad s/m
+        roll_rate: -1.1149018 rad s/rad
+        pitch_rate: -0.1570649896 rad s/rad
       rudder_central.rake:
-        heave: -0.1730259008 rad/m
-        heel: -1.477336505 rad/rad
-        trim: 2.937745197 rad/rad
-        surge_velocity: -0.5315228406 rad s/m
-        sway_velocity: 0.2241932635 rad s/m
-        heave_velocity: -0.0876675266 rad s/m
-        roll_rate: -2.603889861 rad s/rad
-        pitch_rate: 1.184060999 rad s/rad
-      rudder_starboard.rake:
-        heave: 0 rad/m
-        heel: 0 rad/rad
-        trim: 0 rad/rad
-        surge_velocity: 0 rad s/m
-        sway_velocity: 0 rad s/m
-        heave_velocity: 0 rad s/m
-        roll_rate: 0 rad s/rad
-        pitch_rate: 0 rad s/rad
-      board.rake:
-        heave: -0.03097023917 rad/m
-        heel: -0.1575662056 rad/rad
-        trim: 0.2338082276 rad/rad
-        surge_velocity: -0.07012957638 rad s/m
-        sway_velocity: 0.02800445943 rad s/m
-        heave_velocity: -0.01350456784 rad s/m
-        roll_rate: -0.3139510558 rad s/rad
-        pitch_rate: 0.07171625784 rad s/rad
-  - surge_speed: 24.6645 m/s
-    gains:
-      foil_starboard.rake:
-        heave: 0.2756147431 rad/m
-        heel: 0.5968986247 rad/rad
-        trim: -2.337966773 rad/rad
-        surge_velocity: 0.3700555888 rad s/m
-        sway_velocity: -0.1127880001 rad s/m
-        heave_velocity: 0.1054063771 rad s/m
-        roll_rate: 1.212579336 rad s/rad
-        pitch_rate: -0.6932522865 rad s/rad
-      rudder_central.rake:
-        heave: -0.1202023683 rad/m
-        heel: -1.41135365 rad/rad
-        trim: 2.790468575 rad/rad
-        surge_velocity: -0.4253205251 rad s/m
-        sway_velocity: 0.2160927655 rad s/m
-        heave_velocity: -0.08107462755 rad s/m
-        roll_rate: -2.525716396 rad s/rad
-        pitch_rate: 1.170694224 rad s/rad
+        heave: 0.03503680971 rad/m
+        heel: -0.4100200151 rad/rad
+        trim: 1.31384405 rad/rad
+        surge_velocity: -0.04216684065 rad s/m
+        sway_velocity: 0.04774080283 rad s/m
+        heave_velocity: -0.003758394345 rad s/m
+        roll_rate: -0.6262700788 rad s/rad
+        pitch_rate: 0.7004583994 rad s/rad
       rudder_starboard.rake:
         heave: 0 rad/m
         heel: 0 rad/rad
@@ -140,11 +102,49 @@ control:
         roll_rate: 0 rad s/rad
         pitch_rate: 0 rad s/rad
       board.rake:
-        heave: -0.03083955243 rad/m
-        heel: -0.183363958 rad/rad
-        trim: 0.2662820309 rad/rad
-        surge_velocity: -0.07115619747 rad s/m
-        sway_velocity: 0.03354018432 rad s/m
-        heave_velocity: -0.01582324509 rad s/m
-        roll_rate: -0.3772485148 rad s/rad
-        pitch_rate: 0.08532270797 rad s/rad
+        heave: -0.003202659778 rad/m
+        heel: -0.02231272633 rad/rad
+        trim: 0.03205661131 rad/rad
+        surge_velocity: -0.008233254228 rad s/m
+        sway_velocity: 0.004829008874 rad s/m
+        heave_velocity: -0.00219732695 rad s/m
+        roll_rate: -0.05387389337 rad s/rad
+        pitch_rate: 0.01155786005 rad s/rad
+  - surge_speed: 24.3717 m/s
+    gains:
+      foil_starboard.rake:
+        heave: 0.0545498516 rad/m
+        heel: -0.6102204406 rad/rad
+        trim: -0.9118951467 rad/rad
+        surge_velocity: -0.2292355966 rad s/m
+        sway_velocity: 0.06928695893 rad s/m
+        heave_velocity: 0.01156543327 rad s/m
+        roll_rate: -0.8743353773 rad s/rad
+        pitch_rate: -0.207198287 rad s/rad
+      rudder_central.rake:
+        heave: 0.03888544899 rad/m
+        heel: -0.4536890365 rad/rad
+        trim: 1.376046731 rad/rad
+        surge_velocity: -0.03406586367 rad s/m
+        sway_velocity: 0.06069423865 rad s/m
+        heave_velocity: -0.008029075284 rad s/m
+        roll_rate: -0.7689118466 rad s/rad
+        pitch_rate: 0.7416940797 rad s/rad
+      rudder_starboard.rake:
+        heave: 0 rad/m
+        heel: 0 rad/rad
+        trim: 0 rad/rad
+        surge_velocity: 0 rad s/m
+        sway_velocity: 0 rad s/m
+        heave_velocity: 0 rad s/m
+        roll_rate: 0 rad s/rad
+        pitch_rate: 0 rad s/rad
+      board.rake:
+        heave: -0.00952798024 rad/m
+        heel: -0.04634892564 rad/rad
+        trim: 0.07470096023 rad/rad
+        surge_velocity: -0.02423331395 rad s/m
+        sway_velocity: 0.01092306969 rad s/m
+        heave_velocity: -0.00510508159 rad s/m
+        roll_rate: -0.1203003505 rad s/rad
+        pitch_rate: 0.02646127624 rad s/rad

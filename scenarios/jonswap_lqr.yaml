@@ -40,102 +40,102 @@ control:
 - name: ride_height
   law: lqr
   schedule:
-  - surge_speed: 19.8643 m/s
+  - surge_speed: 19.6217 m/s
     gains:
       foil_starboard.rake:
-        heave: 0.1665459894 rad/m
-        heel: -0.7124573393 rad/rad
-        trim: -1.329437715 rad/rad
-        surge_velocity: -0.02357784572 rad s/m
-        sway_velocity: 0.009234589898 rad s/m
-        heave_velocity: 0.0396212258 rad s/m
-        roll_rate: -0.2071478668 rad s/rad
-        pitch_rate: -0.4277681279 rad s/rad
+        heave: 0.1831923237 rad/m
+        heel: -0.677942193 rad/rad
+        trim: -1.145069887 rad/rad
+        surge_velocity: -0.01975095727 rad s/m
+        sway_velocity: 0.005599260707 rad s/m
+        heave_velocity: 0.0411928959 rad s/m
+        roll_rate: -0.1715690777 rad s/rad
+        pitch_rate: -0.4298408255 rad s/rad
       rudder_central.rake:
-        heave: 0.02073552927 rad/m
-        heel: 0.2542847569 rad/rad
-        trim: 0.5419223338 rad/rad
-        surge_velocity: 0.006979843074 rad s/m
-        sway_velocity: -0.006358184514 rad s/m
-        heave_velocity: 0.01888937014 rad s/m
-        roll_rate: 0.1757465538 rad s/rad
-        pitch_rate: 0.3319087712 rad s/rad
+        heave: -0.002771856046 rad/m
+        heel: 0.1877037146 rad/rad
+        trim: 0.2442751506 rad/rad
+        surge_velocity: 0.006683137973 rad s/m
+        sway_velocity: -0.003532700549 rad s/m
+        heave_velocity: 0.01374601985 rad s/m
+        roll_rate: 0.1327479992 rad s/rad
+        pitch_rate: 0.2631399604 rad s/rad
       rudder_starboard.rake:
-        heave: 0.06508290713 rad/m
-        heel: -0.825621432 rad/rad
-        trim: 0.8958355775 rad/rad
-        surge_velocity: -0.0251495359 rad s/m
-        sway_velocity: 0.02330023229 rad s/m
-        heave_velocity: -0.009250381758 rad s/m
-        roll_rate: -0.4443412969 rad s/rad
-        pitch_rate: 0.33523651 rad s/rad
+        heave: 0.06469826554 rad/m
+        heel: -0.9032719626 rad/rad
+        trim: 0.9323209586 rad/rad
+        surge_velocity: -0.0225483901 rad s/m
+        sway_velocity: 0.02165573532 rad s/m
+        heave_velocity: -0.009082949688 rad s/m
+        roll_rate: -0.433141746 rad s/rad
+        pitch_rate: 0.347614079 rad s/rad
       board.rake:
-        heave: 2.272794728e-06 rad/m
-        heel: -0.001263420913 rad/rad
-        trim: -0.001089162259 rad/rad
-        surge_velocity: -3.491914192e-05 rad s/m
-        sway_velocity: 1.439468666e-05 rad s/m
-        heave_velocity: -5.26691648e-05 rad s/m
-        roll_rate: -0.0007027571413 rad s/rad
-        pitch_rate: -0.0007483511126 rad s/rad
-  - surge_speed: 21.5675 m/s
+        heave: 3.206324025e-05 rad/m
+        heel: -0.0008096031488 rad/rad
+        trim: -0.0006149484418 rad/rad
+        surge_velocity: -3.494374994e-05 rad s/m
+        sway_velocity: 8.462523359e-06 rad s/m
+        heave_velocity: -3.910420668e-05 rad s/m
+        roll_rate: -0.0004639511815 rad s/rad
+        pitch_rate: -0.0007158030649 rad s/rad
+  - surge_speed: 21.0364 m/s
     gains:
       foil_starboard.rake:
-        heave: 0.1411970412 rad/m
-        heel: -0.157939103 rad/rad
-        trim: -1.014857936 rad/rad
-        surge_velocity: -0.01433324206 rad s/m
-        sway_velocity: 0.004496069198 rad s/m
-        heave_velocity: 0.04357910496 rad s/m
-        roll_rate: -0.09225565496 rad s/rad
-        pitch_rate: -0.4199784895 rad s/rad
+        heave: 0.1791243935 rad/m
+        heel: -0.396987479 rad/rad
+        trim: -1.159084371 rad/rad
+        surge_velocity: -0.01718371891 rad s/m
+        sway_velocity: 3.752022245e-05 rad s/m
+        heave_velocity: 0.04408330954 rad s/m
+        roll_rate: -0.0969046397 rad s/rad
+        pitch_rate: -0.4375114 rad s/rad
       rudder_central.rake:
-        heave: 0.008613995544 rad/m
-        heel: 0.02567452014 rad/rad
-        trim: 0.3339133895 rad/rad
-        surge_velocity: 0.006411657769 rad s/m
-        sway_velocity: -0.002219295161 rad s/m
-        heave_velocity: 0.01417615341 rad s/m
-        roll_rate: 0.06362533183 rad s/rad
-        pitch_rate: 0.3439607244 rad s/rad
+        heave: -0.005312947166 rad/m
+        heel: 0.140668925 rad/rad
+        trim: 0.2366114915 rad/rad
+        surge_velocity: 0.007140823636 rad s/m
+        sway_velocity: -0.002527653642 rad s/m
+        heave_velocity: 0.01404326333 rad s/m
+        roll_rate: 0.1097139641 rad s/rad
+        pitch_rate: 0.2901014686 rad s/rad
       rudder_starboard.rake:
-        heave: 0.04427395498 rad/m
-        heel: -0.6405365714 rad/rad
-        trim: 0.7382979705 rad/rad
-        surge_velocity: -0.020571757 rad s/m
-        sway_velocity: 0.02093212788 rad s/m
-        heave_velocity: -0.009285705698 rad s/m
-        roll_rate: -0.4110212596 rad s/rad
-        pitch_rate: 0.3127947708 rad s/rad
+        heave: 0.04401327299 rad/m
+        heel: -0.5012052732 rad/rad
+        trim: 0.6177066469 rad/rad
+        surge_velocity: -0.01326458815 rad s/m
+        sway_velocity: 0.01383904106 rad s/m
+        heave_velocity: -0.006213494806 rad s/m
+        roll_rate: -0.3214581887 rad s/rad
+        pitch_rate: 0.3173244862 rad s/rad
       board.rake:
-        heave: -1.741159651e-05 rad/m
-        heel: -2.589055672e-05 rad/rad
-        trim: -0.0006975728913 rad/rad
-        surge_velocity: -2.362593124e-05 rad s/m
-        sway_velocity: 1.081805212e-06 rad s/m
-        heave_velocity: -2.205079296e-05 rad s/m
-        roll_rate: -7.276813364e-05 rad s/rad
-        pitch_rate: -0.0006413115793 rad s/rad
-  - surge_speed: 23.3946 m/s
+        heave: -1.134492638e-06 rad/m
+        heel: 0.0003310834065 rad/rad
+        trim: -0.001264430521 rad/rad
+        surge_velocity: -4.682454907e-06 rad s/m
+        sway_velocity: -1.057373021e-05 rad s/m
+        heave_velocity: 5.542609935e-06 rad s/m
+        roll_rate: 0.0002360386644 rad s/rad
+        pitch_rate: -0.0007634757241 rad s/rad
+  - surge_speed: 22.5496 m/s
     gains:
       foil_starboard.rake:
-        heave: 0.1074678021 rad/m
-        heel: -0.4440056916 rad/rad
-        trim: -0.6852741278 rad/rad
-        surge_velocity: -0.0784374131 rad s/m
-        sway_velocity: 0.0538550178 rad s/m
-        heave_velocity: 0.02321127922 rad s/m
-        roll_rate: -0.7373498062 rad s/rad
-        pitch_rate: -0.2267168807 rad s/rad
+        heave: 0.1304175367 rad/m
+        heel: -0.451071156 rad/rad
+        trim: -0.8802510989 rad/rad
+        surge_velocity: -0.06424657295 rad s/m
+        sway_velocity: 0.04631008669 rad s/m
+        heave_velocity: 0.02302806938 rad s/m
+        roll_rate: -0.7002495802 rad s/rad
+        pitch_rate: -0.2365236196 rad s/rad
       rudder_central.rake:
-        heave: 0.05749382525 rad/m
-        heel: -0.5756673304 rad/rad
-        trim: 1.385612639 rad/rad
-        surge_velocity: -0.06221250102 rad s/m
-        sway_velocity: 0.03788043262 rad s/m
-        heave_velocity: 0.002512908292 rad s/m
-        roll_rate: -0.5668272439 rad s/rad
-        pitch_rate: 0.7262526291 rad s/rad
+        heave: 0.05301098806 rad/m
+        heel: -0.3780477573 rad/rad
+        trim: 1.063007875 rad/rad
+        surge_velocity: -0.02143877868 rad s/m
+        sway_velocity: 0.0200975037 rad s/m
+        heave_velocity: 0.007541574854 rad s/m
+        roll_rate: -0.3527283891 rad s/rad
+        pitch_rate: 0.639114081 rad s/rad
       rudder_starboard.rake:
         heave: 0 rad/m
         heel: 0 rad/rad
@@ -146,11 +146,11 @@ control:
         roll_rate: 0 rad s/rad
         pitch_rate: 0 rad s/rad
       board.rake:
-        heave: 5.211030547e-05 rad/m
-        heel: -0.007964193614 rad/rad
-        trim: 0.007794975806 rad/rad
-        surge_velocity: -0.0006039723166 rad s/m
-        sway_velocity: 0.0008856657695 rad s/m
-        heave_velocity: -0.0004598726041 rad s/m
-        roll_rate: -0.01186475098 rad s/rad
-        pitch_rate: 0.002352393475 rad s/rad
+        heave: 7.415687648e-05 rad/m
+        heel: -0.00249676589 rad/rad
+        trim: 0.001063268777 rad/rad
+        surge_velocity: -0.0001495022863 rad s/m
+        sway_velocity: 0.0001760506529 rad s/m
+        heave_velocity: -0.0001325426126 rad s/m
+        roll_rate: -0.003067740117 rad s/rad
+        pitch_rate: 0.0002731617395 rad s/rad

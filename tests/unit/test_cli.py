@@ -112,16 +112,10 @@ def test_summary_json_has_the_documented_keys(simulated):
     if s["convergence_time_s"] is not None:
         assert s["convergence_time_s"] == pytest.approx(max(by_state.values()))
     assert s["status"] == "completed" and s["events"] == []
-    # the demo trim's rudders are at cavitation inception (docs/models.md §8a): cavitating from
-    # the first recorded time (other appendages may join during the Dirac)
-    cavitating = s["equilibrium"]["cavitating"]
-    assert cavitating and all(e["type"] == "cavitation" for e in s["cavitation_events"])
-    first = {e["element"]: e for e in s["cavitation_events"]}
-    for name in cavitating:
-        assert first[name]["time_s"] == 0.0 and first[name]["min_margin"] < 0.0
-    for e in s["cavitation_events"]:
-        assert set(e) == {"type", "element", "time_s", "end_s", "duration_s", "min_margin"}
-        assert e["time_s"] <= e["end_s"] and 0.0 < e["duration_s"] <= e["end_s"] - e["time_s"] + 0.1
+    # the demo's trim and its first 4 s are clear of cavitation inception (docs/models.md §8a:
+    # the smallest margin 0.04, the leeward L-foil's); the events' keys are checked on a run
+    # that cavitates, tests/validation/test_cavitation_inception.py
+    assert s["equilibrium"]["cavitating"] == [] and s["cavitation_events"] == []
     assert s["simulated_time_s"] == pytest.approx(4.0, abs=1e-9)
     assert s["wall_time_s"] > 0.0
     conv = s["convergence_time_s"]
@@ -387,10 +381,11 @@ def test_python_m_dvpp_check_on_a_bad_boat(bad_boat):
 @pytest.mark.slow
 def test_readme_demo_in_python(tmp_path, monkeypatch):
     """README: ``run_simulation("boats/ultime32.yaml", "scenarios/heave_dirac.yaml")`` (the
-    300 s demo) completes from the fully flying trim (42.1 kn, heel 3.5 deg, ride height 3.0 m
-    at TWA 140 since issue 19's redesign; 42.5 kn at TWA 120 before) with a finite convergence
-    time - docs/cli.md prints 7.4 s, a multiple of the 0.05 s sampling (regression check of the
-    documented figures) - and ``write_outputs(result,
+    300 s demo) completes from the fully flying trim (41.1 kn, heel 3.8 deg, ride height 3.0 m
+    at TWA 140 on the lifting line's partial-immersion table; 42.1 kn before it, 42.5 kn at TWA
+    120 before issue 19's redesign) with a finite convergence time - docs/cli.md prints
+    13.0 s, a multiple of the 0.05 s sampling (regression check of the documented figures) -
+    and ``write_outputs(result,
     "out")`` writes the five files."""
     from dvpp.run import run_simulation, write_outputs
 
@@ -399,12 +394,12 @@ def test_readme_demo_in_python(tmp_path, monkeypatch):
     assert result.completed and result.events == []
     assert result.simulated_time == pytest.approx(300.0)
     eq = result.equilibrium.summary()
-    assert eq["boat_speed_kn"] == pytest.approx(42.1, abs=0.05)
-    assert eq["heel_deg"] == pytest.approx(3.5, abs=0.05)
+    assert eq["boat_speed_kn"] == pytest.approx(41.1, abs=0.05)
+    assert eq["heel_deg"] == pytest.approx(3.8, abs=0.05)
     assert eq["ride_height_m"] == pytest.approx(3.0, abs=1e-6)
     conv = result.convergence_time
     assert conv is not None and math.isfinite(conv) and 0.0 < conv < 295.0
-    assert conv == pytest.approx(7.4, abs=0.5)
+    assert conv == pytest.approx(13.0, abs=0.5)
     # it did leave the band (the 20 cm Dirac is 20 x the 1 cm heave band) and came back
     ds = result.dataset
     z = ds["z0"].values - result.equilibrium.state[2]

@@ -100,7 +100,7 @@ def test_csv_is_the_dataset_in_knots_and_degrees(tack_runs, tmp_path):
         same(f"foil_port_moment_{ax}_N_m",
              ds["element_moment"].sel(element="foil_port").values[:, i])
     # sanity of the scale: 33 kn, a few degrees of heel, in the designer's units
-    assert df["boat_speed_kn"].iloc[0] == pytest.approx(42.1, abs=0.5)  # the demo's trim
+    assert df["boat_speed_kn"].iloc[0] == pytest.approx(41.1, abs=0.5)  # the demo's trim
     assert 0.0 < df["heel_deg"].iloc[0] < 10.0
 
 

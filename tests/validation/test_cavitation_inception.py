@@ -22,8 +22,9 @@ import pytest
 from box_boat import REPO
 from dvpp.config import load_boat
 from dvpp.core import layout as L
-from dvpp.equilibrium.cavitation import (P_ATMOSPHERE, P_VAPOUR, cavitation_number,
-                                         inception_number, run_cavitation_events, strip_margins)
+from dvpp.equilibrium.cavitation import (INCEPTION_TOLERANCE, P_ATMOSPHERE, P_VAPOUR,
+                                         cavitating, cavitation_number, inception_number,
+                                         run_cavitation_events, strip_margins)
 from dvpp.equilibrium.problem import KN
 from dvpp.equilibrium.trim import LIMIT_TOL, trim_like_a_crew
 from dvpp.run import scenario_from_dict
@@ -120,7 +121,8 @@ def test_every_equilibrium_names_its_cavitating_appendages(reaching):
 
 
 def test_a_run_reports_each_appendage_that_cavitates(monkeypatch):
-    """The time-domain flag (summary.json ``cavitation_events``): the demo's first 8 s (its
+    """The time-domain flag (summary.json ``cavitation_events``): the first 8 s of
+    scenarios/heave_dirac_lqr.yaml (45 kn at the trim, its leeward L-foil past inception; the
     20 cm heave Dirac at 5 s), the loads re-evaluated at each recorded row. Each event's
     first time and smallest margin are those of the per-strip margins computed row by row from
     Python (dvpp.core.loads.loads and strip_margins); the appendages cavitating at the trim
@@ -137,7 +139,7 @@ def test_a_run_reports_each_appendage_that_cavitates(monkeypatch):
 
     monkeypatch.setattr(sim, "run_cavitation_events", keep_record)
 
-    boat, scenario = load_case(ULTIME32, REPO / "scenarios" / "heave_dirac.yaml")
+    boat, scenario = load_case(ULTIME32, REPO / "scenarios" / "heave_dirac_lqr.yaml")
     scenario = scenario.model_copy(update={"simulation": scenario.simulation.model_copy(
         update={"duration": 8.0})})
     built = build_model(boat, scenario)
@@ -153,7 +155,7 @@ def test_a_run_reports_each_appendage_that_cavitates(monkeypatch):
         for a, app in enumerate(boat.appendages):
             s0, n = int(par[a, L.A_STRIP0]), int(par[a, L.A_NSTRIP])
             wet = m[s0:s0 + n][np.isfinite(m[s0:s0 + n])]
-            if par[a, L.A_ACTIVE] != 0.0 and wet.size and wet.min() < 0.0:
+            if par[a, L.A_ACTIVE] != 0.0 and wet.size and wet.min() < -INCEPTION_TOLERANCE:
                 first, low = lowest.get(app.name, (t[k], 0.0))
                 lowest[app.name] = (first, min(low, float(wet.min())))
     events = {e["element"]: e for e in res.cavitation_events}
@@ -163,3 +165,15 @@ def test_a_run_reports_each_appendage_that_cavitates(monkeypatch):
         assert events[name]["min_margin"] == pytest.approx(low, rel=1e-9)
     for name in res.equilibrium.cavitating:
         assert events[name]["time_s"] == 0.0
+    for e in res.cavitation_events:  # the keys of summary.json's cavitation_events
+        assert set(e) == {"type", "element", "time_s", "end_s", "duration_s", "min_margin"}
+        assert e["time_s"] <= e["end_s"] and 0.0 < e["duration_s"] <= e["end_s"] - e["time_s"] + 0.1
+
+
+def test_a_margin_on_the_limit_is_not_reported_cavitating():
+    """A trim the crew optimiser puts on its cavitation limit sits there within its tolerance
+    (dvpp.equilibrium.trim.LIMIT_TOL, the same number): such a margin, e.g. -1e-15, is not a
+    cavitating strip; one past the tolerance is."""
+    assert LIMIT_TOL["cavitation"] == INCEPTION_TOLERANCE
+    margins = {"on_limit": -1e-15, "past": -1.5 * INCEPTION_TOLERANCE, "dry": None, "wet": 0.3}
+    assert cavitating(margins) == ["past"]

@@ -8,10 +8,10 @@ mode it contains, |x(t)| ~ exp(sigma t) with sigma its real part (e.g. Franklin,
 Emami-Naeini, *Feedback Control of Dynamic Systems*, §3.3). The test reads the decay rate of
 the heave excursion of the full non-linear simulation (``scenarios/heave_dirac.yaml``: the
 thesis's 20 cm heave Dirac, Part III §2.3) from the slope of log|z0 - z0_eq| over its late
-envelope, and compares it with the real part of the least-damped mode that has a heave
-component (at least ``HEAVE_SHARE`` of its largest DOF weight, dvpp.stability.modes; on
-ultime32 that is a sway mode with 11 % of heave: the leeway settles last, and the ride height
-with it).
+envelope, and compares it with the real part of the least-damped mode in the heave response
+(a mode into which the Dirac puts at least ``HEAVE_PRESENT`` of the largest modal heave
+amplitude; on ultime32 that is a sway-surge mode with 5 % of heave in its shape: the leeway
+and the speed settle last, and the ride height with them).
 
 The late window is set by the modal decomposition, not by a fixed delay. A mode k decays
 relative to the slowest one like exp(-(sigma_1 - sigma_k) t): with the sails' added mass the
@@ -31,12 +31,14 @@ The same theory gives the decay of the slowest mode's own modal coordinate in th
 run (the run's reduced state projected on the left eigenvector), which decays at sigma
 whatever the other modes do: it is checked from 10 s after the Dirac to the floor.
 
-Since issue 19's redesign the demo trim (TWA 140, 3.0 m) has two heave-carrying pairs 0.04 1/s
-apart (-0.215 +- 0.12 i with 3 % of the Dirac's heave, -0.252 +- 1.19 i with 9 %): neither
-dominates the heave before the floor (the slower one would after about 90 s, at 1e-10 m). The
+Since issue 19's redesign the demo trim (TWA 140, 3.0 m) has heave-carrying modes too close
+for one to dominate the heave before the floor (on the partial-immersion table of the lifting
+line, 2026-12-22: -0.123 +- 0.343 i, sway-surge, and -0.249 +- 1.17 i, sway-roll-heave). The
 envelope of the non-linear run is then compared with that of the linear superposition of the
-modes, sum c_k v_zk exp(lambda_k t) (same window, same 10 %); the description above applies
-when a mode dominates (the previous design's trim at TWA 120).
+modes, sum c_k v_zk exp(lambda_k t) (same window, same 10 %; measured -0.1228 against
+-0.1252 1/s, 2 %), and the slowest mode's own coordinate decays at -0.1231 1/s against its
+eigenvalue's -0.1231; the description above applies when a mode dominates (the previous
+design's trim at TWA 120).
 """
 
 import math
@@ -50,8 +52,9 @@ from dvpp.simulation.results import STATES
 from dvpp.simulation.simulate import simulate
 from dvpp.stability.linearize import ReducedSystem, linearize
 
-#: A mode carries heave when its heave weight is at least this share of its largest one.
-HEAVE_SHARE = 0.05
+#: A mode is in the heave response when the Dirac puts at least this share of the largest
+#: modal heave amplitude into it (as tests/validation/test_lqr_ride_height.py).
+HEAVE_PRESENT = 1e-3
 #: The slowest mode dominates once the others' heave adds up to at most this share of its own.
 OTHERS_SHARE = 0.1
 #: The window ends when |z| falls to this multiple of the settled residual excursion.
@@ -110,8 +113,6 @@ def test_demo_trim_is_fully_flying_and_stable(demo):
 def test_heave_dirac_decays_at_the_least_damped_heave_mode(demo):
     built, res = demo
     eq = res.equilibrium
-    heave_modes = sorted((m for m in eq.modes if m["shape"].get("heave", 0.0) >= HEAVE_SHARE),
-                         key=lambda m: -m["real_1_s"])
     # the linearisation of the equilibrium (the one eq.modes comes from) and the Dirac's
     # modal amplitudes
     lin = linearize(built, eq.state, eq.controls, controls=False)
@@ -125,6 +126,13 @@ def test_heave_dirac_decays_at_the_least_damped_heave_mode(demo):
     x_d = eq.state.copy()
     x_d[2] += amount
     c = np.linalg.solve(vec, system.reduce(x_d) - r_eq)
+    part = np.abs(c * vec[i_z])  # the heave amplitude the Dirac puts into each mode
+
+    def in_heave(mode):
+        k = int(np.argmin(np.abs(lam - mode["eigenvalue"])))
+        return part[k] >= HEAVE_PRESENT * part.max()
+
+    heave_modes = sorted((m for m in eq.modes if in_heave(m)), key=lambda m: -m["real_1_s"])
     ds = res.dataset
     t = ds["time"].values
     z = ds["z0"].values - eq.state[2]
@@ -148,9 +156,9 @@ def test_heave_dirac_decays_at_the_least_damped_heave_mode(demo):
         assert math.isfinite(rate) and rate < 0.0
         assert rate == pytest.approx(mode["real_1_s"], rel=0.10), (rate, mode["name"])
     else:
-        # no single mode dominates before the floor (at the demo trim two heave-carrying pairs
-        # lie 0.04 1/s apart, -0.215 and -0.252): the envelope then decays as the linear
-        # superposition of the modes does, sum c_k v_zk exp(lambda_k t)
+        # no single mode dominates before the floor (at the demo trim the heave-carrying pairs
+        # -0.123 and -0.249 1/s): the envelope then decays as the linear superposition of the
+        # modes does, sum c_k v_zk exp(lambda_k t)
         late = (t > t_dirac + 10.0) & (t < t_floor)
         assert late.sum() > 20
         z_lin = np.real(vec[i_z] @ (c[:, None] * np.exp(np.outer(lam, t[late] - t_dirac))))

@@ -9,18 +9,24 @@ the docs state, measured by docs/tools/flight_in_waves.py:
 * the law is stable in closed loop at the trim it was designed at (its eigenvalues, the
   linearisation of dvpp.stability.closed_loop), where the fixed-control trim is stable too
   (the law is not there to stabilise the calm trim but to hold the ride height in the sea);
-* with fixed controls the boat touches down in the 300 s, with the law it does not, and the
-  ride height's standard deviation after the ramp falls (0.78 -> 0.34 m measured);
+* with fixed controls the boat touches down in the 300 s; with the law through rake actuators
+  limited to the crew's trim range of the boat file (as docs/tools/flight_in_waves.py runs it:
+  L-foils -1..9 deg, rudders -2..4 deg, an assumed 10 deg/s and 0.1 s servo) it does not, and
+  the ride height's standard deviation after the ramp falls (1.65 -> 0.32 m measured,
+  2026-12-22); the same law on unlimited rakes asks for 32 deg of foil rake, past the
+  section's stall, and touches down too, later (217 s against 53 s);
 * the leeward L-foil breaches with the law too (its deepest point at the surface for several
   seconds in all): the run is a statement about the rigid-body flight, not a design result,
   since a breaching foil ventilates (not modelled yet, issue 20 item 3) -- the docs say so,
   and this test fails if that stops being true, so that the docs are revisited.
 """
 
+import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from dvpp.run import load_case
 from dvpp.simulation.model import build_model
@@ -31,29 +37,51 @@ REPO = Path(__file__).resolve().parents[2]
 AFTER_RAMP_S = 30.0
 
 
-def _run(scenario_file):
-    boat, scenario = load_case(REPO / "boats" / "ultime32.yaml", REPO / "scenarios" / scenario_file)
+#: the crew's trim ranges of boats/ultime32.yaml ``sailing.trim`` as rake actuators; the rate
+#: and lag are assumed (no published figure), as in docs/tools/flight_in_waves.py
+RAKE_ACTUATORS = [
+    {"name": "foil_rams", "controls": ["foil_port.rake", "foil_starboard.rake"],
+     "range": ["-1 deg", "9 deg"], "rate": "10 deg/s", "lag": "0.1 s"},
+    {"name": "rudder_rams", "controls": ["rudder_central.rake", "rudder_port.rake",
+                                         "rudder_starboard.rake"],
+     "range": ["-2 deg", "4 deg"], "rate": "10 deg/s", "lag": "0.1 s"},
+]
+
+
+def _run(scenario_file, boat_file=REPO / "boats" / "ultime32.yaml"):
+    boat, scenario = load_case(boat_file, REPO / "scenarios" / scenario_file)
     built = build_model(boat, scenario)
     return built, simulate(built)
 
 
+def _boat_with_rake_actuators(folder):
+    data = yaml.safe_load((REPO / "boats" / "ultime32.yaml").read_text())
+    data["actuators"] = RAKE_ACTUATORS
+    shutil.copytree(REPO / "boats" / "data", folder / "data")
+    path = folder / "ultime32_rake_actuators.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+def _first_touchdown(ds):
+    wet = ds["hull_volume"].values.sum(axis=1) > 1e-6
+    return float(ds["time"].values[wet][0]) if wet.any() else None
+
+
 @pytest.mark.slow
-def test_the_law_flies_hs_2m_where_fixed_controls_touch_down():
+def test_the_law_flies_hs_2m_where_fixed_controls_touch_down(tmp_path):
     _, fixed = _run("jonswap.yaml")
-    built, flown = _run("jonswap_lqr.yaml")
+    built, flown = _run("jonswap_lqr.yaml", _boat_with_rake_actuators(tmp_path))
     eq = flown.equilibrium
     assert np.max(eq.eigenvalues.real) < 0.0  # the calm trim is stable with fixed controls
     lin = linearize_closed_loop(built, eq.state, eq.controls)
-    assert np.max(lin.eigenvalues.real) < 0.0  # and in closed loop
-
-    def hull_wet(ds):
-        return ds["hull_volume"].values.sum(axis=1) > 1e-6
+    assert np.max(lin.eigenvalues.real) < 0.0  # and in closed loop, actuators included
 
     ds0, ds1 = fixed.dataset, flown.dataset
-    assert hull_wet(ds0).any()  # fixed controls: onto the hulls (120 s measured)
+    assert _first_touchdown(ds0) is not None  # fixed controls: onto the hulls (53 s measured)
     t = ds1["time"].values
     assert flown.status == "completed" and t[-1] == pytest.approx(300.0)
-    assert not hull_wet(ds1).any()  # the law: no touchdown in 300 s
+    assert _first_touchdown(ds1) is None  # the law in the trim range: no touchdown in 300 s
     after0, after1 = ds0["time"].values >= AFTER_RAMP_S, t >= AFTER_RAMP_S
     std0 = ds0["ride_height"].values[after0].std()
     std1 = ds1["ride_height"].values[after1].std()
@@ -62,3 +90,7 @@ def test_the_law_flies_hs_2m_where_fixed_controls_touch_down():
     leeward = ds1["appendage_immersion"].values[after1, apps.index("foil_starboard")]
     dry_s = (t[1] - t[0]) * np.count_nonzero(leeward <= 0.0)
     assert dry_s > 1.0  # the leeward foil breaches: docs/control.md says what that means
+    _, unlimited = _run("jonswap_lqr.yaml")  # the same law on ideal, unlimited rakes
+    rake = unlimited.dataset["control_value"].sel(control="foil_starboard.rake").values
+    assert np.degrees(rake.max()) > 12.0  # past the section's stall angle
+    assert _first_touchdown(unlimited.dataset) > _first_touchdown(ds0)

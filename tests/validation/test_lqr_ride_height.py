@@ -15,14 +15,17 @@
    significant digits and central differences of the loads, whose noise is about 1e-6 of
    the entries of A).
 3. **Closed-loop eigenvalues against the time domain, on the demo.** With the scheduled LQR of
-   scenarios/heave_dirac_lqr.yaml, the heave after the demo's 20 cm Dirac decays at the real
-   part of the least-damped closed-loop mode in the heave response (the modes the Dirac puts
-   at least PRESENT of the largest modal heave amplitude into; the method and its reference
-   are those of tests/validation/test_dirac_vs_modes.py: the window starts when the slowest
-   mode dominates the heave 10:1 in the linear response to the same Dirac, and ends two
-   decades above the settled residual). On this trim (unstable with fixed controls) that mode
-   is a sway-surge pair (-0.085 +- 0.050i 1/s): the ride height follows the leeway and the
-   speed. Tolerance 10 %; measured -0.090 1/s (6 %).
+   scenarios/heave_dirac_lqr.yaml, the heave after a small (2 cm: the issue's "small Dirac",
+   the scenario's 20 cm scaled down to stay linear) heave Dirac decays at the real part of the
+   least-damped closed-loop mode in the heave response (the modes the Dirac puts at least
+   PRESENT of the largest modal heave amplitude into; the method and its reference are those
+   of tests/validation/test_dirac_vs_modes.py: the window starts when the slowest mode
+   dominates the heave 10:1 in the linear response to the same Dirac, and ends two decades
+   above the settled residual). On this trim (unstable with fixed controls: a sway-surge pair
+   at +0.0065 +- 0.144i 1/s) that mode is the sway-surge pair moved to -0.0325 +- 0.147i 1/s:
+   the ride height follows the leeway and the speed. Tolerance 10 %; measured (2026-12-22)
+   -0.0323 1/s from the envelope's peaks (0.4 %), -0.0324 1/s from the mode's own coordinate
+   (0.2 %); with the 20 cm Dirac the envelope gives -0.036 1/s (11 %), the non-linear share.
 """
 
 import math
@@ -38,7 +41,9 @@ from dvpp.run import load_case, scenario_from_dict, solve_case_equilibrium
 from dvpp.simulation.model import build_model
 from dvpp.simulation.simulate import simulate
 from dvpp.stability.closed_loop import ClosedLoopSystem, linearize_closed_loop
-from dvpp.stability.lqr import design_ride_height, lqr_gain, scenario_snippet
+from dvpp.stability.linearize import linearize
+from dvpp.stability.lqr import (MAX_CONTROL, MAX_EXCURSION, design_ride_height, lqr_gain,
+                               scenario_snippet)
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -87,6 +92,37 @@ def test_the_packed_lqr_law_has_the_designed_closed_loop(demo_trim):
                                np.sort_complex(design.design_eigenvalues), rtol=1e-4)
 
 
+@pytest.mark.slow
+def test_a_coordinate_left_out_of_the_design_has_no_gain(demo_trim):
+    """``without`` (``dvpp tune --without``): the Riccati design on the subsystem of the other
+    coordinates; the law's coordinates lack the left-out one, its gains are the subsystem's
+    LQR (python-control on A, B with its row and column removed), and the design eigenvalues
+    are the whole A - B K's, as the packed law's closed loop has them (1e-4, as above)."""
+    boat, scenario, built, eq = demo_trim
+    design = design_ride_height(built, eq.state, eq.controls, without=("trim",))
+    assert "trim" not in design.coordinates and "heave" in design.coordinates
+    lin = linearize(built, eq.state, eq.controls)
+    kept = [lin.state_names.index(c) for c in design.coordinates]
+    cols = [lin.control_names.index(c) for c in design.channels]
+    q = np.diag([1.0 / MAX_EXCURSION[c] ** 2 for c in design.coordinates])
+    r = np.diag([1.0 / MAX_CONTROL["rake"] ** 2] * len(cols))
+    k, _ = lqr_gain(lin.a[np.ix_(kept, kept)], lin.b[np.ix_(kept, cols)], q, r)
+    np.testing.assert_allclose(design.gain, k, rtol=1e-9)
+    snippet = yaml.safe_load(yaml.safe_dump(scenario_snippet([design])))
+    data = yaml.safe_load((REPO / "scenarios" / "heave_dirac.yaml").read_text()) | snippet
+    controlled = build_model(boat, scenario_from_dict(data))
+    closed = linearize_closed_loop(controlled, eq.state, eq.controls)
+    np.testing.assert_allclose(np.sort_complex(closed.eigenvalues),
+                               np.sort_complex(design.design_eigenvalues), rtol=1e-4)
+    with pytest.raises(ValueError, match="not among the reduced coordinates"):
+        design_ride_height(built, eq.state, eq.controls, without=("heading",))  # yaw locked
+
+
+#: the heave Dirac of the time-domain check [m]: the scenario's 20 cm, scaled down to stay in
+#: the linear range (the slow closed-loop mode is damped at only ~0.03 1/s, where a 20 cm
+#: displacement's non-linear share of the loads biases the fitted rate by ~10 %)
+SMALL_DIRAC_M = 0.02
+
 #: a mode is in the heave response when the Dirac puts at least this share of the largest
 #: modal heave amplitude into it
 PRESENT = 1e-3
@@ -96,6 +132,9 @@ PRESENT = 1e-3
 def test_closed_loop_eigenvalues_give_the_decay_of_the_demo_dirac():
     boat, scenario = load_case(REPO / "boats" / "ultime32.yaml",
                                REPO / "scenarios" / "heave_dirac_lqr.yaml")
+    (dirac,) = scenario.perturbations  # a small Dirac: the linear response is compared
+    scenario = scenario.model_copy(update={"perturbations": [
+        dirac.model_copy(update={"amount": SMALL_DIRAC_M})]})
     built = build_model(boat, scenario)
     res = simulate(built)
     assert res.status == "completed"
@@ -132,6 +171,7 @@ def test_closed_loop_eigenvalues_give_the_decay_of_the_demo_dirac():
     if abs(lam[k_slow].imag) > 1e-9:
         peaks = np.nonzero((a[1:-1] > a[:-2]) & (a[1:-1] >= a[2:]))[0] + 1
         tw, a = tw[peaks], a[peaks]
+
     if peaks is None or peaks.size >= 4:
         rate = np.polyfit(tw, np.log(a), 1)[0]
         assert rate == pytest.approx(lam[k_slow].real, rel=0.10), (rate, lam[k_slow], delay)

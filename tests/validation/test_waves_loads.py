@@ -62,11 +62,14 @@ def demo():
 def _reference_design(demo):
     """The demo boat as the reference was written for (tests/data/calm_loads): issue 19's
     redesign faired the windage and set the elevators at 2 deg, deliberate design changes
-    checked elsewhere (tests/validation/test_foiler_polars.py); the identity checked here is
-    the code's, on the boat and wind of the reference."""
+    checked elsewhere (tests/validation/test_foiler_polars.py), and the lifting line's table
+    over the wetted start was refined inside each strip (``immersion_nodes_per_strip``: 1 node a
+    strip is the reference's table, bit for bit, as this test shows); the identity
+    checked here is the code's, on the boat and wind of the reference."""
     windage = {"platform": (30.0, 0.7), "rig": (16.0, 0.9)}
     apps = []
     for a in demo.appendages:
+        a = a.model_copy(update={"immersion_nodes_per_strip": 1})
         if a.kind == "t_rudder":
             a = a.model_copy(update={"elevator": a.elevator.model_copy(
                 update={"incidence": math.radians(1.0)})})

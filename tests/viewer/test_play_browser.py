@@ -65,10 +65,10 @@ def test_keys_steer_gauges_update_and_record_opens(play_server, browser_context,
     i_rud = page.evaluate("window.dvpp.meta.controls").index("rudder_central.rudder_angle")
     base = session.engine.base[i_rud]  # the trim's rudder angle
     assert st1["controls"][i_rud] == pytest.approx(base + math.radians(5.0), abs=1e-9)
-    # from the trim, +5 deg of rudder turns the boat to port (psi grows by degrees in a few
-    # seconds); at zero rudder it bears away (psi decreases: tests/viewer/test_play_server.py)
-    assert st1["pose"][5] > st0["pose"][5] + math.radians(0.2)
-    assert st1["rates"][5] > 0.0
+    # from the trim, +5 deg of rudder turns the boat to port: psi grows by about 10 deg in the
+    # next 3 s (the yaw rate itself swings back within them: the yaw-sway mode of the trim,
+    # docs/control.md; the zero-rudder run is compared in tests/viewer/test_play_server.py)
+    assert st1["pose"][5] > st0["pose"][5] + math.radians(2.0)
     page.screenshot(path=str(artefacts / "play.png"))
     docs_figure(page, "viewer_play.png")
     page.keyboard.press("r")

@@ -71,7 +71,7 @@ def test_replay_page_loads_poses_and_follows_the_slider(short_run, browser_conte
     """No console error; as soon as the page says it is ready (before the time-series panels
     are drawn, maybe) the pose drawn at t = 0 and at the end is the netCDF's (state to 1e-9,
     every appendage's and hull's drawn vertex within 1 mm); moving the slider moves the boat
-    (the heave Dirac at 5 s shows at 5.5 s) and the panels' cursor; the arrow key steps one
+    (the heave Dirac at 5 s shows at 5.1 s: 19 cm at the CG) and the panels' cursor; the arrow key steps one
     frame."""
     out, _ = short_run
     page_path = build_view(out, out=artefacts / "replay_short.html")
@@ -95,7 +95,7 @@ def test_replay_page_loads_poses_and_follows_the_slider(short_run, browser_conte
     page.wait_for_timeout(300)
     assert _cursor_time(page) == pytest.approx(float(ds["time"].values[0]))
     page.screenshot(path=str(artefacts / "replay.png"))
-    k = int(np.argmin(np.abs(ds["time"].values - 5.5)))
+    k = int(np.argmin(np.abs(ds["time"].values - 5.1)))
     page.evaluate(f"""() => {{ const s = document.getElementById('slider');
                       s.value = '{k}'; s.dispatchEvent(new Event('input')); }}""")
     page.wait_for_function(f"window.dvpp.frame === {k}")
