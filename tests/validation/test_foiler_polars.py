@@ -78,6 +78,20 @@ def test_every_point_is_valid_and_within_the_sailing_limits(polar):
     assert np.all(ds["ride_height_m"].values[flying] >= 0.5 - 0.005)  # sailing.min_ride_height
 
 
+def test_every_flying_point_is_stable_in_closed_loop(polar):
+    """Issue 20 item 5: the flying crew trims, every tip and elevator a chord deep (the
+    sailing limits above), are flown stably by the ride-height LQR designed at each point
+    (``closed_loop_slowest_1_s``, dvpp.polar.point.closed_loop_slowest: every closed-loop
+    eigenvalue's real part negative), where none is stable with fixed controls (measured, not
+    asserted: docs/models.md §8a). Measured 2026-12-22: slowest -0.071 1/s on ultime32, -0.059 on
+    ultime30 (16 kn TWA 45)."""
+    boat, ds = polar
+    flying = ds["branch"].values == "flying"
+    assert flying.sum() >= 20
+    slowest = ds["closed_loop_slowest_1_s"].values[flying]
+    assert np.all(slowest < 0.0), slowest
+
+
 def test_no_jump_above_15_percent_on_one_branch(polar):
     _, ds = polar
     v, branch = ds["boat_speed_kn"].values, ds["branch"].values

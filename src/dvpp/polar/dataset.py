@@ -50,9 +50,12 @@ BEST_VARS = ("best_vmg_upwind_twa_deg", "best_vmg_upwind_vmg_kn",
 DIMS = ("tws_kn", "twa_deg")
 #: Optional TWS x TWA variables a computed polar also holds (dvpp.polar.compute; NaN / "" at an
 #: invalid point): the trim, apparent wind, the heading TWA the state was solved at (the course
-#: TWA minus the leeway), the crew's settings, the hulls in the water and the state's residual.
+#: TWA minus the leeway), the crew's settings, the hulls in the water, the state's residual,
+#: the smallest cavitation margin and the closed loop's slowest eigenvalue with the
+#: ride-height LQR designed at the point (dvpp.polar.point.closed_loop_slowest).
 EXTRA_FLOAT_VARS = ("trim_deg", "awa_deg", "aws_kn", "heading_twa_deg", "flat", "reef",
-                    "rudder_angle_deg", "residual", "min_cavitation_margin")
+                    "rudder_angle_deg", "residual", "min_cavitation_margin",
+                    "closed_loop_slowest_1_s")
 EXTRA_STR_VARS = ("hulls_in_water", "cavitating")
 EXTRA_VARS = EXTRA_FLOAT_VARS + EXTRA_STR_VARS
 #: prefix of the float variables of the boat's own crew settings (``sailing.trim``, named by
@@ -162,7 +165,7 @@ def _set_units(ds):
              "best_vmg_downwind_twa_deg": "deg", "best_vmg_downwind_vmg_kn": "kn",
              "trim_deg": "deg", "awa_deg": "deg", "aws_kn": "kn", "heading_twa_deg": "deg",
              "flat": "1", "reef": "1", "rudder_angle_deg": "deg", "residual": "1",
-             "min_cavitation_margin": "1"}
+             "min_cavitation_margin": "1", "closed_loop_slowest_1_s": "1/s"}
     for k in ds.variables:  # crew settings (dvpp.polar.driver): setting_<name>[_deg]
         if is_setting(k):
             units[k] = "deg" if str(k).endswith("_deg") else "1"

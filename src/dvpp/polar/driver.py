@@ -442,7 +442,7 @@ def dataset_from_rows(spec, rows):
     fl = lambda k: grid(lambda p: getattr(p, k), np.float64)  # noqa: E731
     settings = {"flat": "flat", "reef": "reef", "rudder_angle_deg": "rudder_angle_deg"}
     extra = {k: fl(k) for k in ("trim_deg", "awa_deg", "aws_kn", "heading_twa_deg", "residual",
-                                "min_cavitation_margin")}
+                                "min_cavitation_margin", "closed_loop_slowest_1_s")}
     for k, key in settings.items():
         extra[k] = grid(lambda p, key=key: np.nan if p.settings.get(key) is None
                         else p.settings[key], np.float64)

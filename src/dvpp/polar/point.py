@@ -112,6 +112,10 @@ class PointResult:
     #: strip (sigma - sigma_i, dvpp.equilibrium.cavitation; NaN when every appendage is dry)
     cavitating: list = field(default_factory=list)
     min_cavitation_margin: float = math.nan
+    #: the largest real part of the closed-loop eigenvalues [1/s] with the ride-height LQR
+    #: designed at the state (:func:`closed_loop_slowest`): negative where that law flies it;
+    #: NaN when no rake acts on the motion
+    closed_loop_slowest_1_s: float = math.nan
     residual: float = math.nan  # max |scaled residual| (acceleration / g) at the state
     z0_m: float = math.nan  # CG height of the state (to re-evaluate its residual)
     controls: list = field(default_factory=list)  # every control channel's value
@@ -421,7 +425,26 @@ def solve_point(built, tws_kn, twa_deg, sail_set, rule="fastest", extra_starts=(
             keep.append(c)
     res.starts = [_start_of(c) for c in keep]
     res.residual = point_residual(built, res)
+    res.closed_loop_slowest_1_s = closed_loop_slowest(
+        with_true_wind(built, tws, chosen.heading_twa), chosen.eq)
     return res
+
+
+def closed_loop_slowest(case, eq):
+    """The largest real part [1/s] of the eigenvalues of the state ``eq`` of ``case`` (a
+    BuiltModel at the point's wind) flown by the ride-height LQR designed there: ``dvpp
+    tune``'s default design (Bryson's weights of dvpp.stability.lqr on every immersed rake and
+    every reduced coordinate, the surge velocity included: at some of ultime32's points a law
+    blind to the speed leaves a speed divergence, docs/polars.md), ideal actuators. A gain
+    schedule over the polar's points, one design a point; NaN when no rake acts on the motion
+    or no stabilising design exists (the Riccati equation has no solution)."""
+    from dvpp.stability.lqr import design_ride_height
+
+    try:
+        design = design_ride_height(case, eq.state, eq.controls)
+    except (ValueError, np.linalg.LinAlgError):
+        return math.nan
+    return float(np.max(design.design_eigenvalues.real))
 
 
 def point_residual(built, point):
@@ -493,4 +516,5 @@ def _solve_point_crew(built, case, tws_kn, twa_deg, sail_set, rule, extra, searc
     res.starts = [dict(_start_of(_Candidate(e, e.controls.copy(), heading, None)),
                        start=trim_start(e)) for e in keep]
     res.residual = point_residual(built, res)
+    res.closed_loop_slowest_1_s = closed_loop_slowest(case, chosen)
     return res
