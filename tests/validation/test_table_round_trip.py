@@ -148,9 +148,11 @@ def test_appendage_tables_reproduce_the_demo_trim(demo, interpolation):
     equilibrium settles on a corner of its restoring force): the rudders' immersion nodes are
     2.5 mm apart from 8 to 20 cm, their heel nodes 0.25 deg from 2 to 5 deg. The foil's
     induced drag is quadratic in aoa (0.25 deg) and its lift in speed (0.5 m/s). Measured
-    (2026-12-22): 42.082 kn physical; +0.075 kn multilinear, +0.051 kn cubic with the flat
-    adjusted (flat 0.5369 against 0.5347 / 0.5354, heel -0.036 / -0.023 deg); at the
-    physical flat held, ride height +5.7 / +3.7 mm, +0.033 / +0.021 kn; on a uniform grid (1 m/s, 1 deg, 2 deg,
+    (2026-12-22, the lifting line's partial-immersion table): 41.101 kn physical; +0.026 kn
+    multilinear, -0.002 kn cubic with the flat adjusted (flat 0.5878 against 0.5867 / 0.5879,
+    heel -0.019 / +0.001 deg); at the physical flat held, ride height +1.6 / -0.2 mm, +0.007 /
+    0.000 kn (on the strip-edge table: 42.082 kn; +0.075 / +0.051 kn, +5.7 / +3.7 mm). Before,
+    with the strip-edge table, on a uniform grid (1 m/s, 1 deg, 2 deg,
     10 cm, 1 deg of heel) +0.22 / +0.10 kn, and upright tables (no heel axis) +0.46 / +0.13 kn
     (docs/surfaces.md §6). What remains is mostly the foil's trim (-0.07 deg, not an axis:
     0.04 kN of its 127 kN lift) and the elevator's corner between nodes."""
