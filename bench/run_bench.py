@@ -83,8 +83,9 @@ Figures (medians of repeated runs on one core, warm JIT cache unless named cold)
                       time to the first byte `dvpp polar` writes to a terminal (a pty) and its
                       whole run, one yd41 point (the CLI's start-up, model build, one solve)
   sim_300s_controlled_wall_s, controlled_over_uncontrolled
-                      the demo flown by the LQR ride-height law of scenarios/heave_dirac_lqr.yaml
-                      (issue 20; from the same trim), interleaved with the demo without it
+                      the demo (scenarios/heave_dirac.yaml) flown by the LQR ride-height law
+                      designed at its own trim (the law of scenarios/jonswap_lqr.yaml, whose
+                      calm trim is the demo's; issue 20), interleaved with the demo without it
                       (sim_300s_uncontrolled_interleaved_wall_s), and their ratio
   avl_surface_build_wall_s, avl_surface_cached_wall_s, avl_surface_lattices, avl_surface_runs
                       `dvpp surfaces avl` (dvpp.surfaces.avl_build.build_avl_tables) of ultime32's
@@ -281,13 +282,17 @@ def output_figures(built, eq, repeat):
 # --- flight control (issue 20: scenarios/heave_dirac_lqr.yaml) ----------------------------
 
 def controlled_figures(boat, built, eq, repeat):
-    """The demo with and without the LQR ride-height law, interleaved, from the trim ``eq``."""
+    """The demo with and without the LQR ride-height law, interleaved, from the trim ``eq``:
+    the law of scenarios/jonswap_lqr.yaml, designed at the demo's trim (the same wind, ride
+    height and sheets), on the demo's own scenario (before 2026-12-22 the law of
+    heave_dirac_lqr.yaml, designed at TWA 120, was run from the TWA 140 trim: a transient,
+    not the law's cost)."""
     from dvpp.run import load_case
     from dvpp.simulation.model import build_model
     from dvpp.simulation.simulate import simulate
 
-    _, sc = load_case(BOAT, ROOT / "scenarios" / "heave_dirac_lqr.yaml")
-    controlled = build_model(boat, sc)
+    _, law = load_case(BOAT, ROOT / "scenarios" / "jonswap_lqr.yaml")
+    controlled = build_model(boat, built.scenario.model_copy(update={"control": law.control}))
     simulate(controlled, equilibrium=eq)  # warm
     with_law, without = [], []
     for _ in range(repeat):
