@@ -114,7 +114,7 @@ class PointResult:
     min_cavitation_margin: float = math.nan
     #: the largest real part of the closed-loop eigenvalues [1/s] with the ride-height LQR
     #: designed at the state (:func:`closed_loop_slowest`): negative where that law flies it;
-    #: NaN when no rake acts on the motion
+    #: NaN off the flying branch and when no rake acts on the motion
     closed_loop_slowest_1_s: float = math.nan
     residual: float = math.nan  # max |scaled residual| (acceleration / g) at the state
     z0_m: float = math.nan  # CG height of the state (to re-evaluate its residual)
@@ -436,10 +436,13 @@ def closed_loop_slowest(case, eq):
     tune``'s default design (Bryson's weights of dvpp.stability.lqr on every immersed rake and
     every reduced coordinate, the surge velocity included: at some of ultime32's points a law
     blind to the speed leaves a speed divergence, docs/polars.md), ideal actuators. A gain
-    schedule over the polar's points, one design a point; NaN when no rake acts on the motion
-    or no stabilising design exists (the Riccati equation has no solution)."""
+    schedule over the polar's points, one design a point; computed for the flying states only
+    (a ride-height law flies a foil-borne boat), NaN elsewhere, and when no rake acts on the
+    motion or no stabilising design exists (the Riccati equation has no solution)."""
     from dvpp.stability.lqr import design_ride_height
 
+    if eq.branch != "flying":
+        return math.nan
     try:
         design = design_ride_height(case, eq.state, eq.controls)
     except (ValueError, np.linalg.LinAlgError):
