@@ -94,3 +94,34 @@ def test_the_law_flies_hs_2m_where_fixed_controls_touch_down(tmp_path):
     rake = unlimited.dataset["control_value"].sel(control="foil_starboard.rake").values
     assert np.degrees(rake.max()) > 12.0  # past the section's stall angle
     assert _first_touchdown(unlimited.dataset) > _first_touchdown(ds0)
+
+
+@pytest.mark.slow
+def test_the_crews_trim_flown_in_hs_2m_stays_off_its_hulls():
+    """scenarios/jonswap_flown.yaml: the crew's trim of the demo's wind at a 1.5 m ride-height
+    limit (the scenario's ``equilibrium.min_ride_height``), every DOF free, flown by the TWA
+    law and the ride-height LQR designed at it, in the same Hs 2 m sea: it flies the 300 s
+    without touching down (no litre immersed), the L-foil never breaching (its deepest point
+    0.87 m under the local surface at least, measured 2026-12-22; the tip is a chord deep at
+    the trim), the ride height's standard deviation 0.07 m. The crew's flat-water trim of
+    scenarios/twa_hold.yaml (the boat file's 0.5 m limit) with its own laws touches down in
+    the same sea within seconds of the ramp (12 s measured): the ride-height limit is the
+    sea's, not the boat's."""
+    built, flown = _run("jonswap_flown.yaml")
+    eq = flown.equilibrium
+    assert eq.quantities["ride_height"] >= 1.5 - 0.005  # the scenario's limit, not the file's
+    lin = linearize_closed_loop(built, eq.state, eq.controls)
+    assert np.max(lin.eigenvalues.real) < 0.0
+    ds = flown.dataset
+    t = ds["time"].values
+    assert flown.status == "completed" and t[-1] == pytest.approx(300.0)
+    assert _first_touchdown(ds) is None
+    after = t >= AFTER_RAMP_S
+    apps = [str(a) for a in ds["appendage"].values]
+    leeward = ds["appendage_immersion"].values[after, apps.index("foil_starboard")]
+    assert leeward.min() > 0.5
+    assert ds["ride_height"].values[after].std() < 0.15
+    boat, twa_hold = load_case(REPO / "boats" / "ultime32.yaml", REPO / "scenarios" / "twa_hold.yaml")
+    in_sea = twa_hold.model_copy(update={"waves": built.scenario.waves, "perturbations": []})
+    low = simulate(build_model(boat, in_sea))
+    assert _first_touchdown(low.dataset) is not None

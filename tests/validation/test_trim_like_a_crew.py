@@ -310,3 +310,16 @@ def test_a_run_starts_from_the_crews_trim_of_its_scenario():
     _, eq = scenario_equilibrium_case(REPO / "boats" / "ultime32.yaml", path)
     np.testing.assert_array_equal(res.equilibrium.state, eq.state)
     assert res.equilibrium.settings == eq.settings and eq.settings
+
+
+def test_a_scenario_ride_height_limit_only_with_the_crew_trim():
+    """``equilibrium.min_ride_height`` replaces the boat file's ``sailing.min_ride_height`` for
+    a crew trim (a sea state's limit); with another ``adjust`` it is a one-line error naming
+    the key."""
+    data = {"name": "x", "wind": {"tws": "20 kn", "twa": "140 deg"},
+            "equilibrium": {"adjust": "flat_for_ride_height", "target_ride_height": "3 m",
+                            "min_ride_height": "1.5 m"}}
+    with pytest.raises(ConfigError) as err:
+        scenario_from_dict(data)
+    (line,) = str(err.value).strip().splitlines()
+    assert "equilibrium.min_ride_height" in line and "only allowed when adjust is 'crew'" in line

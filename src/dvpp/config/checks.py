@@ -386,7 +386,7 @@ def _check_step_ramp(kind: str, duration: float | None, rep: Report, path: str) 
 
 
 def check_equilibrium(eq: EquilibriumConfig, rep: Report, path: str = "equilibrium") -> None:
-    """Targets required iff ``adjust`` asks for them."""
+    """Targets required iff ``adjust`` asks for them; ``min_ride_height`` only with 'crew'."""
     for target, adjust in (("target_boat_speed", "flat_for_boat_speed"),
                            ("target_ride_height", "flat_for_ride_height")):
         given = getattr(eq, target) is not None
@@ -394,6 +394,9 @@ def check_equilibrium(eq: EquilibriumConfig, rep: Report, path: str = "equilibri
             rep.error(f"{path}.{target}", f"missing (required when adjust is {adjust!r})")
         elif eq.adjust != adjust and given:
             rep.error(f"{path}.{target}", f"only allowed when adjust is {adjust!r} (adjust is {eq.adjust!r})")
+    if eq.min_ride_height is not None and eq.adjust != "crew":
+        rep.error(f"{path}.min_ride_height", f"only allowed when adjust is 'crew' (a sailing limit "
+                                             f"of the crew's trim; adjust is {eq.adjust!r})")
 
 
 def check_simulation(sim: SimulationConfig, rep: Report, path: str = "simulation") -> None:

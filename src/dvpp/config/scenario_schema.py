@@ -151,6 +151,9 @@ class EquilibriumConfig(StrictModel):
     adjust: Literal["none", "flat_for_boat_speed", "flat_for_ride_height", "crew"] = "none"
     target_boat_speed: Optional[u.quantity(u.SPEED, gt="0 kn")] = None
     target_ride_height: Optional[u.Length] = None
+    #: with ``adjust: crew``: the crew's ride-height limit for this scenario's sea, replacing
+    #: the boat file's ``sailing.min_ride_height`` (a crew flies higher in waves)
+    min_ride_height: Optional[u.quantity(u.LENGTH, gt="0 m", lt="20 m")] = None
     initial_guess: StateGuess = Field(default_factory=StateGuess)
     #: which steady state to start from (dvpp.equilibrium.search.select): the fastest stable
     #: one of any branch, or the fastest stable one of the named branch

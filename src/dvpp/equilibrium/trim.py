@@ -32,6 +32,7 @@ does not declare it:
   the water or deep enough, never skimming);
 * ``min_ride_height``: in flight the central hull's lowest point at least that above the calm
   surface, as max(h - h_min, -h) >= 0: a state with the hull in the water (h <= 0) is free;
+  a scenario's ``equilibrium.min_ride_height`` replaces the boat file's (its sea);
 * ``min_cavitation_margin``: on every deployed appendage, the smallest sigma - sigma_i of its
   wet strips (dvpp.equilibrium.cavitation) at least that: no strip cavitates at 0.
 
@@ -106,6 +107,9 @@ class CrewTrim:
                                       "must be free and no target boat speed set")
         self.base = self.problem.base.copy()
         sailing = built.boat.sailing
+        override = built.scenario.equilibrium.min_ride_height
+        if override is not None:  # the scenario's sea: the crew flies higher
+            sailing = sailing.model_copy(update={"min_ride_height": override})
         self.sailing = sailing
         names = list(built.control_names)
         # a setting acts on the controls the build has (a sail outside the set has none)
