@@ -43,7 +43,7 @@ $(PLOTLY_GL3D):
 install: $(STAMP) $(PLOTLY_GL3D)
 
 demo: $(STAMP)
-	$(PY) -m dvpp simulate boats/ultime32.yaml --scenario scenarios/heave_dirac.yaml --out demo-output
+	$(PY) -m dvpp simulate boats/ultime32.yaml --scenario scenarios/demo.yaml --out demo-output
 
 # The demo run first fills the numba cache (~/.cache/dvpp/numba/<hash>) in one process: on a fresh
 # clone both test workers would otherwise compile every kernel at the same time.

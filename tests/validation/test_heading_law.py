@@ -171,3 +171,24 @@ def test_free_heading_gust_holds_heel_and_heading():
     free = runs["no heel law"].dataset
     assert np.max(np.abs(free["heel"].values - heel0)) > math.radians(2.0)
     assert free["hull_volume"].values.max() > 0.01  # the leeward float touches (58 litres)
+
+
+@pytest.mark.slow
+def test_the_demo_flies_the_crews_trim_through_its_heave_dirac():
+    """scenarios/demo.yaml (`make demo`): the crew's trim at 20 kn TWA 140 with the 1.5 m
+    ride-height limit of scenarios/jonswap_flown.yaml, every DOF free, unstable with fixed
+    controls and stable with the TWA and ride-height laws; after the thesis's 20 cm heave
+    Dirac the run converges (4.0 s measured, 2026-12-22; the README prints it), the hulls dry
+    and the heading within 0.5 deg."""
+    boat, scenario = load_case(REPO / "boats" / "ultime32.yaml", REPO / "scenarios" / "demo.yaml")
+    built = build_model(boat, scenario)
+    res = simulate(built)
+    assert res.status == "completed" and res.events == []
+    eq = res.equilibrium
+    assert eq.quantities["ride_height"] >= 1.5 - 0.005
+    assert np.max(eq.eigenvalues.real) > 0.0
+    assert np.max(linearize_closed_loop(built, eq.state, eq.controls).eigenvalues.real) < 0.0
+    assert res.convergence_time is not None and res.convergence_time < 30.0
+    ds = res.dataset
+    assert ds["hull_volume"].values.max() < 1e-3
+    assert np.max(np.abs(ds["psi"].values - eq.state[L.PSI])) < math.radians(0.5)
