@@ -378,7 +378,7 @@ def tune_case(boat_path, tws_list, twa, scenario_path=None, tack="port", adjust=
     :func:`parse_excursions`) overrides Bryson's excursions of the design; ``without`` names
     coordinates left out of it (dvpp.stability.lqr.design_ride_height). Returns (designs,
     equilibria, snippet)."""
-    from dvpp.stability.lqr import design_ride_height, scenario_snippet
+    from dvpp.stability.lqr import UnknownCoordinate, design_ride_height, scenario_snippet
 
     designs, eqs = [], []
     for tws in tws_list or [None]:
@@ -391,9 +391,10 @@ def tune_case(boat_path, tws_list, twa, scenario_path=None, tack="port", adjust=
             designs.append(design_ride_height(built, eq.state, eq.controls, channels=channels,
                                               max_excursion=max_excursion, without=without))
             channels = designs[0].channels  # one set of channels along a schedule
+        except UnknownCoordinate as err:
+            raise ConfigError([f"<command line>: --without: {err}"]) from None
         except ValueError as err:
-            option = "--without" if "reduced coordinates" in str(err) else "--channels"
-            raise ConfigError([f"<command line>: {option}: {err}"]) from None
+            raise ConfigError([f"<command line>: --channels: {err}"]) from None
         eqs.append(eq)
     return designs, eqs, scenario_snippet(designs, name)
 

@@ -50,6 +50,10 @@ _SI = {"heave": "/m", "heel": "/rad", "trim": "/rad", "heading": "/rad", "surge_
        "pitch_rate": " s/rad", "yaw_rate": " s/rad"}
 
 
+class UnknownCoordinate(ValueError):
+    """A coordinate of ``without`` that the trim's reduced coordinates do not have."""
+
+
 def lqr_gain(a, b, q, r):
     """(K, closed-loop eigenvalues) of ``control.lqr(a, b, q, r)``: u = -K x."""
     import control
@@ -103,8 +107,8 @@ def design_ride_height(built, state, controls, channels=None, max_excursion=None
                          f"{', '.join(lin.control_names)})")
     unknown = [n for n in without if n not in lin.state_names]
     if unknown:
-        raise ValueError(f"coordinate(s) {', '.join(unknown)} not among the reduced "
-                         f"coordinates ({', '.join(lin.state_names)})")
+        raise UnknownCoordinate(f"coordinate(s) {', '.join(unknown)} not among the reduced "
+                                f"coordinates ({', '.join(lin.state_names)})")
     dx = dict(MAX_EXCURSION, **(max_excursion or {}))
     du = dict(MAX_CONTROL, **(max_control or {}))
     cols = [lin.control_names.index(c) for c in channels]
