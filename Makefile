@@ -45,8 +45,9 @@ install: $(STAMP) $(PLOTLY_GL3D)
 demo: $(STAMP)
 	$(PY) -m dvpp simulate boats/ultime32.yaml --scenario scenarios/demo.yaml --out demo-output
 
-# The demo run first fills the numba cache (~/.cache/dvpp/numba/<hash>) in one process: on a fresh
-# clone both test workers would otherwise compile every kernel at the same time.
+# One run (the thesis's fixed-control heave test, scenarios/heave_dirac.yaml) first fills the numba
+# cache (~/.cache/dvpp/numba/<hash>) in one process: on a fresh clone both test workers would
+# otherwise compile every kernel at the same time.
 # The browser tests (tests/viewer) drive Debian's chromium: installed here through apt when it
 # is missing and we are root; otherwise they skip with a one-line reason.
 test: $(STAMP) $(PLOTLY_GL3D)

@@ -36,6 +36,7 @@ from dvpp.core.controllers import sensor_value
 from dvpp.config.scenario_schema import WindChangeConfig
 from dvpp.run import load_case, scenario_from_dict
 from dvpp.simulation.model import build_model
+from dvpp.simulation.results import STATES
 from dvpp.simulation.simulate import simulate
 from dvpp.stability.closed_loop import linearize_closed_loop
 
@@ -124,8 +125,9 @@ def test_twa_law_turns_with_a_wind_shift():
     assert res.status == "completed"
     eq, ds = res.equilibrium, res.dataset
     m = built.model
-    x_end = np.array([ds[n].values[-1] for n in ("x0", "y0", "z0", "phi", "theta", "psi",
-                                                 "u", "v", "w", "p", "q", "r")])
+    x_end = np.zeros(L.N_STATE)
+    for name, index, *_ in STATES:
+        x_end[index] = ds[name].values[-1]
     twa_end = sensor_value(300.0, x_end, m.ctrl_law, 0, m.wind_par, m.wind_t, m.wind_f,
                            m.wind_d)
     assert math.degrees(twa_end) == pytest.approx(140.0, abs=0.01)  # the TWA held
